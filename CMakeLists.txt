@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(camctl VERSION 0.1.0 LANGUAGES CXX)
+
+# camctl: camera control for OpenSceneGraph (see DESIGN.md for the layering).
+option(CAMCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CAMCTL_BUILD_BENCH "Build the benchmarks" ON)
+option(CAMCTL_BUILD_TOOLS "Build the command-line tools" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Bullet REQUIRED)
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgGA osgViewer)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+# Warnings for the project's own code only (third-party headers are SYSTEM).
+add_library(camctl_warnings INTERFACE)
+target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(nodes)
+if(CAMCTL_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(CAMCTL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CAMCTL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Exported package: find_package(camctl) gives camctl::camctl_core and camctl::osgCamCtl.
+install(EXPORT camctlTargets NAMESPACE camctl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/camctl)
+configure_package_config_file(cmake/camctlConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/camctlConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/camctl)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/camctlConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/camctlConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/camctlConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/camctl)

@@ -1,0 +1,17 @@
+# libosgCamCtl: the OSG node kit (manipulators, rigs, passes, headless context).
+file(GLOB_RECURSE CAMCTL_NODES_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(osgCamCtl ${CAMCTL_NODES_SOURCES})
+add_library(camctl::osgCamCtl ALIAS osgCamCtl)
+target_include_directories(osgCamCtl PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(osgCamCtl SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_link_libraries(osgCamCtl PUBLIC camctl_core ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL OpenGL::EGL
+  PRIVATE $<BUILD_INTERFACE:camctl_warnings>)
+set_target_properties(osgCamCtl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+install(TARGETS osgCamCtl EXPORT camctlTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/osgCamCtl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

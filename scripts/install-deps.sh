@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs camctl's build, test and demo dependencies on Debian 12 (bookworm).
+# Idempotent: only packages that are missing are installed; apt errors are fatal.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config unzip gnuplot
+  # OpenSceneGraph 3.6 headers, libraries and the osgDB plugins (bsp, obj, 3ds, ac, png, ...)
+  libopenscenegraph-dev openscenegraph libopenscenegraph161
+  # collision, maths, video, markers
+  libbullet-dev libeigen3-dev libopencv-dev libapriltag-dev
+  # headless GL: EGL + Mesa llvmpipe, desktop GL headers
+  libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libgbm1
+  # tests and benchmarks
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # real third-party data read at test/demo time
+  openarena-081-maps openarena-data
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+if ! "${sudo_cmd[@]}" apt-get update -q; then
+  echo "install-deps: apt-get update failed" >&2
+  exit 1
+fi
+if ! "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"; then
+  echo "install-deps: apt-get install failed for: ${missing[*]}" >&2
+  exit 1
+fi
+echo "install-deps: done"

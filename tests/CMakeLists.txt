@@ -1,0 +1,26 @@
+# GoogleTest suite: one executable per part, discovered by ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# camctl_add_test(name SOURCES... LIBS...): a gtest executable registered with ctest.
+function(camctl_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main camctl_warnings)
+  target_compile_definitions(${name} PRIVATE
+    CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CAMCTL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+camctl_add_test(test_geometry SOURCES geometry/TriangleSoupTest.cpp geometry/CollisionSceneTest.cpp
+  LIBS camctl_core)
+camctl_add_test(test_nodes SOURCES nodes/HeadlessContextTest.cpp nodes/SceneCollisionTest.cpp
+  LIBS osgCamCtl)
+
+# Each part's tests live in a subfolder with its own CMakeLists.txt (scenes, view, ...).
+file(GLOB CAMCTL_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${CAMCTL_TEST_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
