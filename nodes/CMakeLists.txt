@@ -8,6 +8,8 @@ target_include_directories(osgCamCtl PUBLIC
 target_include_directories(osgCamCtl SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(osgCamCtl PUBLIC camctl_core ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL OpenGL::EGL
   PRIVATE $<BUILD_INTERFACE:camctl_warnings>)
+# ImageIO hands rendered frames to OpenCV (image/video writers, the AR app).
+target_link_libraries(osgCamCtl PUBLIC ${OpenCV_LIBS})
 set_target_properties(osgCamCtl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS osgCamCtl EXPORT camctlTargets

@@ -1,0 +1,473 @@
+// Runs the real camctl-view binary on small hand-made scenes and checks what it writes
+// (images, image sequences, videos) and how it fails: exit status 2, one line on stderr
+// naming the bad input, and nothing left in the output folder.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <osg/Geode>
+#include <osg/ShapeDrawable>
+#include <osgDB/WriteFile>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kWidth = 64, kHeight = 48;
+const cv::Vec3b kBackground(102, 51, 51);  // osgviewer's (0.2, 0.2, 0.4) as BGR
+
+struct Result {
+  int status = -1;  // exit status, or 128 + signal
+  std::string out, err;
+  std::vector<std::string> errLines() const {
+    std::vector<std::string> lines;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+};
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+using Environment = std::vector<std::pair<std::string, std::string>>;
+
+// fork/exec instead of std::system: arguments go through unquoted (names with spaces or
+// '%'), the environment and working folder change for the child only, and the child can
+// be signalled.
+class Process {
+ public:
+  Process(const std::vector<std::string>& args, const fs::path& logs, const Environment& env = {},
+          const fs::path& cwd = {})
+      : _out(logs / "stdout.txt"), _err(logs / "stderr.txt") {
+    _pid = fork();
+    if (_pid == 0) {
+      const int out = open(_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int err = open(_err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(126);
+      for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
+      if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
+      std::vector<char*> argv{const_cast<char*>(CAMCTL_VIEW)};
+      for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+      argv.push_back(nullptr);
+      execv(CAMCTL_VIEW, argv.data());
+      _exit(127);
+    }
+  }
+  pid_t pid() const { return _pid; }
+
+  // Waits for the exit; a child still running after `timeout` is killed (status 137), so
+  // a broken tool fails the test instead of hanging it.
+  Result wait(std::chrono::seconds timeout = std::chrono::seconds(120)) {
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (waitpid(_pid, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        kill(_pid, SIGKILL);
+        waitpid(_pid, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    Result run;
+    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    run.out = readText(_out);
+    run.err = readText(_err);
+    return run;
+  }
+
+ private:
+  fs::path _out, _err;
+  pid_t _pid = -1;
+};
+
+std::vector<std::string> listing(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+osg::ref_ptr<osg::ShapeDrawable> shape(osg::Shape* s, const osg::Vec4& color) {
+  osg::ref_ptr<osg::ShapeDrawable> drawable = new osg::ShapeDrawable(s);
+  drawable->setColor(color);
+  return drawable;
+}
+
+class CamctlView : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char name[] = "/tmp/camctl_view_test_XXXXXX";
+    ASSERT_NE(mkdtemp(name), nullptr);
+    _root = name;
+    fs::create_directories(models());
+    fs::create_directories(out());
+    fs::create_directories(logs());
+    // A lit red 2x2x2 box at the origin; seen from (0,-10,0) it fills the middle of the
+    // frame. The marks model adds a green ball above it and a small blue box to its
+    // right (+x), so flips and mirrors of the picture are caught, and so that an orbit
+    // sees something different in every direction.
+    osg::ref_ptr<osg::Geode> box = new osg::Geode;
+    box->addDrawable(shape(new osg::Box(osg::Vec3(0, 0, 0), 2.0f), {1, 0, 0, 1}));
+    ASSERT_TRUE(osgDB::writeNodeFile(*box, (models() / "box.osgt").string()));
+    osg::ref_ptr<osg::Geode> marks = new osg::Geode;
+    marks->addDrawable(shape(new osg::Sphere(osg::Vec3(0, 0, 1.8f), 0.5f), {0, 1, 0, 1}));
+    marks->addDrawable(shape(new osg::Box(osg::Vec3(2.0f, 0, 0), 0.6f), {0, 0, 1, 1}));
+    ASSERT_TRUE(osgDB::writeNodeFile(*marks, (models() / "marks.osgt").string()));
+  }
+  void TearDown() override {
+    std::error_code error;
+    fs::permissions(out(), fs::perms::owner_all, fs::perm_options::add, error);
+    fs::remove_all(_root, error);
+  }
+
+  fs::path models() const { return _root / "models"; }
+  fs::path out() const { return _root / "out"; }
+  fs::path logs() const { return _root / "logs"; }
+  std::string model(const std::string& name) const { return (models() / name).string(); }
+  std::string output(const std::string& name) const { return (out() / name).string(); }
+
+  Result runView(const std::vector<std::string>& args, const Environment& env = {},
+                 const fs::path& cwd = {}) {
+    return Process(args, logs(), env, cwd).wait();
+  }
+
+  // The fixed front view of box + marks used by several tests.
+  std::vector<std::string> frontView(const std::string& out) {
+    return {model("box.osgt"),
+            model("marks.osgt"),
+            "--size",
+            std::to_string(kWidth) + "x" + std::to_string(kHeight),
+            "--eye",
+            "0,-10,0",
+            "--center",
+            "0,0,0",
+            "--up",
+            "0,0,1",
+            "--out",
+            out};
+  }
+
+  // Every error path: exit 2, exactly one line on stderr that is ours and names `input`
+  // and says `what`, nothing at all in the output folder (no result, no temporary).
+  void expectError(const std::vector<std::string>& args, const std::string& input,
+                   const std::string& what, const Environment& env = {}, bool onlyLine = true) {
+    const Result run = runView(args, env);
+    SCOPED_TRACE("stderr: " + run.err);
+    EXPECT_EQ(run.status, 2);
+    const std::vector<std::string> lines = run.errLines();
+    ASSERT_FALSE(lines.empty());
+    if (onlyLine) {
+      EXPECT_EQ(lines.size(), 1u);
+    }
+    const std::string& line = lines.back();
+    EXPECT_EQ(line.rfind("camctl-view: ", 0), 0u) << line;
+    EXPECT_NE(line.find(input), std::string::npos) << "does not name '" << input << "': " << line;
+    EXPECT_NE(line.find(what), std::string::npos) << "does not say '" << what << "': " << line;
+    int ours = 0;
+    for (const std::string& l : lines) ours += l.rfind("camctl-view:", 0) == 0;
+    EXPECT_EQ(ours, 1);
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_TRUE(listing(out()).empty())
+        << "left behind: " << ::testing::PrintToString(listing(out()));
+  }
+
+  fs::path _root;
+};
+
+bool near(const cv::Vec3b& a, const cv::Vec3b& b, int tolerance = 2) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(a[c]) - int(b[c])) > tolerance) return false;
+  return true;
+}
+
+// Mostly one channel: a lit face of a pure-color material.
+bool dominant(const cv::Vec3b& bgr, int channel) {
+  for (int c = 0; c < 3; ++c)
+    if (c != channel && !(bgr[channel] > 120 && bgr[c] < 60)) return false;
+  return true;
+}
+
+double difference(const cv::Mat& a, const cv::Mat& b) {
+  return cv::norm(a, b, cv::NORM_L1);
+}
+
+}  // namespace
+
+TEST_F(CamctlView, RendersTheModelsIntoAPngOfTheRightSize) {
+  const Result run = runView(frontView(output("front.png")));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(listing(out()), std::vector<std::string>{"front.png"});
+  const cv::Mat image = cv::imread(output("front.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, kWidth);
+  EXPECT_EQ(image.rows, kHeight);
+  ASSERT_EQ(image.type(), CV_8UC3);
+  const auto at = [&](int x, int y) { return image.at<cv::Vec3b>(y, x); };  // top-down
+  EXPECT_TRUE(dominant(at(32, 24), 2)) << "center should be the red box: " << at(32, 24);
+  EXPECT_TRUE(dominant(at(32, 7), 1)) << "green ball above the box: " << at(32, 7);
+  EXPECT_TRUE(dominant(at(51, 24), 0)) << "blue box right of the red one: " << at(51, 24);
+  for (auto [x, y] :
+       {std::pair{0, 0}, {kWidth - 1, 0}, {0, kHeight - 1}, {kWidth - 1, kHeight - 1}})
+    EXPECT_TRUE(near(at(x, y), kBackground)) << "corner " << x << "," << y << ": " << at(x, y);
+}
+
+TEST_F(CamctlView, DefaultsToTheHomePositionAndOutPng) {
+  // No camera options: osgviewer's home position; no --out: out.png in the current folder.
+  const Result run = runView({model("box.osgt"), "--size", "64x48"}, {}, out());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const cv::Mat image = cv::imread(output("out.png"));
+  ASSERT_EQ(image.size(), cv::Size(64, 48));
+  EXPECT_TRUE(dominant(image.at<cv::Vec3b>(24, 32), 2)) << image.at<cv::Vec3b>(24, 32);
+  EXPECT_TRUE(near(image.at<cv::Vec3b>(0, 0), kBackground));
+  EXPECT_TRUE(near(image.at<cv::Vec3b>(47, 63), kBackground));
+}
+
+TEST_F(CamctlView, PatternWritesOnePngPerFrame) {
+  std::vector<std::string> args = {model("box.osgt"),   model("marks.osgt"), "--size", "64x48",
+                                   "--orbit",           "--frames",          "5",      "--out",
+                                   output("f_%04d.png")};
+  const Result run = runView(args);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(listing(out()), (std::vector<std::string>{"f_0000.png", "f_0001.png", "f_0002.png",
+                                                      "f_0003.png", "f_0004.png"}));
+  for (const std::string& name : listing(out()))
+    EXPECT_EQ(cv::imread(output(name)).size(), cv::Size(64, 48)) << name;
+}
+
+TEST_F(CamctlView, SingleNameWithManyFramesHoldsTheLastFrame) {
+  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--orbit",
+                     "--frames", "3", "--out", output("all_%d.png")})
+                .status,
+            0);
+  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--orbit",
+                     "--frames", "3", "--out", output("last.png")})
+                .status,
+            0);
+  // Frames are addressed by index, so the same orbit renders the same pictures.
+  EXPECT_EQ(difference(cv::imread(output("last.png")), cv::imread(output("all_2.png"))), 0.0);
+  EXPECT_GT(difference(cv::imread(output("last.png")), cv::imread(output("all_0.png"))), 0.0);
+}
+
+TEST_F(CamctlView, VideoHasOneFramePerRenderedFrame) {
+  for (const char* name : {"clip.mp4", "clip.avi"}) {
+    const Result run = runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48",
+                                "--orbit", "--frames", "7", "--out", output(name)});
+    ASSERT_EQ(run.status, 0) << run.err;
+    cv::VideoCapture video(output(name));
+    ASSERT_TRUE(video.isOpened()) << name;
+    int frames = 0;
+    for (cv::Mat frame; video.read(frame); ++frames)
+      EXPECT_EQ(frame.size(), cv::Size(64, 48)) << name;
+    EXPECT_EQ(frames, 7) << name;
+    EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), 7.0) << name;
+    EXPECT_NEAR(video.get(cv::CAP_PROP_FPS), 30.0, 1e-3) << name;
+  }
+  EXPECT_EQ(listing(out()), (std::vector<std::string>{"clip.avi", "clip.mp4"}));
+}
+
+TEST_F(CamctlView, PathAndOrbitMoveTheCamera) {
+  // The camera looks along +y (a +90° turn about x takes its -z view axis to +y) and slides
+  // from x = -1 to x = +1 at y = -10, then rises.
+  const fs::path path = models() / "slide.path";
+  std::ofstream(path) << "# time x y z qx qy qz qw\n"
+                      << "0 -1 -10 0 0.70710678 0 0 0.70710678\n"
+                      << "1  1 -10 0 0.70710678 0 0 0.70710678\n"
+                      << "2  1 -10 3 0.70710678 0 0 0.70710678";  // no final newline
+  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--path",
+                     path.string(), "--frames", "3", "--out", output("path_%d.png")})
+                .status,
+            0);
+  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--orbit",
+                     "--frames", "3", "--out", output("orbit_%d.png")})
+                .status,
+            0);
+  std::vector<cv::Mat> path3, orbit3;
+  for (int i = 0; i < 3; ++i) {
+    path3.push_back(cv::imread(output("path_" + std::to_string(i) + ".png")));
+    orbit3.push_back(cv::imread(output("orbit_" + std::to_string(i) + ".png")));
+    ASSERT_FALSE(path3.back().empty() || orbit3.back().empty());
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      EXPECT_GT(difference(path3[i], path3[j]), 1000.0) << "path frames " << i << ", " << j;
+      EXPECT_GT(difference(orbit3[i], orbit3[j]), 1000.0) << "orbit frames " << i << ", " << j;
+    }
+    EXPECT_GT(difference(path3[i], orbit3[i]), 1000.0) << "frame " << i;
+  }
+  // Path frame 1 is the control point at t = 1: camera at x = +1, so the red box (at the
+  // origin) is left of the center; at t = 0 it is right of the center.
+  EXPECT_TRUE(dominant(path3[1].at<cv::Vec3b>(24, 24), 2)) << path3[1].at<cv::Vec3b>(24, 24);
+  EXPECT_TRUE(dominant(path3[0].at<cv::Vec3b>(24, 40), 2)) << path3[0].at<cv::Vec3b>(24, 40);
+}
+
+TEST_F(CamctlView, StatsPrintsFrameTimes) {
+  std::vector<std::string> args = frontView(output("s.png"));
+  args.insert(args.end(), {"--frames", "4", "--stats"});
+  const Result run = runView(args);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(std::regex_search(
+      run.out,
+      std::regex(R"(frames 4: mean [0-9.]+ ms, median [0-9.]+ ms, min [0-9.]+ ms, [0-9.]+ fps)")))
+      << run.out;
+  // Without --stats nothing goes to stdout.
+  EXPECT_TRUE(runView(frontView(output("t.png"))).out.empty());
+}
+
+TEST_F(CamctlView, HelpGoesToStdout) {
+  const Result run = runView({"--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("usage: camctl-view MODEL..."), std::string::npos);
+  EXPECT_TRUE(run.err.empty());
+}
+
+TEST_F(CamctlView, BadModelsAreNamed) {
+  const std::string box = model("box.osgt");
+  const std::string target = output("x.png");
+  std::ofstream(models() / "garbage.osgt") << "this is not an OpenSceneGraph file\n{ { {\n";
+  std::ofstream(models() / "garbage.obj") << "\x01\x02 not obj\n";
+  std::ofstream(models() / "garbage.3ds") << "not a 3ds file";
+  std::ofstream(models() / "model.unknownext") << "whatever";
+  std::ofstream(models() / "noextension") << "whatever";
+  expectError({model("missing.osgt"), "--out", target}, model("missing.osgt"), "file not found");
+  expectError({box, model("missing.osgt"), "--out", target}, model("missing.osgt"),
+              "file not found");
+  expectError({model("garbage.osgt"), "--out", target}, model("garbage.osgt"), "cannot read model");
+  expectError({model("garbage.obj"), "--out", target}, model("garbage.obj"), "cannot read model");
+  expectError({model("garbage.3ds"), "--out", target}, model("garbage.3ds"), "cannot read model");
+  expectError({model("model.unknownext"), "--out", target}, model("model.unknownext"),
+              "no osgDB plugin reads '.unknownext' files");
+  expectError({model("noextension"), "--out", target}, model("noextension"), "no file extension");
+  expectError({models().string(), "--out", target}, models().string(), "is a directory");
+  expectError({"--out", target}, "no model given", "usage");
+}
+
+TEST_F(CamctlView, BadOptionsAreNamed) {
+  const std::string box = model("box.osgt"), target = output("x.png");
+  // The full variety of malformed values is in ViewOptionsTest; here one of each kind
+  // goes through the binary.
+  for (const char* size : {"0x0", "abc", "-64x48", "100000x100000"})
+    expectError({box, "--size", size, "--out", target}, std::string("'") + size + "'", "--size");
+  for (const char* frames : {"0", "abc", "1.5"})
+    expectError({box, "--frames", frames, "--out", target}, "--frames", "bad value");
+  for (const char* vector : {"1,2", "a,b,c"})
+    expectError({box, "--eye", vector, "--out", target}, "--eye", "bad value");
+  expectError({box, "--center", "1,2,3,4", "--out", target}, "--center", "bad value");
+  expectError({box, "--up", "0,0,0", "--out", target}, "--up", "zero");
+  expectError({box, "--eye", "0,0,5", "--center", "0,0,0", "--out", target}, "--up", "parallel");
+  expectError({box, "--eye", "1,1,1", "--center", "1,1,1", "--out", target}, "eye and center",
+              "same point");
+  expectError({box, "--bogus", "--out", target}, "'--bogus'", "unknown option");
+  expectError({box, "--out", target, "--size"}, "'--size'", "needs a value");
+  expectError({box, "--size", "--out", target}, "'--size'", "needs a value");
+  expectError({box, "--orbit", "--eye", "1,2,3", "--out", target}, "--orbit", "exclude");
+  expectError({box, "--orbit=yes", "--out", target}, "--orbit", "takes no value");
+}
+
+TEST_F(CamctlView, BadPathFilesAreNamed) {
+  const std::string box = model("box.osgt"), target = output("x.png");
+  const auto pathFile = [&](const std::string& name, const std::string& text) {
+    std::ofstream(models() / name) << text;
+    return model(name);
+  };
+  expectError({box, "--path", model("nope.path"), "--out", target}, model("nope.path"),
+              "file not found");
+  const std::string garbled = pathFile("garbled.path", "0 0 0 0 0 0 0 1\nhello world\n");
+  expectError({box, "--path", garbled, "--out", target}, garbled, "line 2");
+  const std::string shortLine = pathFile("short.path", "0 0 0 0 0 0 0\n");
+  expectError({box, "--path", shortLine, "--out", target}, shortLine, "line 1");
+  const std::string empty = pathFile("empty.path", "\n# nothing\n");
+  expectError({box, "--path", empty, "--out", target}, empty, "no control points");
+  const std::string backwards = pathFile("backwards.path", "1 0 0 0 0 0 0 1\n0 0 0 0 0 0 0 1\n");
+  expectError({box, "--path", backwards, "--out", target}, backwards, "does not increase");
+  const std::string zero = pathFile("zero.path", "0 0 0 0 0 0 0 0\n");
+  expectError({box, "--path", zero, "--out", target}, zero, "quaternion");
+  expectError({box, "--path", models().string(), "--out", target}, models().string(),
+              "is a directory");
+}
+
+TEST_F(CamctlView, UnwritableOutputsAreNamed) {
+  const std::string box = model("box.osgt");
+  expectError({box, "--out", output("no/such/folder/x.png")}, output("no/such/folder/x.png"),
+              "does not exist");
+  expectError({box, "--out", output("x.xyz")}, output("x.xyz"), "unsupported output format");
+  expectError({box, "--out", output("noextension")}, output("noextension"),
+              "unsupported output format");
+  expectError({box, "--out", out().string()}, out().string(), "cannot write output");
+  expectError({box, "--out", output("f_%s.png")}, output("f_%s.png"), "bad frame pattern");
+  expectError({box, "--out", output("f_%d_%d.png")}, output("f_%d_%d.png"), "bad frame pattern");
+  expectError({box, "--out", output("f_%04d.mp4")}, output("f_%04d.mp4"), "image extension");
+  expectError({box, "--size", "63x47", "--out", output("odd.mp4")}, output("odd.mp4"), "even");
+  fs::create_directories(out() / "taken.png");  // a folder where the file should go
+  const Result run = runView({box, "--out", output("taken.png")});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("is a directory"), std::string::npos) << run.err;
+  EXPECT_EQ(listing(out()), std::vector<std::string>{"taken.png"});
+  fs::remove(out() / "taken.png");
+
+  // A read-only folder. root may write anyway, so there use sysfs, which refuses new files
+  // to everybody.
+  if (geteuid() != 0) {
+    fs::permissions(out(), fs::perms::owner_read | fs::perms::owner_exec);
+    expectError({box, "--out", output("x.png")}, output("x.png"), "Permission denied");
+    expectError({box, "--frames", "2", "--out", output("x.mp4")}, output("x.mp4"),
+                "Permission denied");
+    fs::permissions(out(), fs::perms::owner_all);
+  } else {
+    expectError({box, "--out", "/sys/camctl-view-test.png"}, "/sys/camctl-view-test.png",
+                "Permission denied");
+    expectError({box, "--out", "/sys/camctl-view-test_%03d.png"}, "/sys/camctl-view-test_%03d.png",
+                "Permission denied");
+  }
+}
+
+TEST_F(CamctlView, NoEglIsAClearError) {
+  // glvnd finds no EGL vendor library: no display at all.
+  expectError(frontView(output("x.png")), "headless GL context", "no EGL display",
+              {{"__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/egl_vendor.json"}});
+  // Mesa is there but cannot load its drivers: eglInitialize fails. Mesa prints its own
+  // warnings first; ours must still be the last line.
+  expectError(frontView(output("x.mp4")), "headless GL context", "no EGL display",
+              {{"LIBGL_DRIVERS_PATH", "/nonexistent"}, {"GBM_BACKENDS_PATH", "/nonexistent"}},
+              /*onlyLine*/ false);
+}
+
+TEST_F(CamctlView, InterruptedRunLeavesNothing) {
+  // A long sequence, stopped with SIGINT once its first frames exist as temporaries.
+  Process process({model("box.osgt"), "--size", "64x48", "--orbit", "--frames", "1000000", "--out",
+                   output("long_%07d.png")},
+                  logs());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (listing(out()).size() < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GE(listing(out()).size(), 3u) << "no frames appeared";
+  for (const std::string& name : listing(out())) EXPECT_EQ(name.rfind(".long_", 0), 0u) << name;
+  kill(process.pid(), SIGINT);
+  const Result run = process.wait(std::chrono::seconds(30));
+  EXPECT_EQ(run.status, 130) << run.err;
+  EXPECT_NE(run.err.find("interrupted"), std::string::npos) << run.err;
+  EXPECT_TRUE(listing(out()).empty()) << ::testing::PrintToString(listing(out()));
+}

@@ -1,0 +1,58 @@
+#include "SceneLoader.h"
+
+#include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
+#include <osgDB/ReaderWriter>
+#include <osgDB/Registry>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "camctl/Error.h"
+
+namespace camctl::view {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& why) {
+  throw camctl::Error("cannot read model '" + file + "': " + why);
+}
+
+}  // namespace
+
+osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
+  const std::string found = osgDB::findDataFile(file);
+  if (found.empty()) fail(file, "file not found");
+  std::error_code error;
+  if (std::filesystem::is_directory(found, error)) fail(file, "is a directory");
+  if (!std::ifstream(found, std::ios::binary)) fail(file, std::strerror(errno));
+
+  const std::string extension = osgDB::getLowerCaseFileExtension(found);
+  if (extension.empty()) fail(file, "no file extension to tell its format by");
+  // Loads the plugin for the extension if there is one; null means no plugin claims it.
+  if (!osgDB::Registry::instance()->getReaderWriterForExtension(extension))
+    fail(file, "no osgDB plugin reads '." + extension + "' files");
+
+  osgDB::ReaderWriter::ReadResult result =
+      osgDB::Registry::instance()->readNode(found, osgDB::Registry::instance()->getOptions());
+  if (!result.validNode()) {
+    std::string why = "not a valid '." + extension + "' file";
+    if (!result.message().empty()) why += " (" + result.message() + ")";
+    fail(file, why);
+  }
+  osg::ref_ptr<osg::Node> node = result.getNode();
+  // Some readers return an empty group for text they do not understand; an empty model
+  // would only give a picture of the background and a meaningless home position.
+  if (!node->getBound().valid()) fail(file, "contains nothing to draw");
+  return node;
+}
+
+osg::ref_ptr<osg::Group> SceneLoader::load(const std::vector<std::string>& files) {
+  osg::ref_ptr<osg::Group> scene = new osg::Group;
+  for (const std::string& file : files) scene->addChild(loadOne(file));
+  return scene;
+}
+
+}  // namespace camctl::view
