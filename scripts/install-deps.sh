@@ -16,6 +16,8 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # real third-party data read at test/demo time
   openarena-081-maps openarena-data
+  # ColorChecker reference values and per-camera white-balance presets (ch. 5 datasets)
+  argyll-ref darktable
 )
 
 missing=()
