@@ -5,6 +5,9 @@ project(camctl VERSION 0.1.0 LANGUAGES CXX)
 option(CAMCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CAMCTL_BUILD_BENCH "Build the benchmarks" ON)
 option(CAMCTL_BUILD_TOOLS "Build the command-line tools" ON)
+# Shared by default: the osgDB wrapper plugin and the applications must share one copy of
+# the node kit (its classes and their serializers are registered once per process).
+option(BUILD_SHARED_LIBS "Build camctl_core and osgCamCtl as shared libraries" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +21,8 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 include(GNUInstallDirs)
+# Installed tools and plugins find the installed libraries relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}:$ORIGIN/..")
 include(CMakePackageConfigHelpers)
 
 find_package(Threads REQUIRED)
@@ -33,6 +38,7 @@ target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
 add_subdirectory(nodes)
+add_subdirectory(plugin)
 if(CAMCTL_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

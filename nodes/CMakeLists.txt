@@ -2,6 +2,15 @@
 file(GLOB_RECURSE CAMCTL_NODES_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(osgCamCtl ${CAMCTL_NODES_SOURCES})
 add_library(camctl::osgCamCtl ALIAS osgCamCtl)
+# GLSL files of shaders/ embedded as string literals (osgCamCtl/ShaderSource.h).
+file(GLOB_RECURSE CAMCTL_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+  ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp
+          -P ${PROJECT_SOURCE_DIR}/shaders/EmbedShaders.cmake
+  DEPENDS ${CAMCTL_SHADER_FILES} ${PROJECT_SOURCE_DIR}/shaders/EmbedShaders.cmake VERBATIM)
+target_sources(osgCamCtl PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
 target_include_directories(osgCamCtl PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
