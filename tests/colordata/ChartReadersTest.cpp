@@ -1,0 +1,180 @@
+// CGATS chart files (argyll-ref), Bradford D50 → D65, JSON and darktable's wb_presets.json.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "camctl/Error.h"
+#include "camctl/color/CgatsTable.h"
+#include "camctl/color/ChromaticAdaptation.h"
+#include "camctl/color/ColorChart.h"
+#include "camctl/color/ColorSpace.h"
+#include "camctl/color/JsonValue.h"
+#include "camctl/color/WhiteBalancePresets.h"
+
+namespace camctl {
+namespace {
+
+const std::string kRef = "/usr/share/color/argyll/ref/";
+const std::string kPresets = "/usr/share/darktable/wb_presets.json";
+
+// Expects a camctl::Error whose message contains every fragment.
+template <typename F>
+void expectError(F&& f, std::initializer_list<const char*> fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "no camctl::Error";
+  } catch (const Error& error) {
+    const std::string message = error.what();
+    for (const char* fragment : fragments) {
+      EXPECT_NE(message.find(fragment), std::string::npos) << message << " lacks " << fragment;
+    }
+  }
+}
+
+TEST(ChartReaders, ReadsTheRealColorChecker) {
+  const ColorChart chart = ColorChart::read(kRef + "ColorChecker.cie");
+  ASSERT_EQ(chart.size(), 24u);
+  // Values as printed in the file (D50): A01 dark skin, D01 white, C04 yellow.
+  const ChartPatch& darkSkin = chart.patch("A01");
+  EXPECT_NEAR(darkSkin.labD50.x(), 37.99, 1e-9);
+  EXPECT_NEAR(darkSkin.labD50.y(), 13.56, 1e-9);
+  EXPECT_NEAR(darkSkin.labD50.z(), 14.06, 1e-9);
+  EXPECT_NEAR(chart.patch("D01").labD50.x(), 96.54, 1e-9);
+  EXPECT_NEAR(chart.patch("C04").labD50.z(), 79.82, 1e-9);
+  EXPECT_EQ(chart.patch(0).id, "A01");
+  EXPECT_EQ(chart.patch(23).id, "D06");
+  // Bradford keeps neutrals neutral and L* unchanged for them.
+  const Eigen::Vector3d white = chart.patch("D01").labD65;
+  EXPECT_NEAR(white.x(), 96.54, 0.05);
+  EXPECT_NEAR(white.y(), -0.43, 0.3);
+  EXPECT_NEAR(white.z(), 1.19, 0.3);
+  // Dark skin in D65 (Bradford): L unchanged to ~0.1, a/b shifted by a few tenths at most
+  // (Lindbloom-style published D65 values: ≈ 37.9, 13.9, 14.6 ± 1).
+  EXPECT_NEAR(darkSkin.labD65.x(), 37.99, 0.3);
+  EXPECT_NEAR(darkSkin.labD65.y(), 13.56, 1.5);
+  EXPECT_NEAR(darkSkin.labD65.z(), 14.06, 1.5);
+}
+
+TEST(ChartReaders, ReadsPassportAndSgFromXyzOrLab) {
+  const ColorChart passport = ColorChart::read(kRef + "ColorCheckerPassport.cie");
+  EXPECT_EQ(passport.size(), 50u);
+  EXPECT_NEAR(passport.patch("A1").labD50.x(), 37.972545, 1e-9);
+  // The SG's .ti2 has XYZ only (and quoted SAMPLE_LOCs): Lab is computed with the D50 white.
+  const ColorChart sg = ColorChart::read(kRef + "ColorCheckerSG.ti2");
+  EXPECT_EQ(sg.size(), 140u);
+  EXPECT_EQ(sg.patch(0).id, "A01");
+  const Eigen::Vector3d a01 = xyzD50ToLab(Eigen::Vector3d(0.882480, 0.875060, 0.676240));
+  EXPECT_NEAR((sg.patch("A01").labD50 - a01).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(a01.x(), 94.9, 0.2);
+}
+
+TEST(ChartReaders, BradfordMapsWhiteToWhite) {
+  const Eigen::Matrix3d m = bradfordAdaptation(d50White(), d65White());
+  EXPECT_NEAR((m * d50White() - d65White()).norm(), 0.0, 1e-12);
+  // Lindbloom's published D50 → D65 Bradford matrix, first row.
+  EXPECT_NEAR(m(0, 0), 0.9555766, 2e-4);
+  EXPECT_NEAR(m(0, 1), -0.0230393, 2e-4);
+  EXPECT_NEAR(m(0, 2), 0.0631636, 2e-4);
+  EXPECT_NEAR(adaptLabD50ToD65(Eigen::Vector3d(50, 0, 0)).tail<2>().norm(), 0.0, 1e-9);
+}
+
+TEST(ChartReaders, MalformedCgatsThrowsWithFileAndLine) {
+  const std::string good =
+      "CTI3\nNUMBER_OF_FIELDS 4\nBEGIN_DATA_FORMAT\nSAMPLE_ID LAB_L LAB_A LAB_B\n"
+      "END_DATA_FORMAT\nNUMBER_OF_SETS 2\nBEGIN_DATA\nA1 50 1 2\nA2 60 -3 4\nEND_DATA\n";
+  EXPECT_EQ(ColorChart::fromCgats(CgatsTable::parse(good, "good.cie")).size(), 2u);
+  // Truncated inside the data block.
+  expectError([&] { CgatsTable::parse(good.substr(0, good.find("A2")), "cut.cie"); },
+              {"cut.cie:7", "END_DATA"});
+  // A garbage number.
+  std::string garbage = good;
+  garbage.replace(garbage.find("-3"), 2, "x3");
+  expectError([&] { ColorChart::fromCgats(CgatsTable::parse(garbage, "bad.cie")); },
+              {"bad.cie:9", "LAB_A", "x3"});
+  // A row with a missing value.
+  std::string shortRow = good;
+  shortRow.replace(shortRow.find("-3 4"), 4, "-3");
+  expectError([&] { CgatsTable::parse(shortRow, "short.cie"); }, {"short.cie:9", "3 values"});
+  // Missing color fields.
+  const std::string noLab =
+      "CTI3\nBEGIN_DATA_FORMAT\nSAMPLE_ID RGB_R\nEND_DATA_FORMAT\nBEGIN_DATA\nA1 5\nEND_DATA\n";
+  expectError([&] { ColorChart::fromCgats(CgatsTable::parse(noLab, "nolab.cie")); },
+              {"nolab.cie", "LAB_L"});
+  // Count mismatch and empty input.
+  std::string count = good;
+  count.replace(count.find("SETS 2"), 6, "SETS 3");
+  expectError([&] { CgatsTable::parse(count, "count.cie"); }, {"count.cie:6", "NUMBER_OF_SETS"});
+  expectError([&] { CgatsTable::parse("", "empty.cie"); }, {"empty.cie"});
+  expectError([] { ColorChart::read("/nonexistent/chart.cie"); }, {"/nonexistent/chart.cie"});
+}
+
+TEST(ChartReaders, JsonParsesAndReportsLines) {
+  const JsonValue v =
+      JsonValue::parse("{\"a\": [1, -2.5e1, true, null],\n \"b\": \"x\\u00e9\"}", "t");
+  ASSERT_TRUE(v.isObject());
+  ASSERT_NE(v.find("a"), nullptr);
+  EXPECT_EQ(v.find("a")->items().size(), 4u);
+  EXPECT_DOUBLE_EQ(v.find("a")->items()[1].number(), -25.0);
+  EXPECT_EQ(v.find("b")->string(), "x\xc3\xa9");
+  EXPECT_EQ(v.find("b")->line(), 2u);
+  expectError([] { JsonValue::parse("{\"a\": [1, 2", "trunc.json"); },
+              {"trunc.json:1", "truncated"});
+  expectError([] { JsonValue::parse("{\n\"a\": 1.2.3}", "num.json"); }, {"num.json:2"});
+  expectError([] { JsonValue::parse("{\"a\": 01}", "zero.json"); }, {"zero.json:1"});
+  expectError([] { JsonValue::parse("[1] 2", "tail.json"); }, {"tail.json"});
+}
+
+TEST(ChartReaders, ReadsDarktablePresets) {
+  const WhiteBalancePresets presets = WhiteBalancePresets::read(kPresets);
+  const std::vector<std::string> makers = presets.makers();
+  EXPECT_GE(makers.size(), 10u);
+  for (const char* maker : {"Canon", "Nikon", "Sony", "Fujifilm"}) {
+    EXPECT_NE(std::find(makers.begin(), makers.end(), maker), makers.end()) << maker;
+  }
+  // Values as in the file: Canon PowerShot A630 Daylight = (1.831422, 1, 1.245671).
+  const WhiteBalancePreset& daylight = presets.find("Canon", "PowerShot A630", "Daylight");
+  EXPECT_NEAR(daylight.multipliers.x(), 1.831422, 1e-9);
+  EXPECT_NEAR(daylight.multipliers.z(), 1.245671, 1e-9);
+  EXPECT_GE(presets.presets("Canon", "PowerShot A630").size(), 5u);
+  // Tunings are read ("tuning": -9 on the PowerShot G7 X).
+  EXPECT_EQ(presets.find("Canon", "PowerShot G7 X", "Daylight", -9).tuning, -9);
+  // Tungsten relative to Daylight: a blue cast (R down, B up), on a camera with both.
+  const WhiteBalancePreset& tungsten = presets.find("Canon", "PowerShot A710 IS", "Tungsten");
+  const Eigen::Vector3d rel =
+      tungsten.relativeTo(presets.find("Canon", "PowerShot A710 IS", "Daylight"));
+  EXPECT_LT(rel.x(), 1.0);
+  EXPECT_GT(rel.z(), 1.0);
+  EXPECT_DOUBLE_EQ(rel.y(), 1.0);
+  expectError([&] { presets.find("Canon", "No Such Camera", "Daylight"); }, {"No Such Camera"});
+}
+
+TEST(ChartReaders, MalformedPresetsThrowWithFileAndLine) {
+  const std::string good =
+      "{\"version\": 1, \"wb_presets\": [\n{\"maker\": \"M\", \"models\": [\n"
+      "{\"model\": \"X\", \"presets\": [\n{\"name\": \"Daylight\", \"channels\": [2, 1, 1.5, 0]}\n"
+      "]}]}]}";
+  EXPECT_EQ(WhiteBalancePresets::parse(good, "ok.json").all().size(), 1u);
+  expectError([&] { WhiteBalancePresets::parse(good.substr(0, good.size() - 6), "cut.json"); },
+              {"cut.json:", "truncated"});
+  std::string garbage = good;
+  garbage.replace(garbage.find("1.5"), 3, "1.x");
+  expectError([&] { WhiteBalancePresets::parse(garbage, "garbage.json"); }, {"garbage.json:4"});
+  std::string noChannels = good;
+  noChannels.replace(noChannels.find("\"channels\""), 10, "\"chanels\"");
+  expectError([&] { WhiteBalancePresets::parse(noChannels, "nochan.json"); },
+              {"nochan.json:4", "channels"});
+  std::string negative = good;
+  negative.replace(negative.find("[2,"), 3, "[-2,");
+  expectError([&] { WhiteBalancePresets::parse(negative, "neg.json"); },
+              {"neg.json:4", "positive"});
+  std::string noMaker = good;
+  noMaker.replace(noMaker.find("\"maker\""), 7, "\"make\"");
+  expectError([&] { WhiteBalancePresets::parse(noMaker, "nomaker.json"); },
+              {"nomaker.json:2", "maker"});
+  expectError([] { WhiteBalancePresets::parse("{\"version\": 1}", "none.json"); },
+              {"none.json:1", "wb_presets"});
+}
+
+}  // namespace
+}  // namespace camctl
