@@ -18,6 +18,7 @@ packages=(
   openarena-081-maps openarena-data
   # ColorChecker reference values and per-camera white-balance presets (ch. 5 datasets)
   argyll-ref darktable
+  python3-skimage  # CC0 test photographs (skimage/data/*.png) for the color balancing tests
 )
 
 missing=()

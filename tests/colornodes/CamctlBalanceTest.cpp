@@ -1,0 +1,329 @@
+// Runs the real camctl-balance binary on the CC0 photographs of python3-skimage and checks
+// what it writes against the library (camctl::ColorField, ColorLut3d, ColorBalancePass)
+// and how it fails: exit status 2, one line on stderr naming the bad input, and nothing
+// left in the output folder.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Balancer.h"
+#include "ColorTestSupport.h"
+#include "Correspondences.h"
+#include "camctl/color/ColorField.h"
+#include "camctl/color/ColorLut3d.h"
+#include "camctl/color/CubeFile.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+  std::vector<std::string> errLines() const {
+    std::vector<std::string> lines;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+};
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+}
+
+// fork/exec: the arguments go through unquoted.
+Result runBalance(const std::vector<std::string>& args, const fs::path& logs) {
+  const fs::path out = logs / "stdout.txt", err = logs / "stderr.txt";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(126);
+    std::vector<char*> argv{const_cast<char*>(CAMCTL_BALANCE)};
+    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+    argv.push_back(nullptr);
+    execv(CAMCTL_BALANCE, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  Result result;
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = readText(out);
+  result.err = readText(err);
+  fs::remove(out);
+  fs::remove(err);
+  return result;
+}
+
+std::vector<std::string> filesIn(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename());
+  return names;
+}
+
+int maxDifference(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return 1000;
+  cv::Mat difference;
+  cv::absdiff(a, b, difference);
+  double maximum = 0.0;
+  cv::minMaxLoc(difference.reshape(1), nullptr, &maximum);
+  return static_cast<int>(maximum);
+}
+
+double meanDifference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat difference;
+  cv::absdiff(a, b, difference);
+  const cv::Scalar mean = cv::mean(difference);
+  return (mean[0] + mean[1] + mean[2]) / 3.0;
+}
+
+class CamctlBalance : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    _data = color_test::skimageData();
+    if (_data.empty()) GTEST_SKIP() << "python3-skimage (CC0 test photographs) is not installed";
+    _dir = fs::temp_directory_path() /
+           ("camctl_balance_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(_dir);
+    fs::create_directories(_dir / "in");
+    fs::create_directories(_dir / "out");
+    fs::create_directories(_dir / "logs");
+    _photo = (_data / "astronaut.png").string();
+    // Pairs: colors of the photograph toward a warm camera look.
+    const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
+    std::ostringstream csv;
+    csv << "sr,sg,sb,tr,tg,tb\n";
+    for (int i = 0; i < 12; ++i) {
+      const cv::Vec3b bgr = photo.at<cv::Vec3b>((i * 97) % photo.rows, (i * 181) % photo.cols);
+      const Eigen::Vector3d srgb(bgr[2] / 255.0, bgr[1] / 255.0, bgr[0] / 255.0);
+      const Eigen::Vector3d target = color_test::cameraLook(srgb) * 255.0;
+      csv << int(bgr[2]) << ", " << int(bgr[1]) << ", " << int(bgr[0]) << ", " << target.x() << ", "
+          << target.y() << ", " << target.z() << "\n";
+    }
+    _pairs = (_dir / "in" / "pairs.csv").string();
+    writeText(_pairs, csv.str());
+  }
+  void TearDown() override {
+    std::error_code error;
+    if (!_dir.empty()) fs::remove_all(_dir, error);
+  }
+
+  Result run(const std::vector<std::string>& args) { return runBalance(args, _dir / "logs"); }
+  std::string out(const std::string& name) const { return (_dir / "out" / name).string(); }
+
+  // Expects a clean failure: status 2, one line naming `needle`, an empty output folder.
+  void expectFailure(const std::vector<std::string>& args, const std::string& needle) {
+    const Result result = run(args);
+    EXPECT_EQ(result.status, 2) << result.err;
+    const std::vector<std::string> lines = result.errLines();
+    ASSERT_EQ(lines.size(), 1u) << result.err;
+    EXPECT_EQ(lines[0].rfind("camctl-balance: ", 0), 0u) << lines[0];
+    EXPECT_NE(lines[0].find(needle), std::string::npos)
+        << lines[0] << " (wanted '" << needle << "')";
+    EXPECT_TRUE(filesIn(_dir / "out").empty()) << "left behind: " << filesIn(_dir / "out").front();
+  }
+
+  camctl::ColorField libraryField(const camctl::RbfKernel& kernel = {}) const {
+    return camctl::ColorField(camctl::balance::readPairsFile(_pairs), {kernel});
+  }
+
+  fs::path _data, _dir;
+  std::string _photo, _pairs;
+};
+
+}  // namespace
+
+TEST_F(CamctlBalance, CpuResultEqualsTheLibrary) {
+  const Result result = run({_photo, "-o", out("balanced.png"), "--pairs", _pairs});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_TRUE(result.err.empty()) << result.err;
+  const cv::Mat written = cv::imread(out("balanced.png"), cv::IMREAD_COLOR);
+  const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
+  // The library by itself: ColorField::applyToSrgb on the photograph.
+  const cv::Mat expected = camctl::balance::fromSrgbFloats(
+      [&] {
+        std::vector<float> rgb = camctl::balance::toSrgbFloats(photo);
+        libraryField().applyToSrgb(rgb, rgb, 3, 1.0);
+        return rgb;
+      }(),
+      photo.cols, photo.rows);
+  EXPECT_EQ(maxDifference(written, expected), 0);
+  EXPECT_GT(meanDifference(written, photo), 2.0);  // it did change the image
+  EXPECT_EQ(filesIn(_dir / "out"), std::vector<std::string>{"balanced.png"});
+}
+
+TEST_F(CamctlBalance, KernelEpsilonAndBlendReachTheField) {
+  const Result result = run({_photo, "-o", out("b.png"), "--pairs", _pairs, "--kernel", "gaussian",
+                             "--epsilon", "0.12", "--blend=0.4"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
+  const cv::Mat expected = camctl::balance::balanceOnCpu(
+      photo, libraryField(camctl::RbfKernel::gaussian(0.12)), 0.4, nullptr);
+  EXPECT_EQ(maxDifference(cv::imread(out("b.png"), cv::IMREAD_COLOR), expected), 0);
+
+  ASSERT_EQ(run({_photo, "-o", out("zero.png"), "--pairs", _pairs, "--blend", "0"}).status, 0);
+  EXPECT_EQ(maxDifference(cv::imread(out("zero.png"), cv::IMREAD_COLOR), photo), 0);
+}
+
+TEST_F(CamctlBalance, GpuResultMatchesTheLibrary) {
+  const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
+  const cv::Mat expected = camctl::balance::balanceOnCpu(photo, libraryField(), 1.0, nullptr);
+  const Result field = run({_photo, "-o", out("gpu.png"), "--pairs", _pairs, "--gpu"});
+  ASSERT_EQ(field.status, 0) << field.err;
+  const cv::Mat gpu = cv::imread(out("gpu.png"), cv::IMREAD_COLOR);
+  std::cout << "[ camctl-balance --gpu ] astronaut.png: max " << maxDifference(gpu, expected)
+            << "/255, mean " << meanDifference(gpu, expected) << "/255" << std::endl;
+  EXPECT_LE(maxDifference(gpu, expected), 2);
+
+  const Result lut =
+      run({_photo, "-o", out("gpulut.png"), "--pairs", _pairs, "--gpu", "--lut", "33"});
+  ASSERT_EQ(lut.status, 0) << lut.err;
+  const cv::Mat gpuLut = cv::imread(out("gpulut.png"), cv::IMREAD_COLOR);
+  // The same LUT on the CPU (the LUT's own tabulation error against the field, up to a few
+  // 8-bit steps at 33³, is the same on both sides and is printed for information).
+  const camctl::ColorLut3d lut33 = camctl::ColorLut3d::bake(libraryField(), 33, 1.0);
+  const cv::Mat cpuLut = camctl::balance::balanceOnCpu(photo, libraryField(), 1.0, &lut33);
+  std::cout << "[ camctl-balance --gpu --lut 33 ] astronaut.png: vs CPU LUT max "
+            << maxDifference(gpuLut, cpuLut) << "/255, mean " << meanDifference(gpuLut, cpuLut)
+            << "/255; vs field max " << maxDifference(gpuLut, expected) << "/255, mean "
+            << meanDifference(gpuLut, expected) << "/255" << std::endl;
+  EXPECT_LE(maxDifference(gpuLut, cpuLut), 2);
+}
+
+TEST_F(CamctlBalance, LutAndCubeExport) {
+  const Result result = run({_photo, "-o", out("lut.png"), "--pairs", _pairs, "--lut", "17",
+                             "--cube", out("look.cube"), "--blend", "0.8"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const camctl::ColorLut3d expected = camctl::ColorLut3d::bake(libraryField(), 17, 0.8);
+  const camctl::ColorLut3d written = camctl::readCubeFile(out("look.cube"));
+  EXPECT_EQ(written, expected);
+  const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
+  EXPECT_EQ(maxDifference(cv::imread(out("lut.png"), cv::IMREAD_COLOR),
+                          camctl::balance::balanceOnCpu(photo, libraryField(), 0.8, &expected)),
+            0);
+  // --cube alone bakes 33³ and leaves the image to the direct field.
+  ASSERT_EQ(
+      run({_photo, "-o", out("direct.png"), "--pairs", _pairs, "--cube", out("c33.cube")}).status,
+      0);
+  EXPECT_EQ(camctl::readCubeFile(out("c33.cube")).size(), 33);
+  EXPECT_EQ(maxDifference(cv::imread(out("direct.png"), cv::IMREAD_COLOR),
+                          camctl::balance::balanceOnCpu(photo, libraryField(), 1.0, nullptr)),
+            0);
+}
+
+TEST_F(CamctlBalance, ReferenceImageBalancesTowardIt) {
+  // The reference: the same photograph with the camera look applied (a real image, a
+  // known color change); balancing the original toward it must bring it much closer.
+  const cv::Mat photo = cv::imread((_data / "coffee.png").string(), cv::IMREAD_COLOR);
+  cv::Mat reference = photo.clone();
+  reference.forEach<cv::Vec3b>([](cv::Vec3b& bgr, const int*) {
+    const Eigen::Vector3d look =
+        color_test::cameraLook({bgr[2] / 255.0, bgr[1] / 255.0, bgr[0] / 255.0}) * 255.0;
+    bgr = cv::Vec3b(cv::saturate_cast<uchar>(look.z()), cv::saturate_cast<uchar>(look.y()),
+                    cv::saturate_cast<uchar>(look.x()));
+  });
+  const std::string referenceFile = (_dir / "in" / "reference.png").string();
+  ASSERT_TRUE(cv::imwrite(referenceFile, reference));
+  const std::string input = (_data / "coffee.png").string();
+  const Result result = run({input, "-o", out("toward.png"), "--reference", referenceFile});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const cv::Mat balanced = cv::imread(out("toward.png"), cv::IMREAD_COLOR);
+  const double before = meanDifference(photo, reference),
+               after = meanDifference(balanced, reference);
+  std::cout << "[ camctl-balance --reference ] coffee.png: mean |IN - REF| " << before
+            << "/255, |OUT - REF| " << after << "/255" << std::endl;
+  EXPECT_LT(after, 0.35 * before);
+
+  // A mask limits the sampling: the left half only, still an improvement everywhere.
+  cv::Mat mask = cv::Mat::zeros(photo.size(), CV_8UC1);
+  mask(cv::Rect(0, 0, photo.cols / 2, photo.rows)).setTo(255);
+  const std::string maskFile = (_dir / "in" / "mask.png").string();
+  ASSERT_TRUE(cv::imwrite(maskFile, mask));
+  const Result masked = run({input, "-o", out("masked.png"), "--reference", referenceFile, "--mask",
+                             maskFile, "--samples", "32"});
+  ASSERT_EQ(masked.status, 0) << masked.err;
+  EXPECT_LT(meanDifference(cv::imread(out("masked.png"), cv::IMREAD_COLOR), reference),
+            0.5 * before);
+}
+
+TEST_F(CamctlBalance, HelpPrintsUsage) {
+  const Result result = run({"--help"});
+  EXPECT_EQ(result.status, 0);
+  EXPECT_NE(result.out.find("usage: camctl-balance"), std::string::npos);
+}
+
+TEST_F(CamctlBalance, BadInputFailsWithOneLineAndNoOutput) {
+  const std::string o = out("x.png");
+  // images
+  expectFailure({(_dir / "in" / "missing.png").string(), "-o", o, "--pairs", _pairs},
+                "no such file");
+  writeText(_dir / "in" / "garbage.png", "this is not a PNG");
+  expectFailure({(_dir / "in" / "garbage.png").string(), "-o", o, "--pairs", _pairs},
+                "garbage.png");
+  expectFailure({(_dir / "in").string(), "-o", o, "--pairs", _pairs}, "not a regular file");
+  // pairs
+  expectFailure({_photo, "-o", o, "--pairs", (_dir / "in" / "none.csv").string()}, "none.csv");
+  const auto csv = [&](const std::string& name, const std::string& text) {
+    writeText(_dir / "in" / name, text);
+    return (_dir / "in" / name).string();
+  };
+  expectFailure(
+      {_photo, "-o", o, "--pairs", csv("short.csv", "sr,sg,sb,tr,tg,tb\n1,2,3,4,5,6\n1,2,3,4,5\n")},
+      "short.csv:3:");
+  expectFailure({_photo, "-o", o, "--pairs", csv("nan.csv", "1,2,3,4,5,6\n\n7,8,nan,1,2,3\n")},
+                "nan.csv:3: value 3 'nan' is not a finite number");
+  expectFailure({_photo, "-o", o, "--pairs", csv("word.csv", "1,2,3,4,5,6\n1,2,x,4,5,6\n")},
+                "word.csv:2:");
+  expectFailure({_photo, "-o", o, "--pairs", csv("range.csv", "# comment\n1,2,3,4,5,256\n")},
+                "range.csv:2: value 6 '256' is outside");
+  expectFailure({_photo, "-o", o, "--pairs", csv("empty.csv", "sr,sg,sb,tr,tg,tb\n# nothing\n")},
+                "no correspondences");
+  // options
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--kernel", "cubic"}, "'--kernel'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--epsilon", "0"}, "'--epsilon'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--epsilon", "-2"}, "'--epsilon'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--epsilon", "1e400"}, "'--epsilon'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--blend", "1.5"}, "'--blend'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--blend", "half"}, "'--blend'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--lut", "1"}, "'--lut'");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--gpu=1"}, "takes no value");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--frobnicate"}, "unknown option");
+  expectFailure({_photo, "-o", o}, "exactly one of");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--reference", _photo}, "exactly one of");
+  expectFailure({_photo, "--pairs", _pairs}, "no output");
+  expectFailure({"-o", o, "--pairs", _pairs}, "no input");
+  expectFailure({_photo, _photo, "-o", o, "--pairs", _pairs}, "more than one input");
+  expectFailure({_photo, "-o", o, "--pairs"}, "needs a value");
+  expectFailure({_photo, "-o", o, "--pairs", _pairs, "--mask", _photo}, "'--mask' needs");
+  // reference
+  expectFailure({_photo, "-o", o, "--reference", (_data / "coffee.png").string()}, "512x512");
+  // outputs
+  expectFailure({_photo, "-o", (_dir / "nofolder" / "x.png").string(), "--pairs", _pairs},
+                "does not exist");
+  expectFailure({_photo, "-o", (_dir / "out").string(), "--pairs", _pairs}, "cannot write output");
+  expectFailure({_photo, "-o", out("x.mp4"), "--pairs", _pairs}, "one image");
+  expectFailure({_photo, "-o", out("x.txt"), "--pairs", _pairs}, "unsupported output format");
+  expectFailure(
+      {_photo, "-o", o, "--pairs", _pairs, "--cube", (_dir / "nofolder" / "l.cube").string()},
+      "cannot write LUT");
+}

@@ -1,0 +1,91 @@
+#include "Balancer.h"
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/TexEnv>
+#include <osg/Texture2D>
+
+#include <algorithm>
+#include <cmath>
+
+#include "osgCamCtl/ColorBalancePass.h"
+#include "osgCamCtl/HeadlessContext.h"
+#include "osgCamCtl/ImageIO.h"
+
+namespace camctl::balance {
+
+std::vector<float> toSrgbFloats(const cv::Mat& bgr) {
+  std::vector<float> rgb(static_cast<std::size_t>(bgr.rows) * bgr.cols * 3);
+  std::size_t i = 0;
+  for (int y = 0; y < bgr.rows; ++y) {
+    const auto* row = bgr.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      for (int c = 2; c >= 0; --c) rgb[i++] = static_cast<float>(row[x][c]) / 255.0f;
+    }
+  }
+  return rgb;
+}
+
+cv::Mat fromSrgbFloats(const std::vector<float>& rgb, int width, int height) {
+  cv::Mat bgr(height, width, CV_8UC3);
+  std::size_t i = 0;
+  for (int y = 0; y < height; ++y) {
+    auto* row = bgr.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < width; ++x) {
+      for (int c = 2; c >= 0; --c) {
+        const float v = std::clamp(rgb[i++], 0.0f, 1.0f);
+        row[x][c] = static_cast<unsigned char>(std::lround(v * 255.0f));
+      }
+    }
+  }
+  return bgr;
+}
+
+cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
+                     const camctl::ColorLut3d* lut) {
+  std::vector<float> rgb = toSrgbFloats(bgr);
+  if (lut) {
+    lut->applyToSrgb(rgb, rgb, 3);
+  } else {
+    field.applyToSrgb(rgb, rgb, 3, blend);
+  }
+  return fromSrgbFloats(rgb, bgr.cols, bgr.rows);
+}
+
+cv::Mat balanceOnGpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
+                     std::optional<int> lutSize) {
+  osgCamCtl::HeadlessContext context(
+      osgCamCtl::HeadlessContext::Options{bgr.cols, bgr.rows, 24, false});
+  osg::Camera* camera = context.camera();
+  camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+  camera->setProjectionMatrix(osg::Matrixd::ortho2D(0.0, 1.0, 0.0, 1.0));
+  camera->setViewMatrix(osg::Matrixd::identity());
+
+  // The image as an exact texture on a quad covering the viewport: each fragment centre
+  // samples exactly one texel.
+  osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(osgCamCtl::ImageIO::toImage(bgr));
+  texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+  texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+  texture->setResizeNonPowerOfTwoHint(false);
+  texture->setUseHardwareMipMapGeneration(false);
+  osg::ref_ptr<osg::Geometry> quad = osg::createTexturedQuadGeometry(
+      osg::Vec3(0.0f, 0.0f, 0.0f), osg::Vec3(1.0f, 0.0f, 0.0f), osg::Vec3(0.0f, 1.0f, 0.0f));
+  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+  geode->addDrawable(quad.get());
+  osg::StateSet* state = geode->getOrCreateStateSet();
+  state->setTextureAttributeAndModes(0, texture.get());
+  state->setTextureAttribute(0, new osg::TexEnv(osg::TexEnv::REPLACE));
+  state->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  state->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+
+  osg::ref_ptr<osgCamCtl::ColorBalancePass> pass = new osgCamCtl::ColorBalancePass;
+  pass->setField(field);
+  pass->setBlend(static_cast<float>(blend));
+  if (lutSize) pass->setMode(osgCamCtl::ColorBalancePass::Lut3d, *lutSize);
+  pass->addChild(geode.get());
+  context.setSceneData(pass.get());
+  context.frame();
+  return osgCamCtl::ImageIO::toBgr(*context.color());
+}
+
+}  // namespace camctl::balance

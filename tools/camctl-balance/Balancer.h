@@ -1,0 +1,28 @@
+#pragma once
+// The two evaluation paths of camctl-balance: the field (or its baked LUT) applied on the
+// CPU through the core library, and the same through osgCamCtl::ColorBalancePass
+// rendered headless (the image drawn as a full-screen textured quad under the pass).
+#include <optional>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "camctl/color/ColorField.h"
+#include "camctl/color/ColorLut3d.h"
+
+namespace camctl::balance {
+
+// 8-bit BGR <-> interleaved RGB floats in [0, 1] (camctl/color/SrgbPixels.h layout);
+// floats are rounded to the nearest 8-bit value.
+std::vector<float> toSrgbFloats(const cv::Mat& bgr);
+cv::Mat fromSrgbFloats(const std::vector<float>& rgb, int width, int height);
+
+// ColorField::applyToSrgb, or ColorLut3d::applyToSrgb when `lut` is given.
+cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
+                     const camctl::ColorLut3d* lut);
+
+// ColorBalancePass in Field mode, or Lut3d mode with lutSize³ nodes.
+cv::Mat balanceOnGpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
+                     std::optional<int> lutSize);
+
+}  // namespace camctl::balance

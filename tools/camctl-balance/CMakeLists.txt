@@ -1,0 +1,11 @@
+# camctl-balance: color balancing of an image from sparse correspondences (thesis ch. 5),
+# on the CPU (camctl::ColorField / ColorLut3d) or through osgCamCtl::ColorBalancePass.
+# Everything but main.cpp is a library so the tests can check the pieces directly. The
+# atomic image output is camctl-view's FrameWriter (reused, not copied).
+add_library(camctl_balance STATIC BalanceOptions.cpp Balancer.cpp Correspondences.cpp)
+target_include_directories(camctl_balance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(camctl_balance PUBLIC osgCamCtl ${OpenCV_LIBS} PRIVATE camctl_warnings)
+
+add_executable(camctl-balance main.cpp)
+target_link_libraries(camctl-balance PRIVATE camctl_balance camctl_view camctl_warnings)
+install(TARGETS camctl-balance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
