@@ -1,0 +1,465 @@
+#include "osgCamCtl/OpenArenaLevel.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <osg/Geometry>
+#include <osg/NodeVisitor>
+#include <osgDB/Options>
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+
+#include "camctl/Error.h"
+
+extern char** environ;
+
+namespace osgCamCtl {
+namespace fs = std::filesystem;
+namespace {
+
+// The folders of the archives that hold the images a map's surfaces name: textures/
+// (walls, floors), models/mapobjects/ (torches, lamps placed as map models), env/
+// (skies), gfx/ (effects). Unpacked together once per data folder (~200 MB, ~2 s)
+// instead of per map: simpler than resolving each map's shader lump, and shared.
+constexpr std::array<const char*, 4> kImageFolders = {"textures/", "models/mapobjects/", "env/",
+                                                      "gfx/"};
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+std::string lastLine(const std::string& text) {
+  std::string s = text;
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  const auto nl = s.find_last_of('\n');
+  return nl == std::string::npos ? s : s.substr(nl + 1);
+}
+
+struct ProcessResult {
+  int exitCode = -1;  // -1: killed by a signal
+  std::string out;
+  std::string err;
+};
+
+// Runs `argv[0]` (looked up in PATH) with the given arguments, no shell involved, stdin
+// from /dev/null; returns its exit code and what it wrote.
+ProcessResult run(const std::vector<std::string>& args) {
+  int outPipe[2], errPipe[2];
+  if (pipe2(outPipe, O_CLOEXEC) != 0) throw camctl::Error("cannot create a pipe for " + args[0]);
+  if (pipe2(errPipe, O_CLOEXEC) != 0) {
+    close(outPipe[0]);
+    close(outPipe[1]);
+    throw camctl::Error("cannot create a pipe for " + args[0]);
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, outPipe[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, errPipe[1], 2);
+
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(outPipe[1]);
+  close(errPipe[1]);
+  if (spawned != 0) {
+    close(outPipe[0]);
+    close(errPipe[0]);
+    throw camctl::Error("cannot run '" + args[0] + "': " + std::strerror(spawned) +
+                        " (install the unzip package)");
+  }
+
+  ProcessResult result;
+  std::array<pollfd, 2> fds{pollfd{outPipe[0], POLLIN, 0}, pollfd{errPipe[0], POLLIN, 0}};
+  std::array<std::string*, 2> sinks{&result.out, &result.err};
+  int open = 2;
+  char buffer[65536];
+  while (open > 0) {
+    if (poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t n = read(fds[i].fd, buffer, sizeof(buffer));
+      if (n > 0) {
+        sinks[i]->append(buffer, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        close(fds[i].fd);
+        fds[i].fd = -1;  // poll ignores negative descriptors
+        --open;
+      }
+    }
+  }
+  for (const pollfd& f : fds)
+    if (f.fd >= 0) close(f.fd);
+
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::vector<std::string> listArchive(const fs::path& archive) {
+  const ProcessResult r = run({"unzip", "-Z1", archive.string()});
+  if (r.exitCode != 0)
+    throw camctl::Error("cannot list the OpenArena archive " + quoted(archive) + ": unzip -Z1 " +
+                        (r.exitCode < 0 ? "was killed" : "exited " + std::to_string(r.exitCode)) +
+                        (r.err.empty() && r.out.empty() ? "" : ": " + lastLine(r.err + r.out)));
+  std::vector<std::string> names;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) names.push_back(line);
+  return names;
+}
+
+// unzip -qo ARCHIVE PATTERN... -d DESTINATION (exit 1 is "warnings, completed").
+void extract(const fs::path& archive, const std::vector<std::string>& patterns,
+             const fs::path& destination) {
+  std::vector<std::string> args{"unzip", "-qo", archive.string()};
+  args.insert(args.end(), patterns.begin(), patterns.end());
+  args.insert(args.end(), {"-d", destination.string()});
+  const ProcessResult r = run(args);
+  if (r.exitCode != 0 && r.exitCode != 1)
+    throw camctl::Error("cannot unpack " + patterns.front() + (patterns.size() > 1 ? "..." : "") +
+                        " from the OpenArena archive " + quoted(archive) + " into " +
+                        quoted(destination) + ": unzip " +
+                        (r.exitCode < 0 ? "was killed" : "exited " + std::to_string(r.exitCode)) +
+                        (r.err.empty() ? "" : ": " + lastLine(r.err)));
+}
+
+bool hasWildcard(const std::string& s) {
+  return s.find_first_of("*?[]\\") != std::string::npos;
+}
+
+std::string hex(std::uint64_t v) {
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+// Staging folders left by a process that was killed mid-unpack: anything named *.tmp-*
+// older than an hour (a live unpack takes seconds).
+void removeStaleTemporaries(const fs::path& dir) {
+  std::error_code error;
+  const auto cutoff = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, error)) {
+    if (entry.path().filename().string().find(".tmp-") == std::string::npos) continue;
+    if (const auto time = entry.last_write_time(error); !error && time < cutoff)
+      fs::remove_all(entry.path(), error);
+  }
+}
+
+// A fresh folder next to where its contents will be renamed to (same file system);
+// removed with everything in it unless released.
+class TempDir {
+ public:
+  TempDir(const fs::path& parent, const std::string& prefix) {
+    std::string pattern = (parent / (prefix + ".tmp-XXXXXX")).string();
+    if (!mkdtemp(pattern.data()))
+      throw camctl::Error("cannot write the OpenArena cache folder " + quoted(parent) + ": " +
+                          std::strerror(errno));
+    _path = pattern;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    if (!_path.empty()) fs::remove_all(_path, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return _path; }
+
+ private:
+  fs::path _path;
+};
+
+void createDirectories(const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir))
+    throw camctl::Error("cannot write the OpenArena cache folder " + quoted(dir) + ": " +
+                        (error ? error.message() : "not a folder"));
+}
+
+// Renames `from` onto `to`; if another process got there first (a non-empty folder is in
+// the way) that copy is as good as ours and is kept.
+void publish(const fs::path& from, const fs::path& to) {
+  if (std::rename(from.c_str(), to.c_str()) == 0) return;
+  const int error = errno;
+  if ((error == EEXIST || error == ENOTEMPTY) && fs::exists(to)) return;
+  throw camctl::Error("cannot write the OpenArena cache folder " + quoted(to.parent_path()) +
+                      ": renaming " + quoted(from) + " failed: " + std::strerror(error));
+}
+
+const char* environment(const char* name) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : nullptr;
+}
+
+// OSG's Quake 3 reader (osgdb_bsp, Q3BSPReader) reads each texture with
+// osgDB::readRefImageFile(name) and no Options, so a database path on the Options given
+// to the .bsp read never reaches those look-ups; the only path list they search is the
+// Registry's data file path list. This puts the cache root at its front for the duration
+// of one read and takes it off again; reads through this class are serialized. (Other
+// threads reading files through osgDB at that moment would see the extra entry.)
+class ScopedDataPath {
+ public:
+  explicit ScopedDataPath(const std::string& dir) : _lock(mutex()), _dir(dir) {
+    osgDB::Registry::instance()->getDataFilePathList().push_front(_dir);
+  }
+  ~ScopedDataPath() {
+    auto& list = osgDB::Registry::instance()->getDataFilePathList();
+    if (auto it = std::find(list.begin(), list.end(), _dir); it != list.end()) list.erase(it);
+  }
+  ScopedDataPath(const ScopedDataPath&) = delete;
+  ScopedDataPath& operator=(const ScopedDataPath&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> _lock;
+  std::string _dir;
+};
+
+// OSG 3.6's Q3BSPReader tessellates each piece of a curved surface (a biquadratic patch)
+// into a (t+1) x (t+1) vertex grid, t = 8, but then adds the triangle strip of *all* rows
+// t times where it meant one strip per row: each curved triangle comes out t times, and
+// the rows are joined by triangles that cut across the surface (oa_ctf2: 576k triangles
+// instead of 68k). This turns exactly that pattern back into the t row strips.
+class PatchStripRepair : public osg::NodeVisitor {
+ public:
+  PatchStripRepair() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+  unsigned repaired = 0;
+
+  void apply(osg::Geometry& geometry) override {
+    const unsigned t = geometry.getNumPrimitiveSets();
+    const osg::Array* vertices = geometry.getVertexArray();
+    if (t < 2 || !vertices || vertices->getNumElements() != (t + 1) * (t + 1)) return;
+    const unsigned row = 2 * (t + 1);  // indices per row strip
+    auto strip = [&](unsigned i) {
+      auto* set = dynamic_cast<osg::DrawElementsUInt*>(geometry.getPrimitiveSet(i));
+      return set && set->getMode() == osg::PrimitiveSet::TRIANGLE_STRIP && set->size() == t * row
+                 ? set
+                 : nullptr;
+    };
+    osg::ref_ptr<osg::DrawElementsUInt> all = strip(0);
+    if (!all) return;
+    for (unsigned i = 1; i < t; ++i)
+      if (const osg::DrawElementsUInt* other = strip(i); !other || *other != *all) return;
+    for (unsigned r = 0; r < t; ++r)  // row r alternates grid rows r + 1 and r
+      for (unsigned p = 0; p <= t; ++p)
+        if ((*all)[(r * (t + 1) + p) * 2] != (r + 1) * (t + 1) + p ||
+            (*all)[(r * (t + 1) + p) * 2 + 1] != r * (t + 1) + p)
+          return;
+    geometry.removePrimitiveSet(0, t);
+    for (unsigned r = 0; r < t; ++r)
+      geometry.addPrimitiveSet(new osg::DrawElementsUInt(
+          osg::PrimitiveSet::TRIANGLE_STRIP, all->begin() + r * row, all->begin() + (r + 1) * row));
+    ++repaired;
+  }
+};
+
+}  // namespace
+
+fs::path OpenArenaLevel::defaultDataDir() {
+  if (const char* dir = environment("CAMCTL_OPENARENA_DIR")) return dir;
+  return "/usr/share/games/openarena/baseoa";
+}
+
+fs::path OpenArenaLevel::defaultCacheDir() {
+  if (const char* dir = environment("CAMCTL_CACHE_DIR")) return dir;
+  // XDG base directory spec: a relative XDG_CACHE_HOME is invalid and ignored.
+  if (const char* xdg = environment("XDG_CACHE_HOME"); xdg && fs::path(xdg).is_absolute())
+    return fs::path(xdg) / "camctl" / "openarena";
+  if (const char* home = environment("HOME")) return fs::path(home) / ".cache/camctl/openarena";
+  throw camctl::Error(
+      "no cache folder for OpenArena maps: set CAMCTL_CACHE_DIR, XDG_CACHE_HOME or HOME");
+}
+
+OpenArenaLevel::OpenArenaLevel(fs::path cacheDir, fs::path dataDir)
+    : _dataDir(fs::absolute(dataDir.empty() ? defaultDataDir() : dataDir).lexically_normal()),
+      _cacheDir(fs::absolute(cacheDir.empty() ? defaultCacheDir() : cacheDir).lexically_normal()) {
+  const std::string hint =
+      " (install the openarena-data and openarena-081-maps packages or set "
+      "CAMCTL_OPENARENA_DIR to a baseoa folder)";
+  std::error_code error;
+  if (!fs::is_directory(_dataDir, error))
+    throw camctl::Error("OpenArena data folder " + quoted(_dataDir) + " not found" + hint);
+
+  // Quake 3 searches the archives in alphabetical order, later ones overriding earlier
+  // ones (pak6-patch085.pk3 replaces maps of pak1-maps.pk3).
+  std::vector<fs::path> paths;
+  fs::directory_iterator entries(_dataDir, error);
+  if (error)
+    throw camctl::Error("cannot read the OpenArena data folder " + quoted(_dataDir) + ": " +
+                        error.message());
+  for (const fs::directory_entry& entry : entries) {
+    std::string ext = entry.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".pk3" && entry.is_regular_file(error)) paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());
+  if (paths.empty())
+    throw camctl::Error("OpenArena data folder " + quoted(_dataDir) + " holds no .pk3 archives" +
+                        hint);
+
+  std::uint64_t id = 1469598103934665603ull;  // FNV-1a over names, sizes and times
+  auto mix = [&id](const std::string& bytes) {
+    for (unsigned char c : bytes) {
+      id ^= c;
+      id *= 1099511628211ull;
+    }
+  };
+  mix(_dataDir.string());
+  for (const fs::path& path : paths) {
+    mix(path.filename().string());
+    mix(std::to_string(fs::file_size(path, error)));
+    mix(std::to_string(fs::last_write_time(path, error).time_since_epoch().count()));
+
+    Archive archive{path, {}};
+    for (const std::string& member : listArchive(path)) {
+      for (const char* folder : kImageFolders) {
+        const std::string pattern = std::string(folder) + "*";
+        if (member.starts_with(folder) &&
+            std::find(archive.imagePatterns.begin(), archive.imagePatterns.end(), pattern) ==
+                archive.imagePatterns.end())
+          archive.imagePatterns.push_back(pattern);
+      }
+      // maps/NAME.bsp, directly in maps/; names with unzip wildcards are left out.
+      const fs::path memberPath(member);
+      if (member.starts_with("maps/") && memberPath.parent_path() == "maps" &&
+          memberPath.extension() == ".bsp" && !hasWildcard(member)) {
+        const std::string name = memberPath.stem().string();
+        auto it = std::find_if(_maps.begin(), _maps.end(),
+                               [&](const MapEntry& m) { return m.name == name; });
+        if (it == _maps.end())
+          _maps.push_back({name, _archives.size(), member});
+        else
+          *it = {name, _archives.size(), member};  // a later archive overrides
+      }
+    }
+    _archives.push_back(std::move(archive));
+  }
+  _sourceId = hex(id);
+  std::sort(_maps.begin(), _maps.end(),
+            [](const MapEntry& a, const MapEntry& b) { return a.name < b.name; });
+}
+
+std::vector<std::string> OpenArenaLevel::mapNames() const {
+  std::vector<std::string> names;
+  for (const MapEntry& m : _maps) names.push_back(m.name);
+  return names;
+}
+
+bool OpenArenaLevel::hasMap(const std::string& name) const {
+  return std::any_of(_maps.begin(), _maps.end(), [&](const MapEntry& m) { return m.name == name; });
+}
+
+const OpenArenaLevel::MapEntry& OpenArenaLevel::find(const std::string& name) const {
+  for (const MapEntry& m : _maps)
+    if (m.name == name) return m;
+  std::string examples;
+  for (std::size_t i = 0; i < _maps.size() && i < 5; ++i)
+    examples += (i ? ", " : "") + _maps[i].name;
+  throw camctl::Error("unknown OpenArena map '" + name + "': not among the " +
+                      std::to_string(_maps.size()) + " maps in " + quoted(_dataDir) +
+                      (examples.empty() ? "" : " (" + examples + ", ...)") +
+                      "; `camctl-openarena list` prints them");
+}
+
+OpenArenaLevel::Unpacked OpenArenaLevel::unpack(const std::string& name) const {
+  const MapEntry& map = find(name);
+  Unpacked result;
+  // One folder per archive set, so a changed data folder never reuses a stale cache.
+  result.root = _cacheDir / _sourceId;
+  result.bsp = result.root / "maps" / (name + ".bsp");
+
+  std::error_code error;  // a failed status query reads as "not there yet"
+  createDirectories(_cacheDir);
+  if (!fs::is_directory(result.root, error)) {
+    removeStaleTemporaries(_cacheDir);
+    TempDir staging(_cacheDir, _sourceId);
+    for (const Archive& archive : _archives)  // in search order: later files overwrite
+      if (!archive.imagePatterns.empty())
+        extract(archive.path, archive.imagePatterns, staging.path());
+    createDirectories(staging.path() / "maps");
+    // mkdtemp made it private (0700); the cache holds nothing secret.
+    using fs::perms;
+    fs::permissions(staging.path(),
+                    perms::owner_all | perms::group_read | perms::group_exec | perms::others_read |
+                        perms::others_exec,
+                    error);
+    publish(staging.path(), result.root);
+    result.extracted = true;
+  }
+
+  if (!fs::is_regular_file(result.bsp, error)) {
+    createDirectories(result.root / "maps");
+    removeStaleTemporaries(result.root / "maps");
+    TempDir staging(result.root / "maps", name);
+    extract(_archives[map.archive].path, {map.entry}, staging.path());
+    const fs::path unpacked = staging.path() / map.entry;
+    if (!fs::is_regular_file(unpacked, error))
+      throw camctl::Error("cannot unpack " + map.entry + " from the OpenArena archive " +
+                          quoted(_archives[map.archive].path) + ": unzip wrote no file");
+    if (std::rename(unpacked.c_str(), result.bsp.c_str()) != 0)
+      throw camctl::Error("cannot write the OpenArena cache folder " +
+                          quoted(result.bsp.parent_path()) + ": " + std::strerror(errno));
+    result.extracted = true;
+  }
+  return result;
+}
+
+osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name) const {
+  const Unpacked unpacked = unpack(name);
+
+  osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+  options->getDatabasePathList().push_front(unpacked.root.string());
+  osg::ref_ptr<osg::Node> bsp;
+  {
+    ScopedDataPath texturePath(unpacked.root.string());  // see ScopedDataPath
+    bsp = osgDB::readRefNodeFile(unpacked.bsp.string(), options.get());
+  }
+  if (!bsp) {
+    const bool plugin = osgDB::Registry::instance()->getReaderWriterForExtension("bsp");
+    throw camctl::Error("cannot read OpenArena map '" + name + "' from " + quoted(unpacked.bsp) +
+                        (plugin ? ": not a Quake 3 BSP file that OSG's bsp plugin reads"
+                                : ": OSG's bsp plugin (osgdb_bsp) is not installed"));
+  }
+
+  PatchStripRepair repair;
+  bsp->accept(repair);
+
+  // Units: Quake units are inches (kMetresPerUnit). OSG's Q3BSPReader already multiplies
+  // every vertex by 0.0254 and negates y, which mirrors the level; scaling y by -1 undoes
+  // the mirror, so the coordinates below are exactly Quake's times kMetresPerUnit.
+  osg::ref_ptr<osg::MatrixTransform> level =
+      new osg::MatrixTransform(osg::Matrixd::scale(1.0, -1.0, 1.0));
+  level->setName(name);
+  level->addChild(bsp);
+  return level;
+}
+
+}  // namespace osgCamCtl

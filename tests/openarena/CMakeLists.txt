@@ -1,0 +1,7 @@
+# OpenArena levels: listing, unpacking into a temp cache, metre-scaled loading, the CLI.
+camctl_add_test(test_openarena SOURCES OpenArenaLevelTest.cpp LIBS osgCamCtl)
+if(TARGET camctl-openarena)
+  target_compile_definitions(test_openarena PRIVATE
+    CAMCTL_OPENARENA_TOOL="$<TARGET_FILE:camctl-openarena>")
+  add_dependencies(test_openarena camctl-openarena)
+endif()

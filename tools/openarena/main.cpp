@@ -1,0 +1,130 @@
+// camctl-openarena: OpenArena (Quake 3) maps as camctl scenes.
+//
+//   camctl-openarena list                          map names, one a line
+//   camctl-openarena unpack MAP [--cache DIR]      unpacks MAP, prints the .bsp's path
+//   camctl-openarena export MAP OUT [--cache DIR]  writes the level in metres (e.g. OUT.osgb)
+//
+// Errors: one line on stderr, exit 2.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <osg/Notify>
+#include <osgDB/Registry>
+#include <osgDB/WriteFile>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camctl/Error.h"
+#include "osgCamCtl/OpenArenaLevel.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: camctl-openarena list\n"
+    "       camctl-openarena unpack MAP [--cache DIR]\n"
+    "       camctl-openarena export MAP OUT.osgb [--cache DIR]\n"
+    "\n"
+    "  list    prints the names of the maps in the OpenArena data folder\n"
+    "  unpack  unpacks MAP and the game's images into the cache, prints the .bsp's path;\n"
+    "          its textures are found with OSG_FILE_PATH set to the folder above maps/\n"
+    "  export  writes MAP in metres (Quake units as inches) with its images embedded\n"
+    "\n"
+    "  data folder: $CAMCTL_OPENARENA_DIR or /usr/share/games/openarena/baseoa\n"
+    "  cache:       --cache DIR, $CAMCTL_CACHE_DIR or $XDG_CACHE_HOME/camctl/openarena\n";
+
+// Writes `node` to a temporary file next to `out` (same extension, so osgDB picks the same
+// writer) and renames it onto `out`: an interrupted export leaves no half-written file.
+void writeAtomically(const osg::Node& node, const fs::path& out) {
+  const std::string ext = out.extension().string();
+  if (ext.size() < 2 || !osgDB::Registry::instance()->getReaderWriterForExtension(ext.substr(1)))
+    throw camctl::Error("cannot write '" + out.string() + "': no OSG writer for the extension '" +
+                        ext + "'");
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  std::string temp = (dir / ("." + out.stem().string() + ".tmp-XXXXXX" + ext)).string();
+  const int fd = mkstemps(temp.data(), static_cast<int>(ext.size()));
+  if (fd < 0) throw camctl::Error("cannot write '" + out.string() + "': " + std::strerror(errno));
+  close(fd);
+
+  // Embedded images make the file self-contained (readable without the cache).
+  osg::ref_ptr<osgDB::Options> options = new osgDB::Options("WriteImageHint=IncludeData");
+  const bool written = osgDB::writeNodeFile(node, temp, options.get());
+  std::error_code error;
+  if (!written) {
+    fs::remove(temp, error);
+    throw camctl::Error("cannot write '" + out.string() + "': the OSG writer failed");
+  }
+  const mode_t mask = umask(0);  // mkstemps made it 0600; give it the usual permissions
+  umask(mask);
+  chmod(temp.c_str(), 0666 & ~mask);
+  fs::rename(temp, out, error);
+  if (error) {
+    fs::remove(temp, error);
+    throw camctl::Error("cannot write '" + out.string() + "': " + error.message());
+  }
+}
+
+int runCommand(const std::vector<std::string>& args) {
+  std::vector<std::string> positional;
+  fs::path cache;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--cache") {
+      if (i + 1 >= args.size()) throw camctl::Error("--cache needs a folder");
+      cache = args[++i];
+    } else if (args[i] == "-h" || args[i] == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (args[i].starts_with("--")) {
+      throw camctl::Error("unknown option '" + args[i] + "' (see --help)");
+    } else {
+      positional.push_back(args[i]);
+    }
+  }
+  if (positional.empty())
+    throw camctl::Error("missing command: list, unpack or export (see --help)");
+  const std::string& command = positional[0];
+  auto expect = [&](std::size_t count, const char* form) {
+    if (positional.size() != count)
+      throw camctl::Error(std::string("usage: camctl-openarena ") + form);
+  };
+
+  if (command == "list") {
+    expect(1, "list");
+    const osgCamCtl::OpenArenaLevel arena(cache);
+    for (const std::string& name : arena.mapNames()) std::cout << name << '\n';
+  } else if (command == "unpack") {
+    expect(2, "unpack MAP [--cache DIR]");
+    const osgCamCtl::OpenArenaLevel arena(cache);
+    std::cout << arena.unpack(positional[1]).bsp.string() << '\n';
+  } else if (command == "export") {
+    expect(3, "export MAP OUT.osgb [--cache DIR]");
+    const osgCamCtl::OpenArenaLevel arena(cache);
+    writeAtomically(*arena.load(positional[1]), positional[2]);
+  } else {
+    throw camctl::Error("unknown command '" + command + "': list, unpack or export (see --help)");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The bsp plugin reports every surface whose shader has no image file of the same name
+  // (effects, clip brushes); keep that quiet unless asked for with OSG_NOTIFY_LEVEL.
+  if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::FATAL);
+  try {
+    return runCommand(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& e) {
+    std::cerr << "camctl-openarena: " << e.what() << '\n';
+    return 2;
+  }
+}
