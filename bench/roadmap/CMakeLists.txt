@@ -1,0 +1,9 @@
+# bench_roadmap: thesis ch. 3 Table 1 (roadmap sizes and precomputation) for scene files,
+# plus ray throughput, the share of rays decided without Bullet and the visibility error
+# against a 1024-ray reference. Plain program, markdown out.
+add_executable(bench_roadmap bench_roadmap.cpp)
+target_link_libraries(bench_roadmap PRIVATE osgCamCtl camctl_warnings)
+if(CAMCTL_BUILD_TESTS)
+  # Smoke run only (benchmarks are not timed in CI): the built-in analytic scene, tiny.
+  add_test(NAME bench_roadmap_smoke COMMAND bench_roadmap --dx 8 --vis-distance 0.3 --reference-pairs 20 --reference-rays 64)
+endif()

@@ -1,0 +1,422 @@
+// bench_roadmap: thesis ch. 3 Table 1 for scene files — polygons, grid resolution,
+// spheres, roadmap nodes, visibility distance, precomputation time, roadmap memory — plus
+// the visibility rays per second, the share of rays the occupancy grid decides without
+// Bullet, and the accuracy of the table: mean |p - p_ref| against a 1024-ray reference
+// (no early-out, independent samples) on 500 random pairs within the visibility distance.
+//
+//   bench_roadmap [SCENE ...] [--dx X | --spheres N] [--rmin R] [--rmax R] [--rays N]
+//                 [--early-out K] [--vis-distance F] [--threads T] [--seed S]
+//                 [--scale S] [--reference-pairs P] [--reference-rays R] [--out FILE]
+//                 [--compare-bullet]
+//
+// SCENE: any file osgDB reads (.osgt, .osgb, .obj, .bsp, ...), scaled by --scale (e.g.
+// 0.0254 for a raw Quake .bsp), or a folder (all .osgt/.osgb in it). No scene: a built-in
+// analytic town (boxes on a ground plane). --spheres N picks Δx per scene so that the
+// roadmap has about N spheres (a few sphere placements, not timed). --out writes the
+// last scene's roadmap file. --compare-bullet also computes the visibility table with
+// Bullet ray casts on the occupied stretches (the VisibilityRayCaster::Bullet setting) and
+// reports its time and whether the table is identical. Errors: one line on stderr, exit 2.
+#include <osg/Notify>
+#include <osgDB/ReadFile>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "camctl/Error.h"
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/geometry/ParallelFor.h"
+#include "camctl/geometry/Shapes.h"
+#include "camctl/planning/RoadmapBuilder.h"
+#include "camctl/planning/RoadmapFile.h"
+#include "camctl/planning/VisibilityEstimator.h"
+#include "osgCamCtl/SceneCollision.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::optional<float> dx;
+  std::size_t targetSpheres = 3000;
+  float minRadius = 0.0f, maxRadius = 0.0f;
+  std::uint32_t rays = 32, earlyOut = 8;
+  float visibilityDistance = 1.0f;
+  unsigned threads = 0;
+  std::uint64_t seed = 1;
+  float scale = 1.0f;
+  std::size_t referencePairs = 500;
+  std::uint32_t referenceRays = 1024;
+  std::string out;
+  bool compareBullet = false;
+};
+
+constexpr const char* kUsage =
+    "usage: bench_roadmap [SCENE ...] [--dx X | --spheres N] [--rmin R] [--rmax R]\n"
+    "                     [--rays N] [--early-out K] [--vis-distance F] [--threads T]\n"
+    "                     [--seed S] [--scale S] [--reference-pairs P] [--reference-rays R]\n"
+    "                     [--out FILE.camroadmap] [--compare-bullet]\n";
+
+double number(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw camctl::Error(flag + " needs a number, got '" + text + "'");
+  return v;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    if (arg.rfind("--", 0) != 0) {
+      o.scenes.push_back(arg);
+      continue;
+    }
+    if (arg == "--compare-bullet") {
+      o.compareBullet = true;
+      continue;
+    }
+    if (i + 1 >= argc) throw camctl::Error(arg + " needs a value");
+    const std::string text = argv[++i];
+    const double v = arg == "--out" ? 0.0 : number(arg, text);
+    auto count = [&] {
+      if (v < 0 || v != std::floor(v)) throw camctl::Error(arg + " needs a whole number ≥ 0");
+      return v;
+    };
+    if (arg == "--dx")
+      o.dx = static_cast<float>(v);
+    else if (arg == "--spheres")
+      o.targetSpheres = static_cast<std::size_t>(count());
+    else if (arg == "--rmin")
+      o.minRadius = static_cast<float>(v);
+    else if (arg == "--rmax")
+      o.maxRadius = static_cast<float>(v);
+    else if (arg == "--rays")
+      o.rays = static_cast<std::uint32_t>(count());
+    else if (arg == "--early-out")
+      o.earlyOut = static_cast<std::uint32_t>(count());
+    else if (arg == "--vis-distance")
+      o.visibilityDistance = static_cast<float>(v);
+    else if (arg == "--threads")
+      o.threads = static_cast<unsigned>(count());
+    else if (arg == "--seed")
+      o.seed = static_cast<std::uint64_t>(count());
+    else if (arg == "--scale")
+      o.scale = static_cast<float>(v);
+    else if (arg == "--reference-pairs")
+      o.referencePairs = static_cast<std::size_t>(count());
+    else if (arg == "--reference-rays")
+      o.referenceRays = static_cast<std::uint32_t>(count());
+    else if (arg == "--out")
+      o.out = text;
+    else
+      throw camctl::Error("unknown option " + arg + "\n" + kUsage);
+  }
+  return o;
+}
+
+// Houses on a 200 x 200 ground: the analytic stand-in for the thesis' Town.
+camctl::TriangleSoup analyticTown() {
+  camctl::TriangleSoup soup;
+  camctl::addQuad(soup, {0, 0, 0}, {100, 0, 0}, {0, 100, 0});
+  std::mt19937 random(4);
+  std::uniform_real_distribution<float> size(6, 18), height(4, 16);
+  for (int x = -80; x <= 80; x += 32)
+    for (int y = -80; y <= 80; y += 32) {
+      const float w = size(random), d = size(random);
+      camctl::addBox(soup, {x - w / 2, y - d / 2, 0}, {x + w / 2, y + d / 2, height(random)});
+    }
+  camctl::addQuad(soup, {0, 0, 25}, {100, 0, 0}, {0, 100, 0});  // a lid: closed airspace
+  return soup;
+}
+
+std::vector<std::string> expandScenes(const std::vector<std::string>& args) {
+  std::vector<std::string> scenes;
+  for (const std::string& a : args) {
+    if (fs::is_directory(a)) {
+      std::vector<std::string> found;
+      for (const auto& e : fs::directory_iterator(a))
+        if (e.path().extension() == ".osgt" || e.path().extension() == ".osgb")
+          found.push_back(e.path().string());
+      std::sort(found.begin(), found.end());
+      if (found.empty()) throw camctl::Error("no .osgt/.osgb scenes in folder '" + a + "'");
+      scenes.insert(scenes.end(), found.begin(), found.end());
+    } else {
+      scenes.push_back(a);
+    }
+  }
+  return scenes;
+}
+
+camctl::TriangleSoup loadScene(const std::string& path, float scale) {
+  if (!fs::exists(path)) throw camctl::Error("scene '" + path + "' does not exist");
+  const osg::ref_ptr<osg::Node> node = osgDB::readNodeFile(path);
+  if (!node) throw camctl::Error("osgDB cannot read scene '" + path + "'");
+  camctl::TriangleSoup soup = osgCamCtl::SceneCollision::triangles(*node);
+  if (scale != 1.0f) {
+    camctl::TriangleSoup scaled;
+    for (std::size_t i = 0; i < soup.triangleCount(); ++i) {
+      const auto t = soup.triangle(i);
+      scaled.addTriangle(scale * t[0], scale * t[1], scale * t[2]);
+    }
+    soup = std::move(scaled);
+  }
+  if (soup.empty()) throw camctl::Error("scene '" + path + "' has no triangles");
+  return soup;
+}
+
+camctl::RoadmapSettings settingsFor(const Options& o, float dx) {
+  camctl::RoadmapSettings s;
+  s.cellSize = dx;
+  s.minRadius = o.minRadius;
+  s.maxRadius = o.maxRadius;
+  s.visibilityRays = o.rays;
+  s.earlyOutRays = std::min(o.earlyOut, o.rays);
+  s.visibilityDistance = o.visibilityDistance;
+  s.seed = o.seed;
+  s.threads = o.threads;
+  return s;
+}
+
+// Δx for about `target` spheres: N grows like Δx^-3, so a few secant steps in log space.
+float cellSizeFor(const camctl::CollisionScene& scene, const Options& o, std::size_t target) {
+  const camctl::Aabb box = scene.bounds();
+  const double volume = std::max(1e-9, static_cast<double>(box.size().prod()));
+  float dx = static_cast<float>(std::cbrt(volume / (20.0 * static_cast<double>(target))));
+  float best = dx;
+  double bestError = 1e30;
+  for (int step = 0; step < 6; ++step) {
+    const std::size_t n = camctl::RoadmapBuilder(scene, settingsFor(o, dx)).placeSpheres().size();
+    const double error =
+        std::abs(std::log(static_cast<double>(std::max<std::size_t>(n, 1)) / target));
+    if (error < bestError) bestError = error, best = dx;
+    if (error < 0.03) break;
+    dx *= static_cast<float>(std::cbrt(static_cast<double>(std::max<std::size_t>(n, 1)) / target));
+  }
+  return best;
+}
+
+struct Row {
+  std::string name;
+  std::size_t polygons = 0;
+  Eigen::Vector3f size = Eigen::Vector3f::Zero();
+  Eigen::Vector3i grid = Eigen::Vector3i::Zero();
+  float dx = 0.0f;
+  std::size_t spheres = 0, nodes = 0;
+  float visibilityDistance = 0.0f, visibilityMetres = 0.0f;
+  double seconds = 0.0, cpuSeconds = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0;
+  double bulletSeconds = 0.0, bulletCpuSeconds = 0.0;
+  std::size_t bulletDiffering = 0;
+  double bulletMaxDifference = 0.0;
+  double memoryMB = 0.0;
+  double raysPerSecond = 0.0, withoutBullet = 0.0, earlyOut = 0.0;
+  std::uint64_t pairs = 0, rays = 0;
+  double meanError = 0.0, partialError = 0.0;
+  std::size_t sampled = 0, partialSampled = 0;
+};
+
+Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o) {
+  Row row;
+  row.name = name;
+  row.polygons = soup.triangleCount();
+  row.size = soup.bounds().size();
+  const camctl::CollisionScene scene(std::move(soup));
+  row.dx = o.dx ? *o.dx : cellSizeFor(scene, o, o.targetSpheres);
+  const camctl::RoadmapBuilder builder(scene, settingsFor(o, row.dx));
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
+  const camctl::Roadmap roadmap = builder.build();
+  row.cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.compareBullet) {
+    // The same visibility table with Bullet testing the occupied stretches of each ray.
+    camctl::RoadmapSettings bullet = settingsFor(o, row.dx);
+    bullet.rayCaster = camctl::VisibilityRayCaster::Bullet;
+    const auto bulletStart = std::chrono::steady_clock::now();
+    const std::clock_t bulletCpu = std::clock();
+    const camctl::VisibilityTable table =
+        camctl::RoadmapBuilder(scene, bullet).computeVisibility(roadmap.spheres());
+    row.bulletCpuSeconds = static_cast<double>(std::clock() - bulletCpu) / CLOCKS_PER_SEC;
+    row.bulletSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - bulletStart).count();
+    for (std::uint32_t i = 0; i < roadmap.sphereCount(); ++i)
+      for (std::uint32_t j = i + 1; j < roadmap.sphereCount(); ++j) {
+        const double d = std::abs(table.probability(i, j) - roadmap.visibility().probability(i, j));
+        row.bulletDiffering += d > 0.0;
+        row.bulletMaxDifference = std::max(row.bulletMaxDifference, d);
+      }
+  }
+
+  const camctl::RoadmapBuildInfo& info = roadmap.info();
+  row.grid = info.gridResolution;
+  row.spheres = roadmap.sphereCount();
+  row.nodes = roadmap.nodeCount();
+  row.visibilityDistance = o.visibilityDistance;
+  row.visibilityMetres = info.visibilityDistance;
+  row.sphereSeconds = info.sphereSeconds;
+  row.visibilitySeconds = info.visibilitySeconds;
+  row.memoryMB = static_cast<double>(roadmap.memoryBytes()) / (1024.0 * 1024.0);
+  row.pairs = info.visibilityPairs;
+  row.rays = info.rays;
+  row.raysPerSecond = info.visibilitySeconds > 0 ? info.rays / info.visibilitySeconds : 0.0;
+  row.withoutBullet = info.rays ? static_cast<double>(info.raysWithoutBullet) / info.rays : 0.0;
+  row.earlyOut =
+      info.visibilityPairs ? static_cast<double>(info.earlyOutPairs) / info.visibilityPairs : 0.0;
+
+  // Accuracy: random pairs within the visibility distance against a reference estimate.
+  const auto spheres = roadmap.spheres();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  std::mt19937_64 random(o.seed ^ 0xACC0ACC0ull);
+  const float reach = info.visibilityDistance;
+  for (std::size_t tries = 0;
+       pairs.size() < o.referencePairs && tries < 1000 * o.referencePairs && spheres.size() > 1;
+       ++tries) {
+    const auto i = static_cast<std::uint32_t>(random() % spheres.size());
+    const auto j = static_cast<std::uint32_t>(random() % spheres.size());
+    if (i == j || (spheres[i].center - spheres[j].center).norm() > reach) continue;
+    pairs.emplace_back(std::min(i, j), std::max(i, j));
+  }
+  const camctl::OccupancyGrid grid = builder.occupancy();
+  const camctl::VisibilityEstimator estimator(scene, &grid);
+  std::vector<float> reference(pairs.size());
+  camctl::parallelFor(
+      pairs.size(), o.threads,
+      [&](std::size_t k) {
+        const auto [i, j] = pairs[k];
+        reference[k] = estimator
+                           .estimate(spheres[i], spheres[j], o.referenceRays, 0,
+                                     camctl::VisibilityEstimator::pairSeed(~o.seed, i, j))
+                           .probability();
+      },
+      4);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const double error =
+        std::abs(roadmap.visibility().probability(pairs[k].first, pairs[k].second) - reference[k]);
+    row.meanError += error;
+    if (reference[k] > 0.0f && reference[k] < 1.0f) {
+      row.partialError += error;
+      ++row.partialSampled;
+    }
+  }
+  row.sampled = pairs.size();
+  if (row.sampled) row.meanError /= static_cast<double>(row.sampled);
+  if (row.partialSampled) row.partialError /= static_cast<double>(row.partialSampled);
+
+  if (!o.out.empty()) camctl::RoadmapFile::write(o.out, roadmap);
+  return row;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+void printTable(const std::vector<Row>& rows, const Options& o) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> lines;
+  auto add = [&](const std::string& label, auto&& cell) {
+    std::vector<std::string> cells;
+    for (const Row& r : rows) cells.push_back(cell(r));
+    lines.emplace_back(label, cells);
+  };
+  add("Polygons", [](const Row& r) { return std::to_string(r.polygons); });
+  add("Scene size", [](const Row& r) {
+    return fixed(r.size.x(), 1) + " x " + fixed(r.size.y(), 1) + " x " + fixed(r.size.z(), 1);
+  });
+  add("Grid resolution", [](const Row& r) {
+    return std::to_string(r.grid.x()) + "x" + std::to_string(r.grid.y()) + "x" +
+           std::to_string(r.grid.z());
+  });
+  add("Δx", [](const Row& r) { return fixed(r.dx, 3); });
+  add("Spheres", [](const Row& r) { return std::to_string(r.spheres); });
+  add("Roadmap nodes", [](const Row& r) { return std::to_string(r.nodes); });
+  add("Visibility distance", [](const Row& r) {
+    return fixed(100.0 * r.visibilityDistance, 0) + "% (" + fixed(r.visibilityMetres, 1) + ")";
+  });
+  add("Precomputation [sec.]", [](const Row& r) { return fixed(r.seconds, 2); });
+  add("Precomputation CPU [sec.]", [](const Row& r) { return fixed(r.cpuSeconds, 2); });
+  add("… spheres / visibility [sec.]", [](const Row& r) {
+    return fixed(r.sphereSeconds, 2) + " / " + fixed(r.visibilitySeconds, 2);
+  });
+  if (o.compareBullet) {
+    add("Visibility with Bullet rays [sec.] (CPU)", [](const Row& r) {
+      return fixed(r.bulletSeconds, 2) + " (" + fixed(r.bulletCpuSeconds, 2) + "), " +
+             std::to_string(r.bulletDiffering) + " pairs differ, by ≤ " +
+             fixed(r.bulletMaxDifference, 3);
+    });
+  }
+  add("Memory roadmap [MB]", [](const Row& r) { return fixed(r.memoryMB, 2); });
+  add("MB per 1000 spheres", [](const Row& r) {
+    return fixed(r.spheres ? 1000.0 * r.memoryMB / static_cast<double>(r.spheres) : 0.0, 2);
+  });
+  add("Sphere pairs", [](const Row& r) { return std::to_string(r.pairs); });
+  add("Rays", [](const Row& r) { return std::to_string(r.rays); });
+  add("Rays/s [M]", [](const Row& r) { return fixed(r.raysPerSecond / 1e6, 2); });
+  add("Rays decided without Bullet",
+      [](const Row& r) { return fixed(100.0 * r.withoutBullet, 1) + "%"; });
+  add("Pairs decided by early-out",
+      [](const Row& r) { return fixed(100.0 * r.earlyOut, 1) + "%"; });
+  add("Mean abs(p - p_ref)", [](const Row& r) {
+    return fixed(r.meanError, 4) + " (" + std::to_string(r.sampled) + " pairs)";
+  });
+  add("… on partially visible pairs", [](const Row& r) {
+    return fixed(r.partialError, 4) + " (" + std::to_string(r.partialSampled) + ")";
+  });
+
+  std::cout << "\nRoadmap precomputation (thesis ch. 3 Table 1), " << o.rays
+            << " rays/pair, early-out " << o.earlyOut << ", "
+            << camctl::resolveThreadCount(o.threads) << " threads, reference " << o.referenceRays
+            << " rays\n\n| Environment |";
+  for (const Row& r : rows) std::cout << ' ' << r.name << " |";
+  std::cout << "\n|---|";
+  for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "---|";
+  std::cout << '\n';
+  for (const auto& [label, cells] : lines) {
+    std::cout << "| " << label << " |";
+    for (const std::string& c : cells) std::cout << ' ' << c << " |";
+    std::cout << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    osg::setNotifyLevel(osg::WARN);
+    const Options o = parse(argc, argv);
+    std::vector<Row> rows;
+    const std::vector<std::string> scenes = expandScenes(o.scenes);
+    if (scenes.empty()) {
+      rows.push_back(measure("analytic town", analyticTown(), o));
+    } else {
+      for (const std::string& path : scenes) {
+        std::cerr << "bench_roadmap: " << path << " ...\n";
+        rows.push_back(measure(fs::path(path).stem().string(), loadScene(path, o.scale), o));
+      }
+    }
+    printTable(rows, o);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_roadmap: " << e.what() << '\n';
+    return 2;
+  }
+}

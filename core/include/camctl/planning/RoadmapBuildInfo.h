@@ -1,0 +1,31 @@
+#pragma once
+// How a roadmap was built: its settings, the scene it belongs to and the figures of thesis
+// ch. 3 Table 1 (grid resolution, visibility distance, precomputation time). Stored in the
+// roadmap file.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "camctl/planning/RoadmapSettings.h"
+
+namespace camctl {
+
+struct RoadmapBuildInfo {
+  RoadmapSettings settings;
+  std::uint64_t sceneFingerprint = 0;  // TriangleSoup::fingerprint() of the scene
+  std::uint64_t sceneTriangles = 0;
+  Eigen::Vector3i gridResolution = Eigen::Vector3i::Zero();  // coarse grid, cells per axis
+  std::uint64_t occupiedCells = 0;                           // coarse grid
+  float visibilityDistance = 0.0f;  // absolute: settings fraction × region diagonal
+  double sphereSeconds = 0.0;       // grid, candidates, greedy placement
+  double visibilitySeconds = 0.0;
+  std::uint64_t visibilityPairs = 0;
+  std::uint64_t earlyOutPairs = 0;
+  std::uint64_t rays = 0;
+  std::uint64_t raysWithoutBullet = 0;
+  std::uint64_t bulletQueries = 0;
+
+  bool operator==(const RoadmapBuildInfo&) const = default;
+};
+
+}  // namespace camctl

@@ -1,0 +1,49 @@
+#pragma once
+// The roadmap file (.camroadmap): a precomputed roadmap on disk, so a level's roadmap is
+// built once (thesis ch. 3 §5.1: precomputation is part of the level-design loop).
+//
+// Layout (all little-endian):
+//   magic "CAMCTLRM" (8 bytes) · format version u32 · total file size u64 ·
+//   build settings · scene fingerprint u64 and triangle count u64 · build statistics ·
+//   spheres (u32 count, 4 × f32 each) · visibility table (sphere count, distance, layout,
+//   the 8-bit values and, for the sparse layout, the row starts and columns) ·
+//   CRC-32 (IEEE) of all preceding bytes.
+// Portals, graph and point lookup are derived from the spheres when a file is read.
+//
+// Writing goes to a temporary file in the same folder that is renamed onto the target, so
+// a failed or interrupted write leaves no partial file. Reading checks everything: a
+// truncated, corrupted (checksum), foreign (magic), newer/older (version) or inconsistent
+// file, or one built for another scene, throws camctl::Error naming the file and the
+// problem; counts are checked against the bytes present before anything is allocated.
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "camctl/geometry/TriangleSoup.h"
+#include "camctl/planning/Roadmap.h"
+
+namespace camctl {
+
+class RoadmapFile {
+ public:
+  static constexpr std::uint32_t kFormatVersion = 1;
+  static constexpr char kMagic[8] = {'C', 'A', 'M', 'C', 'T', 'L', 'R', 'M'};
+  static constexpr const char* kExtension = ".camroadmap";
+
+  static void write(const std::filesystem::path& path, const Roadmap& roadmap);
+  static Roadmap read(const std::filesystem::path& path);
+  // Also checks that the roadmap was built for `scene` (same triangle fingerprint).
+  static Roadmap read(const std::filesystem::path& path, const TriangleSoup& scene);
+
+  // The same format in memory (e.g. for osgDB streams). `name` names the input in errors.
+  static std::vector<std::uint8_t> encode(const Roadmap& roadmap);
+  static Roadmap decode(std::span<const std::uint8_t> bytes, const std::string& name,
+                        const TriangleSoup* scene = nullptr);
+};
+
+// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320), the file checksum.
+std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc = 0);
+
+}  // namespace camctl

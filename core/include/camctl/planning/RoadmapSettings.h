@@ -1,0 +1,62 @@
+#pragma once
+// The parameters of the visibility-aware roadmap (thesis ch. 3 §2.1): a value type with
+// defaults, so `camctl::RoadmapSettings{.cellSize = 0.5f}` is a complete description.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "camctl/geometry/Aabb.h"
+
+namespace camctl {
+
+// A box of the scene with finer features (e.g. the inside of a house) that gets its own
+// grid spacing; ch. 3 §2.1, last paragraph of "Road Map Construction".
+struct FineRegion {
+  Aabb box;
+  float cellSize = 0.25f;  // Δx inside the box
+};
+
+// How visibility rays are decided (both walk the occupancy grid and skip free space; they
+// differ in who tests the triangles of the occupied cells a ray crosses).
+enum class VisibilityRayCaster : std::uint8_t {
+  Grid = 0,    // exact segment–triangle tests on per-cell triangle lists (fastest)
+  Bullet = 1,  // Bullet ray casts on each stretch of occupied cells
+};
+
+struct RoadmapSettings {
+  // Δx, the grid spacing of the embedding (ch. 3 §2.1): small enough that doorways and
+  // tunnels are resolved. Scene units.
+  float cellSize = 1.0f;
+  // r_min: candidates with a smaller clearance are discarded. A free cell's centre always
+  // has clearance ≥ Δx/2, so r_min ≤ Δx/2 keeps every free cell covered.
+  float minRadius = 0.0f;
+  // r_max: radii are clamped to it (about the size of the dominant features). 0: 4·Δx of
+  // each grid (the coarse one and every fine region).
+  float maxRadius = 0.0f;
+  // The region to embed; unset: the scene's bounding box.
+  std::optional<Aabb> bounds;
+  // Finer grids, processed first and in this order, before the coarse grid.
+  std::vector<FineRegion> fineRegions;
+
+  // Visibility (ch. 3 §2.1 "Adding Visibility Information").
+  std::uint32_t visibilityRays = 32;  // N, Monte Carlo rays per sphere pair
+  // Rays shot before deciding a pair whose rays all agree (all blocked or all free) is
+  // fully hidden/visible; 0: always shoot all N rays.
+  std::uint32_t earlyOutRays = 8;
+  // Maximal visibility distance as a fraction of the embedded region's diagonal (Table 1
+  // "Visibility distance"); pairs with centres farther apart read probability 0.
+  float visibilityDistance = 1.0f;
+  VisibilityRayCaster rayCaster = VisibilityRayCaster::Grid;
+
+  std::uint64_t seed = 1;  // seed sphere and ray samples; same seed, same roadmap
+  unsigned threads = 0;    // 0: all hardware threads; the result does not depend on it
+
+  float effectiveMaxRadius() const { return maxRadius > 0.0f ? maxRadius : 4.0f * cellSize; }
+
+  // Throws camctl::Error naming the first bad parameter (Δx ≤ 0, r_min > r_max, NaN, ...).
+  void validate() const;
+
+  bool operator==(const RoadmapSettings&) const;
+};
+
+}  // namespace camctl

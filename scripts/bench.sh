@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Runs the benchmarks of bench/ on the Release build in build/ and prints their markdown
+# tables (thesis tables next to the peers they are compared with). Build first
+# (scripts/test.sh or scripts/demo.sh). Timings on a shared machine are noisy: every
+# benchmark reports medians of several runs, and ratios measured in one run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/bin
+cache=.cache/openarena
+bsp=$("$bin/camctl-openarena" unpack oa_dm1 --cache "$cache")
+
+echo "## camctl-view frame time, 1280x720 (bench_view)"
+OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")" \
+  "$bin/bench_view" --size 1280x720 --frames 30 media/scenes/*.osgt "$bsp" 2>/dev/null
+echo
+echo "## SceneCollision rays/s on OpenArena oa_dm1 vs a plain btCollisionWorld::rayTest loop (bench_rays)"
+"$bin/bench_rays" --map oa_dm1 --cache "$cache"
+echo
+echo "## Roadmap precomputation, thesis ch. 3 Table 1 columns (bench_roadmap)"
+"$bin/bench_roadmap" media/scenes/*.osgt
+echo
+echo "## Stereo: ch. 4 Table 2 content scaling and solver cost (bench_stereo)"
+"$bin/bench_stereo"
+echo
+echo "## Color: RBF field and LUT throughput vs affine and un-normalized RBF (bench_color)"
+"$bin/bench_color"

@@ -1,0 +1,31 @@
+#pragma once
+// Analytic scenes of the planning tests.
+#include <Eigen/Core>
+
+#include "camctl/geometry/Shapes.h"
+#include "camctl/geometry/TriangleSoup.h"
+
+namespace camctl::test {
+
+// A closed 12 x 8 x 4 room with a box and a ball in it.
+inline TriangleSoup furnishedRoom() {
+  TriangleSoup soup;
+  addBox(soup, {0, 0, 0}, {12, 8, 4});
+  addBox(soup, {3, 2, 0}, {5, 5, 2.5f});
+  addSphere(soup, {9, 4, 2}, 1.0f, 24, 12);
+  return soup;
+}
+
+// A straight corridor 24 long with a 2 x 2 cross-section along x (open at both ends),
+// with a baffle half-blocking it in the middle.
+inline TriangleSoup corridor() {
+  TriangleSoup soup;
+  addQuad(soup, {12, 1, 0}, {12, 0, 0}, {0, 1, 0});  // floor
+  addQuad(soup, {12, 1, 2}, {12, 0, 0}, {0, 1, 0});  // ceiling
+  addQuad(soup, {12, 0, 1}, {12, 0, 0}, {0, 0, 1});  // side walls
+  addQuad(soup, {12, 2, 1}, {12, 0, 0}, {0, 0, 1});
+  addQuad(soup, {12, 0.6f, 1}, {0, 0.6f, 0}, {0, 0, 1});  // baffle: y ∈ [0, 1.2]
+  return soup;
+}
+
+}  // namespace camctl::test

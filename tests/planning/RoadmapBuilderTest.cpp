@@ -1,0 +1,165 @@
+#include "camctl/planning/RoadmapBuilder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "PlanningScenes.h"
+#include "camctl/Error.h"
+#include "camctl/geometry/CollisionScene.h"
+
+using camctl::CollisionScene;
+using camctl::OccupancyGrid;
+using camctl::RoadmapBuilder;
+using camctl::RoadmapSettings;
+using camctl::Sphere;
+using Eigen::Vector3f;
+
+namespace {
+
+RoadmapSettings roomSettings() {
+  RoadmapSettings s;
+  s.cellSize = 0.5f;
+  s.minRadius = 0.2f;
+  s.maxRadius = 1.5f;
+  s.visibilityRays = 32;
+  return s;
+}
+
+bool covered(const std::vector<Sphere>& spheres, const Vector3f& p) {
+  for (const Sphere& s : spheres)
+    if (s.contains(p)) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(RoadmapBuilder, EveryFreeCellIsCoveredAndNoSphereTouchesGeometry) {
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  const RoadmapSettings settings = roomSettings();
+  const RoadmapBuilder builder(scene, settings);
+  camctl::RoadmapBuildInfo info;
+  const std::vector<Sphere> spheres = builder.placeSpheres(&info);
+  ASSERT_GT(spheres.size(), 20u);
+  EXPECT_EQ(info.gridResolution, Eigen::Vector3i(24, 16, 8));
+
+  for (const Sphere& s : spheres) {
+    EXPECT_GE(s.radius, settings.minRadius);
+    EXPECT_LE(s.radius, settings.maxRadius);
+    EXPECT_FALSE(scene.sphereOverlaps(s.center, s.radius)) << s.center.transpose();
+    // ... and nearly touches it when below r_max (maximal radius).
+    if (s.radius < settings.maxRadius) {
+      EXPECT_TRUE(scene.sphereOverlaps(s.center, s.radius + 1e-3f)) << s.center.transpose();
+    }
+  }
+  const OccupancyGrid grid = builder.occupancy();
+  std::size_t free = 0;
+  for (std::size_t i = 0; i < grid.cellCount(); ++i) {
+    if (grid.occupied(i)) continue;
+    const Vector3f c = grid.cellCenter(grid.cell(i));
+    // Inside the box obstacle or the ball: free cells too (a closed solid is not known to
+    // be solid), covered like any other.
+    ++free;
+    if (scene.distance(c) < settings.minRadius + 1e-3f) continue;  // discarded candidate
+    EXPECT_TRUE(covered(spheres, c)) << "cell centre " << c.transpose();
+  }
+  EXPECT_GT(free, 1000u);
+}
+
+TEST(RoadmapBuilder, SmallMinimumRadiusKeepsEveryFreeCell) {
+  // Free cell centres have clearance ≥ Δx/2, so with r_min ≤ Δx/2 no candidate is lost.
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  RoadmapSettings settings = roomSettings();
+  settings.minRadius = 0.0f;
+  const RoadmapBuilder builder(scene, settings);
+  const std::vector<Sphere> spheres = builder.placeSpheres();
+  const OccupancyGrid grid = builder.occupancy();
+  for (std::size_t i = 0; i < grid.cellCount(); ++i)
+    if (!grid.occupied(i)) {
+      const Vector3f c = grid.cellCenter(grid.cell(i));
+      EXPECT_GE(scene.distance(c), 0.5f * settings.cellSize - 1e-4f);
+      EXPECT_TRUE(covered(spheres, c)) << c.transpose();
+    }
+}
+
+TEST(RoadmapBuilder, DeterministicForASeedOnAnyThreadCount) {
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  RoadmapSettings settings = roomSettings();
+  settings.cellSize = 0.8f;
+  settings.threads = 1;
+  const camctl::Roadmap reference = RoadmapBuilder(scene, settings).build();
+  for (unsigned threads : {2u, 5u}) {
+    settings.threads = threads;
+    const camctl::Roadmap other = RoadmapBuilder(scene, settings).build();
+    ASSERT_EQ(other.sphereCount(), reference.sphereCount());
+    EXPECT_TRUE(
+        std::equal(other.spheres().begin(), other.spheres().end(), reference.spheres().begin()));
+    EXPECT_EQ(other.visibility(), reference.visibility()) << threads << " threads";
+  }
+  // Another seed picks another seed sphere.
+  settings.seed = 99;
+  const auto reseeded = RoadmapBuilder(scene, settings).placeSpheres();
+  EXPECT_FALSE(reseeded.size() == reference.sphereCount() &&
+               std::equal(reseeded.begin(), reseeded.end(), reference.spheres().begin()));
+}
+
+TEST(RoadmapBuilder, FineRegionsGetSmallerSpheresFirst) {
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  RoadmapSettings settings = roomSettings();
+  settings.cellSize = 1.0f;
+  settings.maxRadius = 0.0f;  // 4·Δx of each grid
+  camctl::FineRegion fine;
+  fine.box.extend(Vector3f(6.5f, 1.5f, 0.5f));
+  fine.box.extend(Vector3f(11.5f, 6.5f, 3.5f));
+  fine.cellSize = 0.25f;
+  settings.fineRegions.push_back(fine);
+  const RoadmapBuilder builder(scene, settings);
+  const std::vector<Sphere> spheres = builder.placeSpheres();
+  // The first spheres come from the fine grid: centres inside the box, radii ≤ 4·0.25.
+  ASSERT_GT(spheres.size(), 10u);
+  EXPECT_TRUE(fine.box.contains(spheres.front().center));
+  EXPECT_LE(spheres.front().radius, 1.0f);
+  // Fine cells are covered as well as coarse ones.
+  const OccupancyGrid fineGrid = OccupancyGrid::build(scene.triangles(), fine.box, 0.25f);
+  for (std::size_t i = 0; i < fineGrid.cellCount(); ++i)
+    if (!fineGrid.occupied(i)) {
+      const Vector3f c = fineGrid.cellCenter(fineGrid.cell(i));
+      if (scene.distance(c) >= settings.minRadius + 1e-3f) {
+        EXPECT_TRUE(covered(spheres, c)) << c.transpose();
+      }
+    }
+  for (const Sphere& s : spheres) EXPECT_FALSE(scene.sphereOverlaps(s.center, s.radius));
+}
+
+TEST(RoadmapBuilder, RejectsBadSettingsAndEmptyGeometry) {
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  auto rejects = [&](auto change) {
+    RoadmapSettings s = roomSettings();
+    change(s);
+    EXPECT_THROW(RoadmapBuilder(scene, s), camctl::Error);
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  rejects([](RoadmapSettings& s) { s.cellSize = 0.0f; });
+  rejects([](RoadmapSettings& s) { s.cellSize = -1.0f; });
+  rejects([&](RoadmapSettings& s) { s.cellSize = nan; });
+  rejects([&](RoadmapSettings& s) { s.minRadius = nan; });
+  rejects([&](RoadmapSettings& s) { s.maxRadius = std::numeric_limits<float>::infinity(); });
+  rejects([](RoadmapSettings& s) { s.minRadius = 2.0f, s.maxRadius = 1.0f; });
+  rejects([](RoadmapSettings& s) { s.visibilityRays = 0; });
+  rejects([](RoadmapSettings& s) { s.earlyOutRays = 64; });
+  rejects([&](RoadmapSettings& s) { s.visibilityDistance = nan; });
+  rejects([](RoadmapSettings& s) { s.cellSize = 1e-4f; });  // far too many cells
+  rejects([](RoadmapSettings& s) { s.bounds = camctl::Aabb{}; });
+  rejects([](RoadmapSettings& s) { s.fineRegions.push_back({}); });  // empty box
+  try {
+    RoadmapSettings s = roomSettings();
+    s.minRadius = 2.0f;
+    RoadmapBuilder builder(scene, s);
+    FAIL();
+  } catch (const camctl::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("r_min"), std::string::npos) << e.what();
+  }
+  const CollisionScene empty{camctl::TriangleSoup{}};
+  EXPECT_THROW(RoadmapBuilder(empty, roomSettings()), camctl::Error);
+}

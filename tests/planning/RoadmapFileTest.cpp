@@ -1,0 +1,187 @@
+#include "camctl/planning/RoadmapFile.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "PlanningScenes.h"
+#include "camctl/Error.h"
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/RoadmapBuilder.h"
+
+namespace fs = std::filesystem;
+using camctl::Roadmap;
+using camctl::RoadmapFile;
+
+namespace {
+
+// A small real roadmap (a few hundred bytes to a few KB), built once.
+const Roadmap& smallRoadmap() {
+  static const Roadmap roadmap = [] {
+    const camctl::CollisionScene scene(camctl::test::furnishedRoom());
+    camctl::RoadmapSettings settings;
+    settings.cellSize = 1.5f;
+    settings.maxRadius = 2.0f;
+    settings.visibilityRays = 16;
+    camctl::FineRegion fine;
+    fine.box.extend(Eigen::Vector3f(8, 3, 1));
+    fine.box.extend(Eigen::Vector3f(11, 6, 3));
+    fine.cellSize = 0.75f;
+    settings.fineRegions.push_back(fine);
+    settings.bounds = scene.bounds();
+    return camctl::RoadmapBuilder(scene, settings).build();
+  }();
+  return roadmap;
+}
+
+fs::path tempDir() {
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("camctl-roadmapfile-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+       "-" + std::to_string(std::random_device{}()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string errorOf(std::span<const std::uint8_t> bytes) {
+  try {
+    RoadmapFile::decode(bytes, "x.camroadmap");
+  } catch (const camctl::Error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+void patchChecksum(std::vector<std::uint8_t>& bytes) {
+  const std::uint32_t crc = camctl::crc32(std::span(bytes).first(bytes.size() - 4));
+  for (int k = 0; k < 4; ++k)
+    bytes[bytes.size() - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
+}
+
+}  // namespace
+
+TEST(RoadmapFile, Crc32MatchesTheStandardCheckValue) {
+  const std::string text = "123456789";
+  EXPECT_EQ(
+      camctl::crc32(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size())),
+      0xCBF43926u);
+}
+
+TEST(RoadmapFile, RoundTripIsExact) {
+  const Roadmap& roadmap = smallRoadmap();
+  ASSERT_GT(roadmap.sphereCount(), 5u);
+  const fs::path dir = tempDir();
+  const fs::path file = dir / "room.camroadmap";
+  RoadmapFile::write(file, roadmap);
+  const Roadmap back = RoadmapFile::read(file, camctl::test::furnishedRoom());
+  EXPECT_EQ(back, roadmap);
+  EXPECT_EQ(back.nodeCount(), roadmap.nodeCount());
+  EXPECT_EQ(back.info().settings, roadmap.info().settings);
+  EXPECT_EQ(back.info().settings.fineRegions.size(), 1u);
+  EXPECT_EQ(RoadmapFile::encode(back), RoadmapFile::encode(roadmap));
+  // Nothing but the file is left in the folder.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  fs::remove_all(dir);
+}
+
+TEST(RoadmapFile, EveryTruncationIsRejected) {
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(smallRoadmap());
+  for (std::size_t length = 0; length < bytes.size(); ++length)
+    EXPECT_FALSE(errorOf(std::span(bytes).first(length)).empty()) << length;
+  EXPECT_NE(errorOf(std::span(bytes).first(bytes.size() / 2)).find("truncated"), std::string::npos);
+  std::vector<std::uint8_t> longer = bytes;
+  longer.push_back(0);
+  EXPECT_FALSE(errorOf(longer).empty());
+}
+
+TEST(RoadmapFile, EveryCorruptedByteIsRejected) {
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(smallRoadmap());
+  std::mt19937 random(1);
+  for (std::size_t at = 0; at < bytes.size(); ++at) {
+    std::vector<std::uint8_t> bad = bytes;
+    bad[at] ^= static_cast<std::uint8_t>(1 + random() % 255);
+    EXPECT_FALSE(errorOf(bad).empty()) << "byte " << at;
+  }
+  std::vector<std::uint8_t> bad = bytes;
+  bad[bytes.size() / 2] ^= 0x10;
+  EXPECT_NE(errorOf(bad).find("checksum"), std::string::npos) << errorOf(bad);
+}
+
+// Garbage behind a valid checksum (as a buggy or hostile writer would produce) must be
+// caught by the parser itself: random bytes rewritten, the checksum recomputed.
+TEST(RoadmapFile, ParserSurvivesGarbageWithAValidChecksum) {
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(smallRoadmap());
+  std::mt19937 random(2);
+  int rejected = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<std::uint8_t> bad = bytes;
+    const int flips = 1 + static_cast<int>(random() % 4);
+    for (int f = 0; f < flips; ++f)
+      bad[20 + random() % (bad.size() - 24)] = static_cast<std::uint8_t>(random());
+    patchChecksum(bad);
+    try {
+      const Roadmap r = RoadmapFile::decode(bad, "garbage");
+      EXPECT_EQ(r.sphereCount(), smallRoadmap().sphereCount());  // only values changed
+    } catch (const camctl::Error&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 100);
+  // A huge sphere count is refused before allocating.
+  std::vector<std::uint8_t> huge = bytes;
+  const std::size_t spheresAt = bytes.size() - 4;  // locate the count: search for it
+  (void)spheresAt;
+  const std::uint32_t count = static_cast<std::uint32_t>(smallRoadmap().sphereCount());
+  for (std::size_t at = 20; at + 4 < huge.size(); ++at) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k) v |= static_cast<std::uint32_t>(huge[at + k]) << (8 * k);
+    if (v != count) continue;
+    std::vector<std::uint8_t> candidate = huge;
+    for (int k = 0; k < 4; ++k) candidate[at + k] = 0xFF;
+    patchChecksum(candidate);
+    EXPECT_THROW(RoadmapFile::decode(candidate, "huge"), camctl::Error);
+  }
+}
+
+TEST(RoadmapFile, WrongMagicVersionAndSceneAreNamed) {
+  std::vector<std::uint8_t> bytes = RoadmapFile::encode(smallRoadmap());
+  std::vector<std::uint8_t> magic = bytes;
+  magic[0] = 'X';
+  EXPECT_NE(errorOf(magic).find("magic"), std::string::npos);
+  std::vector<std::uint8_t> version = bytes;
+  version[8] = 2;
+  patchChecksum(version);
+  EXPECT_NE(errorOf(version).find("version 2"), std::string::npos) << errorOf(version);
+  EXPECT_NE(errorOf(version).find("x.camroadmap"), std::string::npos);
+
+  camctl::TriangleSoup other = camctl::test::furnishedRoom();
+  other.addTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  try {
+    RoadmapFile::decode(bytes, "room.camroadmap", &other);
+    FAIL();
+  } catch (const camctl::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("different scene"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("room.camroadmap"), std::string::npos) << e.what();
+  }
+  const camctl::TriangleSoup same = camctl::test::furnishedRoom();
+  EXPECT_NO_THROW(RoadmapFile::decode(bytes, "room.camroadmap", &same));
+}
+
+TEST(RoadmapFile, MissingOrUnwritablePathsThrow) {
+  const fs::path dir = tempDir();
+  EXPECT_THROW(RoadmapFile::read(dir / "missing.camroadmap"), camctl::Error);
+  EXPECT_THROW(RoadmapFile::read(dir), camctl::Error);
+  EXPECT_THROW(RoadmapFile::write(dir / "no" / "such" / "dir.camroadmap", smallRoadmap()),
+               camctl::Error);
+  // A file in the way of the rename: a directory with the target's name.
+  fs::create_directories(dir / "taken.camroadmap" / "x");
+  EXPECT_THROW(RoadmapFile::write(dir / "taken.camroadmap", smallRoadmap()), camctl::Error);
+  // No temporary files are left behind.
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    entries += e.path().filename() != "taken.camroadmap";
+  EXPECT_EQ(entries, 0u);
+  fs::remove_all(dir);
+}
