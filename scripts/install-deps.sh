@@ -14,6 +14,8 @@ packages=(
   libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libgbm1
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # the ray-throughput ceiling peer of bench_roadmap (bench only)
+  libembree-dev
   # real third-party data read at test/demo time
   openarena-081-maps openarena-data
   # ColorChecker reference values and per-camera white-balance presets (ch. 5 datasets)

@@ -6,8 +6,8 @@
 //
 //   bench_roadmap [SCENE ...] [--dx X | --spheres N] [--rmin R] [--rmax R] [--rays N]
 //                 [--early-out K] [--vis-distance F] [--threads T] [--seed S]
-//                 [--scale S] [--reference-pairs P] [--reference-rays R] [--out FILE]
-//                 [--compare-bullet]
+//                 [--scale S] [--reference-pairs P] [--reference-rays R] [--peer-pairs Q]
+//                 [--out FILE] [--compare-bullet]
 //
 // SCENE: any file osgDB reads (.osgt, .osgb, .obj, .bsp, ...), scaled by --scale (e.g.
 // 0.0254 for a raw Quake .bsp), or a folder (all .osgt/.osgb in it). No scene: a built-in
@@ -15,7 +15,14 @@
 // roadmap has about N spheres (a few sphere placements, not timed). --out writes the
 // last scene's roadmap file. --compare-bullet also computes the visibility table with
 // Bullet ray casts on the occupied stretches (the VisibilityRayCaster::Bullet setting) and
-// reports its time and whether the table is identical. Errors: one line on stderr, exit 2.
+// reports its time and how many pairs differ.
+//
+// Ray casters on the same segments (all N rays of Q random pairs within the visibility
+// distance, default Q = 20000): the grid caster the table uses, plain Bullet
+// (CollisionScene::anyHit) and, when built with Embree (libembree-dev), Embree's
+// rtcOccluded1 as the ceiling of CPU ray throughput; rays/s on all threads, the ratio
+// Embree / grid, and how many answers differ from the grid's. Errors: one line on stderr,
+// exit 2.
 #include <osg/Notify>
 #include <osgDB/ReadFile>
 
@@ -42,6 +49,10 @@
 #include "camctl/planning/VisibilityEstimator.h"
 #include "osgCamCtl/SceneCollision.h"
 
+#if CAMCTL_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -60,13 +71,14 @@ struct Options {
   std::uint32_t referenceRays = 1024;
   std::string out;
   bool compareBullet = false;
+  std::size_t peerPairs = 20000;
 };
 
 constexpr const char* kUsage =
     "usage: bench_roadmap [SCENE ...] [--dx X | --spheres N] [--rmin R] [--rmax R]\n"
     "                     [--rays N] [--early-out K] [--vis-distance F] [--threads T]\n"
     "                     [--seed S] [--scale S] [--reference-pairs P] [--reference-rays R]\n"
-    "                     [--out FILE.camroadmap] [--compare-bullet]\n";
+    "                     [--peer-pairs Q] [--out FILE.camroadmap] [--compare-bullet]\n";
 
 double number(const std::string& flag, const std::string& text) {
   char* end = nullptr;
@@ -123,6 +135,8 @@ Options parse(int argc, char** argv) {
       o.referencePairs = static_cast<std::size_t>(count());
     else if (arg == "--reference-rays")
       o.referenceRays = static_cast<std::uint32_t>(count());
+    else if (arg == "--peer-pairs")
+      o.peerPairs = static_cast<std::size_t>(count());
     else if (arg == "--out")
       o.out = text;
     else
@@ -212,6 +226,63 @@ float cellSizeFor(const camctl::CollisionScene& scene, const Options& o, std::si
   return best;
 }
 
+#if CAMCTL_HAVE_EMBREE
+// The scene's triangles in Embree (robust build, occlusion queries only).
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(const camctl::TriangleSoup& soup) {
+    _device = rtcNewDevice(nullptr);
+    if (!_device) throw camctl::Error("Embree: cannot create a device");
+    _scene = rtcNewScene(_device);
+    rtcSetSceneFlags(_scene, RTC_SCENE_FLAG_ROBUST);
+    RTCGeometry geometry = rtcNewGeometry(_device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const auto vertices = soup.vertices();
+    const auto indices = soup.indices();
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                          vertices.size()));
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      for (int k = 0; k < 3; ++k) v[3 * i + k] = vertices[i][k];
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
+                                                             RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                                             indices.size()));
+    for (std::size_t i = 0; i < indices.size(); ++i)
+      for (int k = 0; k < 3; ++k) t[3 * i + k] = static_cast<unsigned>(indices[i][k]);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(_scene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(_scene);
+  }
+  ~EmbreeScene() {
+    rtcReleaseScene(_scene);
+    rtcReleaseDevice(_device);
+  }
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  bool occluded(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = from.x();
+    ray.org_y = from.y();
+    ray.org_z = from.z();
+    ray.dir_x = to.x() - from.x();
+    ray.dir_y = to.y() - from.y();
+    ray.dir_z = to.z() - from.z();
+    ray.tnear = 0.0f;
+    ray.tfar = 1.0f;
+    ray.mask = ~0u;
+    rtcOccluded1(_scene, &context, &ray);
+    return ray.tfar < 0.0f;  // set to -inf on a hit
+  }
+
+ private:
+  RTCDevice _device = nullptr;
+  RTCScene _scene = nullptr;
+};
+#endif
+
 struct Row {
   std::string name;
   std::size_t polygons = 0;
@@ -229,7 +300,58 @@ struct Row {
   std::uint64_t pairs = 0, rays = 0;
   double meanError = 0.0, partialError = 0.0;
   std::size_t sampled = 0, partialSampled = 0;
+  // The same visibility segments through each ray caster (all threads).
+  std::size_t peerRays = 0;
+  double gridRate = 0.0, bulletRate = 0.0, embreeRate = 0.0;
+  std::size_t embreeDiffers = 0, bulletDiffers = 0;
 };
+
+// Rays per second of the grid ray caster (as the table uses it), Bullet and Embree on the
+// same segments: all rays of random pairs within the visibility distance.
+void measureRayCasters(Row& row, const camctl::CollisionScene& scene,
+                       const camctl::Roadmap& roadmap, const Options& o, std::mt19937_64& random) {
+  const auto spheres = roadmap.spheres();
+  const float reach = roadmap.info().visibilityDistance;
+  std::vector<camctl::Ray> rays;
+  for (std::size_t tries = 0, pairs = 0;
+       pairs < o.peerPairs && tries < 1000 * o.peerPairs && spheres.size() > 1; ++tries) {
+    const auto i = static_cast<std::uint32_t>(random() % spheres.size());
+    const auto j = static_cast<std::uint32_t>(random() % spheres.size());
+    if (i == j || (spheres[i].center - spheres[j].center).norm() > reach) continue;
+    const auto segments = camctl::VisibilityEstimator::segments(
+        spheres[std::min(i, j)], spheres[std::max(i, j)], o.rays,
+        camctl::VisibilityEstimator::pairSeed(o.seed, std::min(i, j), std::max(i, j)));
+    rays.insert(rays.end(), segments.begin(), segments.end());
+    ++pairs;
+  }
+  row.peerRays = rays.size();
+  if (rays.empty()) return;
+  auto time = [&](auto&& blocked, std::vector<char>& out) {
+    out.assign(rays.size(), 0);
+    const auto start = std::chrono::steady_clock::now();
+    camctl::parallelFor(rays.size(), o.threads,
+                        [&](std::size_t k) { out[k] = blocked(rays[k].from, rays[k].to); });
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return s > 0 ? static_cast<double>(rays.size()) / s : 0.0;
+  };
+  const camctl::OccupancyGrid grid =
+      camctl::RoadmapBuilder(scene, settingsFor(o, row.dx)).visibilityGrid();
+  const camctl::VisibilityEstimator estimator(scene, &grid);
+  std::vector<char> gridHits, bulletHits;
+  row.gridRate =
+      time([&](const auto& a, const auto& b) { return estimator.blocked(a, b); }, gridHits);
+  row.bulletRate =
+      time([&](const auto& a, const auto& b) { return scene.anyHit(a, b); }, bulletHits);
+  for (std::size_t k = 0; k < rays.size(); ++k) row.bulletDiffers += gridHits[k] != bulletHits[k];
+#if CAMCTL_HAVE_EMBREE
+  const EmbreeScene embree(scene.triangles());
+  std::vector<char> embreeHits;
+  row.embreeRate =
+      time([&](const auto& a, const auto& b) { return embree.occluded(a, b); }, embreeHits);
+  for (std::size_t k = 0; k < rays.size(); ++k) row.embreeDiffers += gridHits[k] != embreeHits[k];
+#endif
+}
 
 Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o) {
   Row row;
@@ -293,7 +415,7 @@ Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o
     if (i == j || (spheres[i].center - spheres[j].center).norm() > reach) continue;
     pairs.emplace_back(std::min(i, j), std::max(i, j));
   }
-  const camctl::OccupancyGrid grid = builder.occupancy();
+  const camctl::OccupancyGrid grid = builder.visibilityGrid();
   const camctl::VisibilityEstimator estimator(scene, &grid);
   std::vector<float> reference(pairs.size());
   camctl::parallelFor(
@@ -318,6 +440,8 @@ Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o
   row.sampled = pairs.size();
   if (row.sampled) row.meanError /= static_cast<double>(row.sampled);
   if (row.partialSampled) row.partialError /= static_cast<double>(row.partialSampled);
+
+  measureRayCasters(row, scene, roadmap, o, random);
 
   if (!o.out.empty()) camctl::RoadmapFile::write(o.out, roadmap);
   return row;
@@ -375,6 +499,15 @@ void printTable(const std::vector<Row>& rows, const Options& o) {
       [](const Row& r) { return fixed(100.0 * r.withoutBullet, 1) + "%"; });
   add("Pairs decided by early-out",
       [](const Row& r) { return fixed(100.0 * r.earlyOut, 1) + "%"; });
+  add("Same segments, M rays/s: grid / Bullet / Embree", [](const Row& r) {
+    return fixed(r.gridRate / 1e6, 2) + " / " + fixed(r.bulletRate / 1e6, 2) + " / " +
+           (r.embreeRate > 0 ? fixed(r.embreeRate / 1e6, 2) : std::string("n/a"));
+  });
+  add("… Embree / grid ratio; answers differing from grid", [](const Row& r) {
+    return (r.embreeRate > 0 ? fixed(r.embreeRate / r.gridRate, 2) + "x" : std::string("n/a")) +
+           "; Bullet " + std::to_string(r.bulletDiffers) + ", Embree " +
+           std::to_string(r.embreeDiffers) + " of " + std::to_string(r.peerRays);
+  });
   add("Mean abs(p - p_ref)", [](const Row& r) {
     return fixed(r.meanError, 4) + " (" + std::to_string(r.sampled) + " pairs)";
   });

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <thread>
 
 #include "PlanningScenes.h"
 #include "camctl/Error.h"
@@ -162,4 +164,30 @@ TEST(RoadmapBuilder, RejectsBadSettingsAndEmptyGeometry) {
   }
   const CollisionScene empty{camctl::TriangleSoup{}};
   EXPECT_THROW(RoadmapBuilder(empty, roomSettings()), camctl::Error);
+}
+
+TEST(RoadmapBuilder, ReportsProgressOnTheCallingThread) {
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  RoadmapSettings settings = roomSettings();
+  settings.cellSize = 0.8f;
+  settings.threads = 2;
+  RoadmapBuilder builder(scene, settings);
+  std::vector<std::pair<std::string, float>> reports;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool onCaller = true;
+  builder.setProgress([&](std::string_view stage, float fraction) {
+    reports.emplace_back(std::string(stage), fraction);
+    onCaller = onCaller && std::this_thread::get_id() == caller;
+  });
+  builder.build();
+  EXPECT_TRUE(onCaller);
+  ASSERT_GE(reports.size(), 2u);
+  EXPECT_EQ(reports.back(), std::make_pair(std::string("visibility"), 1.0f));
+  for (std::size_t k = 1; k < reports.size(); ++k) {
+    EXPECT_GE(reports[k].second, 0.0f);
+    EXPECT_LE(reports[k].second, 1.0f);
+    if (reports[k].first == reports[k - 1].first) {
+      EXPECT_GE(reports[k].second, reports[k - 1].second);
+    }
+  }
 }

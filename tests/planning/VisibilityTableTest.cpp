@@ -164,3 +164,27 @@ TEST(VisibilityTable, DeterministicSymmetricAndGridIndependent) {
   sparse.columns.front() = 0;  // column not above the diagonal
   EXPECT_THROW(VisibilityTable::fromData(sparse), camctl::Error);
 }
+
+TEST(VisibilityEstimator, SegmentsJoinTheFacingHemispheres) {
+  const Sphere a{{1, 2, 3}, 0.5f}, b{{4, -2, 3}, 1.5f};
+  const Vector3f axis = (b.center - a.center).normalized();
+  const auto segments = camctl::VisibilityEstimator::segments(a, b, 256, 17);
+  ASSERT_EQ(segments.size(), 256u);
+  Vector3f meanFrom = Vector3f::Zero();
+  for (const camctl::Ray& ray : segments) {
+    EXPECT_NEAR((ray.from - a.center).norm(), a.radius, 1e-5);
+    EXPECT_NEAR((ray.to - b.center).norm(), b.radius, 1e-5);
+    EXPECT_GE((ray.from - a.center).dot(axis), -1e-5f);
+    EXPECT_LE((ray.to - b.center).dot(axis), 1e-5f);
+    meanFrom += (ray.from - a.center) / a.radius;
+  }
+  // Area-uniform on the hemisphere: the mean point lies at half the radius on the axis.
+  meanFrom /= 256.0f;
+  EXPECT_NEAR(meanFrom.dot(axis), 0.5f, 0.03f);
+  EXPECT_LT((meanFrom - meanFrom.dot(axis) * axis).norm(), 0.03f);
+  // Another pair seed, other samples; the same seed, the same samples.
+  EXPECT_NE(camctl::VisibilityEstimator::segments(a, b, 1, 18)[0].from, segments[0].from);
+  EXPECT_EQ(camctl::VisibilityEstimator::segments(a, b, 1, 17)[0].from, segments[0].from);
+  EXPECT_EQ(camctl::VisibilityEstimator::pairSeed(5, 3, 9),
+            camctl::VisibilityEstimator::pairSeed(5, 9, 3));
+}

@@ -226,9 +226,7 @@ std::vector<Sphere> RoadmapBuilder::placeSpheres(RoadmapBuildInfo* info) const {
   return spheres;
 }
 
-VisibilityTable RoadmapBuilder::computeVisibility(std::span<const Sphere> spheres,
-                                                  RoadmapBuildInfo* info) const {
-  const auto start = Clock::now();
+OccupancyGrid RoadmapBuilder::visibilityGrid() const {
   const bool lists = _settings.rayCaster == VisibilityRayCaster::Grid;
   OccupancyGrid grid = OccupancyGrid::build(_scene.triangles(), _region, _settings.cellSize,
                                             _settings.threads, lists);
@@ -241,6 +239,13 @@ VisibilityTable RoadmapBuilder::computeVisibility(std::span<const Sphere> sphere
     grid = OccupancyGrid::build(_scene.triangles(), _region, _settings.cellSize / refine,
                                 _settings.threads, lists);
   }
+  return grid;
+}
+
+VisibilityTable RoadmapBuilder::computeVisibility(std::span<const Sphere> spheres,
+                                                  RoadmapBuildInfo* info) const {
+  const auto start = Clock::now();
+  const OccupancyGrid grid = visibilityGrid();
   VisibilityOptions options;
   options.rays = _settings.visibilityRays;
   options.earlyOutRays = _settings.earlyOutRays;

@@ -132,34 +132,70 @@ bool VisibilityEstimator::blocked(const Eigen::Vector3f& from, const Eigen::Vect
   return hit;
 }
 
+namespace {
+
+// The segments of one pair, in order: sample n of the shifted Kronecker sequence gives
+// (height, azimuth) on the hemisphere of a facing b and on the hemisphere of b facing a.
+class PairSegments {
+ public:
+  PairSegments(const Sphere& a, const Sphere& b, std::uint64_t pairSeed)
+      : _a(a), _b(b), _azimuthA(0.0, 0.0), _azimuthB(0.0, 0.0) {
+    _axis = b.center - a.center;
+    const float distance = _axis.norm();
+    _axis = distance > 0.0f ? Eigen::Vector3f(_axis / distance) : Eigen::Vector3f::UnitZ();
+    frame(_axis, _e1, _e2);
+    std::uint64_t state = pairSeed;
+    for (double& s : _shift) s = uniform01(state);
+    _azimuthA = Azimuth(_shift[1], kAlpha[1]);
+    _azimuthB = Azimuth(_shift[3], kAlpha[3]);
+  }
+
+  // The next segment (call in order n = 0, 1, ...).
+  Ray next() {
+    double height[2];
+    for (int k = 0; k < 2; ++k) {
+      const double x = _shift[2 * k] + _n * kAlpha[2 * k];
+      height[k] = x - std::floor(x);
+    }
+    Ray ray;
+    ray.from = hemispherePoint(_a, _axis, _e1, _e2, height[0], _azimuthA.cos(), _azimuthA.sin());
+    // The opposing hemisphere of b faces a: its axis is -axis (frame e1, -e2 keeps it
+    // right-handed).
+    ray.to = hemispherePoint(_b, -_axis, _e1, -_e2, height[1], _azimuthB.cos(), _azimuthB.sin());
+    ++_n;
+    _azimuthA.next();
+    _azimuthB.next();
+    return ray;
+  }
+
+ private:
+  const Sphere& _a;
+  const Sphere& _b;
+  Eigen::Vector3f _axis, _e1, _e2;
+  double _shift[4];
+  Azimuth _azimuthA, _azimuthB;
+  std::uint32_t _n = 0;
+};
+
+}  // namespace
+
+std::vector<Ray> VisibilityEstimator::segments(const Sphere& a, const Sphere& b, std::uint32_t rays,
+                                               std::uint64_t pairSeed) {
+  PairSegments sampler(a, b, pairSeed);
+  std::vector<Ray> out(rays);
+  for (Ray& ray : out) ray = sampler.next();
+  return out;
+}
+
 VisibilitySample VisibilityEstimator::estimate(const Sphere& a, const Sphere& b, std::uint32_t rays,
                                                std::uint32_t earlyOutRays,
                                                std::uint64_t pairSeed) const {
   VisibilitySample sample;
-  Eigen::Vector3f axis = b.center - a.center;
-  const float distance = axis.norm();
-  axis = distance > 0.0f ? Eigen::Vector3f(axis / distance) : Eigen::Vector3f::UnitZ();
-  Eigen::Vector3f e1, e2;
-  frame(axis, e1, e2);
-  std::uint64_t state = pairSeed;
-  double shift[4];
-  for (double& s : shift) s = uniform01(state);
-
-  Azimuth azimuthA(shift[1], kAlpha[1]), azimuthB(shift[3], kAlpha[3]);
-  for (std::uint32_t n = 0; n < rays; ++n, azimuthA.next(), azimuthB.next()) {
-    double height[2];
-    for (int k = 0; k < 2; ++k) {
-      const double x = shift[2 * k] + n * kAlpha[2 * k];
-      height[k] = x - std::floor(x);
-    }
-    const Eigen::Vector3f from =
-        hemispherePoint(a, axis, e1, e2, height[0], azimuthA.cos(), azimuthA.sin());
-    // The opposing hemisphere of b faces a: its axis is -axis (frame e1, -e2 keeps it
-    // right-handed).
-    const Eigen::Vector3f to =
-        hemispherePoint(b, -axis, e1, -e2, height[1], azimuthB.cos(), azimuthB.sin());
+  PairSegments sampler(a, b, pairSeed);
+  for (std::uint32_t n = 0; n < rays; ++n) {
+    const Ray ray = sampler.next();
     std::uint32_t queries = 0;
-    const bool hit = blocked(from, to, &queries);
+    const bool hit = blocked(ray.from, ray.to, &queries);
     ++sample.rays;
     if (!hit) ++sample.unblocked;
     if (queries == 0) ++sample.withoutBullet;

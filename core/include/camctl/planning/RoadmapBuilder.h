@@ -50,6 +50,9 @@ class RoadmapBuilder {
   const Aabb& region() const { return _region; }
   // The coarse occupancy grid of the region.
   OccupancyGrid occupancy() const;
+  // The grid the visibility rays walk: the coarse grid, with triangle lists for the Grid
+  // ray caster, refined (up to Δx/4) where the scene has many triangles per cell.
+  OccupancyGrid visibilityGrid() const;
   // The margin by which sphere radii stay below the clearance (rounding safety).
   float radiusMargin(float cellSize) const;
 

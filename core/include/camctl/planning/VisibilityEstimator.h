@@ -10,6 +10,7 @@
 // triangle); the occupied cells they cross are tested exactly against their triangle
 // lists if the grid has them, else each stretch of occupied cells is handed to Bullet.
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -38,6 +39,11 @@ class VisibilityEstimator {
   // stops there and reports them (a pair that is hidden or visible from all of them).
   VisibilitySample estimate(const Sphere& a, const Sphere& b, std::uint32_t rays,
                             std::uint32_t earlyOutRays, std::uint64_t pairSeed) const;
+
+  // The first `rays` segments estimate() tests for the pair (for comparisons with other
+  // ray casters on exactly the same segments).
+  static std::vector<Ray> segments(const Sphere& a, const Sphere& b, std::uint32_t rays,
+                                   std::uint64_t pairSeed);
 
   // True if the segment from→to touches the scene. Adds the number of Bullet ray casts it
   // needed to *bulletQueries (0: the grid alone decided). Thread-safe.
