@@ -23,27 +23,14 @@
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/CubeFile.h"
 
+#include "../support/ToolResult.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-  std::vector<std::string> errLines() const {
-    std::vector<std::string> lines;
-    std::istringstream in(err);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  }
-};
-
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using Result = camctl_test::ToolResult;
+using camctl_test::readText;
 
 void writeText(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;

@@ -27,6 +27,8 @@
 #include <utility>
 #include <vector>
 
+#include "../support/ToolResult.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -34,23 +36,8 @@ namespace {
 constexpr int kWidth = 64, kHeight = 48;
 const cv::Vec3b kBackground(102, 51, 51);  // osgviewer's (0.2, 0.2, 0.4) as BGR
 
-struct Result {
-  int status = -1;  // exit status, or 128 + signal
-  std::string out, err;
-  std::vector<std::string> errLines() const {
-    std::vector<std::string> lines;
-    std::istringstream in(err);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  }
-};
-
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using Result = camctl_test::ToolResult;
+using camctl_test::readText;
 
 using Environment = std::vector<std::pair<std::string, std::string>>;
 
