@@ -29,3 +29,26 @@ inline TriangleSoup corridor() {
 }
 
 }  // namespace camctl::test
+
+namespace camctl::test {
+
+// A closed 24 x 12 x 4 hall split lengthwise by a thin full-height wall at y ≈ 7 from
+// x = 6 to 18: from (2, 4) to (22, 4) the straight way runs south of the wall, a longer one
+// north of it. A focus at (12, 10) north of the wall sees the north side and not the
+// middle of the south side.
+inline TriangleSoup dividedHall() {
+  TriangleSoup soup;
+  addBox(soup, {0, 0, 0}, {24, 12, 4});
+  addBox(soup, {6, 6.8f, 0}, {18, 7.2f, 4});
+  return soup;
+}
+
+// Two closed 6 x 6 x 3 rooms 2 apart: nothing connects them.
+inline TriangleSoup twoSealedRooms() {
+  TriangleSoup soup;
+  addBox(soup, {0, 0, 0}, {6, 6, 3});
+  addBox(soup, {8, 0, 0}, {14, 6, 3});
+  return soup;
+}
+
+}  // namespace camctl::test

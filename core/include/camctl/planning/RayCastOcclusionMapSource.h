@@ -1,0 +1,25 @@
+#pragma once
+// Occlusion maps by ray casting (thesis ch. 3 §2.2): one segment per pixel from the focus
+// to where the pixel's ray enters the sphere, decided by the occupancy-grid walk of the
+// visibility precomputation (exact triangle tests in occupied cells) or by Bullet.
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/OcclusionMapSource.h"
+#include "camctl/planning/OccupancyGrid.h"
+#include "camctl/planning/VisibilityEstimator.h"
+
+namespace camctl {
+
+class RayCastOcclusionMapSource : public OcclusionMapSource {
+ public:
+  // `grid` (may be null: Bullet decides every ray) must be built from the scene's triangles
+  // (with triangle lists for the fast path); scene and grid must outlive the source.
+  RayCastOcclusionMapSource(const CollisionScene& scene, const OccupancyGrid* grid = nullptr)
+      : _estimator(scene, grid) {}
+
+  OcclusionMap render(const OcclusionMapView& view) override;
+
+ private:
+  VisibilityEstimator _estimator;
+};
+
+}  // namespace camctl

@@ -1,0 +1,57 @@
+#pragma once
+// Visibility transition planning (thesis ch. 3 §2.2–2.3, Fig. 3): the coarse A* path on
+// the roadmap (Planner), occlusion-map refinement in spheres of partial visibility
+// (PathRefiner), path shrinking with refinement re-run after each iteration
+// (PathShrinker), and Hermite smoothing (PathSmoother).
+//
+// Bad input: NaN or infinite coordinates throw camctl::Error. A start or end outside the
+// free roadmap (inside geometry, or where no sphere reaches) is snapped into the nearest
+// usable sphere, and the plan carries a warning. An unreachable end gives the best partial
+// path (to the reachable point closest to the end) with status Partial.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "camctl/planning/OcclusionMapSource.h"
+#include "camctl/planning/PathRefiner.h"
+#include "camctl/planning/Planner.h"
+#include "camctl/planning/TransitionPath.h"
+
+namespace camctl {
+
+struct TransitionRequest {
+  Eigen::Vector3f start = Eigen::Vector3f::Zero();
+  Eigen::Vector3f end = Eigen::Vector3f::Zero();
+  Eigen::Vector3f focus = Eigen::Vector3f::Zero();
+};
+
+struct TransitionPlan {
+  PlanStatus status = PlanStatus::Complete;
+  std::vector<std::string> warnings;  // snapped points
+  CoarsePath coarse;                  // the A* result: portal and sphere sequence
+  std::vector<PathPoint> points;      // after refinement and shrinking: the smoothing input
+  TransitionPath path;                // the camera trajectory
+  std::uint32_t focusSphere = PathPoint::kNone;
+  RefinementStatistics refinement;
+  double searchMs = 0.0;          // coarse A*
+  double postProcessingMs = 0.0;  // refinement + shrinking + smoothing
+};
+
+class TransitionPlanner {
+ public:
+  // `maps` may be null: no refinement. It must outlive the planner.
+  TransitionPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings settings,
+                    OcclusionMapSource* maps = nullptr);
+
+  TransitionPlan plan(const TransitionRequest& request) const;
+
+  const Planner& planner() const { return _planner; }
+  // Whether the camera may be at p (inside a usable free sphere).
+  bool inside(const Eigen::Vector3f& p) const;
+
+ private:
+  Planner _planner;
+  OcclusionMapSource* _maps;
+};
+
+}  // namespace camctl

@@ -1,0 +1,243 @@
+#include "camctl/planning/Planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+
+#include "camctl/Error.h"
+
+namespace camctl {
+
+namespace {
+
+constexpr std::uint32_t kNone = PathPoint::kNone;
+
+std::string format(const Eigen::Vector3f& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%g, %g, %g)", p.x(), p.y(), p.z());
+  return text;
+}
+
+void requireFinite(const Eigen::Vector3f& p, const char* what) {
+  if (!p.allFinite())
+    throw Error(std::string(what).append(" ").append(format(p)).append(" is not finite"));
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> CoarsePath::spheres() const {
+  std::vector<std::uint32_t> result;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) result.push_back(points[i].sphere);
+  return result;
+}
+
+Planner::Planner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings settings)
+    : _roadmap(std::move(roadmap)), _settings(settings) {
+  if (!_roadmap || _roadmap->sphereCount() == 0) throw Error("planner: the roadmap is empty");
+  _settings.validate();
+  const auto spheres = _roadmap->spheres();
+  _usable.assign(spheres.size(), true);
+  if (_settings.cameraRadius > 0.0f) {
+    // The camera's centre keeps cameraRadius from the geometry inside the shrunk spheres.
+    std::vector<Sphere> shrunk(spheres.begin(), spheres.end());
+    for (std::size_t i = 0; i < shrunk.size(); ++i) {
+      const float r = shrunk[i].radius - _settings.cameraRadius;
+      _usable[i] = r > 1e-4f * shrunk[i].radius;
+      shrunk[i].radius = _usable[i] ? r : 1e-4f * shrunk[i].radius;
+    }
+    _free = std::make_unique<Roadmap>(std::move(shrunk));
+  }
+  if (std::none_of(_usable.begin(), _usable.end(), [](bool u) { return u; }))
+    throw Error("planner: no roadmap sphere is larger than the camera radius");
+  _alpha = _settings.alpha;
+  if (_alpha < 0.0f) {
+    double diameters = 0.0;
+    for (const Sphere& s : freeRoadmap().spheres()) diameters += 2.0 * s.radius;
+    _alpha = static_cast<float>(diameters);
+  }
+}
+
+LocatedPoint Planner::locate(const Eigen::Vector3f& p, const char* what) const {
+  requireFinite(p, what);
+  LocatedPoint located{p, p, kNone, false};
+  const Roadmap& free = freeRoadmap();
+  float deepest = -std::numeric_limits<float>::infinity();
+  for (const std::uint32_t s : free.containingSpheres(p)) {
+    const Sphere& sphere = free.spheres()[s];
+    const float depth = sphere.radius - (p - sphere.center).norm();
+    if (_usable[s] && depth > deepest) deepest = depth, located.sphere = s;
+  }
+  if (located.sphere != kNone) return located;
+  // Outside the free roadmap: the nearest usable sphere, entered by the smoothing margin.
+  float nearest = std::numeric_limits<float>::infinity();
+  for (std::uint32_t s = 0; s < free.sphereCount(); ++s) {
+    if (!_usable[s]) continue;
+    const Sphere& sphere = free.spheres()[s];
+    const float gap = (p - sphere.center).norm() - sphere.radius;
+    if (gap < nearest) nearest = gap, located.sphere = s;
+  }
+  const Sphere& sphere = free.spheres()[located.sphere];
+  const Eigen::Vector3f offset = p - sphere.center;
+  const float inner = sphere.radius * (1.0f - _settings.margin);
+  located.position = offset.norm() > 0.0f
+                         ? Eigen::Vector3f(sphere.center + offset.normalized() * inner)
+                         : sphere.center;
+  located.snapped = true;
+  return located;
+}
+
+std::uint32_t Planner::focusSphere(const Eigen::Vector3f& focus) const {
+  requireFinite(focus, "focus");
+  if (const auto s = _roadmap->sphereAt(focus)) return *s;
+  std::uint32_t best = 0;
+  float nearest = std::numeric_limits<float>::infinity();
+  for (std::uint32_t s = 0; s < _roadmap->sphereCount(); ++s) {
+    const Sphere& sphere = _roadmap->spheres()[s];
+    const float gap = (focus - sphere.center).norm() - sphere.radius;
+    if (gap < nearest) nearest = gap, best = s;
+  }
+  return best;
+}
+
+std::vector<float> Planner::visibilityRow(std::uint32_t focusSphere) const {
+  if (_roadmap->visibility().sphereCount() == 0)
+    return std::vector<float>(_roadmap->sphereCount(), 0.0f);
+  return _roadmap->visibility().row(focusSphere);
+}
+
+CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
+                           std::uint32_t focusSphere) const {
+  const Roadmap& free = freeRoadmap();
+  const std::vector<float> u = visibilityRow(focusSphere);
+  const auto cost = [&](float length, std::uint32_t sphere) {
+    return static_cast<double>(length) * (1.0 + _alpha * (1.0 - u[sphere]));  // eq. 1
+  };
+  const std::uint32_t nodes = static_cast<std::uint32_t>(free.nodeCount());
+  const std::uint32_t startNode = nodes, endNode = nodes + 1;
+  const auto position = [&](std::uint32_t n) -> Eigen::Vector3f {
+    return n == startNode ? start.position : n == endNode ? end.position : free.portals()[n].center;
+  };
+  const auto usableConnections = [&](const Eigen::Vector3f& p) {
+    std::vector<PointConnection> links = free.connect(p);
+    std::erase_if(links, [&](const PointConnection& c) { return !_usable[c.sphere]; });
+    return links;
+  };
+  const std::vector<PointConnection> fromStart = usableConnections(start.position);
+  // The last edge of every path: portal node → end, through a sphere containing the end.
+  std::vector<std::pair<std::uint32_t, PointConnection>> toEnd;
+  std::vector<std::int32_t> toEndOf(nodes, -1);
+  for (const PointConnection& c : usableConnections(end.position))
+    if (toEndOf[c.node] < 0 || c.length < toEnd[toEndOf[c.node]].second.length) {
+      if (toEndOf[c.node] < 0) {
+        toEndOf[c.node] = static_cast<std::int32_t>(toEnd.size());
+        toEnd.push_back({c.node, c});
+      } else {
+        toEnd[toEndOf[c.node]].second = c;
+      }
+    }
+
+  std::vector<double> g(nodes + 2, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> parent(nodes + 2, kNone), parentSphere(nodes + 2, kNone);
+  std::vector<bool> closed(nodes + 2, false);
+  using Entry = std::pair<double, std::uint32_t>;  // f = g + h, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const auto h = [&](std::uint32_t n) {
+    return static_cast<double>((end.position - position(n)).norm());
+  };
+  const auto relax = [&](std::uint32_t from, std::uint32_t to, std::uint32_t sphere, float length) {
+    const double candidate = g[from] + cost(length, sphere);
+    if (candidate < g[to]) {
+      g[to] = candidate;
+      parent[to] = from;
+      parentSphere[to] = sphere;
+      open.push({candidate + h(to), to});
+    }
+  };
+
+  g[startNode] = 0.0;
+  open.push({h(startNode), startNode});
+  CoarsePath result;
+  std::uint32_t best = startNode;
+  double bestH = h(startNode);
+  // Start and end in one common sphere: the direct segment.
+  for (const std::uint32_t s : free.containingSpheres(start.position))
+    if (_usable[s] && free.spheres()[s].contains(end.position))
+      relax(startNode, endNode, s, (end.position - start.position).norm());
+  while (!open.empty()) {
+    const auto [f, node] = open.top();
+    open.pop();
+    if (closed[node]) continue;
+    closed[node] = true;
+    ++result.expandedNodes;
+    if (node == endNode) break;
+    if (const double hn = h(node); hn < bestH) bestH = hn, best = node;
+    if (node == startNode) {
+      for (const PointConnection& c : fromStart) relax(startNode, c.node, c.sphere, c.length);
+      continue;
+    }
+    free.forEachEdge(node, [&](const RoadmapEdge& e) {
+      if (_usable[e.sphere] && !closed[e.to]) relax(node, e.to, e.sphere, e.length);
+    });
+    if (toEndOf[node] >= 0) {
+      const PointConnection& c = toEnd[toEndOf[node]].second;
+      relax(node, endNode, c.sphere, c.length);
+    }
+  }
+
+  const std::uint32_t last = closed[endNode] ? endNode : best;
+  result.status = last == endNode ? PlanStatus::Complete : PlanStatus::Partial;
+  result.cost = g[last];
+  std::vector<std::uint32_t> chain;
+  for (std::uint32_t n = last; n != kNone; n = parent[n]) chain.push_back(n);
+  std::reverse(chain.begin(), chain.end());
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    const std::uint32_t n = chain[i];
+    PathPoint point;
+    point.position = position(n);
+    point.kind = n == startNode ? PathPoint::Kind::Start
+                 : n == endNode ? PathPoint::Kind::End
+                                : PathPoint::Kind::Portal;
+    point.portal = point.kind == PathPoint::Kind::Portal ? n : kNone;
+    point.sphere = i + 1 < chain.size() ? parentSphere[chain[i + 1]] : kNone;
+    result.points.push_back(point);
+  }
+  if (result.status == PlanStatus::Partial) {
+    // Continue from the closest reachable node into its sphere nearest the end.
+    std::uint32_t sphere = start.sphere;
+    if (last != startNode) {
+      const Portal& portal = free.portals()[last];
+      const auto gap = [&](std::uint32_t s) {
+        return (end.position - free.spheres()[s].center).norm() - free.spheres()[s].radius;
+      };
+      sphere = _usable[portal.spheres[1]] && (!_usable[portal.spheres[0]] ||
+                                              gap(portal.spheres[1]) < gap(portal.spheres[0]))
+                   ? portal.spheres[1]
+                   : portal.spheres[0];
+    }
+    const Sphere& s = free.spheres()[sphere];
+    Eigen::Vector3f target = end.position - s.center;
+    const float inner = s.radius * (1.0f - _settings.margin);
+    if (target.norm() > inner) target = target.normalized() * inner;
+    result.points.back().sphere = sphere;
+    PathPoint closest;
+    closest.position = s.center + target;
+    closest.kind = PathPoint::Kind::End;
+    result.points.push_back(closest);
+  }
+  // Visibility of the points: the sphere probabilities around them (refinement replaces it
+  // with the occlusion maps' answer where it matters).
+  for (std::size_t i = 0; i < result.points.size(); ++i) {
+    PathPoint& p = result.points[i];
+    const std::uint32_t before = i > 0 ? result.points[i - 1].sphere : kNone;
+    const std::uint32_t after = p.sphere;
+    if (before != kNone && after != kNone)
+      p.visibility = 0.5f * (u[before] + u[after]);
+    else
+      p.visibility = u[before != kNone ? before : after != kNone ? after : start.sphere];
+  }
+  return result;
+}
+
+}  // namespace camctl
