@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/BenchScenes.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/ParallelFor.h"
@@ -160,41 +161,6 @@ camctl::TriangleSoup analyticTown() {
   return soup;
 }
 
-std::vector<std::string> expandScenes(const std::vector<std::string>& args) {
-  std::vector<std::string> scenes;
-  for (const std::string& a : args) {
-    if (fs::is_directory(a)) {
-      std::vector<std::string> found;
-      for (const auto& e : fs::directory_iterator(a))
-        if (e.path().extension() == ".osgt" || e.path().extension() == ".osgb")
-          found.push_back(e.path().string());
-      std::sort(found.begin(), found.end());
-      if (found.empty()) throw camctl::Error("no .osgt/.osgb scenes in folder '" + a + "'");
-      scenes.insert(scenes.end(), found.begin(), found.end());
-    } else {
-      scenes.push_back(a);
-    }
-  }
-  return scenes;
-}
-
-camctl::TriangleSoup loadScene(const std::string& path, float scale) {
-  if (!fs::exists(path)) throw camctl::Error("scene '" + path + "' does not exist");
-  const osg::ref_ptr<osg::Node> node = osgDB::readNodeFile(path);
-  if (!node) throw camctl::Error("osgDB cannot read scene '" + path + "'");
-  camctl::TriangleSoup soup = osgCamCtl::SceneCollision::triangles(*node);
-  if (scale != 1.0f) {
-    camctl::TriangleSoup scaled;
-    for (std::size_t i = 0; i < soup.triangleCount(); ++i) {
-      const auto t = soup.triangle(i);
-      scaled.addTriangle(scale * t[0], scale * t[1], scale * t[2]);
-    }
-    soup = std::move(scaled);
-  }
-  if (soup.empty()) throw camctl::Error("scene '" + path + "' has no triangles");
-  return soup;
-}
-
 camctl::RoadmapSettings settingsFor(const Options& o, float dx) {
   camctl::RoadmapSettings s;
   s.cellSize = dx;
@@ -208,22 +174,8 @@ camctl::RoadmapSettings settingsFor(const Options& o, float dx) {
   return s;
 }
 
-// Δx for about `target` spheres: N grows like Δx^-3, so a few secant steps in log space.
 float cellSizeFor(const camctl::CollisionScene& scene, const Options& o, std::size_t target) {
-  const camctl::Aabb box = scene.bounds();
-  const double volume = std::max(1e-9, static_cast<double>(box.size().prod()));
-  float dx = static_cast<float>(std::cbrt(volume / (20.0 * static_cast<double>(target))));
-  float best = dx;
-  double bestError = 1e30;
-  for (int step = 0; step < 6; ++step) {
-    const std::size_t n = camctl::RoadmapBuilder(scene, settingsFor(o, dx)).placeSpheres().size();
-    const double error =
-        std::abs(std::log(static_cast<double>(std::max<std::size_t>(n, 1)) / target));
-    if (error < bestError) bestError = error, best = dx;
-    if (error < 0.03) break;
-    dx *= static_cast<float>(std::cbrt(static_cast<double>(std::max<std::size_t>(n, 1)) / target));
-  }
-  return best;
+  return camctl::bench::cellSizeForSpheres(scene, settingsFor(o, 1.0f), target);
 }
 
 #if CAMCTL_HAVE_EMBREE
@@ -537,13 +489,14 @@ int main(int argc, char** argv) {
     osg::setNotifyLevel(osg::WARN);
     const Options o = parse(argc, argv);
     std::vector<Row> rows;
-    const std::vector<std::string> scenes = expandScenes(o.scenes);
+    const std::vector<std::string> scenes = camctl::bench::expandScenes(o.scenes);
     if (scenes.empty()) {
       rows.push_back(measure("analytic town", analyticTown(), o));
     } else {
       for (const std::string& path : scenes) {
         std::cerr << "bench_roadmap: " << path << " ...\n";
-        rows.push_back(measure(fs::path(path).stem().string(), loadScene(path, o.scale), o));
+        rows.push_back(measure(fs::path(path).stem().string(),
+                               camctl::bench::loadSceneTriangles(path, o.scale), o));
       }
     }
     printTable(rows, o);

@@ -1,0 +1,329 @@
+// bench_transitions — thesis ch. 3 Table 1, run-time rows ("Avg. Path Length [# nodes]",
+// "Avg. Search [ms]", "Avg. Post-processing [ms]"), and the quality of the transitions,
+// over random start/end/focus triples per scene, for four cameras in one run:
+//   planner   — this kit: A* with eq. 1, occlusion-map refinement (CPU ray casting),
+//               shrinking and Hermite smoothing (§2.2–2.3);
+//   shortest  — the same pipeline with α = 0 (plain shortest path, no refinement);
+//   straight  — straight-line interpolation from start to end;
+//   jump      — a ray-cast "jump" camera: on the straight line, but whenever the focus is
+//               occluded it jumps in front of the occluder on the line of sight (§4.2).
+// Per camera: the share of the transition (by arc length, i.e. time at constant speed) with
+// the focus visible (exact Bullet ray camera → focus), the share of transitions that
+// collide (a sample closer to the geometry than the camera radius, or a step through it),
+// path length, maximum curvature (discrete, on 1/200 samples of the path), and the largest
+// jump between consecutive samples relative to the sample spacing.
+//
+//   bench_transitions SCENE... [--spheres N | --dx X] [--triples N] [--seed S]
+//                     [--cache DIR] [--map-size N] [--threads T]
+#include <osg/Notify>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../common/BenchScenes.h"
+#include "CommandLine.h"
+#include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "camctl/planning/RoadmapFile.h"
+#include "camctl/planning/TransitionPlanner.h"
+
+namespace fs = std::filesystem;
+using Eigen::Vector3f;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::size_t spheres = 3000;
+  float dx = 0.0f;
+  int triples = 100;
+  std::uint64_t seed = 7;
+  std::string cache;
+  int mapSize = 32;
+  unsigned threads = 0;
+};
+
+Options parse(int argc, char** argv) {
+  using namespace camctl::cli;
+  Options o;
+  CommandLine line(argc, argv);
+  while (line.next()) {
+    if (line.positional())
+      o.scenes.emplace_back(line.argument());
+    else if (line.is("--spheres"))
+      o.spheres = static_cast<std::size_t>(parseInteger("--spheres", line.value(), 10, 100000));
+    else if (line.is("--dx"))
+      o.dx = static_cast<float>(parseNumber("--dx", line.value(), 1e-4, 1e6));
+    else if (line.is("--triples"))
+      o.triples = static_cast<int>(parseInteger("--triples", line.value(), 1, 100000));
+    else if (line.is("--seed"))
+      o.seed = static_cast<std::uint64_t>(parseInteger("--seed", line.value(), 0, 1LL << 62));
+    else if (line.is("--cache"))
+      o.cache = line.text();
+    else if (line.is("--map-size"))
+      o.mapSize = static_cast<int>(parseInteger("--map-size", line.value(), 4, 1024));
+    else if (line.is("--threads"))
+      o.threads = static_cast<unsigned>(parseInteger("--threads", line.value(), 0, 1024));
+    else
+      line.unknown();
+  }
+  if (o.scenes.empty()) throw camctl::Error("no scene given (bench_transitions SCENE...)");
+  return o;
+}
+
+// One camera's trajectory, sampled evenly by arc length (or, for the jump camera, by the
+// parameter of its straight line).
+using Samples = std::vector<Vector3f>;
+
+struct Quality {
+  double visible = 0, length = 0, curvature = 0, jump = 0;
+  bool collided = false;
+};
+
+Quality measure(const camctl::CollisionScene& scene, const Samples& s, const Vector3f& focus,
+                float cameraRadius, float spacing) {
+  Quality q;
+  int visible = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    visible += !scene.anyHit(s[i], focus);
+    if (scene.distance(s[i], cameraRadius) < cameraRadius * 0.999f) q.collided = true;
+    if (i == 0) continue;
+    const float step = (s[i] - s[i - 1]).norm();
+    q.length += step;
+    q.jump = std::max<double>(q.jump, step / spacing);
+    if (step > 0 && scene.anyHit(s[i - 1], s[i])) q.collided = true;
+    if (i + 1 < s.size()) {
+      const Vector3f a = s[i] - s[i - 1], b = s[i + 1] - s[i];
+      if (a.norm() > 1e-6f && b.norm() > 1e-6f) {
+        const double angle =
+            std::acos(std::clamp<double>(a.normalized().dot(b.normalized()), -1, 1));
+        q.curvature = std::max(q.curvature, angle / (0.5 * (a.norm() + b.norm())));
+      }
+    }
+  }
+  q.visible = s.empty() ? 0.0 : static_cast<double>(visible) / s.size();
+  return q;
+}
+
+Samples samplePath(const camctl::TransitionPath& path, int count) {
+  Samples s;
+  for (int i = 0; i <= count; ++i) s.push_back(path.position(path.length() * i / count));
+  return s;
+}
+
+Samples straight(const Vector3f& a, const Vector3f& b, int count) {
+  Samples s;
+  for (int i = 0; i <= count; ++i) s.push_back(a + (b - a) * (static_cast<float>(i) / count));
+  return s;
+}
+
+// On the straight line, but pulled in front of the first occluder seen from the focus.
+Samples jumpCamera(const camctl::CollisionScene& scene, const Vector3f& a, const Vector3f& b,
+                   const Vector3f& focus, float cameraRadius, int count) {
+  Samples s = straight(a, b, count);
+  for (Vector3f& p : s) {
+    const camctl::RayHit hit = scene.closestHit(focus, p);
+    if (!hit.hit) continue;
+    const Vector3f toCamera = p - focus;
+    const float distance = toCamera.norm() * hit.fraction - cameraRadius;
+    p = focus + toCamera.normalized() * std::max(0.0f, distance);
+  }
+  return s;
+}
+
+struct Totals {
+  double visible = 0, collided = 0, length = 0, curvature = 0, jump = 0;
+  void add(const Quality& q) {
+    visible += q.visible, collided += q.collided, length += q.length;
+    curvature = std::max(curvature, q.curvature), jump = std::max(jump, q.jump);
+  }
+};
+
+struct Row {
+  std::string scene;
+  std::size_t polygons = 0, spheres = 0, nodes = 0;
+  int triples = 0, partial = 0, snapped = 0;
+  double pathNodes = 0, searchMs = 0, postMs = 0, maps = 0;
+  std::vector<double> searchTimes, postTimes;
+  std::map<std::string, Totals> cameras;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::shared_ptr<const camctl::Roadmap> roadmapFor(const std::string& path,
+                                                  const camctl::CollisionScene& scene,
+                                                  const Options& o) {
+  camctl::RoadmapSettings settings;
+  settings.threads = o.threads;
+  fs::path cached;
+  if (!o.cache.empty()) {
+    fs::create_directories(o.cache);
+    cached =
+        fs::path(o.cache) / (fs::path(path).stem().string() + "-" +
+                             (o.dx > 0 ? "dx" + std::to_string(o.dx) : std::to_string(o.spheres)) +
+                             camctl::RoadmapFile::kExtension);
+    if (fs::exists(cached)) {
+      try {
+        return std::make_shared<camctl::Roadmap>(
+            camctl::RoadmapFile::read(cached, scene.triangles()));
+      } catch (const camctl::Error& e) {
+        std::cerr << "bench_transitions: rebuilding (" << e.what() << ")\n";
+      }
+    }
+  }
+  settings.cellSize =
+      o.dx > 0 ? o.dx : camctl::bench::cellSizeForSpheres(scene, settings, o.spheres);
+  auto roadmap = std::make_shared<camctl::Roadmap>(camctl::RoadmapBuilder(scene, settings).build());
+  if (!cached.empty()) camctl::RoadmapFile::write(cached, *roadmap);
+  return roadmap;
+}
+
+Row run(const std::string& path, const Options& o) {
+  const camctl::CollisionScene scene(camctl::bench::loadSceneTriangles(path));
+  const auto roadmap = roadmapFor(path, scene, o);
+  camctl::RoadmapSettings gridSettings = roadmap->info().settings;
+  const camctl::OccupancyGrid grid = camctl::RoadmapBuilder(scene, gridSettings).visibilityGrid();
+  camctl::RayCastOcclusionMapSource maps(scene, &grid);
+
+  const float cell = roadmap->info().settings.cellSize;
+  camctl::PlannerSettings settings;
+  settings.cameraRadius = 0.1f * cell;
+  settings.occlusionMapSize = o.mapSize;
+  const camctl::TransitionPlanner planner(roadmap, settings, &maps);
+  camctl::PlannerSettings plain = settings;
+  plain.alpha = 0.0f;
+  plain.refine = false;
+  const camctl::TransitionPlanner shortest(roadmap, plain, nullptr);
+
+  Row row;
+  row.scene = fs::path(path).stem().string();
+  row.polygons = scene.triangles().triangleCount();
+  row.spheres = roadmap->sphereCount();
+  row.nodes = roadmap->nodeCount();
+
+  // Random free points: inside usable free spheres, uniformly over the spheres.
+  std::mt19937_64 random(o.seed);
+  const auto& free = planner.planner().freeRoadmap();
+  std::uniform_int_distribution<std::uint32_t> pick(
+      0, static_cast<std::uint32_t>(free.sphereCount() - 1));
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  auto randomPoint = [&] {
+    while (true) {
+      const std::uint32_t s = pick(random);
+      if (!planner.planner().usable(s)) continue;
+      Vector3f d(unit(random), unit(random), unit(random));
+      if (d.squaredNorm() > 1.0f) continue;
+      return Vector3f(free.spheres()[s].center + 0.5f * free.spheres()[s].radius * d);
+    }
+  };
+  const int count = 200;
+  for (int t = 0; t < o.triples; ++t) {
+    const Vector3f start = randomPoint(), end = randomPoint(), focus = randomPoint();
+    const camctl::TransitionPlan plan = planner.plan({start, end, focus});
+    const camctl::TransitionPlan base = shortest.plan({start, end, focus});
+    ++row.triples;
+    row.partial += plan.status == camctl::PlanStatus::Partial;
+    row.snapped += !plan.warnings.empty();
+    row.pathNodes += static_cast<double>(plan.coarse.points.size());
+    row.searchTimes.push_back(plan.searchMs);
+    row.postTimes.push_back(plan.postProcessingMs);
+    row.searchMs += plan.searchMs;
+    row.postMs += plan.postProcessingMs;
+    row.maps += static_cast<double>(plan.refinement.occlusionMaps);
+    const float length = std::max(plan.path.length(), (end - start).norm());
+    const float spacing = std::max(length / count, 1e-4f);
+    const float radius = settings.cameraRadius;
+    row.cameras["planner"].add(
+        measure(scene, samplePath(plan.path, count), focus, radius, plan.path.length() / count));
+    row.cameras["shortest"].add(
+        measure(scene, samplePath(base.path, count), focus, radius, base.path.length() / count));
+    row.cameras["straight"].add(
+        measure(scene, straight(start, end, count), focus, radius, (end - start).norm() / count));
+    row.cameras["jump"].add(measure(scene, jumpCamera(scene, start, end, focus, radius, count),
+                                    focus, radius, (end - start).norm() / count));
+    (void)spacing;
+  }
+  return row;
+}
+
+std::string fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+void print(const std::vector<Row>& rows) {
+  auto header = [&](const char* first) {
+    std::cout << "| " << first;
+    for (const Row& r : rows) std::cout << " | " << r.scene;
+    std::cout << " |\n|---";
+    for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "|---";
+    std::cout << "|\n";
+  };
+  auto line = [&](const std::string& name, auto value) {
+    std::cout << "| " << name;
+    for (const Row& r : rows) std::cout << " | " << value(r);
+    std::cout << " |\n";
+  };
+  std::cout << "### Run-time planning, ch. 3 Table 1 rows (single thread)\n\n";
+  header("Environment");
+  line("Polygons", [](const Row& r) { return std::to_string(r.polygons); });
+  line("Spheres", [](const Row& r) { return std::to_string(r.spheres); });
+  line("Roadmap nodes", [](const Row& r) { return std::to_string(r.nodes); });
+  line("Transitions (partial, snapped)", [](const Row& r) {
+    return std::to_string(r.triples) + " (" + std::to_string(r.partial) + ", " +
+           std::to_string(r.snapped) + ")";
+  });
+  line("Avg. Path Length [# nodes]",
+       [](const Row& r) { return fixed(r.pathNodes / r.triples, 1); });
+  line("Avg. Search [ms]", [](const Row& r) { return fixed(r.searchMs / r.triples, 2); });
+  line("Median Search [ms]", [](const Row& r) { return fixed(median(r.searchTimes), 2); });
+  line("Avg. Post-processing [ms]", [](const Row& r) { return fixed(r.postMs / r.triples, 2); });
+  line("Median Post-processing [ms]", [](const Row& r) { return fixed(median(r.postTimes), 2); });
+  line("Avg. occlusion maps", [](const Row& r) { return fixed(r.maps / r.triples, 1); });
+  std::cout << "\nThesis (GTX 580 era PC): search 1.8–27.7 ms, post-processing 0.41–6.61 ms "
+               "(Town: 14.48 / 0.63 ms for 14.7 nodes).\n\n";
+
+  std::cout << "### Transition quality per camera (mean over transitions; curvature and jump: "
+               "max)\n\n";
+  header("Camera · metric");
+  for (const char* camera : {"planner", "shortest", "straight", "jump"}) {
+    const std::string c = camera;
+    line(c + " · focus visible [%]",
+         [&](const Row& r) { return fixed(100.0 * r.cameras.at(c).visible / r.triples, 1); });
+    line(c + " · colliding [%]",
+         [&](const Row& r) { return fixed(100.0 * r.cameras.at(c).collided / r.triples, 1); });
+    line(c + " · length",
+         [&](const Row& r) { return fixed(r.cameras.at(c).length / r.triples, 2); });
+    line(c + " · max curvature [1/unit]",
+         [&](const Row& r) { return fixed(r.cameras.at(c).curvature, 2); });
+    line(c + " · max jump [× step]", [&](const Row& r) { return fixed(r.cameras.at(c).jump, 1); });
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return camctl::cli::runTool("bench_transitions", [&] {
+    osg::setNotifyLevel(osg::WARN);
+    const Options o = parse(argc, argv);
+    std::vector<Row> rows;
+    for (const std::string& path : camctl::bench::expandScenes(o.scenes)) {
+      std::cerr << "bench_transitions: " << path << " ...\n";
+      rows.push_back(run(path, o));
+    }
+    print(rows);
+    return 0;
+  });
+}
