@@ -11,6 +11,7 @@
 #include <random>
 
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/PlanningPenalty.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/TransitionPlanner.h"
@@ -114,6 +115,33 @@ TEST(TownTransitions, VisibilityFirstFliesOverTheRoofsShortestWalksTheStreets) {
   expectGuarantees(shortest, *w.scene, streets, settings.cameraRadius);
   EXPECT_LT(maxHeight(streets.path), 6.0f) << "through streets and alleys";
   EXPECT_LT(streets.path.length(), over.path.length());
+}
+
+TEST(TownTransitions, HeightBandKeepsTheVisibleRouteInTheStreets) {
+  // Fig. 15 bottom / eq. 8: with a height constraint the camera follows the streets and
+  // alleys to the well instead of the roofs, still preferring visibility there.
+  World& w = town();
+  const Vector3f start(-31.5f, -31.5f, 2.0f), end(-5.0f, -5.0f, 2.5f), well(0, 0, 1.0f);
+  PlannerSettings settings;
+  settings.cameraRadius = 0.2f;
+  settings.penalties.push_back(PlanningPenalty::heightBand(0.0f, 4.0f, 2.0f));
+  const TransitionPlanner low(w.roadmap, settings, w.maps.get());
+  const TransitionPlan plan = low.plan({start, end, well});
+  ASSERT_EQ(plan.status, PlanStatus::Complete);
+  expectGuarantees(low, *w.scene, plan, settings.cameraRadius);
+  EXPECT_LT(maxHeight(plan.path), 7.0f);
+
+  settings.penalties.clear();
+  settings.alpha = 0.0f;
+  const TransitionPlanner shortest(w.roadmap, settings, nullptr);
+  const TransitionPlan streets = shortest.plan({start, end, well});
+  const auto visibleShare = [&](const TransitionPath& path) {
+    const auto samples = path.samples(0.25f);
+    int visible = 0;
+    for (const PathSample& s : samples) visible += !w.scene->anyHit(s.position, well);
+    return static_cast<double>(visible) / samples.size();
+  };
+  EXPECT_GE(visibleShare(plan.path), visibleShare(streets.path));
 }
 
 TEST(TownTransitions, RandomTransitionsKeepTheGuarantees) {

@@ -111,13 +111,22 @@ CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
                            std::uint32_t focusSphere) const {
   const Roadmap& free = freeRoadmap();
   const std::vector<float> u = visibilityRow(focusSphere);
-  const auto cost = [&](float length, std::uint32_t sphere) {
-    return static_cast<double>(length) * (1.0 + _alpha * (1.0 - u[sphere]));  // eq. 1
-  };
   const std::uint32_t nodes = static_cast<std::uint32_t>(free.nodeCount());
   const std::uint32_t startNode = nodes, endNode = nodes + 1;
   const auto position = [&](std::uint32_t n) -> Eigen::Vector3f {
     return n == startNode ? start.position : n == endNode ? end.position : free.portals()[n].center;
+  };
+  // Eq. 8's hierarchical terms: α^p per penalty.
+  std::vector<double> weights;
+  for (const PlanningPenalty& penalty : _settings.penalties)
+    weights.push_back(std::pow(static_cast<double>(_alpha), penalty.priority));
+  const auto cost = [&](std::uint32_t from, std::uint32_t to, float length, std::uint32_t sphere) {
+    double c = static_cast<double>(length) * (1.0 + _alpha * (1.0 - u[sphere]));  // eq. 1
+    for (std::size_t k = 0; k < weights.size(); ++k)
+      if (weights[k] > 0.0)
+        c +=
+            weights[k] * length * _settings.penalties[k].cost(position(from), position(to), sphere);
+    return c;
   };
   const auto usableConnections = [&](const Eigen::Vector3f& p) {
     std::vector<PointConnection> links = free.connect(p);
@@ -147,7 +156,7 @@ CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
     return static_cast<double>((end.position - position(n)).norm());
   };
   const auto relax = [&](std::uint32_t from, std::uint32_t to, std::uint32_t sphere, float length) {
-    const double candidate = g[from] + cost(length, sphere);
+    const double candidate = g[from] + cost(from, to, length, sphere);
     if (candidate < g[to]) {
       g[to] = candidate;
       parent[to] = from;

@@ -19,6 +19,9 @@ void PlannerSettings::validate() const {
   check(std::isfinite(mergeDistance) && mergeDistance >= 0.0f && mergeDistance < 1.0f,
         "merge distance must be in [0, 1)");
   check(std::isfinite(sampleSpacing) && sampleSpacing > 0.0f, "sample spacing must be > 0");
+  for (const PlanningPenalty& p : penalties)
+    check(p.cost && p.priority >= 1 && p.priority <= 8,
+          "a penalty needs a cost function and a priority 1..8");
 }
 
 }  // namespace camctl

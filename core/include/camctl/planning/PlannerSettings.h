@@ -2,6 +2,9 @@
 // The run-time parameters of visibility transition planning (thesis ch. 3 §2.2–2.3): a
 // value type with defaults, like RoadmapSettings.
 #include <cstdint>
+#include <vector>
+
+#include "camctl/planning/PlanningPenalty.h"
 
 namespace camctl {
 
@@ -28,6 +31,9 @@ struct PlannerSettings {
   float mergeDistance = 0.05f;
   // Spacing of the smoothed path's samples, as a fraction of the mean sphere radius.
   float sampleSpacing = 0.25f;
+
+  // Hierarchical criteria (§3.3, eq. 8), e.g. PlanningPenalty::heightBand.
+  std::vector<PlanningPenalty> penalties;
 
   // Throws camctl::Error naming the first bad parameter.
   void validate() const;
