@@ -138,6 +138,29 @@ Samples jumpCamera(const camctl::CollisionScene& scene, const Vector3f& a, const
   return s;
 }
 
+// The usable free spheres connected (through portals between usable spheres) to the most
+// others.
+std::vector<std::uint32_t> largestComponent(const camctl::Planner& planner) {
+  const camctl::Roadmap& free = planner.freeRoadmap();
+  std::vector<int> component(free.sphereCount(), -1);
+  std::vector<std::uint32_t> best;
+  for (std::uint32_t seed = 0; seed < free.sphereCount(); ++seed) {
+    if (component[seed] >= 0 || !planner.usable(seed)) continue;
+    std::vector<std::uint32_t> members{seed};
+    component[seed] = static_cast<int>(seed);
+    for (std::size_t k = 0; k < members.size(); ++k)
+      for (const std::uint32_t node : free.portalsOf(members[k])) {
+        const camctl::Portal& p = free.portals()[node];
+        const std::uint32_t next = p.spheres[0] == members[k] ? p.spheres[1] : p.spheres[0];
+        if (component[next] >= 0 || !planner.usable(next)) continue;
+        component[next] = static_cast<int>(seed);
+        members.push_back(next);
+      }
+    if (members.size() > best.size()) best = std::move(members);
+  }
+  return best;
+}
+
 struct Totals {
   double visible = 0, collided = 0, length = 0, curvature = 0, jump = 0;
   void add(const Quality& q) {
@@ -148,7 +171,7 @@ struct Totals {
 
 struct Row {
   std::string scene;
-  std::size_t polygons = 0, spheres = 0, nodes = 0;
+  std::size_t polygons = 0, spheres = 0, nodes = 0, reachable = 0;
   int triples = 0, partial = 0, snapped = 0;
   double pathNodes = 0, searchMs = 0, postMs = 0, maps = 0;
   std::vector<double> searchTimes, postTimes;
@@ -220,14 +243,14 @@ Row run(const std::string& path, const Options& o) {
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   auto randomPoint = [&] {
     while (true) {
-      const std::uint32_t s = pick(random);
-      if (!planner.planner().usable(s)) continue;
+      const std::uint32_t s = reachable[pick(random)];
       Vector3f d(unit(random), unit(random), unit(random));
       if (d.squaredNorm() > 1.0f) continue;
       return Vector3f(free.spheres()[s].center + 0.5f * free.spheres()[s].radius * d);
     }
   };
   const int count = 200;
+  row.reachable = reachable.size();
   for (int t = 0; t < o.triples; ++t) {
     const Vector3f start = randomPoint(), end = randomPoint(), focus = randomPoint();
     const camctl::TransitionPlan plan = planner.plan({start, end, focus});
@@ -241,8 +264,6 @@ Row run(const std::string& path, const Options& o) {
     row.searchMs += plan.searchMs;
     row.postMs += plan.postProcessingMs;
     row.maps += static_cast<double>(plan.refinement.occlusionMaps);
-    const float length = std::max(plan.path.length(), (end - start).norm());
-    const float spacing = std::max(length / count, 1e-4f);
     const float radius = settings.cameraRadius;
     row.cameras["planner"].add(
         measure(scene, samplePath(plan.path, count), focus, radius, plan.path.length() / count));
@@ -252,7 +273,6 @@ Row run(const std::string& path, const Options& o) {
         measure(scene, straight(start, end, count), focus, radius, (end - start).norm() / count));
     row.cameras["jump"].add(measure(scene, jumpCamera(scene, start, end, focus, radius, count),
                                     focus, radius, (end - start).norm() / count));
-    (void)spacing;
   }
   return row;
 }
@@ -280,6 +300,8 @@ void print(const std::vector<Row>& rows) {
   header("Environment");
   line("Polygons", [](const Row& r) { return std::to_string(r.polygons); });
   line("Spheres", [](const Row& r) { return std::to_string(r.spheres); });
+  line("Spheres in the largest free part",
+       [](const Row& r) { return std::to_string(r.reachable); });
   line("Roadmap nodes", [](const Row& r) { return std::to_string(r.nodes); });
   line("Transitions (partial, snapped)", [](const Row& r) {
     return std::to_string(r.triples) + " (" + std::to_string(r.partial) + ", " +

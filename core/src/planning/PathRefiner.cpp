@@ -93,13 +93,14 @@ Pixel clampedPixel(const Eigen::Vector2f& p, int n) {
 
 PathRefiner::PathRefiner(const Roadmap& spheres, std::span<const float> visibility,
                          OcclusionMapSource& source, const Eigen::Vector3f& focus, int mapSize,
-                         float margin)
+                         float margin, const DynamicOccluders* occluders)
     : _spheres(spheres),
       _visibility(visibility),
       _source(source),
       _focus(focus),
       _mapSize(mapSize),
-      _margin(margin) {}
+      _margin(margin),
+      _occluders(occluders) {}
 
 const OcclusionMap* PathRefiner::map(std::uint32_t sphere) {
   auto it = _maps.find(sphere);
@@ -127,6 +128,7 @@ void PathRefiner::refineStretch(const PathPoint& entry, const PathPoint& exit,
                                 std::vector<PathPoint>& out) {
   const std::uint32_t sphereIndex = entry.sphere;
   if (sphereIndex == PathPoint::kNone) return;
+  if (_occluders && _occluders->affects(sphereIndex)) return;
   // Only partial visibility needs a map: 0 and 1 are exact for the whole sphere.
   const float p = _visibility[sphereIndex];
   if (p <= 0.0f || p >= 1.0f) return;

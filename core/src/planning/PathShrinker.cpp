@@ -76,6 +76,7 @@ std::size_t PathShrinker::dropRedundant(std::vector<PathPoint>& path,
 }
 
 bool PathShrinker::segmentInside(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const {
+  if (_occluders && !_occluders->clear(a, b)) return false;
   const Roadmap& free = _planner.freeRoadmap();
   const Eigen::Vector3f d = b - a;
   const float length = d.norm();

@@ -25,6 +25,16 @@ void requireFinite(const Eigen::Vector3f& p, const char* what) {
     throw Error(std::string(what).append(" ").append(format(p)).append(" is not finite"));
 }
 
+bool segmentMeetsOccluder(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                          const DynamicOccluders& occluders) {
+  const Eigen::Vector3f n = Eigen::Vector3f::UnitZ();
+  for (const Sphere& o : occluders.occluders())
+    if (DynamicOccluders::discVolumeMeetsBall(a, n, 0.0f, b, n, 0.0f, o.center,
+                                              o.radius + occluders.cameraRadius()))
+      return true;
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> CoarsePath::spheres() const {
@@ -108,9 +118,12 @@ std::vector<float> Planner::visibilityRow(std::uint32_t focusSphere) const {
 }
 
 CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
-                           std::uint32_t focusSphere) const {
+                           std::uint32_t focusSphere, const DynamicOccluders* occluders,
+                           const Eigen::Vector3f& focus) const {
   const Roadmap& free = freeRoadmap();
   const std::vector<float> u = visibilityRow(focusSphere);
+  const std::vector<std::uint8_t> shadowed =
+      occluders ? occluders->shadowedSpheres(focus) : std::vector<std::uint8_t>();
   const std::uint32_t nodes = static_cast<std::uint32_t>(free.nodeCount());
   const std::uint32_t startNode = nodes, endNode = nodes + 1;
   const auto position = [&](std::uint32_t n) -> Eigen::Vector3f {
@@ -121,7 +134,10 @@ CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
   for (const PlanningPenalty& penalty : _settings.penalties)
     weights.push_back(std::pow(static_cast<double>(_alpha), penalty.priority));
   const auto cost = [&](std::uint32_t from, std::uint32_t to, float length, std::uint32_t sphere) {
-    double c = static_cast<double>(length) * (1.0 + _alpha * (1.0 - u[sphere]));  // eq. 1
+    float visibility = u[sphere];
+    if (!shadowed.empty() && shadowed[sphere])  // eq. 7: ũ = u·p
+      visibility *= occluders->visibilityFactor(position(from), position(to), focus);
+    double c = static_cast<double>(length) * (1.0 + _alpha * (1.0 - visibility));  // eq. 1
     for (std::size_t k = 0; k < weights.size(); ++k)
       if (weights[k] > 0.0)
         c +=
@@ -130,7 +146,9 @@ CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
   };
   const auto usableConnections = [&](const Eigen::Vector3f& p) {
     std::vector<PointConnection> links = free.connect(p);
-    std::erase_if(links, [&](const PointConnection& c) { return !_usable[c.sphere]; });
+    std::erase_if(links, [&](const PointConnection& c) {
+      return !_usable[c.sphere] || (occluders && occluders->blockedFromPoint(c.sphere, p, c.node));
+    });
     return links;
   };
   const std::vector<PointConnection> fromStart = usableConnections(start.position);
@@ -172,7 +190,8 @@ CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
   double bestH = h(startNode);
   // Start and end in one common sphere: the direct segment.
   for (const std::uint32_t s : free.containingSpheres(start.position))
-    if (_usable[s] && free.spheres()[s].contains(end.position))
+    if (_usable[s] && free.spheres()[s].contains(end.position) &&
+        !(occluders && segmentMeetsOccluder(start.position, end.position, *occluders)))
       relax(startNode, endNode, s, (end.position - start.position).norm());
   while (!open.empty()) {
     const auto [f, node] = open.top();
@@ -187,7 +206,9 @@ CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
       continue;
     }
     free.forEachEdge(node, [&](const RoadmapEdge& e) {
-      if (_usable[e.sphere] && !closed[e.to]) relax(node, e.to, e.sphere, e.length);
+      if (_usable[e.sphere] && !closed[e.to] &&
+          !(occluders && occluders->blocked(e.sphere, node, e.to)))
+        relax(node, e.to, e.sphere, e.length);
     });
     if (toEndOf[node] >= 0) {
       const PointConnection& c = toEnd[toEndOf[node]].second;

@@ -38,7 +38,8 @@ TransitionPlanner::TransitionPlanner(std::shared_ptr<const Roadmap> roadmap,
                                      PlannerSettings settings, OcclusionMapSource* maps)
     : _planner(std::move(roadmap), settings), _maps(maps) {}
 
-bool TransitionPlanner::inside(const Eigen::Vector3f& p) const {
+bool TransitionPlanner::inside(const Eigen::Vector3f& p, const DynamicOccluders* occluders) const {
+  if (occluders && !occluders->clear(p)) return false;
   for (const std::uint32_t s : _planner.freeRoadmap().containingSpheres(p))
     if (_planner.usable(s)) return true;
   return false;
@@ -52,7 +53,7 @@ TransitionPlan TransitionPlanner::plan(const TransitionRequest& request) const {
   plan.focusSphere = _planner.focusSphere(request.focus);
   if (start.snapped) plan.warnings.push_back(snapWarning("start", start));
   if (end.snapped) plan.warnings.push_back(snapWarning("end", end));
-  plan.coarse = _planner.search(start, end, plan.focusSphere);
+  plan.coarse = _planner.search(start, end, plan.focusSphere, request.occluders, request.focus);
   plan.status = plan.coarse.status;
   plan.searchMs = millisecondsSince(t0);
 
@@ -62,12 +63,12 @@ TransitionPlan TransitionPlanner::plan(const TransitionRequest& request) const {
   std::optional<PathRefiner> refiner;
   if (settings.refine && _maps)
     refiner.emplace(_planner.freeRoadmap(), visibility, *_maps, request.focus,
-                    settings.occlusionMapSize, settings.margin);
+                    settings.occlusionMapSize, settings.margin, request.occluders);
   const auto refine = [&](const std::vector<PathPoint>& path) {
     return refiner ? refiner->refine(anchorsOf(path)) : path;
   };
   // §2.3: shrinking, with the refinement re-run after each iteration.
-  const PathShrinker shrinker(_planner);
+  const PathShrinker shrinker(_planner, request.occluders);
   std::vector<PathPoint> path = refine(plan.coarse.points);
   const float settled = 1e-3f * _planner.freeRoadmap().bounds().size().norm() /
                         std::max<std::size_t>(1, _planner.freeRoadmap().sphereCount());
@@ -82,8 +83,9 @@ TransitionPlan TransitionPlanner::plan(const TransitionRequest& request) const {
   double meanRadius = 0.0;
   for (const Sphere& s : _planner.freeRoadmap().spheres()) meanRadius += s.radius;
   meanRadius /= static_cast<double>(_planner.freeRoadmap().sphereCount());
-  const PathSmoother smoother([this](const Eigen::Vector3f& p) { return inside(p); },
-                              static_cast<float>(settings.sampleSpacing * meanRadius));
+  const PathSmoother smoother(
+      [this, &request](const Eigen::Vector3f& p) { return inside(p, request.occluders); },
+      static_cast<float>(settings.sampleSpacing * meanRadius));
   plan.path = smoother.smooth(plan.points);
   if (refiner) plan.refinement = refiner->statistics();
   plan.postProcessingMs = millisecondsSince(t1);

@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "camctl/planning/DynamicOccluders.h"
 #include "camctl/planning/OcclusionMapSource.h"
 #include "camctl/planning/PathPoint.h"
 #include "camctl/planning/Roadmap.h"
@@ -31,7 +32,8 @@ class PathRefiner {
   // `spheres`: the roadmap the path travels in (free roadmap); `visibility`: p(S, S_f) of
   // every sphere for the focus; both and the source must outlive the refiner.
   PathRefiner(const Roadmap& spheres, std::span<const float> visibility, OcclusionMapSource& source,
-              const Eigen::Vector3f& focus, int mapSize, float margin);
+              const Eigen::Vector3f& focus, int mapSize, float margin,
+              const DynamicOccluders* occluders = nullptr);
 
   // The anchors (start, portal points, end) with refined points inserted between those
   // that bound a stretch through a sphere of partial visibility.
@@ -50,6 +52,7 @@ class PathRefiner {
   Eigen::Vector3f _focus;
   int _mapSize;
   float _margin;
+  const DynamicOccluders* _occluders;
   std::unordered_map<std::uint32_t, std::optional<OcclusionMap>> _maps;
   RefinementStatistics _statistics;
 };

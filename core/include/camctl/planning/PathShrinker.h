@@ -16,7 +16,9 @@ namespace camctl {
 class PathShrinker {
  public:
   // Works in the planner's free roadmap with its margin and merge distance.
-  explicit PathShrinker(const Planner& planner) : _planner(planner) {}
+  // With occluders, dropped portals must also leave the straightened segment clear of them.
+  explicit PathShrinker(const Planner& planner, const DynamicOccluders* occluders = nullptr)
+      : _planner(planner), _occluders(occluders) {}
 
   // One pass over the portal points of `path` (other points stay); returns the largest move.
   float iterate(std::vector<PathPoint>& path) const;
@@ -34,6 +36,7 @@ class PathShrinker {
                          const Eigen::Vector3f& next) const;
 
   const Planner& _planner;
+  const DynamicOccluders* _occluders;
 };
 
 }  // namespace camctl

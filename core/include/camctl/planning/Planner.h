@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "camctl/planning/DynamicOccluders.h"
 #include "camctl/planning/PathPoint.h"
 #include "camctl/planning/PlannerSettings.h"
 #include "camctl/planning/Roadmap.h"
@@ -60,9 +61,12 @@ class Planner {
   // is nearest. Throws camctl::Error for NaN or infinite coordinates.
   std::uint32_t focusSphere(const Eigen::Vector3f& focus) const;
 
-  // The A* search between two located points for the focus sphere.
-  CoarsePath search(const LocatedPoint& start, const LocatedPoint& end,
-                    std::uint32_t focusSphere) const;
+  // The A* search between two located points for the focus sphere. With occluders
+  // (§3.2), their invalid edges are skipped and edge visibility is ũ = u·p (eq. 7) for the
+  // focus point `focus`.
+  CoarsePath search(const LocatedPoint& start, const LocatedPoint& end, std::uint32_t focusSphere,
+                    const DynamicOccluders* occluders = nullptr,
+                    const Eigen::Vector3f& focus = Eigen::Vector3f::Zero()) const;
 
   // u of eq. 1 for every sphere against the focus sphere (row of the visibility table).
   std::vector<float> visibilityRow(std::uint32_t focusSphere) const;

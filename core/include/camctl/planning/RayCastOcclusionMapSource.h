@@ -2,6 +2,8 @@
 // Occlusion maps by ray casting (thesis ch. 3 §2.2): one segment per pixel from the focus
 // to where the pixel's ray enters the sphere, decided by the occupancy-grid walk of the
 // visibility precomputation (exact triangle tests in occupied cells) or by Bullet.
+#include <vector>
+
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/OcclusionMapSource.h"
 #include "camctl/planning/OccupancyGrid.h"
@@ -18,8 +20,13 @@ class RayCastOcclusionMapSource : public OcclusionMapSource {
 
   OcclusionMap render(const OcclusionMapView& view) override;
 
+  // Moving occluders (their bounding spheres) that block the focus too (§3.2 "Extended
+  // Path Smoothing"); set between plans, not while one runs.
+  void setOccluders(std::vector<Sphere> occluders) { _occluders = std::move(occluders); }
+
  private:
   VisibilityEstimator _estimator;
+  std::vector<Sphere> _occluders;
 };
 
 }  // namespace camctl

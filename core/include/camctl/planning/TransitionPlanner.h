@@ -23,6 +23,10 @@ struct TransitionRequest {
   Eigen::Vector3f start = Eigen::Vector3f::Zero();
   Eigen::Vector3f end = Eigen::Vector3f::Zero();
   Eigen::Vector3f focus = Eigen::Vector3f::Zero();
+  // Moving occluders (§3.2), built on planner().freeRoadmap() with the camera radius;
+  // null: none. Occlusion maps see them only if the map source does (e.g.
+  // RayCastOcclusionMapSource::setOccluders, or the occluder nodes in a GPU source's scene).
+  const DynamicOccluders* occluders = nullptr;
 };
 
 struct TransitionPlan {
@@ -46,8 +50,8 @@ class TransitionPlanner {
   TransitionPlan plan(const TransitionRequest& request) const;
 
   const Planner& planner() const { return _planner; }
-  // Whether the camera may be at p (inside a usable free sphere).
-  bool inside(const Eigen::Vector3f& p) const;
+  // Whether the camera may be at p (inside a usable free sphere, clear of the occluders).
+  bool inside(const Eigen::Vector3f& p, const DynamicOccluders* occluders = nullptr) const;
 
  private:
   Planner _planner;
