@@ -235,11 +235,13 @@ Row run(const std::string& path, const Options& o) {
   row.spheres = roadmap->sphereCount();
   row.nodes = roadmap->nodeCount();
 
-  // Random free points: inside usable free spheres, uniformly over the spheres.
+  // Random free points: inside usable free spheres of the largest connected part of the
+  // free space (closed solids and the void around sealed levels get spheres too, ch. 3
+  // §2.1, which no transition can reach), uniformly over its spheres.
   std::mt19937_64 random(o.seed);
   const auto& free = planner.planner().freeRoadmap();
-  std::uniform_int_distribution<std::uint32_t> pick(
-      0, static_cast<std::uint32_t>(free.sphereCount() - 1));
+  const std::vector<std::uint32_t> reachable = largestComponent(planner.planner());
+  std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   auto randomPoint = [&] {
     while (true) {
