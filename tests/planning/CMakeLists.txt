@@ -3,5 +3,5 @@ camctl_add_test(test_planning
   SOURCES TriangleBoxOverlapTest.cpp OccupancyGridTest.cpp RoadmapBuilderTest.cpp
           RoadmapTest.cpp VisibilityTableTest.cpp RoadmapFileTest.cpp
           OcclusionMapTest.cpp PlannerTest.cpp RiskPredictorTest.cpp
-          DynamicOccludersTest.cpp
+          DynamicOccludersTest.cpp DynamicPlannerTest.cpp
   LIBS camctl_core)

@@ -44,7 +44,7 @@ class TransitionPath {
   // Piece and Bézier parameter at arc length s.
   std::pair<std::size_t, float> locate(float s) const;
 
-  static constexpr int kTableSteps = 16;  // arc-length table entries per piece
+  static constexpr int kTableSteps = 32;  // arc-length table entries per piece
   std::vector<BezierPiece> _pieces;
   std::vector<float> _table;       // per piece kTableSteps+1 cumulative lengths
   std::vector<float> _cumulative;  // length at the end of each piece

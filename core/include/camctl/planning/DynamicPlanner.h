@@ -1,0 +1,102 @@
+#pragma once
+// Dynamic planning (thesis ch. 3 §3.1, Fig. 7): transitions replanned in a thread of their
+// own while the camera travels, so moving start, end, focus or occluders never stall the
+// application's frame loop. The state machine of Fig. 7:
+//   1. an initial path from the camera to the end, looking at the focus;
+//   2. a predicted switch point at distance d = t·v·α (eq. 6) ahead of the camera on the
+//      current path (t: the last planning time, v: the camera's maximum speed, α: the
+//      safety buffer, 1.5 by default);
+//   3. a new search from that point with the latest end, focus and occluders;
+//   4. the camera switches to the new path when it reaches the switch point; the distance
+//      it travelled past the point carries over onto the new path, so buffers never add up;
+//      a path that arrives after the camera passed its switch point is dropped and replanned.
+// The main thread calls advance() every frame; everything else may be called from any
+// thread. GPU occlusion maps come through the OcclusionMapSource (e.g. the queued
+// osgCamCtl::OcclusionMapRenderer, executed by the draw thread before it draws).
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "camctl/planning/TransitionPlanner.h"
+
+namespace camctl {
+
+class DynamicPlanner {
+ public:
+  struct Settings {
+    float maxSpeed = 1.0f;  // v, scene units per second
+    float safety = 1.5f;    // α of eq. 6
+    // Targets that move less than this (scene units) do not trigger a new search.
+    float retargetDistance = 1e-3f;
+  };
+
+  struct Status {
+    std::size_t plans = 0;     // searches finished
+    std::size_t switches = 0;  // paths taken over by the camera
+    std::size_t late = 0;      // paths dropped because the camera had passed their start
+    double lastPlanMs = 0.0;
+    PlanStatus plan = PlanStatus::Complete;  // of the path the camera is on
+    bool arrived = false;                    // at the end of the current (final) path
+    std::string error;                       // the last planning error, if any
+  };
+
+  // `maps` (may be null) must outlive the planner and may be called from the planning thread.
+  DynamicPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings planning,
+                 OcclusionMapSource* maps, Settings settings);
+  ~DynamicPlanner();  // stops the thread (an ongoing search finishes first)
+  DynamicPlanner(const DynamicPlanner&) = delete;
+  DynamicPlanner& operator=(const DynamicPlanner&) = delete;
+
+  // Places the camera and starts planning toward end, looking at focus. Throws
+  // camctl::Error for non-finite points.
+  void start(const Eigen::Vector3f& camera, const Eigen::Vector3f& end,
+             const Eigen::Vector3f& focus);
+  void setTargets(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
+  // Occluder bounding spheres for the next searches (§3.2).
+  void setOccluders(std::vector<Sphere> occluders);
+
+  // Main thread: moves the camera `distance` along its path (switching at the predicted
+  // point) and returns where it is. Before the first path exists the camera stays put.
+  Eigen::Vector3f advance(float distance);
+  Eigen::Vector3f position() const;
+  std::shared_ptr<const TransitionPath> path() const;
+  Status status() const;
+
+  // Blocks until `plans` searches have finished or the timeout passed; true if they have.
+  bool waitForPlans(std::size_t plans, std::chrono::milliseconds timeout) const;
+
+  const TransitionPlanner& planner() const { return _planner; }
+
+ private:
+  struct Pending {
+    std::shared_ptr<const TransitionPath> path;
+    std::uint64_t basedOn = 0;  // generation of the path it branches off
+    float switchAt = 0.0f;      // arc length on that path
+    PlanStatus status = PlanStatus::Complete;
+  };
+  void run();
+  bool targetsMoved() const;  // with _mutex held
+
+  TransitionPlanner _planner;
+  Settings _settings;
+
+  mutable std::mutex _mutex;
+  mutable std::condition_variable _wake, _planned;
+  bool _stop = false, _started = false, _replan = false;
+  Eigen::Vector3f _camera = Eigen::Vector3f::Zero(), _end = Eigen::Vector3f::Zero(),
+                  _focus = Eigen::Vector3f::Zero();
+  Eigen::Vector3f _plannedEnd = Eigen::Vector3f::Zero(), _plannedFocus = Eigen::Vector3f::Zero();
+  std::vector<Sphere> _occluders;
+  std::shared_ptr<const TransitionPath> _path;  // the camera's
+  std::uint64_t _generation = 0;                // of _path
+  float _travelled = 0.0f;                      // arc length on _path
+  std::unique_ptr<Pending> _pending;
+  Status _status;
+  std::thread _thread;
+};
+
+}  // namespace camctl
