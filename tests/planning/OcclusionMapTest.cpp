@@ -42,6 +42,8 @@ TEST(OcclusionMap, RayCastMapSeesAroundAHalfWall) {
   const auto view = OcclusionMapView::around(Vector3f::Zero(), Sphere{{10, 0, 0}, 2.0f}, 32);
   ASSERT_TRUE(view);
   const OcclusionMap map = source.render(*view);
+  source.setBlockSize(1);
+  EXPECT_EQ(source.render(*view).pixels(), map.pixels()) << "adaptive = every pixel here";
   int hidden = 0, visible = 0, outside = 0, wrong = 0;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
