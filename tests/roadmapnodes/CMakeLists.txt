@@ -1,0 +1,17 @@
+# RoadmapNode (thesis ch. 3 §2.1, Fig. 2/3): the node and its visualization rendered
+# headless, the osgdb_camroadmap ReaderWriter and the RoadmapNode serializer loaded from
+# the build tree's plugin folder, and the camctl-roadmap CLI run as a real process.
+camctl_add_test(test_roadmapnodes
+  SOURCES RoadmapNodeTest.cpp RoadmapPluginTest.cpp
+  LIBS osgCamCtl)
+add_dependencies(test_roadmapnodes osgdb_camroadmap osgdb_serializers_osgcamctl)
+target_compile_definitions(test_roadmapnodes PRIVATE
+  CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
+
+if(TARGET camctl-roadmap)
+  camctl_add_test(test_camctl_roadmap SOURCES CamctlRoadmapTest.cpp RoadmapOptionsTest.cpp
+    LIBS camctl_roadmap_cli osgCamCtl ${OpenCV_LIBS})
+  target_compile_definitions(test_camctl_roadmap PRIVATE
+    CAMCTL_ROADMAP="$<TARGET_FILE:camctl-roadmap>")
+  add_dependencies(test_camctl_roadmap camctl-roadmap)
+endif()

@@ -1,0 +1,189 @@
+// camctl-roadmap: precompute, inspect and render the visibility-aware roadmap of a scene
+// (thesis ch. 3 §2.1, Fig. 2, Table 1); see RoadmapOptions::usage().
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <opencv2/core/utils/logger.hpp>
+#include <osg/Group>
+#include <osg/Notify>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <random>
+
+#include "CameraPath.h"
+#include "CommandLine.h"
+#include "FrameRenderer.h"
+#include "FrameWriter.h"
+#include "ProgressBar.h"
+#include "RoadmapOptions.h"
+#include "RoadmapReport.h"
+#include "SceneLoader.h"
+#include "camctl/Error.h"
+#include "camctl/planning/RoadmapFile.h"
+#include "osgCamCtl/EigenOsg.h"
+#include "osgCamCtl/RoadmapNode.h"
+#include "osgCamCtl/SceneCollision.h"
+
+namespace fs = std::filesystem;
+using camctl::roadmap::RoadmapOptions;
+
+namespace {
+
+// OSG's notices and OpenCV's info logs would bury the one-line error; their warnings and
+// errors stay. The usual environment variables still override this.
+void quietLibraries() {
+  if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
+  if (!std::getenv("OPENCV_LOG_LEVEL"))
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+}
+
+[[noreturn]] void cannotWrite(const std::string& what, const std::string& name,
+                              const std::string& why) {
+  throw camctl::Error(std::string("cannot write ")
+                          .append(what)
+                          .append(" '")
+                          .append(name)
+                          .append("': ")
+                          .append(why));
+}
+
+// An unwritable roadmap file is reported before the (long) build: the folder must exist
+// and take a new file (probed with a temporary that is removed again).
+void checkWritable(const std::string& output) {
+  std::error_code error;
+  const fs::path path(output);
+  if (fs::is_directory(path, error)) cannotWrite("roadmap file", output, "is a directory");
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::exists(folder, error))
+    cannotWrite("roadmap file", output,
+                std::string("folder '").append(folder.string()).append("' does not exist"));
+  if (!fs::is_directory(folder, error))
+    cannotWrite("roadmap file", output,
+                std::string("'").append(folder.string()).append("' is not a folder"));
+  std::mt19937 random{std::random_device{}()};
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path probe =
+        folder / std::string(".camctl-roadmap-probe-").append(std::to_string(random()));
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd >= 0) {
+      ::close(fd);
+      fs::remove(probe, error);
+      return;
+    }
+    if (errno != EEXIST) cannotWrite("roadmap file", output, std::strerror(errno));
+  }
+  cannotWrite("roadmap file", output, "cannot create a file in its folder");
+}
+
+int build(const RoadmapOptions& options) {
+  checkWritable(options.output);
+  const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
+  camctl::roadmap::ProgressBar bar;
+  camctl::RoadmapBuilder::Progress progress;
+  if (bar.enabled())
+    progress = [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); };
+  osg::ref_ptr<osgCamCtl::RoadmapNode> node;
+  try {
+    node = osgCamCtl::RoadmapNode::build(*scene, options.settings, progress);
+  } catch (const camctl::Error& error) {
+    bar.finish();
+    throw camctl::Error(std::string("cannot build the roadmap of scene '")
+                            .append(options.scene)
+                            .append("': ")
+                            .append(error.what()));
+  }
+  bar.finish();
+  node->saveRoadmap(options.output);  // temporary file + rename
+  std::cout << "roadmap of '" << options.scene << "' written to '" << options.output << "'\n";
+  camctl::roadmap::RoadmapReport::printTable1(std::cout, *node->roadmap());
+  return 0;
+}
+
+int info(const RoadmapOptions& options) {
+  const camctl::Roadmap roadmap = camctl::RoadmapFile::read(options.roadmapFile);
+  std::error_code error;
+  const auto bytes = fs::file_size(options.roadmapFile, error);
+  std::cout << "roadmap file '" << options.roadmapFile << "' (format version "
+            << camctl::RoadmapFile::kFormatVersion << ", " << (error ? 0 : bytes) << " bytes)\n";
+  camctl::roadmap::RoadmapReport::printTable1(std::cout, roadmap);
+  camctl::roadmap::RoadmapReport::printSettings(std::cout, roadmap);
+  return 0;
+}
+
+int render(const RoadmapOptions& options) {
+  // Cheap checks first: an unwritable output is reported before anything loads.
+  camctl::view::FrameWriter writer(options.output, options.size, 1);
+  const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
+  const camctl::TriangleSoup triangles = osgCamCtl::SceneCollision::triangles(*scene);
+  // Also checks that the roadmap was built for this scene (triangle fingerprint).
+  auto roadmap = std::make_shared<const camctl::Roadmap>(
+      camctl::RoadmapFile::read(options.roadmapFile, triangles));
+
+  const osg::Vec3 focus(*options.focus);
+  camctl::Aabb region = triangles.bounds();
+  region.extend(roadmap->bounds());
+  if (region.distance(osgCamCtl::toEigen(focus)) > 0.01f * region.diagonal()) {
+    char text[160];
+    std::snprintf(text, sizeof text, "option '--focus': %g,%g,%g lies outside the scene", focus.x(),
+                  focus.y(), focus.z());
+    throw camctl::Error(text);
+  }
+
+  osg::ref_ptr<osgCamCtl::RoadmapNode> node = new osgCamCtl::RoadmapNode(roadmap);
+  node->setFileName(options.roadmapFile);
+  node->setVisualization(options.show);
+  node->setFocus(focus);
+  if (options.opacity) node->setSphereOpacity(*options.opacity);
+  if (options.wireframe) node->setSphereStyle(osgCamCtl::RoadmapNode::Wireframe);
+  osg::ref_ptr<osg::Group> root = new osg::Group;
+  root->addChild(scene);
+  root->addChild(node);
+
+  camctl::view::FrameRenderer renderer(options.size, root.get());
+  camctl::view::LookAt look = camctl::view::CameraPath::home(
+      root->getBound(), camctl::view::FrameRenderer::kFovy, renderer.aspect());
+  if (options.eye) look.eye = *options.eye;
+  if (options.center) look.center = *options.center;
+  if (options.up) look.up = *options.up;
+  const camctl::view::CameraPath camera = camctl::view::CameraPath::fixed(look);
+  renderer.render(camera.viewMatrix(0, 1), 0);
+  writer.write(0, renderer.color());
+  writer.commit();
+
+  const std::vector<float> p = node->focusVisibility();
+  const auto visible = std::count_if(p.begin(), p.end(), [](float v) { return v >= 0.5f; });
+  std::cout << "wrote '" << options.output << "' (" << options.size.width << "x"
+            << options.size.height << "): focus sphere " << node->focusSphere().value_or(0)
+            << " of " << roadmap->sphereCount() << ", " << visible
+            << " spheres visible from it (p >= 0.5)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  quietLibraries();
+  return camctl::cli::runTool("camctl-roadmap", [&] {
+    const RoadmapOptions options = RoadmapOptions::parse(argc, argv);
+    if (options.help) {
+      std::fputs(RoadmapOptions::usage(), stdout);
+      return 0;
+    }
+    switch (options.command) {
+      case RoadmapOptions::Command::Build:
+        return build(options);
+      case RoadmapOptions::Command::Info:
+        return info(options);
+      case RoadmapOptions::Command::Render:
+        return render(options);
+    }
+    return 2;
+  });
+}
