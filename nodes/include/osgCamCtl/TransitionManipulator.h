@@ -1,0 +1,233 @@
+#pragma once
+// TransitionManipulator: an osgGA camera manipulator that flies visibility-aware camera
+// transitions (thesis ch. 3 §2.2–2.3, Fig. 3): from the current eye position to an end
+// point, planned with camctl::TransitionPlanner on a roadmap (coarse A* with eq. 1 costs,
+// occlusion-map refinement, shrinking, Hermite smoothing) so that a focus point stays
+// visible as long as possible, then travelled by arc length with a physically based
+// motion model (MotionProfile: maximum speed and acceleration, easing in and out, exact
+// arrival). The camera looks at the focus (a point, or a node followed through its world
+// bounding-sphere centre every frame) with a rate-limited look direction and a fixed up
+// axis.
+//
+//   auto camera = new osgCamCtl::TransitionManipulator(roadmapNode);  // CPU maps from its
+//   viewer.setCameraManipulator(camera);                              // collision scene
+//   camera->transitionTo(endPoint, avatarNode);
+//
+// Triggers: transitionTo(); the station key (default 'n') cycles through the stations;
+// a USER event whose user data is a TransitionManipulator::Target (e.g.
+// viewer.getEventQueue()->userEvent(new Target(end, focus))). A transition requested while
+// the camera moves is replanned from the current position and starts at the current speed.
+// Bad targets (NaN or infinite coordinates) make transitionTo() throw camctl::Error; from
+// events they are rejected (the camera keeps its motion) and getLastError() says why.
+// Targets outside the free roadmap are snapped by the planner (see the plan's warnings).
+//
+// Planning runs synchronously in transitionTo() (a few ms, ch. 3 Table 1), so the
+// occlusion-map source must answer on the calling thread: RayCastOcclusionMapSource, or an
+// OcclusionMapRenderer in Synchronous mode (a Queued renderer would wait for the frame
+// that is calling it).
+//
+// Time is the viewer's simulation time (viewer.frame(t)), which follows the reference
+// time unless the application sets it.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <osg/Matrixd>
+#include <osg/Node>
+#include <osg/Vec3d>
+#include <osg/observer_ptr>
+#include <osgGA/CameraManipulator>
+
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/OcclusionMapSource.h"
+#include "camctl/planning/PlannerSettings.h"
+#include "camctl/planning/Roadmap.h"
+#include "camctl/planning/TransitionPlanner.h"
+#include "osgCamCtl/MotionProfile.h"
+
+namespace osgCamCtl {
+
+class RoadmapNode;
+
+class TransitionManipulator : public osgGA::CameraManipulator {
+ public:
+  enum State { Idle, Moving };
+
+  // Where the station key sends the camera and what it looks at there.
+  struct Station {
+    osg::Vec3d end;
+    osg::Vec3d focus;
+    bool operator==(const Station& o) const { return end == o.end && focus == o.focus; }
+  };
+
+  // The user data of a USER event that triggers a transition.
+  class Target : public osg::Referenced {
+   public:
+    Target(const osg::Vec3d& end, const osg::Vec3d& focus) : end(end), focus(focus) {}
+    Target(const osg::Vec3d& end, osg::Node* focusNode) : end(end), focusNode(focusNode) {}
+    osg::Vec3d end;
+    osg::Vec3d focus;  // used when focusNode is null
+    osg::observer_ptr<osg::Node> focusNode;
+
+   protected:
+    ~Target() override = default;
+  };
+
+  static constexpr double kDefaultMaxSpeed = 5.0;                     // scene units / s
+  static constexpr double kDefaultMaxAcceleration = 4.0;              // scene units / s²
+  static constexpr double kDefaultTurnRate = 3.14159265358979323846;  // rad / s
+  static constexpr int kDefaultStationKey = 'n';
+
+  TransitionManipulator();
+  // `maps` (may be null: no refinement) must outlive the manipulator unless it is an
+  // osg::Referenced (e.g. OcclusionMapRenderer), which the manipulator then keeps alive.
+  explicit TransitionManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
+                                 camctl::OcclusionMapSource* maps = nullptr);
+  // The node's roadmap (read at each plan); without `maps`, occlusion maps are ray cast
+  // on the node's collision scene when it has one.
+  explicit TransitionManipulator(RoadmapNode* roadmap, camctl::OcclusionMapSource* maps = nullptr);
+  // Copies the settings, stations, roadmap and map source; the copy is idle at the same eye.
+  TransitionManipulator(const TransitionManipulator& other,
+                        const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+  META_Object(osgCamCtl, TransitionManipulator);
+
+  // --- roadmap and occlusion maps ----------------------------------------------------
+  void setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap);
+  void setRoadmapNode(RoadmapNode* node);
+  RoadmapNode* getRoadmapNode() const { return _roadmapNode.get(); }
+  std::shared_ptr<const camctl::Roadmap> getRoadmap() const;
+  void setOcclusionMapSource(camctl::OcclusionMapSource* maps);
+  camctl::OcclusionMapSource* getOcclusionMapSource() const;
+
+  // --- settings (serialized); setters throw camctl::Error naming the bad value --------
+  void setMaxSpeed(double speed);  // > 0
+  double getMaxSpeed() const { return _maxSpeed; }
+  void setMaxAcceleration(double acceleration);  // > 0
+  double getMaxAcceleration() const { return _maxAcceleration; }
+  // The look direction turns toward the focus at most this fast (> 0, rad/s).
+  void setTurnRate(double radiansPerSecond);
+  double getTurnRate() const { return _turnRate; }
+  // The planner's parameters (camctl::PlannerSettings): clearance from the geometry, α of
+  // ch. 3 eq. 1 (negative: automatic), refinement on/off, occlusion-map size.
+  void setCameraRadius(float radius);  // >= 0
+  float getCameraRadius() const { return _planner.cameraRadius; }
+  void setAlpha(float alpha);  // finite
+  float getAlpha() const { return _planner.alpha; }
+  void setRefine(bool refine);
+  bool getRefine() const { return _planner.refine; }
+  void setOcclusionMapSize(int size);  // 2..1024
+  int getOcclusionMapSize() const { return _planner.occlusionMapSize; }
+  const camctl::PlannerSettings& getPlannerSettings() const { return _planner; }
+  // The fixed up axis of the view (non-zero; normalized).
+  void setUpAxis(const osg::Vec3d& up);
+  const osg::Vec3d& getUpAxis() const { return _up; }
+  // The key (osgGA::GUIEventAdapter::KeySymbol or character) that goes to the next station.
+  void setStationKey(int key) { _stationKey = key; }
+  int getStationKey() const { return _stationKey; }
+  // Show each planned path on the roadmap node (RoadmapNode::setHighlightedPath).
+  void setHighlightPath(bool highlight) { _highlightPath = highlight; }
+  bool getHighlightPath() const { return _highlightPath; }
+  void setStations(const std::vector<Station>& stations);  // finite coordinates
+  const std::vector<Station>& getStations() const { return _stations; }
+  void addStation(const osg::Vec3d& end, const osg::Vec3d& focus);
+
+  // --- transitions -------------------------------------------------------------------
+  // Plans from the current eye to `end` looking at `focus` and starts flying. Throws
+  // camctl::Error for non-finite points, without a roadmap, or if the planner fails; the
+  // current motion is kept then.
+  void transitionTo(const osg::Vec3d& end, const osg::Vec3d& focus);
+  void transitionTo(const osg::Vec3d& end, osg::Node* focus);
+  // The next station (cyclic), as the station key does. Throws like transitionTo().
+  void nextStation();
+  // Ends the transition where the camera is (at rest).
+  void stop();
+
+  // --- state -------------------------------------------------------------------------
+  State getState() const { return _state; }
+  bool isMoving() const { return _state == Moving; }
+  // Travelled share of the current (or last) path's length, in [0, 1].
+  double getProgress() const;
+  double getSpeed() const;     // along the path now
+  double getDistance() const;  // travelled on the current path
+  const MotionProfile& getProfile() const { return _profile; }
+  // The current (or last) plan: status, warnings, path; null before the first transition.
+  const camctl::TransitionPlan* getPlan() const { return _plan.get(); }
+  // Why the last event-triggered transition was rejected ("" if it was not).
+  const std::string& getLastError() const { return _lastError; }
+  int getStationIndex() const { return _stationIndex; }  // -1 before the first station
+  const osg::Vec3d& getEye() const { return _eye; }
+  const osg::Vec3d& getLookDirection() const { return _look; }
+  // The point looked at now (the focus node's world bound centre when following one).
+  osg::Vec3d getFocus() const;
+  bool hasFocus() const { return _hasFocus; }
+
+  // Moves the camera to time `time` (seconds; the handler calls it on every FRAME event
+  // with the viewer's simulation time). Exposed for loops without an osgViewer.
+  void advance(double time);
+
+  // --- osgGA::CameraManipulator ------------------------------------------------------
+  void setByMatrix(const osg::Matrixd& matrix) override;
+  void setByInverseMatrix(const osg::Matrixd& matrix) override;
+  osg::Matrixd getMatrix() const override;
+  osg::Matrixd getInverseMatrix() const override;
+  void setNode(osg::Node* node) override { _node = node; }
+  const osg::Node* getNode() const override { return _node.get(); }
+  osg::Node* getNode() override { return _node.get(); }
+  void home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  void home(double currentTime) override;
+  void init(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  using osgGA::CameraManipulator::handle;
+
+ protected:
+  ~TransitionManipulator() override;
+
+ private:
+  const camctl::TransitionPlanner& planner();
+  void startTransition(const osg::Vec3d& end, const osg::Vec3d& focus, osg::Node* focusNode);
+  void turnToward(const osg::Vec3d& target, double dt);
+  void setLook(const osg::Vec3d& direction);
+  void invalidatePlanner() { _transitionPlanner.reset(); }
+
+  // Settings.
+  double _maxSpeed = kDefaultMaxSpeed;
+  double _maxAcceleration = kDefaultMaxAcceleration;
+  double _turnRate = kDefaultTurnRate;
+  camctl::PlannerSettings _planner;
+  osg::Vec3d _up{0.0, 0.0, 1.0};
+  int _stationKey = kDefaultStationKey;
+  bool _highlightPath = false;
+  std::vector<Station> _stations;
+
+  // Roadmap and maps.
+  std::shared_ptr<const camctl::Roadmap> _roadmap;
+  osg::ref_ptr<RoadmapNode> _roadmapNode;
+  camctl::OcclusionMapSource* _maps = nullptr;
+  osg::ref_ptr<osg::Referenced> _mapsHolder;                      // keeps a Referenced source alive
+  std::shared_ptr<camctl::OcclusionMapSource> _collisionMaps;     // from the node's collision
+  std::shared_ptr<const camctl::CollisionScene> _collisionScene;  // what it ray casts
+  std::unique_ptr<camctl::TransitionPlanner> _transitionPlanner;  // built on demand
+  std::shared_ptr<const camctl::Roadmap> _plannedRoadmap;         // what it was built for
+  camctl::OcclusionMapSource* _plannedMaps = nullptr;
+
+  // Motion.
+  osg::ref_ptr<osg::Node> _node;
+  State _state = Idle;
+  std::shared_ptr<camctl::TransitionPlan> _plan;
+  MotionProfile _profile;
+  double _time = 0.0;  // of the last advance()
+  bool _timeValid = false;
+  double _transitionStart = 0.0;  // time the current profile started
+  bool _startPending = false;     // starts at the first advance() (no time seen yet)
+  double _distance = 0.0;         // travelled on the current path
+  osg::Vec3d _eye{0.0, 0.0, 0.0};
+  osg::Vec3d _look{0.0, 1.0, 0.0};  // unit
+  osg::Vec3d _side{1.0, 0.0, 0.0};  // unit, last well-defined look × up
+  bool _hasFocus = false;
+  osg::Vec3d _focus;
+  osg::observer_ptr<osg::Node> _focusNode;
+  int _stationIndex = -1;
+  std::string _lastError;
+};
+
+}  // namespace osgCamCtl

@@ -1,0 +1,427 @@
+#include "osgCamCtl/TransitionManipulator.h"
+
+#include <osg/ComputeBoundsVisitor>
+#include <osg/FrameStamp>
+#include <osg/Quat>
+#include <osg/View>
+#include <osgGA/GUIActionAdapter>
+#include <osgGA/GUIEventAdapter>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "camctl/Error.h"
+#include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "osgCamCtl/EigenOsg.h"
+#include "osgCamCtl/RoadmapNode.h"
+
+namespace osgCamCtl {
+
+namespace {
+
+bool finite(const osg::Vec3d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+std::string text(const osg::Vec3d& v) {
+  std::ostringstream s;
+  s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return s.str();
+}
+
+[[noreturn]] void badSetting(const char* name, double value, const char* rule) {
+  std::ostringstream message;
+  message << "TransitionManipulator: " << name << " " << value << " " << rule;
+  throw camctl::Error(message.str());
+}
+
+// The centre of the node's bounding sphere in world coordinates (its first parental path;
+// the node's own transform is already part of its bound).
+osg::Vec3d worldCenter(osg::Node& node) {
+  const osg::BoundingSphere& bound = node.getBound();
+  osg::NodePathList paths = node.getParentalNodePaths();
+  if (paths.empty()) return bound.center();
+  osg::NodePath& path = paths.front();
+  if (!path.empty() && path.back() == &node) path.pop_back();
+  return osg::Vec3d(bound.center()) * osg::computeLocalToWorld(path);
+}
+
+}  // namespace
+
+TransitionManipulator::TransitionManipulator() = default;
+
+TransitionManipulator::TransitionManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
+                                             camctl::OcclusionMapSource* maps)
+    : _roadmap(std::move(roadmap)) {
+  setOcclusionMapSource(maps);
+}
+
+TransitionManipulator::TransitionManipulator(RoadmapNode* roadmap, camctl::OcclusionMapSource* maps)
+    : _roadmapNode(roadmap) {
+  setOcclusionMapSource(maps);
+}
+
+TransitionManipulator::TransitionManipulator(const TransitionManipulator& other,
+                                             const osg::CopyOp& copyop)
+    : osg::Object(other, copyop),
+      osg::Callback(other, copyop),
+      osgGA::CameraManipulator(other, copyop),
+      _maxSpeed(other._maxSpeed),
+      _maxAcceleration(other._maxAcceleration),
+      _turnRate(other._turnRate),
+      _planner(other._planner),
+      _up(other._up),
+      _stationKey(other._stationKey),
+      _highlightPath(other._highlightPath),
+      _stations(other._stations),
+      _roadmap(other._roadmap),
+      _roadmapNode(other._roadmapNode),
+      _maps(other._maps),
+      _mapsHolder(other._mapsHolder),
+      _node(other._node),
+      _eye(other._eye),
+      _look(other._look),
+      _side(other._side) {}
+
+TransitionManipulator::~TransitionManipulator() = default;
+
+// --- roadmap and maps ------------------------------------------------------------------
+
+void TransitionManipulator::setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap) {
+  _roadmap = std::move(roadmap);
+  _roadmapNode = nullptr;
+  invalidatePlanner();
+}
+
+void TransitionManipulator::setRoadmapNode(RoadmapNode* node) {
+  _roadmapNode = node;
+  _roadmap = nullptr;
+  invalidatePlanner();
+}
+
+std::shared_ptr<const camctl::Roadmap> TransitionManipulator::getRoadmap() const {
+  return _roadmapNode ? _roadmapNode->roadmap() : _roadmap;
+}
+
+void TransitionManipulator::setOcclusionMapSource(camctl::OcclusionMapSource* maps) {
+  _maps = maps;
+  _mapsHolder = dynamic_cast<osg::Referenced*>(maps);
+  invalidatePlanner();
+}
+
+camctl::OcclusionMapSource* TransitionManipulator::getOcclusionMapSource() const {
+  return _maps ? _maps : _collisionMaps.get();
+}
+
+const camctl::TransitionPlanner& TransitionManipulator::planner() {
+  std::shared_ptr<const camctl::Roadmap> roadmap = getRoadmap();
+  if (!roadmap)
+    throw camctl::Error(
+        "TransitionManipulator: no roadmap to plan on (setRoadmap or setRoadmapNode)");
+  // Without a source of its own: CPU maps on the roadmap node's collision scene.
+  if (!_maps && _roadmapNode && _roadmapNode->collision()) {
+    const std::shared_ptr<const camctl::CollisionScene>& scene = _roadmapNode->collision();
+    if (!_collisionMaps || _collisionScene != scene) {
+      _collisionScene = scene;
+      _collisionMaps = std::make_shared<camctl::RayCastOcclusionMapSource>(*scene);
+    }
+  } else if (_maps) {
+    _collisionMaps = nullptr;
+    _collisionScene = nullptr;
+  }
+  camctl::OcclusionMapSource* maps = getOcclusionMapSource();
+  if (!_transitionPlanner || _plannedRoadmap != roadmap || _plannedMaps != maps) {
+    _transitionPlanner = std::make_unique<camctl::TransitionPlanner>(roadmap, _planner, maps);
+    _plannedRoadmap = roadmap;
+    _plannedMaps = maps;
+  }
+  return *_transitionPlanner;
+}
+
+// --- settings --------------------------------------------------------------------------
+
+void TransitionManipulator::setMaxSpeed(double speed) {
+  if (!(std::isfinite(speed) && speed > 0.0)) badSetting("max speed", speed, "must be > 0");
+  _maxSpeed = speed;
+}
+
+void TransitionManipulator::setMaxAcceleration(double acceleration) {
+  if (!(std::isfinite(acceleration) && acceleration > 0.0))
+    badSetting("max acceleration", acceleration, "must be > 0");
+  _maxAcceleration = acceleration;
+}
+
+void TransitionManipulator::setTurnRate(double radiansPerSecond) {
+  if (!(std::isfinite(radiansPerSecond) && radiansPerSecond > 0.0))
+    badSetting("turn rate", radiansPerSecond, "must be > 0 (radians per second)");
+  _turnRate = radiansPerSecond;
+}
+
+void TransitionManipulator::setCameraRadius(float radius) {
+  if (!(std::isfinite(radius) && radius >= 0.0f))
+    badSetting("camera radius", radius, "must be >= 0");
+  _planner.cameraRadius = radius;
+  invalidatePlanner();
+}
+
+void TransitionManipulator::setAlpha(float alpha) {
+  if (!std::isfinite(alpha)) badSetting("alpha", alpha, "must be finite (negative: automatic)");
+  _planner.alpha = alpha;
+  invalidatePlanner();
+}
+
+void TransitionManipulator::setRefine(bool refine) {
+  _planner.refine = refine;
+  invalidatePlanner();
+}
+
+void TransitionManipulator::setOcclusionMapSize(int size) {
+  if (size < 2 || size > 1024) badSetting("occlusion map size", size, "must be 2..1024");
+  _planner.occlusionMapSize = size;
+  invalidatePlanner();
+}
+
+void TransitionManipulator::setUpAxis(const osg::Vec3d& up) {
+  if (!finite(up) || up.length2() == 0.0)
+    throw camctl::Error("TransitionManipulator: up axis " + text(up) +
+                        " must be finite and non-zero");
+  _up = up / up.length();
+}
+
+void TransitionManipulator::setStations(const std::vector<Station>& stations) {
+  for (std::size_t i = 0; i < stations.size(); ++i)
+    if (!finite(stations[i].end) || !finite(stations[i].focus))
+      throw camctl::Error(std::string("TransitionManipulator: station ")
+                              .append(std::to_string(i))
+                              .append(" (end ")
+                              .append(text(stations[i].end))
+                              .append(", focus ")
+                              .append(text(stations[i].focus))
+                              .append(") is not finite"));
+  _stations = stations;
+  if (_stationIndex >= static_cast<int>(_stations.size())) _stationIndex = -1;
+}
+
+void TransitionManipulator::addStation(const osg::Vec3d& end, const osg::Vec3d& focus) {
+  std::vector<Station> stations = _stations;
+  stations.push_back({end, focus});
+  setStations(stations);
+}
+
+// --- transitions -----------------------------------------------------------------------
+
+void TransitionManipulator::transitionTo(const osg::Vec3d& end, const osg::Vec3d& focus) {
+  startTransition(end, focus, nullptr);
+}
+
+void TransitionManipulator::transitionTo(const osg::Vec3d& end, osg::Node* focus) {
+  if (!focus) throw camctl::Error("TransitionManipulator: the focus node is null");
+  startTransition(end, worldCenter(*focus), focus);
+}
+
+void TransitionManipulator::nextStation() {
+  if (_stations.empty()) throw camctl::Error("TransitionManipulator: no stations to go to");
+  const int next = (_stationIndex + 1) % static_cast<int>(_stations.size());
+  transitionTo(_stations[next].end, _stations[next].focus);
+  _stationIndex = next;
+}
+
+void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Vec3d& focus,
+                                            osg::Node* focusNode) {
+  if (!finite(end))
+    throw camctl::Error("TransitionManipulator: end " + text(end) + " is not finite");
+  if (!finite(focus))
+    throw camctl::Error("TransitionManipulator: focus " + text(focus) + " is not finite");
+  const camctl::TransitionPlanner& transitionPlanner = planner();
+  // Replanning while moving: from where the camera is, at the speed it has (ch. 3 §3.1).
+  const double speed = getSpeed();
+  const osg::Vec3f start(_eye);
+  auto plan = std::make_shared<camctl::TransitionPlan>(transitionPlanner.plan(
+      {toEigen(start), toEigen(osg::Vec3f(end)), toEigen(osg::Vec3f(focus))}));
+  if (plan->path.empty())
+    throw camctl::Error("TransitionManipulator: the planner returned no path to " + text(end));
+  MotionProfile profile(plan->path.length(), _maxSpeed, _maxAcceleration, speed);
+
+  _plan = std::move(plan);
+  _profile = profile;
+  _distance = 0.0;
+  _transitionStart = _time;
+  _startPending = !_timeValid;
+  _eye = toOsg(_plan->path.position(0.0f));  // a snapped start moves into the free space
+  _state = _profile.duration() > 0.0 ? Moving : Idle;
+  if (_state == Idle) _eye = toOsg(_plan->path.position(_plan->path.length()));
+  _hasFocus = true;
+  _focus = focus;
+  _focusNode = focusNode;
+  _lastError.clear();
+  if (_highlightPath && _roadmapNode) {
+    std::vector<osg::Vec3> points;
+    const float spacing = std::max(_plan->path.length() / 200.0f, 0.05f);
+    for (const camctl::PathSample& sample : _plan->path.samples(spacing))
+      points.push_back(toOsg(sample.position));
+    _roadmapNode->setHighlightedPath(std::move(points));
+  }
+}
+
+void TransitionManipulator::stop() {
+  _state = Idle;
+  _profile = MotionProfile();
+}
+
+// --- state -----------------------------------------------------------------------------
+
+double TransitionManipulator::getProgress() const {
+  if (!_plan) return 0.0;
+  const double length = _plan->path.length();
+  return length > 0.0 ? std::clamp(_distance / length, 0.0, 1.0) : 1.0;
+}
+
+double TransitionManipulator::getSpeed() const {
+  if (_state != Moving || _startPending) return _state == Moving ? _profile.initialSpeed() : 0.0;
+  return _profile.speed(_time - _transitionStart);
+}
+
+osg::Vec3d TransitionManipulator::getFocus() const {
+  osg::ref_ptr<osg::Node> node;
+  if (_focusNode.lock(node)) return worldCenter(*node);
+  return _focus;
+}
+
+void TransitionManipulator::advance(double time) {
+  const double dt = _timeValid ? std::max(0.0, time - _time) : 0.0;
+  _time = time;
+  _timeValid = true;
+  if (_startPending) {
+    _transitionStart = time;
+    _startPending = false;
+  }
+  if (_state == Moving && _plan) {
+    const double elapsed = time - _transitionStart;
+    _distance = _profile.distance(elapsed);
+    if (elapsed >= _profile.duration()) {
+      _distance = _plan->path.length();
+      _state = Idle;
+    }
+    _eye = toOsg(_plan->path.position(static_cast<float>(_distance)));
+  }
+  if (_hasFocus) turnToward(getFocus(), dt);
+}
+
+void TransitionManipulator::turnToward(const osg::Vec3d& target, double dt) {
+  osg::Vec3d desired = target - _eye;
+  const double length = desired.length();
+  if (!(length > 1e-9)) return;
+  desired /= length;
+  const double angle = std::acos(std::clamp(_look * desired, -1.0, 1.0));
+  const double step = _turnRate * dt;
+  if (angle <= step) {
+    setLook(desired);
+    return;
+  }
+  if (step <= 0.0) return;
+  // Rate limit: rotate toward the focus by at most turnRate·dt about look × desired.
+  osg::Vec3d axis = _look ^ desired;
+  if (axis.length2() < 1e-18) axis = _side ^ _look;  // opposite: turn sideways about up
+  if (axis.length2() < 1e-18) axis = _up;
+  axis.normalize();
+  setLook(osg::Quat(step, axis) * _look);
+}
+
+void TransitionManipulator::setLook(const osg::Vec3d& direction) {
+  const double length = direction.length();
+  if (!(length > 0.0) || !finite(direction)) return;
+  _look = direction / length;
+  osg::Vec3d side = _look ^ _up;
+  if (side.length2() > 1e-12) _side = side / side.length();
+}
+
+// --- osgGA::CameraManipulator ----------------------------------------------------------
+
+void TransitionManipulator::setByMatrix(const osg::Matrixd& matrix) {
+  _eye = matrix.getTrans();
+  setLook(osg::Vec3d(-matrix(2, 0), -matrix(2, 1), -matrix(2, 2)));
+  _state = Idle;
+  _hasFocus = false;
+  _focusNode = nullptr;
+}
+
+void TransitionManipulator::setByInverseMatrix(const osg::Matrixd& matrix) {
+  setByMatrix(osg::Matrixd::inverse(matrix));
+}
+
+osg::Matrixd TransitionManipulator::getMatrix() const {
+  return osg::Matrixd::inverse(getInverseMatrix());
+}
+
+osg::Matrixd TransitionManipulator::getInverseMatrix() const {
+  // osg::Matrixd::lookAt with the fixed up axis; looking along it, the last side is kept.
+  const osg::Vec3d& f = _look;
+  osg::Vec3d s = f ^ _up;
+  s = s.length2() > 1e-12 ? s / s.length() : _side;
+  osg::Vec3d u = s ^ f;
+  u.normalize();
+  osg::Matrixd view(s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0,
+                    0.0, 0.0, 1.0);
+  view.preMultTranslate(-_eye);
+  return view;
+}
+
+void TransitionManipulator::home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+  home(ea.getTime());
+  aa.requestRedraw();
+}
+
+void TransitionManipulator::home(double) {
+  if (getAutoComputeHomePosition()) computeHomePosition(nullptr, false);
+  _eye = _homeEye;
+  setLook(_homeCenter - _homeEye);
+  _state = Idle;
+  _hasFocus = false;
+  _focusNode = nullptr;
+}
+
+void TransitionManipulator::init(const osgGA::GUIEventAdapter&, osgGA::GUIActionAdapter&) {}
+
+bool TransitionManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+  auto reject = [this](const std::exception& error) {
+    _lastError = error.what();
+    OSG_WARN << _lastError << std::endl;
+  };
+  switch (ea.getEventType()) {
+    case osgGA::GUIEventAdapter::FRAME: {
+      double time = ea.getTime();
+      if (osg::View* view = aa.asView())
+        if (const osg::FrameStamp* stamp = view->getFrameStamp()) time = stamp->getSimulationTime();
+      advance(time);
+      if (isMoving()) aa.requestRedraw();
+      return false;
+    }
+    case osgGA::GUIEventAdapter::KEYDOWN:
+      if (ea.getKey() != _stationKey || _stations.empty()) return false;
+      try {
+        nextStation();
+      } catch (const camctl::Error& error) {
+        reject(error);
+      }
+      return true;
+    case osgGA::GUIEventAdapter::USER: {
+      const auto* target = dynamic_cast<const Target*>(ea.getUserData());
+      if (!target) return false;
+      try {
+        osg::ref_ptr<osg::Node> node;
+        if (target->focusNode.lock(node))
+          transitionTo(target->end, node.get());
+        else
+          transitionTo(target->end, target->focus);
+      } catch (const camctl::Error& error) {
+        reject(error);
+      }
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+}  // namespace osgCamCtl

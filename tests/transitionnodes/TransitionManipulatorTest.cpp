@@ -1,0 +1,331 @@
+// TransitionManipulator (thesis ch. 3 §2.2-2.3): planned transitions flown in an
+// osgViewer driven by HeadlessContext frames, with the eye inside the free roadmap, the
+// focus in view, exact arrival; event triggers; bad input and replanning while moving.
+#include "osgCamCtl/TransitionManipulator.h"
+
+#include <gtest/gtest.h>
+
+#include <osg/Group>
+#include <osg/MatrixTransform>
+#include <osg/ShapeDrawable>
+#include <osgGA/EventQueue>
+
+#include <cmath>
+#include <limits>
+
+#include "TransitionScenes.h"
+#include "camctl/Error.h"
+#include "osgCamCtl/EigenOsg.h"
+#include "osgCamCtl/HeadlessContext.h"
+#include "osgCamCtl/OcclusionMapRenderer.h"
+
+using osgCamCtl::TransitionManipulator;
+using transition_test::hall;
+
+namespace {
+
+const osg::Vec3d kStart(2, 4, 2), kEnd(22, 4, 2);
+const osg::Vec3d kSouthFocus(12, 1, 1);  // seen from the whole south side, away from the path
+const osg::Vec3d kNorthFocus(12, 10, 2);
+const osg::Vec3d kUp(0, 0, 1);
+constexpr double kFrame = 1.0 / 30.0;
+const double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// A viewer rendering the hall through a headless context, frames at 30 Hz simulation time.
+class Flight {
+ public:
+  explicit Flight(TransitionManipulator* manipulator) : _context(48, 48), _root(new osg::Group) {
+    _root->addChild(hall().node.get());
+    _context.setSceneData(_root.get());
+    _context.camera()->setProjectionMatrixAsPerspective(70.0, 1.0, 0.05, 100.0);
+    _context.viewer().setCameraManipulator(manipulator);
+    frame();
+  }
+  void frame() {
+    _time += kFrame;
+    _context.makeCurrent();
+    _context.viewer().frame(_time);
+  }
+  osg::Group* root() { return _root.get(); }
+  osgCamCtl::HeadlessContext& context() { return _context; }
+  osgGA::EventQueue& events() { return *_context.viewer().getEventQueue(); }
+  // Whether `p` projects inside the view of the last frame (in front of the camera).
+  bool inView(const osg::Vec3d& p) {
+    const osg::Vec4d clip = transition_test::clipOf(p, _context.camera()->getViewMatrix(),
+                                                    _context.camera()->getProjectionMatrix());
+    if (!(clip.w() > 0.0)) return false;
+    return std::abs(clip.x() / clip.w()) <= 1.0 && std::abs(clip.y() / clip.w()) <= 1.0;
+  }
+
+ private:
+  osgCamCtl::HeadlessContext _context;
+  osg::ref_ptr<osg::Group> _root;
+  double _time = 0.0;
+};
+
+osg::ref_ptr<TransitionManipulator> makeManipulator() {
+  osg::ref_ptr<TransitionManipulator> m = new TransitionManipulator(hall().roadmap.get());
+  m->setMaxSpeed(6.0);
+  m->setMaxAcceleration(6.0);
+  m->setCameraRadius(0.2f);
+  return m;
+}
+
+void placeAt(TransitionManipulator& m, const osg::Vec3d& eye, const osg::Vec3d& center) {
+  m.setByMatrix(osg::Matrixd::inverse(osg::Matrixd::lookAt(eye, center, kUp)));
+}
+
+// Flies until the manipulator is idle; returns the frames it took.
+int flyToTheEnd(Flight& flight, TransitionManipulator& m, int maxFrames = 3000) {
+  int frames = 0;
+  while (m.isMoving() && frames < maxFrames) {
+    flight.frame();
+    ++frames;
+  }
+  return frames;
+}
+
+}  // namespace
+
+TEST(TransitionManipulator, FliesThePlannedPathInsideTheFreeRoadmapKeepingTheFocusInView) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  Flight flight(m.get());
+  placeAt(*m, kStart, kSouthFocus);
+  flight.frame();
+  m->transitionTo(kEnd, kSouthFocus);
+  ASSERT_TRUE(m->isMoving());
+  ASSERT_NE(m->getPlan(), nullptr);
+  EXPECT_EQ(m->getPlan()->status, camctl::PlanStatus::Complete);
+  EXPECT_TRUE(m->getPlan()->warnings.empty());
+  EXPECT_GT(m->getPlan()->path.length(), 19.0f);
+
+  const camctl::TransitionPlanner freeSpace(hall().roadmap->roadmap(), m->getPlannerSettings());
+  const camctl::CollisionScene& collision = *hall().roadmap->collision();
+  int frames = 0;
+  double previousProgress = 0.0;
+  while (m->isMoving() && frames < 3000) {
+    flight.frame();
+    ++frames;
+    const osg::Vec3d eye = m->getMatrix().getTrans();
+    EXPECT_LT((eye - m->getEye()).length(), 1e-9);
+    EXPECT_TRUE(freeSpace.inside(osgCamCtl::toEigen(osg::Vec3f(eye)))) << "frame " << frames;
+    EXPECT_GE(collision.distance(osgCamCtl::toEigen(osg::Vec3f(eye))), 0.2f - 1e-3f);
+    // The viewer took the manipulator's view, and the focus is in it.
+    EXPECT_TRUE(flight.context().camera()->getViewMatrix() == m->getInverseMatrix());
+    EXPECT_TRUE(flight.inView(kSouthFocus)) << "frame " << frames;
+    EXPECT_LE(m->getSpeed(), 6.0 + 1e-9);
+    EXPECT_GE(m->getProgress(), previousProgress);
+    previousProgress = m->getProgress();
+    // The up axis stays fixed: the camera's side vector is horizontal.
+    EXPECT_NEAR(m->getMatrix()(0, 2), 0.0, 1e-9);
+  }
+  EXPECT_FALSE(m->isMoving());
+  // ≥ length / v_max plus easing in and out, at 30 Hz.
+  EXPECT_GT(frames, static_cast<int>(19.0 / 6.0 * 30.0));
+  EXPECT_LT((m->getEye() - kEnd).length(), 1e-4);
+  EXPECT_EQ(m->getProgress(), 1.0);
+  EXPECT_EQ(m->getSpeed(), 0.0);
+  EXPECT_TRUE(flight.inView(kSouthFocus));
+}
+
+TEST(TransitionManipulator, FollowsAMovingFocusNode) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  m->setTurnRate(4.0);
+  Flight flight(m.get());
+  // The "avatar": a small box walking east along the south wall.
+  osg::ref_ptr<osg::MatrixTransform> avatar = new osg::MatrixTransform;
+  osg::ref_ptr<osg::Geode> body = new osg::Geode;
+  body->addDrawable(new osg::ShapeDrawable(new osg::Box({0, 0, 0}, 0.4f)));
+  avatar->addChild(body.get());
+  avatar->setMatrix(osg::Matrixd::translate(6, 1, 1));
+  osg::ref_ptr<osg::Group> world = new osg::Group;
+  world->addChild(avatar.get());
+  flight.root()->addChild(world.get());
+  placeAt(*m, kStart, {6, 1, 1});
+  flight.frame();
+  m->transitionTo(kEnd, avatar.get());
+  EXPECT_LT((m->getFocus() - osg::Vec3d(6, 1, 1)).length(), 1e-6);
+  int frames = 0;
+  while (m->isMoving() && frames < 3000) {
+    const osg::Vec3d at(6 + 0.02 * frames, 1, 1);
+    avatar->setMatrix(osg::Matrixd::translate(at));
+    flight.frame();
+    ++frames;
+    EXPECT_LT((m->getFocus() - at).length(), 1e-6);
+    EXPECT_TRUE(flight.inView(at)) << "frame " << frames;
+  }
+  EXPECT_LT((m->getEye() - kEnd).length(), 1e-4);
+}
+
+TEST(TransitionManipulator, GpuOcclusionMapsDriveTheRefinement) {
+  // The synchronous GPU renderer as the map source (its own context, inside the viewer's
+  // event traversal), on a route that crosses spheres of partial visibility.
+  osg::ref_ptr<osgCamCtl::OcclusionMapRenderer> gpu =
+      new osgCamCtl::OcclusionMapRenderer(hall().node.get());
+  osg::ref_ptr<TransitionManipulator> m =
+      new TransitionManipulator(hall().roadmap->roadmap(), gpu.get());
+  m->setMaxSpeed(8.0);
+  m->setMaxAcceleration(8.0);
+  Flight flight(m.get());
+  placeAt(*m, kStart, kNorthFocus);
+  flight.frame();
+  m->addStation({21, 2, 2}, kNorthFocus);
+  flight.events().keyPress(m->getStationKey());
+  flight.frame();
+  ASSERT_TRUE(m->isMoving()) << m->getLastError();
+  EXPECT_GT(m->getPlan()->refinement.occlusionMaps, 0u);
+  EXPECT_GT(gpu->renderedMaps(), 0u);
+  flyToTheEnd(flight, *m);
+  EXPECT_LT((m->getEye() - osg::Vec3d(21, 2, 2)).length(), 1e-4);
+  // The viewer's own rendering was not disturbed by the maps' context.
+  EXPECT_LT(*reinterpret_cast<const float*>(flight.context().depth()->data(24, 24)), 1.0f);
+}
+
+TEST(TransitionManipulator, StationKeyAndUserEventsTriggerTransitions) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  m->setStationKey('s');
+  m->addStation(kEnd, kSouthFocus);
+  m->addStation(kStart, kSouthFocus);
+  Flight flight(m.get());
+  placeAt(*m, kStart, kSouthFocus);
+  flight.frame();
+  // Other keys are left alone.
+  flight.events().keyPress('x');
+  flight.frame();
+  EXPECT_FALSE(m->isMoving());
+  EXPECT_EQ(m->getStationIndex(), -1);
+
+  m->setHighlightPath(true);
+  flight.events().keyPress('s');
+  flight.frame();
+  EXPECT_TRUE(m->isMoving());
+  EXPECT_EQ(m->getStationIndex(), 0);
+  // The plan is shown on the roadmap node, from the start to the station.
+  const std::vector<osg::Vec3>& shown = hall().roadmap->highlightedPath();
+  ASSERT_GE(shown.size(), 2u);
+  EXPECT_LT((osg::Vec3d(shown.front()) - kStart).length(), 1e-4);
+  EXPECT_LT((osg::Vec3d(shown.back()) - kEnd).length(), 1e-4);
+  m->setHighlightPath(false);
+  flyToTheEnd(flight, *m);
+  EXPECT_LT((m->getEye() - kEnd).length(), 1e-4);
+  flight.events().keyPress('s');
+  flight.frame();
+  EXPECT_EQ(m->getStationIndex(), 1);
+  flyToTheEnd(flight, *m);
+  EXPECT_LT((m->getEye() - kStart).length(), 1e-4);
+
+  // A USER event carrying a target.
+  const osg::Vec3d target(20, 10, 2.5);
+  flight.events().userEvent(new TransitionManipulator::Target(target, kNorthFocus));
+  flight.frame();
+  ASSERT_TRUE(m->isMoving());
+  EXPECT_LT((m->getFocus() - kNorthFocus).length(), 1e-9);
+  EXPECT_LT((osgCamCtl::toOsg(m->getPlan()->path.position(m->getPlan()->path.length())) -
+             osg::Vec3f(target))
+                .length(),
+            1e-4);
+  flyToTheEnd(flight, *m);
+  EXPECT_LT((m->getEye() - target).length(), 1e-4);
+  EXPECT_TRUE(m->getLastError().empty());
+
+  // A NaN target from an event is rejected; the camera stays where it is.
+  flight.events().userEvent(new TransitionManipulator::Target({kNan, 1, 1}, kNorthFocus));
+  flight.frame();
+  EXPECT_FALSE(m->isMoving());
+  EXPECT_NE(m->getLastError().find("end (nan, 1, 1) is not finite"), std::string::npos)
+      << m->getLastError();
+  EXPECT_LT((m->getEye() - target).length(), 1e-4);
+}
+
+TEST(TransitionManipulator, TransitionWhileMovingReplansFromTheCurrentPosition) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  Flight flight(m.get());
+  placeAt(*m, kStart, kSouthFocus);
+  flight.frame();
+  m->transitionTo(kEnd, kSouthFocus);
+  for (int i = 0; i < 40; ++i) flight.frame();
+  ASSERT_TRUE(m->isMoving());
+  const osg::Vec3d here = m->getEye();
+  const double speed = m->getSpeed();
+  EXPECT_GT(speed, 1.0);
+  const osg::Vec3d other(20, 10, 2.5);
+  m->transitionTo(other, kNorthFocus);
+  ASSERT_TRUE(m->isMoving());
+  // The new path starts where the camera is, at the speed it had.
+  EXPECT_LT((osgCamCtl::toOsg(m->getPlan()->path.position(0.0f)) - osg::Vec3f(here)).length(),
+            1e-4);
+  EXPECT_NEAR(m->getProfile().initialSpeed(), speed, 1e-9);
+  flight.frame();
+  EXPECT_LE((m->getEye() - here).length(), (speed + 6.0 * kFrame) * kFrame + 1e-6);
+  flyToTheEnd(flight, *m);
+  EXPECT_LT((m->getEye() - other).length(), 1e-4);
+}
+
+TEST(TransitionManipulator, BadInput) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  Flight flight(m.get());
+  placeAt(*m, kStart, kSouthFocus);
+  flight.frame();
+  const osg::Vec3d eye = m->getEye();
+  try {
+    m->transitionTo({kNan, 0, 0}, kSouthFocus);
+    FAIL() << "no error";
+  } catch (const camctl::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("end (nan, 0, 0) is not finite"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(m->transitionTo(kEnd, osg::Vec3d(0, std::numeric_limits<double>::infinity(), 0)),
+               camctl::Error);
+  EXPECT_THROW(m->transitionTo(kEnd, static_cast<osg::Node*>(nullptr)), camctl::Error);
+  EXPECT_FALSE(m->isMoving());
+  EXPECT_EQ(m->getEye(), eye);
+  EXPECT_EQ(m->getPlan(), nullptr);
+  // Outside the free roadmap: snapped by the planner, with a warning.
+  m->transitionTo({40, 4, 2}, kSouthFocus);
+  ASSERT_NE(m->getPlan(), nullptr);
+  ASSERT_FALSE(m->getPlan()->warnings.empty());
+  EXPECT_NE(m->getPlan()->warnings.front().find("outside the free roadmap"), std::string::npos);
+  m->stop();
+  EXPECT_FALSE(m->isMoving());
+
+  EXPECT_THROW(m->setMaxSpeed(0.0), camctl::Error);
+  EXPECT_THROW(m->setMaxAcceleration(kNan), camctl::Error);
+  EXPECT_THROW(m->setTurnRate(-1.0), camctl::Error);
+  EXPECT_THROW(m->setCameraRadius(-0.5f), camctl::Error);
+  EXPECT_THROW(m->setAlpha(std::numeric_limits<float>::infinity()), camctl::Error);
+  EXPECT_THROW(m->setOcclusionMapSize(1), camctl::Error);
+  EXPECT_THROW(m->setUpAxis({0, 0, 0}), camctl::Error);
+  EXPECT_THROW(m->addStation({1, kNan, 1}, kSouthFocus), camctl::Error);
+  EXPECT_THROW(m->nextStation(), camctl::Error);  // none
+
+  // Without a roadmap there is nothing to plan on.
+  osg::ref_ptr<TransitionManipulator> empty = new TransitionManipulator;
+  try {
+    empty->transitionTo(kEnd, kSouthFocus);
+    FAIL() << "no error";
+  } catch (const camctl::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("no roadmap"), std::string::npos) << error.what();
+  }
+}
+
+TEST(TransitionManipulator, MatrixRoundTripAndHome) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  const osg::Matrixd view = osg::Matrixd::lookAt({3, 3, 2}, {10, 5, 1}, kUp);
+  m->setByInverseMatrix(view);
+  const osg::Matrixd back = m->getInverseMatrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(back(r, c), view(r, c), 1e-9);
+  EXPECT_LT((m->getEye() - osg::Vec3d(3, 3, 2)).length(), 1e-9);
+  m->setHomePosition({5, 5, 2}, {6, 5, 2}, kUp);
+  m->home(0.0);
+  EXPECT_LT((m->getEye() - osg::Vec3d(5, 5, 2)).length(), 1e-9);
+  EXPECT_LT((m->getLookDirection() - osg::Vec3d(1, 0, 0)).length(), 1e-9);
+  // A copy keeps the settings and the roadmap, and plans on its own.
+  osg::ref_ptr<TransitionManipulator> copy =
+      dynamic_cast<TransitionManipulator*>(m->clone(osg::CopyOp::SHALLOW_COPY));
+  EXPECT_EQ(copy->getCameraRadius(), 0.2f);
+  EXPECT_EQ(copy->getMaxSpeed(), 6.0);
+  copy->transitionTo({20, 4, 2}, kSouthFocus);
+  EXPECT_TRUE(copy->isMoving());
+  EXPECT_FALSE(m->isMoving());
+}
