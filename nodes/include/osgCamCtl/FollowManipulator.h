@@ -1,0 +1,207 @@
+#pragma once
+// FollowManipulator: a third-person camera following a tracked node (the avatar), thesis
+// ch. 3 §4.2 (Fig. 18) with the risk prediction of §3.4 (Fig. 14, 19).
+//
+// The local model is the classic ray-cast camera: the desired camera sits at a fixed
+// distance and elevation angle behind the avatar's heading (the horizontal direction of
+// its velocity, by finite differences of its world bounding-sphere centre); if geometry
+// blocks the line of sight, a ray cast from the avatar (camctl::CollisionScene) puts the
+// desired camera in front of the nearest occluder: the model "jumps". Those
+// discontinuities are bridged by the global planner (§3.4: the local model's current and
+// next positions as start and end, the avatar as focus): while the desired position moves
+// continuously and the straight way to it stays inside the free roadmap spheres, the camera
+// chases it directly at no more than the maximum speed; when it jumps by more than the jump
+// threshold, or the straight move is blocked or leaves the spheres, the camera travels a
+// camctl::DynamicPlanner path (ch. 3 §3.1) from where it is to the desired position, with
+// end and focus updated every frame, until the straight way is clear again. Either way
+// the camera moves at most maxSpeed·dt per frame and stays in the free spheres (shrunk by
+// the camera radius), so it never jumps nor enters geometry.
+//
+// Risk prediction (optional): camctl::RiskPredictor looks ahead of the moving avatar for
+// the first roadmap sphere whose visibility from the camera is below p_p; when it finds
+// one, the local model's heading is aligned with the projected risk direction, so the
+// camera swings round before the avatar escapes behind a corner (Fig. 14).
+//
+//   auto camera = new osgCamCtl::FollowManipulator(roadmap, collisionScene);
+//   camera->setTrackedNode(avatar);
+//   viewer.setCameraManipulator(camera);
+//
+// The camera looks at the avatar with a rate-limited look direction and the fixed up
+// axis +z. Time is the viewer's simulation time (FRAME events), or advance(time) in loops
+// without an osgViewer. Setters throw camctl::Error naming the bad value.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <osg/Matrixd>
+#include <osg/Node>
+#include <osg/Vec3d>
+#include <osg/observer_ptr>
+#include <osgGA/CameraManipulator>
+
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/DynamicPlanner.h"
+#include "camctl/planning/OcclusionMapSource.h"
+#include "camctl/planning/RiskPredictor.h"
+#include "camctl/planning/Roadmap.h"
+
+namespace osgCamCtl {
+
+class FollowManipulator : public osgGA::CameraManipulator {
+ public:
+  // How the camera moved in the last frame.
+  enum Mode { Direct, Planned };
+
+  static constexpr double kDefaultDistance = 4.0;                // scene units
+  static constexpr double kDefaultElevation = 0.35;              // rad above the horizontal
+  static constexpr double kDefaultMaxSpeed = 8.0;                // scene units / s
+  static constexpr float kDefaultCameraRadius = 0.2f;            // clearance, scene units
+  static constexpr double kDefaultJumpThreshold = 1.0;           // scene units per frame
+  static constexpr double kDefaultTurnRate = 6.283185307179586;  // rad / s
+  static constexpr float kDefaultRiskC = 1.0f;                   // s (d_max = c·|v| + r_max)
+  static constexpr float kDefaultRiskThreshold = 0.5f;           // p_p
+
+  FollowManipulator();  // without roadmap and scene (e.g. read from a file): does nothing
+  // Throws camctl::Error for a null roadmap or scene. `maps` (may be null: no occlusion-map
+  // refinement) must outlive the manipulator and answer on the planning thread.
+  FollowManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
+                    std::shared_ptr<const camctl::CollisionScene> scene,
+                    camctl::OcclusionMapSource* maps = nullptr);
+  // Copies settings, roadmap, scene, maps and the tracked node; the copy starts afresh.
+  FollowManipulator(const FollowManipulator& other,
+                    const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+  META_Object(osgCamCtl, FollowManipulator);
+
+  // --- run-time connections ---------------------------------------------------------
+  // Throws camctl::Error for null pointers.
+  void setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap,
+                  std::shared_ptr<const camctl::CollisionScene> scene,
+                  camctl::OcclusionMapSource* maps = nullptr);
+  std::shared_ptr<const camctl::Roadmap> getRoadmap() const { return _roadmap; }
+  std::shared_ptr<const camctl::CollisionScene> getCollisionScene() const { return _scene; }
+  // The avatar (observed, not owned). Throws camctl::Error for null. A new node starts a
+  // planned transition from the current eye to its follow position (see SpectatorManipulator).
+  void setTrackedNode(osg::Node* node);
+  osg::Node* getTrackedNode() const { return _tracked.get(); }
+
+  // --- settings (serialized) ---------------------------------------------------------
+  void setDistance(double distance);  // > 0
+  double getDistance() const { return _distance; }
+  void setElevation(double radians);  // in (-π/2, π/2)
+  double getElevation() const { return _elevation; }
+  void setMaxSpeed(double speed);  // > 0
+  double getMaxSpeed() const { return _maxSpeed; }
+  void setCameraRadius(float radius);  // >= 0
+  float getCameraRadius() const { return _cameraRadius; }
+  // A desired position moving more than this in one frame is a jump (> 0).
+  void setJumpThreshold(double threshold);
+  double getJumpThreshold() const { return _jumpThreshold; }
+  void setTurnRate(double radiansPerSecond);  // > 0
+  double getTurnRate() const { return _turnRate; }
+  void setRiskPrediction(bool on) { _riskPrediction = on; }
+  bool getRiskPrediction() const { return _riskPrediction; }
+  void setRiskC(float c);  // >= 0
+  float getRiskC() const { return _riskC; }
+  void setRiskThreshold(float p);  // p_p in (0, 1]
+  float getRiskThreshold() const { return _riskThreshold; }
+
+  // --- state -------------------------------------------------------------------------
+  Mode getMode() const { return _mode; }
+  bool isPlanning() const { return _mode == Planned; }
+  const osg::Vec3d& getEye() const { return _eye; }
+  const osg::Vec3d& getLookDirection() const { return _look; }
+  // The local model of the last frame: heading (unit, horizontal), desired camera (after
+  // the ray cast, before snapping into the free space), whether it was pulled in front of
+  // an occluder, and the avatar's position and velocity.
+  const osg::Vec3d& getHeading() const { return _heading; }
+  const osg::Vec3d& getDesiredEye() const { return _desired; }
+  bool isDesiredOccluded() const { return _desiredOccluded; }
+  const osg::Vec3d& getTargetPosition() const { return _target; }
+  const osg::Vec3d& getTargetVelocity() const { return _velocity; }
+  // The risk found in the last frame (risk prediction on and the avatar moving).
+  const std::optional<camctl::RiskPrediction>& getRisk() const { return _risk; }
+  std::size_t getPlannedTransitions() const { return _plannedTransitions; }
+  // The dynamic planner (null before the first frame with a roadmap).
+  const camctl::DynamicPlanner* getPlanner() const { return _planner.get(); }
+  // Why the last FRAME event could not move the camera ("" if it could).
+  const std::string& getLastError() const { return _lastError; }
+
+  // The local ray-cast model for an avatar at `target` with heading `heading`: the
+  // desired eye; `occluded` says whether it was pulled in front of geometry.
+  osg::Vec3d desiredEye(const osg::Vec3d& target, const osg::Vec3d& heading,
+                        bool* occluded = nullptr) const;
+
+  // Moves the camera to `time` (seconds; FRAME events call it with the simulation time).
+  void advance(double time);
+
+  // --- osgGA::CameraManipulator ------------------------------------------------------
+  void setByMatrix(const osg::Matrixd& matrix) override;
+  void setByInverseMatrix(const osg::Matrixd& matrix) override;
+  osg::Matrixd getMatrix() const override;
+  osg::Matrixd getInverseMatrix() const override;
+  void setNode(osg::Node* node) override { _node = node; }
+  const osg::Node* getNode() const override { return _node.get(); }
+  osg::Node* getNode() override { return _node.get(); }
+  void home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  void home(double currentTime) override;
+  void init(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  using osgGA::CameraManipulator::handle;
+
+ protected:
+  ~FollowManipulator() override;
+
+  // Starts a planned transition to the follow position of the tracked node at the next
+  // frame (target switching).
+  void requestTransition() { _transitionRequested = true; }
+
+ private:
+  camctl::DynamicPlanner& planner();
+  // The straight move a→b stays in line of sight and inside the free spheres.
+  bool straightClear(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const;
+  void enterPlanned(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
+  void turnToward(const osg::Vec3d& target, double dt);
+  void setLook(const osg::Vec3d& direction);
+
+  // Settings.
+  double _distance = kDefaultDistance;
+  double _elevation = kDefaultElevation;
+  double _maxSpeed = kDefaultMaxSpeed;
+  float _cameraRadius = kDefaultCameraRadius;
+  double _jumpThreshold = kDefaultJumpThreshold;
+  double _turnRate = kDefaultTurnRate;
+  bool _riskPrediction = false;
+  float _riskC = kDefaultRiskC;
+  float _riskThreshold = kDefaultRiskThreshold;
+
+  // Connections.
+  std::shared_ptr<const camctl::Roadmap> _roadmap;
+  std::shared_ptr<const camctl::CollisionScene> _scene;
+  camctl::OcclusionMapSource* _maps = nullptr;
+  std::unique_ptr<camctl::DynamicPlanner> _planner;  // built on demand
+  std::unique_ptr<camctl::RiskPredictor> _riskPredictor;
+  float _sampleSpacing = 0.25f;  // of the straight-move test
+  osg::observer_ptr<osg::Node> _tracked;
+  osg::ref_ptr<osg::Node> _node;
+
+  // State.
+  Mode _mode = Direct;
+  bool _initialized = false;  // the eye was placed for the tracked node
+  bool _transitionRequested = false;
+  double _time = 0.0;
+  bool _timeValid = false;
+  bool _targetValid = false;  // _target holds last frame's avatar position
+  osg::Vec3d _eye{0.0, 0.0, 0.0};
+  osg::Vec3d _look{0.0, 1.0, 0.0};
+  osg::Vec3d _side{1.0, 0.0, 0.0};
+  osg::Vec3d _heading{0.0, 1.0, 0.0};
+  osg::Vec3d _desired{0.0, 0.0, 0.0};
+  bool _desiredOccluded = false;
+  osg::Vec3d _target{0.0, 0.0, 0.0};
+  osg::Vec3d _velocity{0.0, 0.0, 0.0};
+  std::optional<camctl::RiskPrediction> _risk;
+  std::size_t _plannedTransitions = 0;
+  std::string _lastError;
+};
+
+}  // namespace osgCamCtl

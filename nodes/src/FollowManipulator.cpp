@@ -1,0 +1,399 @@
+#include "osgCamCtl/FollowManipulator.h"
+
+#include <osg/FrameStamp>
+#include <osg/Math>
+#include <osg/Quat>
+#include <osg/View>
+#include <osgGA/GUIActionAdapter>
+#include <osgGA/GUIEventAdapter>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "camctl/Error.h"
+#include "osgCamCtl/EigenOsg.h"
+
+namespace osgCamCtl {
+
+namespace {
+
+const osg::Vec3d kUp(0.0, 0.0, 1.0);
+
+bool finite(const osg::Vec3d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+[[noreturn]] void badSetting(const char* name, double value, const char* rule) {
+  std::ostringstream message;
+  message << "FollowManipulator: " << name << " " << value << " " << rule;
+  throw camctl::Error(message.str());
+}
+
+// The centre of the node's bounding sphere in world coordinates (its first parental path;
+// the node's own transform is already part of its bound).
+osg::Vec3d worldCenter(osg::Node& node) {
+  const osg::BoundingSphere& bound = node.getBound();
+  osg::NodePathList paths = node.getParentalNodePaths();
+  if (paths.empty()) return bound.center();
+  osg::NodePath& path = paths.front();
+  if (!path.empty() && path.back() == &node) path.pop_back();
+  return osg::Vec3d(bound.center()) * osg::computeLocalToWorld(path);
+}
+
+Eigen::Vector3f eigen(const osg::Vec3d& v) {
+  return toEigen(osg::Vec3f(v));
+}
+osg::Vec3d osgd(const Eigen::Vector3f& v) {
+  return osg::Vec3d(toOsg(v));
+}
+
+}  // namespace
+
+FollowManipulator::FollowManipulator() = default;
+
+FollowManipulator::FollowManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
+                                     std::shared_ptr<const camctl::CollisionScene> scene,
+                                     camctl::OcclusionMapSource* maps) {
+  setRoadmap(std::move(roadmap), std::move(scene), maps);
+}
+
+FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::CopyOp& copyop)
+    : osg::Object(other, copyop),
+      osg::Callback(other, copyop),
+      osgGA::CameraManipulator(other, copyop),
+      _distance(other._distance),
+      _elevation(other._elevation),
+      _maxSpeed(other._maxSpeed),
+      _cameraRadius(other._cameraRadius),
+      _jumpThreshold(other._jumpThreshold),
+      _turnRate(other._turnRate),
+      _riskPrediction(other._riskPrediction),
+      _riskC(other._riskC),
+      _riskThreshold(other._riskThreshold),
+      _roadmap(other._roadmap),
+      _scene(other._scene),
+      _maps(other._maps),
+      _tracked(other._tracked),
+      _node(other._node),
+      _eye(other._eye),
+      _look(other._look),
+      _side(other._side),
+      _heading(other._heading) {}
+
+FollowManipulator::~FollowManipulator() = default;
+
+// --- connections -----------------------------------------------------------------------
+
+void FollowManipulator::setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap,
+                                   std::shared_ptr<const camctl::CollisionScene> scene,
+                                   camctl::OcclusionMapSource* maps) {
+  if (!roadmap) throw camctl::Error("FollowManipulator: the roadmap is null");
+  if (roadmap->sphereCount() == 0) throw camctl::Error("FollowManipulator: the roadmap is empty");
+  if (!scene) throw camctl::Error("FollowManipulator: the collision scene is null");
+  _planner.reset();
+  _riskPredictor.reset();
+  _roadmap = std::move(roadmap);
+  _scene = std::move(scene);
+  _maps = maps;
+  _mode = Direct;
+  _initialized = false;
+}
+
+void FollowManipulator::setTrackedNode(osg::Node* node) {
+  if (!node) throw camctl::Error("FollowManipulator: the tracked node is null");
+  osg::ref_ptr<osg::Node> current;
+  if (_tracked.lock(current) && current.get() == node) return;
+  _tracked = node;
+  _targetValid = false;
+  _velocity = osg::Vec3d();
+  if (_initialized) requestTransition();
+}
+
+camctl::DynamicPlanner& FollowManipulator::planner() {
+  if (!_planner) {
+    camctl::PlannerSettings planning;
+    planning.cameraRadius = _cameraRadius;
+    camctl::DynamicPlanner::Settings dynamic;
+    dynamic.maxSpeed = static_cast<float>(_maxSpeed);
+    auto planner = std::make_unique<camctl::DynamicPlanner>(_roadmap, planning, _maps, dynamic);
+    // The straight-move test samples a quarter of the mean free sphere radius apart.
+    const camctl::Planner& coarse = planner->planner().planner();
+    double sum = 0.0;
+    std::size_t count = 0;
+    const auto spheres = coarse.freeRoadmap().spheres();
+    for (std::size_t i = 0; i < spheres.size(); ++i)
+      if (coarse.usable(static_cast<std::uint32_t>(i))) {
+        sum += spheres[i].radius;
+        ++count;
+      }
+    if (count == 0)
+      throw camctl::Error("FollowManipulator: no roadmap sphere is larger than the camera radius");
+    _sampleSpacing = std::max(1e-3f, static_cast<float>(0.25 * sum / count));
+    _riskPredictor = std::make_unique<camctl::RiskPredictor>(_roadmap);
+    _planner = std::move(planner);
+    _mode = Direct;
+  }
+  return *_planner;
+}
+
+// --- settings --------------------------------------------------------------------------
+
+void FollowManipulator::setDistance(double distance) {
+  if (!(std::isfinite(distance) && distance > 0.0)) badSetting("distance", distance, "must be > 0");
+  _distance = distance;
+}
+
+void FollowManipulator::setElevation(double radians) {
+  if (!(std::isfinite(radians) && std::abs(radians) < osg::PI_2))
+    badSetting("elevation", radians, "must be in (-pi/2, pi/2) radians");
+  _elevation = radians;
+}
+
+void FollowManipulator::setMaxSpeed(double speed) {
+  if (!(std::isfinite(speed) && speed > 0.0)) badSetting("max speed", speed, "must be > 0");
+  if (speed != _maxSpeed) _planner.reset();
+  _maxSpeed = speed;
+}
+
+void FollowManipulator::setCameraRadius(float radius) {
+  if (!(std::isfinite(radius) && radius >= 0.0f))
+    badSetting("camera radius", radius, "must be >= 0");
+  if (radius != _cameraRadius) _planner.reset();
+  _cameraRadius = radius;
+}
+
+void FollowManipulator::setJumpThreshold(double threshold) {
+  if (!(std::isfinite(threshold) && threshold > 0.0))
+    badSetting("jump threshold", threshold, "must be > 0");
+  _jumpThreshold = threshold;
+}
+
+void FollowManipulator::setTurnRate(double radiansPerSecond) {
+  if (!(std::isfinite(radiansPerSecond) && radiansPerSecond > 0.0))
+    badSetting("turn rate", radiansPerSecond, "must be > 0 (radians per second)");
+  _turnRate = radiansPerSecond;
+}
+
+void FollowManipulator::setRiskC(float c) {
+  if (!(std::isfinite(c) && c >= 0.0f)) badSetting("risk c", c, "must be >= 0 (seconds)");
+  _riskC = c;
+}
+
+void FollowManipulator::setRiskThreshold(float p) {
+  if (!(std::isfinite(p) && p > 0.0f && p <= 1.0f))
+    badSetting("risk threshold p_p", p, "must be in (0, 1]");
+  _riskThreshold = p;
+}
+
+// --- the local model and the motion ----------------------------------------------------
+
+osg::Vec3d FollowManipulator::desiredEye(const osg::Vec3d& target, const osg::Vec3d& heading,
+                                         bool* occluded) const {
+  // ch. 3 §4.2: the ray-cast camera, at a fixed distance and angle behind the avatar.
+  const osg::Vec3d back =
+      -heading * (std::cos(_elevation) * _distance) + kUp * (std::sin(_elevation) * _distance);
+  osg::Vec3d eye = target + back;
+  bool blocked = false;
+  if (_scene) {
+    const camctl::RayHit hit = _scene->closestHit(eigen(target), eigen(eye));
+    if (hit.hit) {
+      // Teleported in front of the nearest occluder, the camera radius away from its plane
+      // (pulled back along the ray by radius / cos of the incidence angle, at most 5 radii).
+      const osg::Vec3d direction = back / _distance;
+      const double cosine = std::max(
+          0.2, std::abs(direction * osg::Vec3d(hit.normal.x(), hit.normal.y(), hit.normal.z())));
+      const double length = std::max(
+          0.0, _distance * hit.fraction - static_cast<double>(_cameraRadius) / cosine - 1e-3);
+      eye = target + back * (length / _distance);
+      blocked = true;
+    }
+  }
+  if (occluded) *occluded = blocked;
+  return eye;
+}
+
+bool FollowManipulator::straightClear(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const {
+  if (_scene->anyHit(a, b)) return false;
+  const camctl::TransitionPlanner& free = _planner->planner();
+  const int steps = static_cast<int>(std::ceil((b - a).norm() / _sampleSpacing));
+  for (int i = 1; i <= steps; ++i)
+    if (!free.inside(a + (b - a) * (static_cast<float>(i) / static_cast<float>(steps))))
+      return false;
+  return free.inside(b);
+}
+
+void FollowManipulator::enterPlanned(const Eigen::Vector3f& end, const Eigen::Vector3f& focus) {
+  // ch. 3 §3.4 / §4.2: the global planner bridges the local model's discontinuity, from
+  // the camera to the desired position, looking at the avatar.
+  _planner->start(eigen(_eye), end, focus);
+  _mode = Planned;
+  ++_plannedTransitions;
+}
+
+void FollowManipulator::advance(double time) {
+  const double dt = _timeValid ? std::max(0.0, time - _time) : 0.0;
+  _time = time;
+  _timeValid = true;
+  osg::ref_ptr<osg::Node> node;
+  if (!_tracked.lock(node) || !_roadmap || !_scene) return;
+  const osg::Vec3d target = worldCenter(*node);
+  if (!finite(target)) return;  // a node without bounds
+  camctl::DynamicPlanner& dynamic = planner();
+  const camctl::TransitionPlanner& free = dynamic.planner();
+
+  // The avatar's velocity by finite differences; the heading is its horizontal direction
+  // (kept while the avatar stands still).
+  if (_targetValid && dt > 0.0) _velocity = (target - _target) / dt;
+  if (!_targetValid) _velocity = osg::Vec3d();
+  _target = target;
+  _targetValid = true;
+  osg::Vec3d horizontal(_velocity.x(), _velocity.y(), 0.0);
+  if (horizontal.length() > 1e-3) _heading = horizontal / horizontal.length();
+
+  // ch. 3 §3.4, Fig. 14: align the heading with the projected risk direction.
+  _risk.reset();
+  if (_riskPrediction && _initialized && _velocity.length() > 1e-3) {
+    camctl::RiskSettings settings;
+    settings.c = _riskC;
+    settings.threshold = _riskThreshold;
+    _risk = _riskPredictor->predict(eigen(target), eigen(_velocity), eigen(_eye), settings);
+    if (_risk) {
+      const osg::Vec3d risk(_risk->direction.x(), _risk->direction.y(), 0.0);
+      if (risk.length() > 1e-3) _heading = risk / risk.length();
+    }
+  }
+
+  const osg::Vec3d previousDesired = _desired;
+  _desired = desiredEye(target, _heading, &_desiredOccluded);
+  const Eigen::Vector3f end = free.planner().locate(eigen(_desired), "desired camera").position;
+  const Eigen::Vector3f focus = eigen(target);
+
+  if (!_initialized) {
+    // The first frame places the camera at the local model's position (in the free space).
+    _eye = osgd(end);
+    setLook(target - _eye);
+    _initialized = true;
+    _transitionRequested = false;
+    _mode = Direct;
+    return;
+  }
+
+  const Eigen::Vector3f eye = eigen(_eye);
+  const float step = static_cast<float>(_maxSpeed * dt);
+  const bool jumped = (_desired - previousDesired).length() > _jumpThreshold;
+  if (_transitionRequested) {
+    _transitionRequested = false;
+    enterPlanned(end, focus);
+  } else if (_mode == Direct && (jumped || !straightClear(eye, end))) {
+    enterPlanned(end, focus);
+  } else if (_mode == Planned && (end - eye).norm() <= 0.5 * _jumpThreshold &&
+             straightClear(eye, end)) {
+    _mode = Direct;  // caught up: the local model takes over again
+  }
+
+  if (_mode == Direct) {
+    // Chase the desired position in a straight line at no more than the maximum speed.
+    Eigen::Vector3f delta = end - eye;
+    if (delta.norm() > step) delta *= step / delta.norm();
+    const Eigen::Vector3f next = eye + delta;
+    if (free.inside(next) && !_scene->anyHit(eye, next))
+      _eye = osgd(next);
+    else
+      enterPlanned(end, focus);
+  }
+  if (_mode == Planned) {
+    dynamic.setTargets(end, focus);
+    _eye = osgd(dynamic.advance(step));
+  }
+  turnToward(target, dt);
+}
+
+void FollowManipulator::turnToward(const osg::Vec3d& target, double dt) {
+  osg::Vec3d desired = target - _eye;
+  const double length = desired.length();
+  if (!(length > 1e-9)) return;
+  desired /= length;
+  const double angle = std::acos(std::clamp(_look * desired, -1.0, 1.0));
+  const double step = _turnRate * dt;
+  if (angle <= step) {
+    setLook(desired);
+    return;
+  }
+  if (step <= 0.0) return;
+  osg::Vec3d axis = _look ^ desired;
+  if (axis.length2() < 1e-18) axis = _side ^ _look;
+  if (axis.length2() < 1e-18) axis = kUp;
+  axis.normalize();
+  setLook(osg::Quat(step, axis) * _look);
+}
+
+void FollowManipulator::setLook(const osg::Vec3d& direction) {
+  const double length = direction.length();
+  if (!(length > 0.0) || !finite(direction)) return;
+  _look = direction / length;
+  const osg::Vec3d side = _look ^ kUp;
+  if (side.length2() > 1e-12) _side = side / side.length();
+}
+
+// --- osgGA::CameraManipulator ----------------------------------------------------------
+
+void FollowManipulator::setByMatrix(const osg::Matrixd& matrix) {
+  _eye = matrix.getTrans();
+  setLook(osg::Vec3d(-matrix(2, 0), -matrix(2, 1), -matrix(2, 2)));
+  const osg::Vec3d horizontal(_look.x(), _look.y(), 0.0);
+  if (horizontal.length() > 1e-6) _heading = horizontal / horizontal.length();
+  _mode = Direct;
+}
+
+void FollowManipulator::setByInverseMatrix(const osg::Matrixd& matrix) {
+  setByMatrix(osg::Matrixd::inverse(matrix));
+}
+
+osg::Matrixd FollowManipulator::getMatrix() const {
+  return osg::Matrixd::inverse(getInverseMatrix());
+}
+
+osg::Matrixd FollowManipulator::getInverseMatrix() const {
+  // osg::Matrixd::lookAt with the fixed up axis; looking along it, the last side is kept.
+  const osg::Vec3d& f = _look;
+  osg::Vec3d s = f ^ kUp;
+  s = s.length2() > 1e-12 ? s / s.length() : _side;
+  osg::Vec3d u = s ^ f;
+  u.normalize();
+  osg::Matrixd view(s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0,
+                    0.0, 0.0, 1.0);
+  view.preMultTranslate(-_eye);
+  return view;
+}
+
+void FollowManipulator::home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+  home(ea.getTime());
+  aa.requestRedraw();
+}
+
+void FollowManipulator::home(double) {
+  // Back to the local model's position at the next frame.
+  _initialized = false;
+  _mode = Direct;
+}
+
+void FollowManipulator::init(const osgGA::GUIEventAdapter&, osgGA::GUIActionAdapter&) {}
+
+bool FollowManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+  if (ea.getEventType() != osgGA::GUIEventAdapter::FRAME) return false;
+  double time = ea.getTime();
+  if (osg::View* view = aa.asView())
+    if (const osg::FrameStamp* stamp = view->getFrameStamp()) time = stamp->getSimulationTime();
+  try {
+    advance(time);
+    _lastError.clear();
+  } catch (const camctl::Error& error) {
+    _lastError = error.what();
+    OSG_WARN << _lastError << std::endl;
+  }
+  aa.requestRedraw();
+  return false;
+}
+
+}  // namespace osgCamCtl

@@ -1,0 +1,71 @@
+// Object wrapper of osgCamCtl::FollowManipulator (thesis ch. 3 §4.2, §3.4): the local
+// ray-cast model (distance, elevation), the motion (max speed, turn rate), the planner's
+// clearance (camera radius), the jump threshold and the risk prediction (on/off, c, p_p).
+// The roadmap, collision scene, occlusion-map source and tracked node are run-time
+// connections and are not written. A bad value read back is reported with OSG_WARN
+// (camctl's message) and left at its default; the rest of the object still loads.
+//
+// osg::Object is a virtual base of the osgGA manipulators: the wrapper casts with
+// dynamic_cast, defined before osgDB's headers (as in OSG's own osgGA wrappers).
+#undef OBJECT_CAST
+#define OBJECT_CAST dynamic_cast
+
+#include <osgCamCtl/FollowManipulator.h>
+#include <osgDB/InputStream>
+#include <osgDB/ObjectWrapper>
+#include <osgDB/OutputStream>
+
+#include <exception>
+
+using osgCamCtl::FollowManipulator;
+
+namespace {
+
+template <typename Apply>
+bool applyOrWarn(Apply apply) {
+  try {
+    apply();
+  } catch (const std::exception& error) {
+    OSG_WARN << "osgCamCtl::FollowManipulator: " << error.what() << std::endl;
+  }
+  return true;
+}
+
+}  // namespace
+
+// A property whose setter validates: read into a local, set through the setter.
+#define CAMCTL_CHECKED_PROPERTY(NAME, TYPE)                                      \
+  static bool check##NAME(const FollowManipulator&) {                            \
+    return true;                                                                 \
+  }                                                                              \
+  static bool read##NAME(osgDB::InputStream& is, FollowManipulator& m) {         \
+    TYPE value{};                                                                \
+    is >> value;                                                                 \
+    return applyOrWarn([&] { m.set##NAME(value); });                             \
+  }                                                                              \
+  static bool write##NAME(osgDB::OutputStream& os, const FollowManipulator& m) { \
+    os << m.get##NAME() << std::endl;                                            \
+    return true;                                                                 \
+  }
+
+CAMCTL_CHECKED_PROPERTY(Distance, double)
+CAMCTL_CHECKED_PROPERTY(Elevation, double)
+CAMCTL_CHECKED_PROPERTY(MaxSpeed, double)
+CAMCTL_CHECKED_PROPERTY(CameraRadius, float)
+CAMCTL_CHECKED_PROPERTY(JumpThreshold, double)
+CAMCTL_CHECKED_PROPERTY(TurnRate, double)
+CAMCTL_CHECKED_PROPERTY(RiskC, float)
+CAMCTL_CHECKED_PROPERTY(RiskThreshold, float)
+
+REGISTER_OBJECT_WRAPPER(osgCamCtl_FollowManipulator, new osgCamCtl::FollowManipulator,
+                        osgCamCtl::FollowManipulator, "osg::Object osgCamCtl::FollowManipulator") {
+  ADD_USER_SERIALIZER(Distance);
+  ADD_USER_SERIALIZER(Elevation);
+  ADD_USER_SERIALIZER(MaxSpeed);
+  ADD_USER_SERIALIZER(CameraRadius);
+  ADD_USER_SERIALIZER(JumpThreshold);
+  ADD_USER_SERIALIZER(TurnRate);
+  ADD_BOOL_SERIALIZER(RiskPrediction, false);
+  ADD_USER_SERIALIZER(RiskC);
+  ADD_USER_SERIALIZER(RiskThreshold);
+}

@@ -1,0 +1,239 @@
+// FollowManipulator (thesis ch. 3 §4.2, Fig. 18; risk prediction §3.4, Fig. 14/19) in the
+// divided hall: an avatar dashing round the wall's end makes the local ray-cast model jump;
+// the camera, driven by a headless osgViewer, still moves continuously at no more than its
+// maximum speed, never enters the geometry and keeps the avatar in sight most of the time.
+// Risk prediction turns the heading toward the hidden side before the avatar turns the
+// corner. Bad input throws camctl::Error.
+#include "osgCamCtl/FollowManipulator.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <thread>
+
+#include "FollowScenes.h"
+#include "camctl/Error.h"
+#include "osgCamCtl/HeadlessContext.h"
+
+using follow_test::Avatar;
+using follow_test::hall;
+using osgCamCtl::FollowManipulator;
+
+namespace {
+
+constexpr double kFrame = 1.0 / 30.0;
+constexpr double kMaxSpeed = 8.0;
+constexpr float kRadius = 0.2f;
+const double kNan = std::numeric_limits<double>::quiet_NaN();
+
+osg::ref_ptr<FollowManipulator> makeFollow() {
+  osg::ref_ptr<FollowManipulator> m = new FollowManipulator(hall().roadmap, hall().scene);
+  m->setMaxSpeed(kMaxSpeed);
+  m->setCameraRadius(kRadius);
+  m->setDistance(3.0);
+  m->setElevation(0.3);
+  m->setJumpThreshold(0.8);
+  return m;
+}
+
+// Real time passes between frames, as in an application at frame rate, so the planning
+// thread (ch. 3 §3.1) can deliver its paths; the simulation time is the frame count.
+void pace() {
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+}
+
+// Along the south wall east, up the east wall north, along the north side west: at each
+// 90° turn the ray-cast camera swings round and is pulled in by the outer wall it now
+// points through.
+Avatar dashRoundTheWall() {
+  return Avatar({{3, 1.2, 1}, {22.5, 1.2, 1}, {22.5, 9.5, 1}, {6, 9.5, 1}}, 5.0);
+}
+
+struct Record {
+  int frames = 0;
+  int visible = 0;
+  int localOccluded = 0;
+  double maxStep = 0.0;
+  double maxDesiredJump = 0.0;
+  float minClearance = std::numeric_limits<float>::infinity();
+};
+
+}  // namespace
+
+TEST(FollowManipulator, BridgesTheRayCastJumpsWithoutCollisionsOrCameraJumps) {
+  osg::ref_ptr<FollowManipulator> m = makeFollow();
+  Avatar avatar = dashRoundTheWall();
+  osg::ref_ptr<osg::Group> root = new osg::Group;
+  root->addChild(hall().node.get());
+  root->addChild(avatar.node());
+  m->setTrackedNode(avatar.node());
+
+  osgCamCtl::HeadlessContext context(32, 32);
+  context.setSceneData(root.get());
+  context.camera()->setProjectionMatrixAsPerspective(70.0, 1.0, 0.05, 100.0);
+  context.viewer().setCameraManipulator(m.get(), false);
+
+  Record r;
+  osg::Vec3d previousEye, previousDesired;
+  const int frames = static_cast<int>(avatar.duration() / kFrame) + 45;
+  for (int i = 0; i <= frames; ++i) {
+    const double time = i * kFrame;
+    avatar.moveTo(time);
+    context.makeCurrent();
+    context.viewer().frame(time);
+    pace();
+    ASSERT_TRUE(m->getLastError().empty()) << m->getLastError();
+    const osg::Vec3d eye = m->getEye();
+    // The viewer took the manipulator's view.
+    EXPECT_TRUE(context.camera()->getViewMatrix() == m->getInverseMatrix());
+    EXPECT_LT((m->getMatrix().getTrans() - eye).length(), 1e-9);
+    r.minClearance = std::min(r.minClearance, follow_test::clearance(eye));
+    if (i > 0) {
+      r.maxStep = std::max(r.maxStep, (eye - previousEye).length());
+      r.maxDesiredJump =
+          std::max(r.maxDesiredJump, (m->getDesiredEye() - previousDesired).length());
+    }
+    previousEye = eye;
+    previousDesired = m->getDesiredEye();
+    ++r.frames;
+    if (follow_test::sees(eye, avatar.at(time))) ++r.visible;
+    if (m->isDesiredOccluded()) ++r.localOccluded;
+  }
+  // The local model teleported (the turns swing the desired camera round, the walls pull
+  // it in), and the planner took over for it.
+  EXPECT_GT(r.maxDesiredJump, 2.0 * m->getJumpThreshold());
+  EXPECT_GT(r.localOccluded, 0);
+  EXPECT_GE(m->getPlannedTransitions(), 1u);
+  ASSERT_NE(m->getPlanner(), nullptr);
+  EXPECT_GE(m->getPlanner()->status().plans, 1u);
+  EXPECT_TRUE(m->getPlanner()->status().error.empty()) << m->getPlanner()->status().error;
+  // ... yet the camera never jumped and never entered the geometry.
+  EXPECT_LE(r.maxStep, kMaxSpeed * kFrame * (1.0 + 1e-3));
+  EXPECT_GE(r.minClearance, kRadius - 1e-3f);
+  // The avatar was in sight most of the time, and at the end the camera is behind it.
+  EXPECT_GE(r.visible, r.frames * 3 / 4) << r.visible << " of " << r.frames;
+  EXPECT_TRUE(follow_test::sees(m->getEye(), avatar.at(avatar.duration())));
+  EXPECT_GT(m->getEye().x(), avatar.at(avatar.duration()).x()) << "behind the westbound avatar";
+  std::cout << "[ figures  ] visible " << r.visible << "/" << r.frames << " frames, max step "
+            << r.maxStep << " (limit " << kMaxSpeed * kFrame << "), max desired jump "
+            << r.maxDesiredJump << ", planned transitions " << m->getPlannedTransitions()
+            << ", min clearance " << r.minClearance << std::endl;
+}
+
+TEST(FollowManipulator, StaysBehindAWalkingAvatarAndLooksAtIt) {
+  osg::ref_ptr<FollowManipulator> m = makeFollow();
+  Avatar avatar({{3, 10, 1}, {17, 10, 1}}, 3.0);
+  m->setTrackedNode(avatar.node());
+  for (int i = 0; i * kFrame < avatar.duration(); ++i) {
+    avatar.moveTo(i * kFrame);
+    m->advance(i * kFrame);
+    pace();
+    if (i < 30) continue;  // the camera swung round behind the avatar from its first heading
+    const osg::Vec3d target = avatar.at(i * kFrame);
+    EXPECT_NEAR(m->getHeading().x(), 1.0, 1e-6);
+    EXPECT_NEAR(m->getTargetVelocity().x(), 3.0, 1e-3);
+    EXPECT_LT((m->getEye() - m->getDesiredEye()).length(), 0.3) << "frame " << i;
+    EXPECT_LT(m->getEye().x(), target.x());
+    EXPECT_GT(m->getEye().z(), target.z()) << "elevated";
+    EXPECT_GT(m->getLookDirection() * (target - m->getEye()) / (target - m->getEye()).length(),
+              0.99);
+  }
+  // The local model: 3 behind at 0.3 rad elevation, unoccluded in the open hall.
+  bool occluded = true;
+  const osg::Vec3d desired = m->desiredEye({10, 6, 1}, {1, 0, 0}, &occluded);
+  EXPECT_FALSE(occluded);
+  EXPECT_NEAR(desired.x(), 10.0 - 3.0 * std::cos(0.3), 1e-9);
+  EXPECT_NEAR(desired.z(), 1.0 + 3.0 * std::sin(0.3), 1e-9);
+  // Against the west wall: pulled in front of it, the camera radius away.
+  const osg::Vec3d pulled = m->desiredEye({1.5, 6, 1}, {1, 0, 0}, &occluded);
+  EXPECT_TRUE(occluded);
+  EXPECT_GE(follow_test::clearance(pulled), kRadius - 1e-3f);
+  EXPECT_GT(pulled.x(), kRadius);
+  EXPECT_LT(pulled.x(), 1.5);
+}
+
+TEST(FollowManipulator, RiskPredictionTurnsTheHeadingTowardTheHiddenSideBeforeTheCorner) {
+  // Running east along the north side toward the wall's end, then south round it: the
+  // region behind the wall (south-east) is hidden from a camera following behind.
+  auto run = [](bool risk, double* minHeadingY, bool* found) {
+    osg::ref_ptr<FollowManipulator> m = makeFollow();
+    m->setRiskPrediction(risk);
+    m->setRiskC(2.0f);
+    Avatar avatar({{8, 9.5, 1.5}, {20, 9.5, 1.5}, {20, 2, 1.5}}, 5.0);
+    m->setTrackedNode(avatar.node());
+    *minHeadingY = 0.0;
+    *found = false;
+    for (int i = 0; avatar.at(i * kFrame).x() < 17.0; ++i) {  // before the corner
+      avatar.moveTo(i * kFrame);
+      m->advance(i * kFrame);
+      pace();
+      *minHeadingY = std::min(*minHeadingY, m->getHeading().y());
+      if (m->getRisk()) {
+        *found = true;
+        EXPECT_LT(m->getRisk()->visibility, m->getRiskThreshold());
+        EXPECT_NEAR(m->getHeading().length(), 1.0, 1e-6);
+        EXPECT_NEAR(m->getHeading().z(), 0.0, 1e-9);
+      }
+    }
+  };
+  double withRisk = 0.0, without = 0.0;
+  bool found = false, foundWithout = false;
+  run(true, &withRisk, &found);
+  run(false, &without, &foundWithout);
+  EXPECT_TRUE(found);
+  EXPECT_FALSE(foundWithout);
+  EXPECT_LT(withRisk, -0.2) << "heading turned south, toward the hidden region";
+  EXPECT_NEAR(without, 0.0, 1e-6) << "without risk prediction the heading stays east";
+}
+
+TEST(FollowManipulator, BadInputThrows) {
+  EXPECT_THROW(osg::ref_ptr<FollowManipulator>(new FollowManipulator(nullptr, hall().scene)),
+               camctl::Error);
+  EXPECT_THROW(osg::ref_ptr<FollowManipulator>(new FollowManipulator(hall().roadmap, nullptr)),
+               camctl::Error);
+  EXPECT_THROW(osg::ref_ptr<FollowManipulator>(
+                   new FollowManipulator(std::make_shared<const camctl::Roadmap>(), hall().scene)),
+               camctl::Error);
+  osg::ref_ptr<FollowManipulator> m = makeFollow();
+  EXPECT_THROW(m->setTrackedNode(nullptr), camctl::Error);
+  EXPECT_THROW(m->setRoadmap(nullptr, hall().scene), camctl::Error);
+  EXPECT_THROW(m->setDistance(kNan), camctl::Error);
+  EXPECT_THROW(m->setDistance(0.0), camctl::Error);
+  EXPECT_THROW(m->setElevation(kNan), camctl::Error);
+  EXPECT_THROW(m->setElevation(2.0), camctl::Error);
+  EXPECT_THROW(m->setMaxSpeed(kNan), camctl::Error);
+  EXPECT_THROW(m->setMaxSpeed(-1.0), camctl::Error);
+  EXPECT_THROW(m->setCameraRadius(std::nanf("")), camctl::Error);
+  EXPECT_THROW(m->setCameraRadius(-0.1f), camctl::Error);
+  EXPECT_THROW(m->setJumpThreshold(kNan), camctl::Error);
+  EXPECT_THROW(m->setJumpThreshold(0.0), camctl::Error);
+  EXPECT_THROW(m->setTurnRate(kNan), camctl::Error);
+  EXPECT_THROW(m->setRiskC(std::nanf("")), camctl::Error);
+  EXPECT_THROW(m->setRiskC(-1.0f), camctl::Error);
+  EXPECT_THROW(m->setRiskThreshold(std::nanf("")), camctl::Error);
+  EXPECT_THROW(m->setRiskThreshold(0.0f), camctl::Error);
+  EXPECT_THROW(m->setRiskThreshold(1.5f), camctl::Error);
+  try {
+    m->setDistance(kNan);
+  } catch (const camctl::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("distance"), std::string::npos) << e.what();
+  }
+  // Rejected values leave the settings as they were.
+  EXPECT_DOUBLE_EQ(m->getDistance(), 3.0);
+  EXPECT_FLOAT_EQ(m->getCameraRadius(), kRadius);
+  // A camera radius no roadmap sphere exceeds leaves no free space: the frame reports it.
+  osg::ref_ptr<FollowManipulator> fat = makeFollow();
+  fat->setCameraRadius(50.0f);
+  Avatar avatar({{3, 3, 1}}, 1.0);
+  fat->setTrackedNode(avatar.node());
+  EXPECT_THROW(fat->advance(0.0), camctl::Error);
+  // Without roadmap or tracked node, frames do nothing.
+  osg::ref_ptr<FollowManipulator> bare = new FollowManipulator;
+  EXPECT_NO_THROW(bare->advance(0.0));
+  osg::ref_ptr<FollowManipulator> idle = makeFollow();
+  EXPECT_NO_THROW(idle->advance(0.0));
+  EXPECT_EQ(idle->getPlanner(), nullptr);
+}

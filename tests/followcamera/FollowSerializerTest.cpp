@@ -1,0 +1,128 @@
+// The FollowManipulator and SpectatorManipulator wrappers in plugin/
+// (osgdb_serializers_osgcamctl): their settings survive .osgt and .osgb round trips; bad
+// values in a file are reported and left at their defaults.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+#include <osgDB/WriteFile>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "osgCamCtl/SpectatorManipulator.h"
+
+using osgCamCtl::FollowManipulator;
+using osgCamCtl::SpectatorManipulator;
+
+namespace {
+
+class FollowSerializer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+#ifdef CAMCTL_OSG_LIBRARY_DIR
+    osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
+    if (paths.empty() || paths.front() != CAMCTL_OSG_LIBRARY_DIR)
+      paths.push_front(CAMCTL_OSG_LIBRARY_DIR);
+#else
+    GTEST_SKIP() << "the serializer plugin is not built";
+#endif
+    _base =
+        std::filesystem::temp_directory_path() / ("camctl_follow_" + std::to_string(::getpid()));
+  }
+  void TearDown() override {
+    for (const char* ext : {".osgt", ".osgb"}) std::filesystem::remove(_base.string() + ext);
+  }
+  std::string path(const char* ext) const {
+    return _base.string() + ext;
+  }
+  template <typename T>
+  osg::ref_ptr<T> roundTrip(const T& object, const char* ext) {
+    EXPECT_TRUE(osgDB::writeObjectFile(object, path(ext))) << ext;
+    osg::ref_ptr<osg::Object> read = osgDB::readRefObjectFile(path(ext));
+    return dynamic_cast<T*>(read.get());
+  }
+  std::filesystem::path _base;
+};
+
+void configure(FollowManipulator& m) {
+  m.setDistance(5.5);
+  m.setElevation(-0.25);
+  m.setMaxSpeed(12.5);
+  m.setCameraRadius(0.35f);
+  m.setJumpThreshold(2.25);
+  m.setTurnRate(1.5);
+  m.setRiskPrediction(true);
+  m.setRiskC(1.75f);
+  m.setRiskThreshold(0.3f);
+}
+
+void expectConfigured(const FollowManipulator& m) {
+  EXPECT_DOUBLE_EQ(m.getDistance(), 5.5);
+  EXPECT_DOUBLE_EQ(m.getElevation(), -0.25);
+  EXPECT_DOUBLE_EQ(m.getMaxSpeed(), 12.5);
+  EXPECT_FLOAT_EQ(m.getCameraRadius(), 0.35f);
+  EXPECT_DOUBLE_EQ(m.getJumpThreshold(), 2.25);
+  EXPECT_DOUBLE_EQ(m.getTurnRate(), 1.5);
+  EXPECT_TRUE(m.getRiskPrediction());
+  EXPECT_FLOAT_EQ(m.getRiskC(), 1.75f);
+  EXPECT_FLOAT_EQ(m.getRiskThreshold(), 0.3f);
+}
+
+}  // namespace
+
+TEST_F(FollowSerializer, FollowSettingsRoundTripThroughOsgtAndOsgb) {
+  osg::ref_ptr<FollowManipulator> m = new FollowManipulator;
+  configure(*m);
+  for (const char* ext : {".osgt", ".osgb"}) {
+    osg::ref_ptr<FollowManipulator> back = roundTrip(*m, ext);
+    ASSERT_TRUE(back.valid()) << "no osgCamCtl::FollowManipulator read back from " << ext;
+    EXPECT_EQ(back->className(), std::string("FollowManipulator"));
+    expectConfigured(*back);
+  }
+  osg::ref_ptr<FollowManipulator> plain = new FollowManipulator;
+  osg::ref_ptr<FollowManipulator> back = roundTrip(*plain, ".osgt");
+  ASSERT_TRUE(back.valid());
+  EXPECT_DOUBLE_EQ(back->getDistance(), FollowManipulator::kDefaultDistance);
+  EXPECT_FALSE(back->getRiskPrediction());
+  EXPECT_FLOAT_EQ(back->getRiskThreshold(), FollowManipulator::kDefaultRiskThreshold);
+}
+
+TEST_F(FollowSerializer, SpectatorSettingsRoundTripWithTheInheritedFollowSettings) {
+  osg::ref_ptr<SpectatorManipulator> m = new SpectatorManipulator;
+  configure(*m);
+  m->setSwitchKey('q');
+  for (const char* ext : {".osgt", ".osgb"}) {
+    osg::ref_ptr<SpectatorManipulator> back = roundTrip(*m, ext);
+    ASSERT_TRUE(back.valid()) << "no osgCamCtl::SpectatorManipulator read back from " << ext;
+    expectConfigured(*back);
+    EXPECT_EQ(back->getSwitchKey(), 'q');
+    EXPECT_EQ(back->getNumTargets(), 0u);
+  }
+}
+
+TEST_F(FollowSerializer, BadValuesInAFileKeepTheDefaults) {
+  osg::ref_ptr<FollowManipulator> m = new FollowManipulator;
+  configure(*m);
+  ASSERT_TRUE(osgDB::writeObjectFile(*m, path(".osgt")));
+  std::stringstream text;
+  text << std::ifstream(path(".osgt")).rdbuf();
+  std::string s = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = s.find(from);
+    ASSERT_NE(at, std::string::npos) << from << " not in\n" << s;
+    s.replace(at, from.size(), to);
+  };
+  replace("Distance 5.5", "Distance -3");
+  replace("RiskThreshold 0.3", "RiskThreshold 7");
+  std::ofstream(path(".osgt")) << s;
+  osg::ref_ptr<osg::Object> read = osgDB::readRefObjectFile(path(".osgt"));
+  auto* back = dynamic_cast<FollowManipulator*>(read.get());
+  ASSERT_NE(back, nullptr);
+  EXPECT_DOUBLE_EQ(back->getDistance(), FollowManipulator::kDefaultDistance);
+  EXPECT_FLOAT_EQ(back->getRiskThreshold(), FollowManipulator::kDefaultRiskThreshold);
+  EXPECT_DOUBLE_EQ(back->getMaxSpeed(), 12.5);  // the good values still load
+  EXPECT_TRUE(back->getRiskPrediction());
+}
