@@ -1,7 +1,9 @@
 #include "camctl/color/CameraColorModel.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "camctl/Error.h"
@@ -53,6 +55,91 @@ std::string CameraSettings::describe() const {
   return out.str();
 }
 
+const std::vector<std::string>& CameraSettings::csvColumns() {
+  static const std::vector<std::string> columns = {
+      "exposure",   "gain_db",    "wb_r",          "wb_g",       "wb_b",
+      "saturation", "tone_curve", "tone_shoulder", "tone_gamma", "tone_contrast",
+      "tone_pivot", "brightness", "shot_noise",    "read_noise", "jpeg_quality"};
+  return columns;
+}
+
+namespace {
+
+// Shortest text that parses back to exactly `value`.
+std::string exactNumber(double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+}  // namespace
+
+std::vector<std::string> CameraSettings::csvFields() const {
+  std::string tone = "shoulder " + exactNumber(toneCurve.shoulder) + " gamma " +
+                     (toneCurve.gamma == 0.0 ? std::string("sRGB") : exactNumber(toneCurve.gamma)) +
+                     " contrast " + exactNumber(toneCurve.contrast) + " pivot " +
+                     exactNumber(toneCurve.pivot);
+  return {exactNumber(exposureStops),
+          exactNumber(gainDb),
+          exactNumber(whiteBalance.x()),
+          exactNumber(whiteBalance.y()),
+          exactNumber(whiteBalance.z()),
+          exactNumber(saturation),
+          tone,
+          exactNumber(toneCurve.shoulder),
+          exactNumber(toneCurve.gamma),
+          exactNumber(toneCurve.contrast),
+          exactNumber(toneCurve.pivot),
+          exactNumber(brightness),
+          exactNumber(shotNoise),
+          exactNumber(readNoise),
+          std::to_string(jpegQuality)};
+}
+
+CameraSettings CameraSettings::fromCsv(std::span<const std::string> header,
+                                       std::span<const std::string> row,
+                                       const std::string& source) {
+  if (row.size() != header.size()) {
+    throw Error(source + ": the row has " + std::to_string(row.size()) + " fields, the header " +
+                std::to_string(header.size()));
+  }
+  auto number = [&](const char* column) {
+    const auto at = std::find(header.begin(), header.end(), column);
+    if (at == header.end()) throw Error(source + ": no column '" + column + "'");
+    const std::string& text = row[static_cast<std::size_t>(at - header.begin())];
+    double value = 0.0;
+    const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+        !std::isfinite(value)) {
+      throw Error(source + ": column '" + column + "': not a number: '" + text + "'");
+    }
+    return value;
+  };
+  CameraSettings s;
+  s.exposureStops = number("exposure");
+  s.gainDb = number("gain_db");
+  s.whiteBalance = Eigen::Vector3d(number("wb_r"), number("wb_g"), number("wb_b"));
+  s.saturation = number("saturation");
+  s.toneCurve.shoulder = number("tone_shoulder");
+  s.toneCurve.gamma = number("tone_gamma");
+  s.toneCurve.contrast = number("tone_contrast");
+  s.toneCurve.pivot = number("tone_pivot");
+  s.brightness = number("brightness");
+  s.shotNoise = number("shot_noise");
+  s.readNoise = number("read_noise");
+  const double quality = number("jpeg_quality");
+  if (quality != std::floor(quality)) {
+    throw Error(source + ": column 'jpeg_quality': not an integer");
+  }
+  s.jpegQuality = static_cast<int>(std::clamp(quality, -1.0, 101.0));
+  try {
+    s.validate();
+  } catch (const Error& error) {
+    throw Error(source + ": " + error.what());
+  }
+  return s;
+}
+
 CameraColorModel::CameraColorModel(ChartLayout layout) : _layout(layout) {
   if (_layout.columns < 0 || _layout.patchSize < 1 || _layout.gap < 0 || _layout.sampleSize < 1 ||
       _layout.sampleSize > _layout.patchSize) {
@@ -99,6 +186,42 @@ Eigen::Vector3d CameraColorModel::processPixel(const Eigen::Vector3d& sceneLinea
 Eigen::Vector3d CameraColorModel::transfer(const Eigen::Vector3d& labD65,
                                            const CameraSettings& settings) const {
   return processPixel(labToLinearRgb(labD65), settings, nullptr);
+}
+
+Eigen::Vector3d CameraColorModel::transferSrgb(const Eigen::Vector3d& srgb,
+                                               const CameraSettings& settings,
+                                               double illumination) const {
+  return processPixel(illumination * srgbToLinear(srgb), settings, nullptr);
+}
+
+CameraColorModel::Image CameraColorModel::renderImage(std::span<const float> sceneLinearRgb,
+                                                      int width, int height,
+                                                      const CameraSettings& settings,
+                                                      std::uint32_t seed) const {
+  settings.validate();
+  if (width < 1 || height < 1 ||
+      sceneLinearRgb.size() != static_cast<std::size_t>(width) * height * 3) {
+    std::ostringstream message;
+    message << "camera model: a " << width << "x" << height << " image needs "
+            << static_cast<long long>(width) * height * 3 << " linear values, got "
+            << sceneLinearRgb.size();
+    throw Error(message.str());
+  }
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgb.resize(sceneLinearRgb.size());
+  const bool noisy = settings.shotNoise > 0.0 || settings.readNoise > 0.0;
+  DeterministicRandom random(seed);
+  for (std::size_t p = 0; p < sceneLinearRgb.size(); p += 3) {
+    const Eigen::Vector3d scene(sceneLinearRgb[p], sceneLinearRgb[p + 1], sceneLinearRgb[p + 2]);
+    const Eigen::Vector3d value = processPixel(scene, settings, noisy ? &random : nullptr);
+    for (int k = 0; k < 3; ++k) {
+      image.rgb[p + k] = static_cast<std::uint8_t>(std::lround(255.0 * value[k]));
+    }
+  }
+  if (settings.jpegQuality > 0) JpegQuantizer(settings.jpegQuality).apply(image.rgb, width, height);
+  return image;
 }
 
 int CameraColorModel::columnsFor(std::size_t patchCount) const {

@@ -28,6 +28,12 @@
 // The patch color a tracker would read is the mean over a central sampleSize² window of the
 // patch. Default CameraSettings are the identity: the patch comes out as its reference
 // sRGB (clamped to the gamut, rounded to 8 bit).
+//
+// The same pipeline films any scene (renderImage: a linear-RGB image, e.g. the marker card
+// rendered by camctl-make-sample-video, ch. 5 §5), and transferSrgb() is its noiseless
+// transfer for a digital sRGB color lit by `illumination` (scene linear = illumination ·
+// srgbToLinear(color)): what the AR benchmarks push rendered colors through. The settings
+// travel as named CSV columns (CameraSettings::csvColumns), one row per video frame.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -58,6 +64,19 @@ struct CameraSettings {
   // Throws camctl::Error naming the bad parameter.
   void validate() const;
   std::string describe() const;
+
+  // The settings as CSV columns: exposure (stops), gain_db, wb_r, wb_g, wb_b, saturation,
+  // tone_curve (a description without commas, informative only), tone_shoulder,
+  // tone_gamma (0: sRGB), tone_contrast, tone_pivot, brightness, shot_noise, read_noise,
+  // jpeg_quality.
+  static const std::vector<std::string>& csvColumns();
+  // The fields of csvColumns() for these settings; numbers round-trip exactly.
+  std::vector<std::string> csvFields() const;
+  // Settings from a CSV row whose columns are named by `header` (any order, other columns
+  // ignored). Throws camctl::Error naming `source` and the column for a missing column,
+  // a bad number or invalid settings.
+  static CameraSettings fromCsv(std::span<const std::string> header,
+                                std::span<const std::string> row, const std::string& source);
 };
 
 // Where the patches lie in the rendered chart image.
@@ -78,6 +97,10 @@ class CameraColorModel {
   // The noiseless transfer function, one color at a time, no 8-bit rounding and no JPEG:
   // reference Lab (D65) → camera sRGB in [0, 1].
   Eigen::Vector3d transfer(const Eigen::Vector3d& labD65, const CameraSettings& settings) const;
+  // The same for a digital (encoded) sRGB color in [0, 1] on a surface lit so that sRGB
+  // white has linear value `illumination`: processPixel(illumination · srgbToLinear(srgb)).
+  Eigen::Vector3d transferSrgb(const Eigen::Vector3d& srgb, const CameraSettings& settings,
+                               double illumination = 1.0) const;
   // One pixel through the pipeline up to (excluding) 8-bit rounding; `random` may be null
   // for no noise.
   Eigen::Vector3d processPixel(const Eigen::Vector3d& sceneLinear, const CameraSettings& settings,
@@ -96,6 +119,12 @@ class CameraColorModel {
                          const CameraSettings& settings, std::uint32_t seed) const;
   // Mean sRGB in [0, 1] of each patch's central window.
   std::vector<Eigen::Vector3d> samplePatches(const Image& image, std::size_t patchCount) const;
+  // The full pipeline (noise, gain, white balance, saturation, tone, brightness, 8 bit,
+  // JPEG) on any scene: `sceneLinearRgb` holds width × height interleaved linear R, G, B,
+  // top row first. Noise is drawn pixel by pixel in raster order from `seed`. Throws
+  // camctl::Error for invalid settings or a buffer of the wrong size.
+  Image renderImage(std::span<const float> sceneLinearRgb, int width, int height,
+                    const CameraSettings& settings, std::uint32_t seed) const;
   // renderChartImage + samplePatches: the camera sRGB of each patch.
   std::vector<Eigen::Vector3d> renderPatches(std::span<const Eigen::Vector3d> patchLabD65,
                                              const CameraSettings& settings,

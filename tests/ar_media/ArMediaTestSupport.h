@@ -1,0 +1,172 @@
+#pragma once
+// Shared by the AR media tests: temp dirs, running a CLI, reading files, card.json, and
+// libapriltag detection on an 8-bit image.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <apriltag/apriltag.h>
+#include <apriltag/tag36h11.h>
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "camctl/color/JsonValue.h"
+
+namespace ar_media_test {
+
+namespace fs = std::filesystem;
+
+inline fs::path sourceDir() {
+  return fs::path(CAMCTL_SOURCE_DIR);
+}
+inline fs::path committedCardJson() {
+  return sourceDir() / "media" / "marker" / "card.json";
+}
+
+inline std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A fresh, empty directory under the system temp dir; removed with the object.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag)
+      : path(fs::temp_directory_path() /
+             ("camctl-ar-media-" + tag + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+inline std::string quoted(const std::string& text) {
+  return "'" + text + "'";
+}
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+};
+
+// Runs `program` with `args` (already shell-quoted) and collects its output.
+inline RunResult run(const std::string& program, const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command =
+      quoted(program) + " " + args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
+  const int status = std::system(command.c_str());
+  RunResult result;
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = readFile(out);
+  result.err = readFile(err);
+  fs::remove(out);
+  fs::remove(err);
+  return result;
+}
+
+inline std::size_t lineCount(const std::string& text) {
+  std::size_t lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines;
+}
+
+// card.json, parsed into what the tests use.
+struct Card {
+  struct Tag {
+    int id;
+    double sizeM;
+    std::array<Eigen::Vector2d, 4> cornersM;
+  };
+  struct Sample {
+    int id;
+    Eigen::Vector2d positionM;
+    Eigen::Vector3d srgb;
+    std::string region;
+  };
+  fs::path image;
+  Eigen::Vector2d sizeM;
+  double pixelsPerMetre = 0;
+  int sampleWindow = 0;
+  std::vector<Tag> tags;
+  std::vector<Sample> samples;
+
+  // Contract: card-frame metres → continuous card-image pixel coordinates (pixel i spans
+  // [i, i + 1], the convention of libapriltag's corners).
+  Eigen::Vector2d toPixel(const Eigen::Vector2d& m) const {
+    return {(m.x() + sizeM.x() / 2) * pixelsPerMetre, (sizeM.y() / 2 - m.y()) * pixelsPerMetre};
+  }
+};
+
+inline Eigen::Vector2d vec2(const camctl::JsonValue& v) {
+  return {v.items()[0].number(), v.items()[1].number()};
+}
+
+inline Card readCard(const fs::path& path) {
+  const camctl::JsonValue doc = camctl::JsonValue::read(path.string());
+  Card card;
+  card.image = path.parent_path() / doc.find("image")->string();
+  card.sizeM = vec2(*doc.find("size_m"));
+  card.pixelsPerMetre = doc.find("pixels_per_metre")->number();
+  card.sampleWindow = static_cast<int>(doc.find("sample_window")->number());
+  for (const camctl::JsonValue& t : doc.find("tags")->items()) {
+    Card::Tag tag;
+    tag.id = static_cast<int>(t.find("id")->number());
+    tag.sizeM = t.find("size_m")->number();
+    for (int c = 0; c < 4; ++c) tag.cornersM[c] = vec2(t.find("corners_m")->items()[c]);
+    card.tags.push_back(tag);
+  }
+  for (const camctl::JsonValue& s : doc.find("samples")->items()) {
+    Card::Sample sample;
+    sample.id = static_cast<int>(s.find("id")->number());
+    sample.positionM = vec2(*s.find("position_m"));
+    const auto rgb = s.find("srgb")->items();
+    sample.srgb = Eigen::Vector3d(rgb[0].number(), rgb[1].number(), rgb[2].number());
+    sample.region = s.find("region")->string();
+    card.samples.push_back(sample);
+  }
+  return card;
+}
+
+struct Detection {
+  int id;
+  std::array<Eigen::Vector2d, 4> corners;  // det->p[0..3], pixels
+};
+
+// tag36h11 detections in an 8-bit gray image.
+inline std::vector<Detection> detectTags(const cv::Mat& gray) {
+  apriltag_family_t* family = tag36h11_create();
+  apriltag_detector_t* detector = apriltag_detector_create();
+  apriltag_detector_add_family(detector, family);
+  detector->quad_decimate = 1.0f;
+  detector->nthreads = 1;
+  cv::Mat contiguous = gray.isContinuous() ? gray : gray.clone();
+  image_u8_t image{contiguous.cols, contiguous.rows, contiguous.cols, contiguous.data};
+  zarray_t* found = apriltag_detector_detect(detector, &image);
+  std::vector<Detection> result;
+  for (int i = 0; i < zarray_size(found); ++i) {
+    apriltag_detection_t* det = nullptr;
+    zarray_get(found, i, &det);
+    Detection d;
+    d.id = det->id;
+    for (int c = 0; c < 4; ++c) d.corners[c] = Eigen::Vector2d(det->p[c][0], det->p[c][1]);
+    result.push_back(d);
+  }
+  apriltag_detections_destroy(found);
+  apriltag_detector_destroy(detector);
+  tag36h11_destroy(family);
+  return result;
+}
+
+}  // namespace ar_media_test

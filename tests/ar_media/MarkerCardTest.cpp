@@ -1,0 +1,230 @@
+// The marker card of media/marker (thesis ch. 5 §5): camctl-make-marker-card reproduces it
+// byte for byte, card.json follows the shared contract, libapriltag detects its tags in
+// card.png exactly at corners_m, and the sampling positions are equidistant, on flat color
+// (patches away from their edges, the photo away from features, §5.4) and away from tags.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "ArMediaTestSupport.h"
+#include "camctl/Error.h"
+#include "camctl/color/ColorSpace.h"
+#include "camctl/color/DeltaE.h"
+
+using namespace ar_media_test;
+
+namespace {
+
+const Card& committedCard() {
+  static const Card card = readCard(committedCardJson());
+  return card;
+}
+
+cv::Mat committedImageRgb() {
+  cv::Mat bgr = cv::imread(committedCard().image.string(), cv::IMREAD_COLOR);
+  cv::Mat rgb;
+  if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+// The card pixel whose centre is the sample position (contract formula inverted).
+cv::Point pixelOf(const Card& card, const Eigen::Vector2d& m) {
+  const Eigen::Vector2d p = card.toPixel(m);
+  return {static_cast<int>(std::lround(p.x() - 0.5)), static_cast<int>(std::lround(p.y() - 0.5))};
+}
+
+Eigen::Vector3d blockMean(const cv::Mat& rgb, cv::Point centre, int size) {
+  const cv::Scalar mean =
+      cv::mean(rgb(cv::Rect(centre.x - size / 2, centre.y - size / 2, size, size)));
+  return {mean[0], mean[1], mean[2]};
+}
+
+}  // namespace
+
+TEST(MarkerCard, ToolReproducesCommittedCardOnEveryRun) {
+#ifndef CAMCTL_MAKE_MARKER_CARD
+  GTEST_SKIP() << "camctl-make-marker-card not built (CAMCTL_BUILD_TOOLS=OFF)";
+#else
+  TempDir dir("card");
+  for (const char* run_ : {"first", "second"}) {
+    const fs::path out = dir.path / run_;
+    const RunResult result = run(CAMCTL_MAKE_MARKER_CARD, quoted(out.string()), dir.path);
+    ASSERT_EQ(result.status, 0) << result.err;
+    for (const char* name : {"card.png", "card.json"}) {
+      const std::string fresh = readFile(out / name);
+      ASSERT_FALSE(fresh.empty()) << name;
+      EXPECT_TRUE(fresh == readFile(sourceDir() / "media" / "marker" / name))
+          << name << " differs from media/marker: rerun camctl-make-marker-card media/marker";
+    }
+    EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 2)
+        << "only card.png and card.json, no temporary files";
+  }
+#endif
+}
+
+TEST(MarkerCard, JsonFollowsTheContract) {
+  const camctl::JsonValue doc = camctl::JsonValue::read(committedCardJson().string());
+  ASSERT_TRUE(doc.isObject());
+  EXPECT_EQ(doc.find("format")->string(), "camctl-marker-card");
+  EXPECT_EQ(doc.find("version")->number(), 1.0);
+  EXPECT_EQ(doc.find("tag_family")->string(), "tag36h11");
+  const Card& card = committedCard();
+  EXPECT_NEAR(card.sizeM.x(), 0.210, 1e-9);  // A5 landscape
+  EXPECT_NEAR(card.sizeM.y(), 0.148, 1e-9);
+  EXPECT_EQ(card.pixelsPerMetre, 5000.0);
+  EXPECT_EQ(card.sampleWindow, 7);
+  const cv::Mat rgb = committedImageRgb();
+  ASSERT_FALSE(rgb.empty()) << card.image;
+  EXPECT_EQ(rgb.cols, std::lround(card.sizeM.x() * card.pixelsPerMetre));
+  EXPECT_EQ(rgb.rows, std::lround(card.sizeM.y() * card.pixelsPerMetre));
+  EXPECT_LE(fs::file_size(card.image), 1u << 20) << "card.png should stay small";
+  ASSERT_EQ(card.tags.size(), 2u);
+  std::set<int> ids;
+  for (const Card::Tag& tag : card.tags) {
+    ids.insert(tag.id);
+    EXPECT_NEAR(tag.sizeM, 0.04, 1e-9);
+    // A square of side size_m, corners counter-clockwise in the card frame (y up).
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_NEAR((tag.cornersM[(c + 1) % 4] - tag.cornersM[c]).norm(), tag.sizeM, 1e-9);
+    }
+    const Eigen::Vector2d a = tag.cornersM[1] - tag.cornersM[0],
+                          b = tag.cornersM[2] - tag.cornersM[1];
+    EXPECT_GT(a.x() * b.y() - a.y() * b.x(), 0.0);
+  }
+  EXPECT_EQ(ids.size(), card.tags.size());
+  ASSERT_GE(card.samples.size(), 100u);
+  for (std::size_t i = 0; i < card.samples.size(); ++i) {
+    EXPECT_EQ(card.samples[i].id, static_cast<int>(i));
+    EXPECT_TRUE(card.samples[i].region == "patch" || card.samples[i].region == "photo");
+    EXPECT_TRUE(card.samples[i].srgb.minCoeff() >= 0.0 && card.samples[i].srgb.maxCoeff() <= 255.0);
+  }
+}
+
+TEST(MarkerCard, LibapriltagDetectsTheTagsAtCornersM) {
+  const Card& card = committedCard();
+  cv::Mat gray = cv::imread(card.image.string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(gray.empty());
+  const std::vector<Detection> detections = detectTags(gray);
+  ASSERT_EQ(detections.size(), card.tags.size());
+  for (const Card::Tag& tag : card.tags) {
+    const auto found = std::find_if(detections.begin(), detections.end(),
+                                    [&](const Detection& d) { return d.id == tag.id; });
+    ASSERT_NE(found, detections.end()) << "tag " << tag.id;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector2d expected = card.toPixel(tag.cornersM[c]);
+      EXPECT_LT((found->corners[c] - expected).norm(), 1.0)
+          << "tag " << tag.id << " corner " << c << ": detected (" << found->corners[c].transpose()
+          << "), card.json (" << expected.transpose() << ")";
+    }
+  }
+}
+
+TEST(MarkerCard, SamplesAreEquidistantInsideTheCardAndAwayFromTags) {
+  const Card& card = committedCard();
+  const cv::Mat rgb = committedImageRgb();
+  ASSERT_FALSE(rgb.empty());
+  std::vector<int> us, vs;
+  for (const Card::Sample& s : card.samples) {
+    const cv::Point p = pixelOf(card, s.positionM);
+    us.push_back(p.x);
+    vs.push_back(p.y);
+    // Inside the card with the whole window.
+    const int half = card.sampleWindow / 2;
+    ASSERT_TRUE(p.x - half >= 0 && p.y - half >= 0 && p.x + half < rgb.cols &&
+                p.y + half < rgb.rows)
+        << "sample " << s.id;
+    // Away from every tag: more than 5 mm (the quiet zone) from its black border.
+    for (const Card::Tag& tag : card.tags) {
+      Eigen::Vector2d lo = tag.cornersM[0], hi = tag.cornersM[0];
+      for (const auto& c : tag.cornersM) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+      const Eigen::Vector2d outside =
+          (lo - s.positionM).cwiseMax(s.positionM - hi).cwiseMax(Eigen::Vector2d::Zero());
+      EXPECT_GT(outside.norm(), 0.005) << "sample " << s.id << " near tag " << tag.id;
+    }
+    // The reference color is the card's 7 × 7 mean there.
+    const Eigen::Vector3d mean = blockMean(rgb, p, card.sampleWindow);
+    EXPECT_LT((mean - s.srgb).cwiseAbs().maxCoeff(), 0.001 + 1e-9) << "sample " << s.id;
+  }
+  // Equidistant: every position on one square grid.
+  std::vector<int> du, dv;
+  for (std::size_t i = 1; i < us.size(); ++i) {
+    if (us[i] != us[0]) du.push_back(std::abs(us[i] - us[0]));
+    if (vs[i] != vs[0]) dv.push_back(std::abs(vs[i] - vs[0]));
+  }
+  const int pitchU = std::accumulate(du.begin(), du.end(), 0, std::gcd<int, int>);
+  const int pitchV = std::accumulate(dv.begin(), dv.end(), 0, std::gcd<int, int>);
+  EXPECT_EQ(pitchU, pitchV);
+  EXPECT_GE(pitchU, 20) << "a sparse grid, as §5.4";
+}
+
+TEST(MarkerCard, SamplesSitOnFlatColorAwayFromEdgesAndFeatures) {
+  const Card& card = committedCard();
+  const cv::Mat rgb = committedImageRgb();
+  ASSERT_FALSE(rgb.empty());
+  std::size_t patches = 0, photos = 0;
+  for (const Card::Sample& s : card.samples) {
+    const cv::Point p = pixelOf(card, s.positionM);
+    if (s.region == "patch") {
+      ++patches;
+      // ≥ 2 mm of the same patch all round: a small pose error stays on the patch.
+      cv::Mat block = rgb(cv::Rect(p.x - 10, p.y - 10, 21, 21)).reshape(1);
+      double lo = 0, hi = 0;
+      cv::minMaxLoc(block, &lo, &hi);
+      cv::Scalar mean = cv::mean(rgb(cv::Rect(p.x - 10, p.y - 10, 21, 21)));
+      cv::Scalar dev;
+      cv::meanStdDev(rgb(cv::Rect(p.x - 10, p.y - 10, 21, 21)), mean, dev);
+      EXPECT_EQ(dev[0] + dev[1] + dev[2], 0.0) << "patch sample " << s.id << " near an edge";
+    } else {
+      ++photos;
+      // Moving the window by up to 6 px (1.2 mm) changes the color by little (no feature).
+      const Eigen::Vector3d centre = camctl::srgbToLab(blockMean(rgb, p, 7) / 255.0);
+      for (int dy = -6; dy <= 6; dy += 3) {
+        for (int dx = -6; dx <= 6; dx += 3) {
+          const Eigen::Vector3d moved =
+              camctl::srgbToLab(blockMean(rgb, p + cv::Point(dx, dy), 7) / 255.0);
+          EXPECT_LT(camctl::deltaE76(moved, centre), 10.0)
+              << "photo sample " << s.id << " near a feature (shift " << dx << "," << dy << ")";
+        }
+      }
+    }
+  }
+  EXPECT_GE(patches, 80u);
+  EXPECT_GE(photos, 30u);
+}
+
+TEST(MarkerCard, BadInputIsOneLineAndExit2WithNoFileLeft) {
+#ifndef CAMCTL_MAKE_MARKER_CARD
+  GTEST_SKIP() << "camctl-make-marker-card not built (CAMCTL_BUILD_TOOLS=OFF)";
+#else
+  TempDir dir("card-bad");
+  const fs::path out = dir.path / "out";
+  struct Case {
+    std::string args, mentions;
+  };
+  const fs::path notADir = dir.path / "file";
+  std::ofstream(notADir) << "x";
+  const std::vector<Case> cases = {
+      {quoted(out.string()) + " --photo " + quoted((dir.path / "missing.png").string()),
+       "missing.png"},
+      {quoted(out.string()) + " --chart " + quoted((dir.path / "missing.cie").string()),
+       "missing.cie"},
+      {quoted((notADir / "sub").string()), "sub"},
+      {quoted(out.string()) + " --frobnicate", "--frobnicate"},
+      {"", "OUTDIR"},
+  };
+  for (const Case& c : cases) {
+    const RunResult result = run(CAMCTL_MAKE_MARKER_CARD, c.args, dir.path);
+    EXPECT_EQ(result.status, 2) << c.args;
+    EXPECT_EQ(lineCount(result.err), 1u) << c.args << ": " << result.err;
+    EXPECT_NE(result.err.find(c.mentions), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(out / "card.png")) << c.args;
+    EXPECT_FALSE(fs::exists(out / "card.json")) << c.args;
+  }
+#endif
+}

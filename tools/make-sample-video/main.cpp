@@ -1,0 +1,151 @@
+// camctl-make-sample-video --card CARD.json -o OUT.mp4 [--frames N] [--size WxH] [--seed S]
+// renders the marker card with OSG (headless) into a test video filmed by a simulated
+// hand-held camera (ClipScript.h: motion, auto exposure, white-balance change, tone curve,
+// noise, JPEG, an occluding hand, a moving specular highlight, tracking loss), and writes
+// the per-frame ground truth next to it as OUT.mp4.truth.csv (TruthCsv.h). Thesis ch. 5 §5.
+// Output is written to temporary names and renamed on success; bad input is one line on
+// stderr and exit status 2.
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "CardDescription.h"
+#include "CardScene.h"
+#include "ClipScript.h"
+#include "CommandLine.h"
+#include "HandShape.h"
+#include "SampleVideoOutput.h"
+#include "TruthCsv.h"
+#include "camctl/Error.h"
+#include "camctl/color/CameraColorModel.h"
+#include "camctl/color/WhiteBalancePresets.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: camctl-make-sample-video --card CARD.json -o OUT.mp4 [--frames N] [--size WxH]\n"
+    "         [--seed S] [--supersample K] [--presets wb_presets.json] [--camera MAKER/MODEL]\n"
+    "  writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv\n"
+    "  --frames N       frames (default 90)\n"
+    "  --size WxH       even frame size (default 1280x720)\n"
+    "  --seed S         hand-held motion and noise seed (default 1)\n"
+    "  --supersample K  K x K samples per pixel (default 2)\n"
+    "  --presets FILE   darktable white-balance presets (default "
+    "/usr/share/darktable/wb_presets.json)\n"
+    "  --camera M/MODEL the camera whose Cloudy -> Fluorescent change is filmed (default\n"
+    "                   Canon/EOS 5D Mark II)\n";
+
+struct Options {
+  std::string card, out;
+  int frames = 90, width = 1280, height = 720, supersample = 2;
+  std::uint32_t seed = 1;
+  std::string presets = "/usr/share/darktable/wb_presets.json";
+  std::string maker = "Canon", model = "EOS 5D Mark II";
+};
+
+void parseSize(const std::string& text, Options& o) {
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos) camctl::cli::badValue("--size", text, "expected WxH, e.g. 1280x720");
+  o.width = static_cast<int>(camctl::cli::parseInteger("--size", text.substr(0, x), 64, 3840));
+  o.height = static_cast<int>(camctl::cli::parseInteger("--size", text.substr(x + 1), 36, 2160));
+  if (o.width % 2 || o.height % 2) {
+    camctl::cli::badValue("--size", text, "the video needs an even width and height");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return camctl::cli::runTool("camctl-make-sample-video", [&]() {
+    using namespace camctl::samplevideo;
+    camctl::cli::CommandLine args(argc, argv);
+    Options o;
+    while (args.next()) {
+      if (args.positional()) {
+        throw camctl::Error(std::string("unexpected argument '") + std::string(args.argument()) +
+                            "' (see --help)");
+      } else if (args.is("--help") || args.is("-h")) {
+        args.flag();
+        std::cout << kUsage;
+        return 0;
+      } else if (args.is("--card")) {
+        o.card = args.text();
+      } else if (args.is("-o") || args.is("--out")) {
+        o.out = args.text();
+      } else if (args.is("--frames")) {
+        o.frames = static_cast<int>(camctl::cli::parseInteger("--frames", args.value(), 1, 100000));
+      } else if (args.is("--size")) {
+        parseSize(args.text(), o);
+      } else if (args.is("--seed")) {
+        o.seed = static_cast<std::uint32_t>(
+            camctl::cli::parseInteger("--seed", args.value(), 0, 4294967295LL));
+      } else if (args.is("--supersample")) {
+        o.supersample =
+            static_cast<int>(camctl::cli::parseInteger("--supersample", args.value(), 1, 4));
+      } else if (args.is("--presets")) {
+        o.presets = args.text();
+      } else if (args.is("--camera")) {
+        const std::string value = args.text();
+        const std::size_t slash = value.find('/');
+        if (slash == std::string::npos)
+          camctl::cli::badValue("--camera", value, "expected MAKER/MODEL");
+        o.maker = value.substr(0, slash);
+        o.model = value.substr(slash + 1);
+      } else {
+        args.unknown();
+      }
+    }
+    if (o.card.empty()) throw camctl::Error("no card given (--card CARD.json, see --help)");
+    if (o.out.empty()) throw camctl::Error("no output given (-o OUT.mp4, see --help)");
+
+    const CardDescription card = CardDescription::read(o.card);
+    SampleVideoOutput output(o.out, o.width, o.height);  // unwritable: fail before any work
+    const camctl::WhiteBalancePresets presets = camctl::WhiteBalancePresets::read(o.presets);
+    const camctl::WhiteBalancePreset& daylight = presets.find(o.maker, o.model, "Daylight");
+    ClipSettings clip;
+    clip.frames = o.frames;
+    clip.width = o.width;
+    clip.height = o.height;
+    clip.seed = o.seed;
+    clip.whiteBalanceStart = presets.find(o.maker, o.model, "Cloudy").relativeTo(daylight);
+    clip.whiteBalanceEnd = presets.find(o.maker, o.model, "Fluorescent").relativeTo(daylight);
+    const ClipScript script(clip);
+    const Intrinsics intrinsics = script.intrinsics();
+
+    CardScene scene(card, intrinsics, clip.illumination, o.supersample, o.seed);
+    const camctl::CameraColorModel camera;
+    const TruthCsv truth(card, intrinsics, clip.illumination);
+    std::ostringstream description;
+    description << o.frames << " frames " << o.width << "x" << o.height << ", seed " << o.seed
+                << ", " << o.maker << " " << o.model << " Cloudy -> Fluorescent";
+    truth.writeHeader(output.truth(), description.str());
+    int markerFrames = 0, handFrames = 0, highlightFrames = 0;
+    for (int i = 0; i < o.frames; ++i) {
+      const FramePlan plan = script.frame(i);
+      std::vector<float> linear = scene.render(plan.shutterPoses, plan.highlight);
+      const HandShape hand(plan.hand);
+      const std::vector<float> withoutHand = hand.active() ? linear : std::vector<float>();
+      hand.paint(linear, o.width, o.height, clip.illumination);
+      camctl::CameraColorModel::Image image =
+          camera.renderImage(linear, o.width, o.height, plan.settings, o.seed * 7919u + i);
+      const cv::Mat rgb(o.height, o.width, CV_8UC3, image.rgb.data());
+      cv::Mat bgr;
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      output.writeFrame(bgr);
+      const FrameTruth frameTruth =
+          truth.evaluate(plan, hand, hand.active() ? withoutHand : linear, linear);
+      truth.writeRow(output.truth(), plan, frameTruth, SampleVideoOutput::kFps);
+      markerFrames += !frameTruth.visibleTags.empty();
+      handFrames += !frameTruth.occludedSamples.empty();
+      highlightFrames += !frameTruth.highlightedSamples.empty();
+    }
+    output.commit();
+    std::cout << output.videoPath().string() << ": " << o.frames << " frames " << o.width << "x"
+              << o.height << " (marker visible in " << markerFrames << ", hand over samples in "
+              << handFrames << ", highlight on samples in " << highlightFrames << ")\n"
+              << output.truthPath().string() << ": ground truth\n";
+    return 0;
+  });
+}
