@@ -31,6 +31,7 @@ find_package(Bullet REQUIRED)
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgGA osgViewer)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(apriltag REQUIRED)  # markers (ch. 5 §5): apriltag::apriltag, apriltag::apriltag-utils
 
 # Warnings for the project's own code only (third-party headers are SYSTEM).
 add_library(camctl_warnings INTERFACE)
@@ -41,6 +42,7 @@ add_subdirectory(nodes)
 add_subdirectory(plugin)
 if(CAMCTL_BUILD_TOOLS)
   add_subdirectory(tools)
+  add_subdirectory(ar_app)
 endif()
 if(CAMCTL_BUILD_TESTS)
   enable_testing()

@@ -30,5 +30,20 @@ unset OSG_FILE_PATH
 
 echo "== benchmarks -> $out/bench.md"
 scripts/bench.sh | tee "$out/bench.md"
+echo "== AR app (ch. 5 §5): sample video -> camctl-ar -> $out/ar_demo.mp4, $out/ar_side_by_side.mp4"
+# The simulated hand-held clip of the marker card with its ground truth, the demo object,
+# the camera's intrinsics (from the truth's first row), then the AR composite (rbf
+# balancing) and the none | affine | rbf comparison; bench_ar adds its figures to bench.md.
+"$bin/camctl-make-sample-video" --card media/marker/card.json -o "$out/ar_sample.mp4" --frames 90
+"$bin/camctl-make-ar-toy" "$out/ar_toy.osgt"
+awk -F, '/^#/ { next } !header { for (i = 1; i <= NF; i++) c[$i] = i; header = 1; next }
+  { printf "%%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ %s, 0., %s, 0., %s, %s, 0., 0., 1. ]\n",
+      $c["fx"], $c["cx"], $c["fy"], $c["cy"]; exit }' "$out/ar_sample.mp4.truth.csv" > "$out/ar_camera.yml"
+"$bin/camctl-ar" --video "$out/ar_sample.mp4" --card media/marker/card.json --model "$out/ar_toy.osgt" \
+  --intrinsics "$out/ar_camera.yml" -o "$out/ar_demo.mp4" --diagnostics "$out/ar_demo.csv"
+"$bin/camctl-ar" --video "$out/ar_sample.mp4" --card media/marker/card.json --model "$out/ar_toy.osgt" \
+  --intrinsics "$out/ar_camera.yml" -o "$out/ar_side_by_side.mp4" --side-by-side
+{ echo; echo "## AR app: color, outliers, tracking, fps on the sample video (bench_ar)"; "$bin/bench_ar" "$out/ar_sample.mp4"; } | tee -a "$out/bench.md"
+
 echo "demo: outputs in $out/"
 ls -la "$out"

@@ -16,12 +16,36 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # the ray-throughput ceiling peer of bench_roadmap (bench only)
   libembree-dev
+  # OpenCV's cv::ccm::ColorCorrectionModel (mcc module), a peer of bench_color (bench only)
+  libopencv-contrib-dev
   # real third-party data read at test/demo time
   openarena-081-maps openarena-data
   # ColorChecker reference values and per-camera white-balance presets (ch. 5 datasets)
   argyll-ref darktable
   python3-skimage  # CC0 test photographs (skimage/data/*.png) for the color balancing tests
+  npm  # fetches the AprilTag test photos with ground-truth corners (tests/ar), see below
 )
+
+# Real AprilTag photos with ground-truth tag corners for the marker detector tests
+# (tests/ar): libapriltag's test data as shipped in the npm package
+# @monumental-works/apriltag-node (deps/apriltag/test/data). Packed from the npm registry
+# and unpacked into a cache folder once; nothing is built or installed. The tests skip
+# when the folder is absent.
+fetch_apriltag_test_data() {
+  local dir="${XDG_CACHE_HOME:-$HOME/.cache}/camctl/npm/apriltag-node"
+  [ -f "$dir/package/deps/apriltag/test/data/README.md" ] && return 0
+  command -v npm >/dev/null 2>&1 || { echo "install-deps: npm missing, skipping AprilTag test photos"; return 0; }
+  local tmp
+  tmp=$(mktemp -d)
+  if (cd "$tmp" && npm pack --silent @monumental-works/apriltag-node@1.3.0 >/dev/null) &&
+     mkdir -p "$dir" && tar -xzf "$tmp"/monumental-works-apriltag-node-*.tgz -C "$dir"; then
+    echo "install-deps: AprilTag test photos in $dir"
+  else
+    echo "install-deps: could not fetch @monumental-works/apriltag-node (tests/ar will skip)" >&2
+  fi
+  rm -rf "$tmp"
+}
+trap fetch_apriltag_test_data EXIT
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,36 @@
+#pragma once
+// The command line of camctl-ar (see usage()).
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace camctl::ar {
+
+enum class BalanceMode { Rbf, Affine, None };
+const char* balanceName(BalanceMode mode);
+
+struct ArOptions {
+  std::string video, card, model, output, intrinsics, diagnostics;
+  double modelScale = 1.0;
+  Eigen::Vector3d modelOffset = Eigen::Vector3d::Zero();
+  std::optional<double> fov;  // vertical, degrees
+  BalanceMode balance = BalanceMode::Rbf;
+  bool sideBySide = false;
+  int maxFrames = 0;      // 0: all
+  int renderSize = 256;   // side of the object render window, pixels
+  double decimate = 2.0;  // libapriltag quad_decimate
+  int holdFrames = 5;     // tracking loss: frames the last pose is held before hiding
+  int threads = 2;
+  double ransacThreshold = 10.0;  // ΔE76 (ch. 5 §5.1, Figs. 23–24)
+  bool progress = true;           // progress bar (only on a terminal)
+  bool help = false;
+
+  static constexpr double kDefaultFov = 60.0;
+
+  // Throws camctl::Error naming the option for anything wrong or missing.
+  static ArOptions parse(int argc, const char* const* argv);
+  static const char* usage();
+};
+
+}  // namespace camctl::ar

@@ -1,0 +1,99 @@
+#pragma once
+// The per-frame work of camctl-ar (thesis ch. 5 §5, Fig. 25): marker → pose → card colors
+// (§5.2 step 1) → color tracking (steps 2–5) → balancing field → render at the marker pose
+// → alpha composite. Decoding and encoding stay with the caller (ArRunner), so that a
+// benchmark can drive exactly this path.
+#include <memory>
+#include <optional>
+
+#include <opencv2/core/mat.hpp>
+#include <osg/Node>
+#include <osg/ref_ptr>
+
+#include "ArOptions.h"
+#include "CameraIntrinsics.h"
+#include "CardSampler.h"
+#include "MarkerCard.h"
+#include "MarkerDetector.h"
+#include "ObjectRenderer.h"
+#include "camctl/color/AffineColorMap.h"
+#include "camctl/color/ColorField.h"
+#include "camctl/color/ColorTracker.h"
+
+namespace camctl::ar {
+
+// Milliseconds per stage.
+struct StageTimes {
+  double decode = 0, detect = 0, sample = 0, track = 0, field = 0, render = 0, composite = 0,
+         encode = 0;
+  double total() const {
+    return decode + detect + sample + track + field + render + composite + encode;
+  }
+};
+
+struct FrameReport {
+  int frame = 0;
+  bool detected = false;       // a card tag was found and gave a plausible pose
+  bool poseHeld = false;       // not detected, last pose held (tracking loss)
+  bool objectVisible = false;  // the object was composited
+  int tags = 0;
+  double reprojectionError = 0.0;
+  camctl::ColorTrackerFrame tracking;
+  StageTimes times;
+};
+
+struct ArPipelineSettings {
+  BalanceMode balance = BalanceMode::Rbf;
+  bool sideBySide = false;  // none | affine | rbf panels
+  int renderSize = 256;
+  int holdFrames = 5;
+  MarkerDetectorSettings detector;
+  camctl::ColorTrackerSettings tracker;
+  camctl::ColorFieldSettings field;
+};
+
+class ArPipeline {
+ public:
+  ArPipeline(const MarkerCard& card, osg::Node* placedModel, const CameraIntrinsics& intrinsics,
+             const ArPipelineSettings& settings);
+  ~ArPipeline();
+
+  // Processes one 8-bit BGR frame into `output` (the composited frame, or the side-by-side
+  // panels). Throws camctl::Error for a frame of the wrong size or type.
+  FrameReport process(const cv::Mat& frame, cv::Mat& output);
+
+  // The size of what process() writes.
+  cv::Size outputSize() const;
+
+  const camctl::ColorTracker& tracker() const { return _tracker; }
+  // The current balancing: the RBF field and the affine baseline from the tracker's
+  // references (kept from earlier frames while a frame has none).
+  const camctl::ColorField& field() const { return _field; }
+  const std::optional<camctl::AffineColorMap>& affine() const { return _affine; }
+  // The pose the object was last drawn at (nullopt while hidden).
+  const std::optional<MarkerPose>& displayedPose() const { return _displayedPose; }
+  ObjectRenderer& renderer() { return *_renderer; }
+  const CardSampler& sampler() const { return _sampler; }
+  const CameraIntrinsics& intrinsics() const { return _intrinsics; }
+
+ private:
+  ObjectLayer balancedLayer(const MarkerPose& pose, BalanceMode mode);
+
+  const MarkerCard& _card;
+  CameraIntrinsics _intrinsics;
+  ArPipelineSettings _settings;
+  MarkerDetector _detector;
+  CardSampler _sampler;
+  camctl::ColorTracker _tracker;
+  camctl::ColorField _field;
+  std::optional<camctl::AffineColorMap> _affine;
+  std::unique_ptr<ObjectRenderer> _renderer;
+  std::optional<MarkerPose> _lastPose, _displayedPose;
+  int _framesSinceDetection = 0;
+  int _frame = 0;
+};
+
+// The affine baseline applied to the rendered object's pixels (alpha > 0), in Lab.
+void applyAffine(ObjectLayer& layer, const camctl::AffineColorMap& map);
+
+}  // namespace camctl::ar

@@ -1,0 +1,235 @@
+#include "ArRunner.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "AtomicOutput.h"
+#include "CameraIntrinsics.h"
+#include "MarkerCard.h"
+#include "ObjectRenderer.h"
+#include "ProgressBar.h"
+#include "camctl/Error.h"
+
+namespace camctl::ar {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string lowerExtension(const std::string& name) {
+  std::string extension = std::filesystem::path(name).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+const char* kDiagnosticsHeader =
+    "frame,detected,pose_held,object_visible,tags,reprojection_px,observed,inliers,outliers,"
+    "trusted,comebacks,references,warm_up,ransac_iterations,mean_inlier_residual,decode_ms,"
+    "detect_ms,sample_ms,track_ms,field_ms,render_ms,composite_ms,encode_ms,total_ms\n";
+
+std::string diagnosticsRow(const FrameReport& r) {
+  char line[512];
+  const auto& t = r.tracking;
+  const auto& s = r.times;
+  std::snprintf(line, sizeof line,
+                "%d,%d,%d,%d,%d,%.3f,%zu,%zu,%zu,%zu,%zu,%zu,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
+                "%.3f,%.3f,%.3f,%.3f\n",
+                r.frame, r.detected, r.poseHeld, r.objectVisible, r.tags, r.reprojectionError,
+                t.observed, t.inliers, t.outliers, t.trusted, t.comebacks, t.references, t.warmUp,
+                t.ransacIterations, t.meanInlierResidual, s.decode, s.detect, s.sample, s.track,
+                s.field, s.render, s.composite, s.encode, s.total());
+  return line;
+}
+
+}  // namespace
+
+std::string RunSummary::text() const {
+  std::ostringstream out;
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, "camctl-ar: %s '%s' (%d frames, %dx%d, balance %s)%s\n",
+                interrupted && frames == 0 ? "interrupted; removed" : "wrote", output.c_str(),
+                frames, width, height, balanceName(balance),
+                interrupted ? ", interrupted: finalized the frames so far" : "");
+  out << buffer;
+  const double n = std::max(frames, 1);
+  std::snprintf(buffer, sizeof buffer,
+                "  marker: detected in %d/%d frames (%.1f %%), pose held %d, object shown %d\n",
+                detected, frames, 100.0 * detected / n, held, visible);
+  out << buffer;
+  std::snprintf(buffer, sizeof buffer,
+                "  colors: %.1f references per frame (%.1f comebacks), RANSAC %.1f inliers / %.1f "
+                "outliers\n",
+                meanReferences, meanComebacks, meanInliers, meanOutliers);
+  out << buffer;
+  const StageTimes& t = meanTimes;
+  std::snprintf(buffer, sizeof buffer,
+                "  speed: %.1f fps end to end (%.1f s); ms per frame: decode %.1f, detect %.1f, "
+                "sample %.2f, track %.2f, field %.2f, render %.1f, composite %.1f, encode %.1f\n",
+                seconds > 0.0 ? frames / seconds : 0.0, seconds, t.decode, t.detect, t.sample,
+                t.track, t.field, t.render, t.composite, t.encode);
+  out << buffer;
+  return out.str();
+}
+
+RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* interrupted) {
+  const auto started = Clock::now();
+  // Cheap checks first: an unwritable output is reported before anything loads.
+  const std::string extension = lowerExtension(options.output);
+  if (extension != ".mp4" && extension != ".avi")
+    throw Error("cannot write output '" + options.output + "': use a .mp4 or .avi name");
+  AtomicOutput output(options.output);
+  std::unique_ptr<AtomicOutput> diagnosticsFile;
+  std::ofstream diagnostics;
+  if (!options.diagnostics.empty()) {
+    diagnosticsFile = std::make_unique<AtomicOutput>(options.diagnostics);
+    diagnostics.open(diagnosticsFile->temporary());
+    if (!diagnostics) diagnosticsFile->fail("cannot open it for writing");
+    diagnostics << kDiagnosticsHeader;
+  }
+  const MarkerCard card = MarkerCard::load(options.card);
+
+  // The video: it must open and decode at least one frame.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(options.video, error))
+    throw Error("video '" + options.video + "': no such file");
+  cv::VideoCapture capture;
+  try {
+    capture.open(options.video, cv::CAP_FFMPEG);
+  } catch (const cv::Exception&) {
+  }
+  cv::Mat frame;
+  if (!capture.isOpened() || !capture.read(frame) || frame.empty())
+    throw Error("video '" + options.video + "': cannot decode it (not a video, or corrupt)");
+  if (frame.type() != CV_8UC3)
+    throw Error("video '" + options.video + "': frames are not 8-bit color");
+  const int width = frame.cols, height = frame.rows;
+  double fps = capture.get(cv::CAP_PROP_FPS);
+  if (!(fps > 0.0 && fps < 1000.0)) fps = 30.0;
+  const long frameCount = static_cast<long>(capture.get(cv::CAP_PROP_FRAME_COUNT));
+
+  const CameraIntrinsics intrinsics =
+      options.intrinsics.empty() ? CameraIntrinsics::fromVerticalFov(
+                                       options.fov.value_or(ArOptions::kDefaultFov), width, height)
+                                 : CameraIntrinsics::readOpenCv(options.intrinsics, width, height);
+  osg::ref_ptr<osg::MatrixTransform> model =
+      ObjectRenderer::loadModel(options.model, options.modelScale, options.modelOffset);
+
+  ArPipelineSettings settings;
+  settings.balance = options.balance;
+  settings.sideBySide = options.sideBySide;
+  settings.renderSize = options.renderSize;
+  settings.holdFrames = options.holdFrames;
+  settings.detector.decimate = static_cast<float>(options.decimate);
+  settings.detector.threads = options.threads;
+  settings.tracker.ransac.threshold = options.ransacThreshold;
+  ArPipeline pipeline(card, model.get(), intrinsics, settings);
+
+  const cv::Size outputSize = pipeline.outputSize();
+  if (outputSize.width % 2 || outputSize.height % 2)
+    output.fail("MPEG-4 video needs an even width and height, the output would be " +
+                std::to_string(outputSize.width) + "x" + std::to_string(outputSize.height));
+  cv::VideoWriter writer;
+  try {
+    writer.open(output.temporary().string(), cv::CAP_FFMPEG,
+                cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, outputSize);
+  } catch (const cv::Exception& e) {
+    output.fail(std::string("OpenCV cannot create the video: ") + e.err);
+  }
+  if (!writer.isOpened()) output.fail("OpenCV cannot encode MPEG-4 ('mp4v') video into it");
+
+  RunSummary summary;
+  summary.output = options.output;
+  summary.width = outputSize.width;
+  summary.height = outputSize.height;
+  summary.balance = options.balance;
+  const long total =
+      options.maxFrames > 0
+          ? (frameCount > 0 ? std::min<long>(frameCount, options.maxFrames) : options.maxFrames)
+          : frameCount;
+  ProgressBar progress(total, options.progress);
+  cv::Mat composed;
+  double decodeMs = 0.0;  // the first frame was decoded above
+  StageTimes sum;
+  double references = 0, inliers = 0, outliers = 0, comebacks = 0;
+  while (!frame.empty()) {
+    if (interrupted && *interrupted) {
+      summary.interrupted = true;
+      break;
+    }
+    if (frame.cols != width || frame.rows != height || frame.type() != CV_8UC3)
+      throw Error("video '" + options.video + "': frame " + std::to_string(summary.frames) +
+                  " changes size or type");
+    FrameReport report = pipeline.process(frame, composed);
+    report.times.decode = decodeMs;
+    auto start = Clock::now();
+    writer.write(composed);
+    report.times.encode = millisecondsSince(start);
+    if (diagnostics.is_open()) diagnostics << diagnosticsRow(report);
+    ++summary.frames;
+    summary.detected += report.detected;
+    summary.held += report.poseHeld;
+    summary.visible += report.objectVisible;
+    references += report.tracking.references;
+    inliers += report.tracking.inliers;
+    outliers += report.tracking.outliers;
+    comebacks += report.tracking.comebacks;
+    sum.decode += report.times.decode;
+    sum.detect += report.times.detect;
+    sum.sample += report.times.sample;
+    sum.track += report.times.track;
+    sum.field += report.times.field;
+    sum.render += report.times.render;
+    sum.composite += report.times.composite;
+    sum.encode += report.times.encode;
+    progress.update(summary.frames);
+    if (options.maxFrames > 0 && summary.frames >= options.maxFrames) break;
+    start = Clock::now();
+    if (!capture.read(frame)) frame.release();
+    decodeMs = millisecondsSince(start);
+  }
+  progress.finish();
+  writer.release();  // writes the container's index: the file is complete only now
+
+  if (summary.interrupted && summary.frames == 0) {
+    summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    return summary;  // the AtomicOutputs remove their temporaries
+  }
+  if (summary.detected == 0) {
+    std::string ids;
+    for (const MarkerTag& tag : card.tags())
+      ids += (ids.empty() ? "" : ", ") + std::to_string(tag.id);
+    throw Error("video '" + options.video + "': no marker card (tag36h11 id " + ids +
+                ") found in any of its " + std::to_string(summary.frames) + " frames");
+  }
+  if (std::filesystem::file_size(output.temporary(), error) == 0 || error)
+    output.fail("the video encoder wrote nothing");
+  if (diagnosticsFile) {
+    diagnostics.close();
+    if (!diagnostics) diagnosticsFile->fail("writing failed (disk full?)");
+  }
+  output.commit();
+  if (diagnosticsFile) diagnosticsFile->commit();
+
+  const double n = std::max(summary.frames, 1);
+  summary.meanReferences = references / n;
+  summary.meanInliers = inliers / n;
+  summary.meanOutliers = outliers / n;
+  summary.meanComebacks = comebacks / n;
+  summary.meanTimes = {sum.decode / n, sum.detect / n, sum.sample / n,    sum.track / n,
+                       sum.field / n,  sum.render / n, sum.composite / n, sum.encode / n};
+  summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace camctl::ar

@@ -1,0 +1,30 @@
+#pragma once
+// camctl-ar end to end: opens and checks every input (cheap checks first), decodes the
+// video, runs ArPipeline on each frame, encodes the result through a temporary file, writes
+// the diagnostics CSV, shows progress and returns the summary.
+#include <csignal>
+#include <string>
+
+#include "ArOptions.h"
+#include "ArPipeline.h"
+
+namespace camctl::ar {
+
+struct RunSummary {
+  int frames = 0, detected = 0, held = 0, visible = 0;
+  bool interrupted = false;
+  double seconds = 0.0;
+  double meanReferences = 0.0, meanInliers = 0.0, meanOutliers = 0.0, meanComebacks = 0.0;
+  StageTimes meanTimes;
+  std::string text() const;  // the summary printed at the end
+  std::string output;
+  int width = 0, height = 0;
+  BalanceMode balance = BalanceMode::Rbf;
+};
+
+// Throws camctl::Error for bad input (the message names it). `interrupted` is polled
+// between frames: when set, the frames written so far are finalized (or, with none, the
+// output is removed) and the summary says so.
+RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* interrupted);
+
+}  // namespace camctl::ar

@@ -1,0 +1,28 @@
+#pragma once
+// Pinhole intrinsics of the video camera (OpenCV convention: pixel centres at integer
+// coordinates, x right, y down, z forward). The renderer builds its projection from the
+// same numbers, so the object lines up with the marker (ch. 5 §5: the rendering is
+// embedded into the video).
+#include <string>
+
+#include <Eigen/Core>
+
+namespace camctl::ar {
+
+struct CameraIntrinsics {
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
+  int width = 0, height = 0;
+
+  // Square pixels, principal point at the image centre, vertical field of view in degrees
+  // (0, 180). Throws camctl::Error outside that range.
+  static CameraIntrinsics fromVerticalFov(double degrees, int width, int height);
+  // An OpenCV FileStorage file (YAML/XML/JSON) with a 3×3 "camera_matrix" (also accepted:
+  // "cameraMatrix", "K") and optionally "image_width"/"image_height"; a matrix for another
+  // image size is scaled to (width, height). Throws camctl::Error naming the file.
+  static CameraIntrinsics readOpenCv(const std::string& path, int width, int height);
+
+  Eigen::Matrix3d matrix() const;
+  double verticalFovDegrees() const;
+};
+
+}  // namespace camctl::ar

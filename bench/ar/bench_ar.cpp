@@ -1,0 +1,297 @@
+// bench_ar: the figures of the AR application (thesis ch. 5 §5, Fig. 26–28) on a sample
+// video of camctl-make-sample-video against its ground truth (VIDEO.truth.csv):
+//  - color: per-pixel ΔE2000 between the rendered object balanced by rbf / affine / none
+//    and the same (unbalanced) rendering passed through the video's true camera transfer
+//    (camctl::CameraColorModel::transferSrgb with the frame's CameraSettings), mean and
+//    95th percentile over the object's pixels in all frames where it is shown;
+//  - outliers: precision and recall of the tracker's outlier decisions against the truth
+//    masks (occluded ∪ highlighted samples) — RANSAC (step 2) and the final reference set
+//    (steps 2–3: not a trusted inlier);
+//  - tracking: detection rate over the frames where the marker is visible;
+//  - speed: end-to-end frames per second (decode, pipeline, encode to a temporary file)
+//    with the per-stage breakdown.
+// The balanced colors are evaluated on the CPU with the same camctl::ColorField and
+// AffineColorMap that ColorBalancePass and camctl-ar use, from one extra unbalanced render
+// per frame (outside the timed path).
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/videoio.hpp>
+#include <osg/Notify>
+
+#include "ArPipeline.h"
+#include "CameraIntrinsics.h"
+#include "CommandLine.h"
+#include "MarkerCard.h"
+#include "ObjectRenderer.h"
+#include "ToyModel.h"
+#include "camctl/Error.h"
+#include "camctl/color/CameraColorModel.h"
+#include "camctl/color/ColorSpace.h"
+#include "camctl/color/DeltaE.h"
+
+namespace fs = std::filesystem;
+using namespace camctl::ar;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Truth {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw camctl::Error("truth: no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  }
+  double number(std::size_t row, const std::string& name) const {
+    return std::stod(rows[row][column(name)]);
+  }
+  std::set<int> ids(std::size_t row, const std::string& name) const {
+    std::set<int> out;
+    std::stringstream stream(rows[row][column(name)]);
+    for (std::string id; std::getline(stream, id, ';');)
+      if (!id.empty()) out.insert(std::stoi(id));
+    return out;
+  }
+};
+
+Truth readTruth(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw camctl::Error("truth '" + path + "': cannot read it");
+  Truth truth;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    if (truth.header.empty())
+      truth.header = fields;
+    else
+      truth.rows.push_back(fields);
+  }
+  return truth;
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return NAN;
+  const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
+
+double mean(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return values.empty() ? NAN : sum / values.size();
+}
+
+void machineCheck() {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 0) load[0] = -1;
+  std::printf("machine: %u hardware threads, load average %.2f\n\n",
+              std::thread::hardware_concurrency(), load[0]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  return camctl::cli::runTool("bench_ar", [&]() -> int {
+    std::string video, cardPath = std::string(CAMCTL_SOURCE_DIR) + "/media/marker/card.json";
+    int maxFrames = 0, renderSize = 256, pixelStride = 2;
+    double threshold = camctl::RansacAffineSettings{}.threshold;
+    camctl::cli::CommandLine line(argc, argv);
+    while (line.next()) {
+      if (line.positional()) {
+        video = line.argument();
+      } else if (line.is("--card")) {
+        cardPath = line.text();
+      } else if (line.is("--frames")) {
+        maxFrames =
+            static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 1, 100000));
+      } else if (line.is("--render-size")) {
+        renderSize =
+            static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 16, 4096));
+      } else if (line.is("--threshold")) {
+        threshold = camctl::cli::parseNumber(line.name(), line.value(), 0.5, 100.0);
+      } else if (line.is("--pixel-stride")) {
+        pixelStride = static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 1, 64));
+      } else if (line.is("-h") || line.is("--help")) {
+        line.flag();
+        std::puts(
+            "usage: bench_ar VIDEO.mp4 [--card CARD.json] [--frames N] [--render-size N]\n"
+            "       [--pixel-stride K]   (VIDEO.mp4.truth.csv from camctl-make-sample-video)");
+        return 0;
+      } else {
+        line.unknown();
+      }
+    }
+    if (video.empty()) throw camctl::Error("missing VIDEO.mp4 (see --help)");
+    const Truth truth = readTruth(video + ".truth.csv");
+    const MarkerCard card = MarkerCard::load(cardPath);
+    cv::VideoCapture capture(video);
+    cv::Mat frame;
+    if (!capture.isOpened() || !capture.read(frame))
+      throw camctl::Error("video '" + video + "': cannot decode it");
+    CameraIntrinsics k;
+    k.width = frame.cols;
+    k.height = frame.rows;
+    k.fx = truth.number(0, "fx");
+    k.fy = truth.number(0, "fy");
+    k.cx = truth.number(0, "cx");
+    k.cy = truth.number(0, "cy");
+    osg::ref_ptr<osg::MatrixTransform> model = new osg::MatrixTransform;
+    model->addChild(makeToyModel());
+    ArPipelineSettings settings;
+    settings.balance = BalanceMode::Rbf;
+    settings.renderSize = renderSize;
+    settings.tracker.ransac.threshold = threshold;
+    ArPipeline pipeline(card, model.get(), k, settings);
+    const fs::path encoded =
+        fs::temp_directory_path() / ("bench_ar_" + std::to_string(getpid()) + ".mp4");
+    cv::VideoWriter writer(encoded.string(), cv::CAP_FFMPEG,
+                           cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
+                           pipeline.outputSize());
+    const camctl::CameraColorModel cameraModel;
+
+    std::vector<double> errRbf, errAffine, errNone;
+    long tpRansac = 0, fpRansac = 0, fnRansac = 0, tpFinal = 0, fpFinal = 0, fnFinal = 0;
+    int visibleFrames = 0, detectedVisible = 0, detectedInvisible = 0, frames = 0, shown = 0;
+    StageTimes sum;
+    double wallMs = 0.0;
+    const std::clock_t cpuStart = std::clock();  // all threads of the process
+    cv::Mat output;
+    double decodeMs = 0.0;
+    while (!frame.empty() && (maxFrames == 0 || frames < maxFrames)) {
+      const std::size_t row = static_cast<std::size_t>(frames);
+      if (row >= truth.rows.size()) throw camctl::Error("truth has fewer rows than the video");
+      auto start = Clock::now();
+      FrameReport report = pipeline.process(frame, output);
+      auto encodeStart = Clock::now();
+      writer.write(output);
+      report.times.encode =
+          std::chrono::duration<double, std::milli>(Clock::now() - encodeStart).count();
+      report.times.decode = decodeMs;
+      wallMs += decodeMs + std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+      sum.decode += report.times.decode;
+      sum.detect += report.times.detect;
+      sum.sample += report.times.sample;
+      sum.track += report.times.track;
+      sum.field += report.times.field;
+      sum.render += report.times.render;
+      sum.composite += report.times.composite;
+      sum.encode += report.times.encode;
+
+      // Tracking and outliers against the truth masks.
+      const bool visible = truth.number(row, "marker_visible") > 0.5;
+      visibleFrames += visible;
+      detectedVisible += visible && report.detected;
+      detectedInvisible += !visible && report.detected;
+      if (report.detected) {
+        std::set<int> corrupt = truth.ids(row, "occluded_samples");
+        const std::set<int> highlighted = truth.ids(row, "highlighted_samples");
+        corrupt.insert(highlighted.begin(), highlighted.end());
+        const auto& samples = pipeline.tracker().samples();
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+          if (!samples[i].observed) continue;
+          const bool bad = corrupt.count(card.samples()[i].id) > 0;
+          const bool ransacOutlier = !samples[i].ransacInlier;
+          const bool finalOutlier = !samples[i].trusted;
+          tpRansac += bad && ransacOutlier;
+          fpRansac += !bad && ransacOutlier;
+          fnRansac += bad && !ransacOutlier;
+          tpFinal += bad && finalOutlier;
+          fpFinal += !bad && finalOutlier;
+          fnFinal += bad && !finalOutlier;
+        }
+      }
+
+      // Color accuracy of the shown object against the true camera transfer.
+      if (pipeline.displayedPose()) {
+        const ObjectLayer raw = pipeline.renderer().render(*pipeline.displayedPose(), nullptr);
+        if (!raw.empty()) ++shown;
+        const camctl::CameraSettings camera =
+            camctl::CameraSettings::fromCsv(truth.header, truth.rows[row], video + ".truth.csv");
+        const double illumination = truth.number(row, "illumination");
+        const auto& field = pipeline.field();
+        const auto& affine = pipeline.affine();
+        for (int y = 0; y < raw.bgra.rows; y += pixelStride) {
+          const cv::Vec4b* p = raw.bgra.ptr<cv::Vec4b>(y);
+          for (int x = 0; x < raw.bgra.cols; x += pixelStride) {
+            if (p[x][3] != 255) continue;  // interior pixels only
+            const Eigen::Vector3d srgb(p[x][2] / 255.0, p[x][1] / 255.0, p[x][0] / 255.0);
+            const Eigen::Vector3d lab = camctl::srgbToLab(srgb);
+            const Eigen::Vector3d want =
+                camctl::srgbToLab(cameraModel.transferSrgb(srgb, camera, illumination));
+            const auto shown = [](const Eigen::Vector3d& l) {
+              return camctl::srgbToLab(camctl::labToSrgb(l).cwiseMax(0.0).cwiseMin(1.0));
+            };
+            errNone.push_back(camctl::deltaE2000(lab, want));
+            errRbf.push_back(camctl::deltaE2000(shown(field.apply(lab)), want));
+            errAffine.push_back(camctl::deltaE2000(shown(affine ? affine->apply(lab) : lab), want));
+          }
+        }
+      }
+      ++frames;
+      start = Clock::now();
+      if (!capture.read(frame)) frame.release();
+      decodeMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    }
+    writer.release();
+    const double cpuMs = 1000.0 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+    std::error_code error;
+    fs::remove(encoded, error);
+
+    machineCheck();
+    std::printf("video: %s, %d frames %dx%d, object %d frames, %zu object pixels evaluated\n\n",
+                video.c_str(), frames, k.width, k.height, shown, errRbf.size());
+    std::printf("| balancing | mean ΔE2000 | 95th percentile ΔE2000 |\n|---|---:|---:|\n");
+    std::printf("| rbf (normalized Shepard field, ColorBalancePass) | %.2f | %.2f |\n",
+                mean(errRbf), percentile(errRbf, 0.95));
+    std::printf("| affine (App. A, linear regression) | %.2f | %.2f |\n", mean(errAffine),
+                percentile(errAffine, 0.95));
+    std::printf("| none | %.2f | %.2f |\n\n", mean(errNone), percentile(errNone, 0.95));
+    const auto ratio = [](long a, long b) { return b > 0 ? 100.0 * a / b : NAN; };
+    std::printf("| outlier decision vs truth masks | precision | recall |\n|---|---:|---:|\n");
+    std::printf("| RANSAC outliers (step 2) | %.1f %% | %.1f %% |\n",
+                ratio(tpRansac, tpRansac + fpRansac), ratio(tpRansac, tpRansac + fnRansac));
+    std::printf("| not a trusted inlier (κ_t = 3) | %.1f %% | %.1f %% |\n\n",
+                ratio(tpFinal, tpFinal + fpFinal), ratio(tpFinal, tpFinal + fnFinal));
+    std::printf(
+        "tracking: marker detected in %d of %d frames where it is visible (%.1f %%); "
+        "detected in %d frames the truth counts as not visible\n\n",
+        detectedVisible, visibleFrames, ratio(detectedVisible, visibleFrames), detectedInvisible);
+    const double n = std::max(frames, 1);
+    std::printf("| stage | ms per frame |\n|---|---:|\n");
+    const std::pair<const char*, double> stages[] = {
+        {"decode", sum.decode},       {"detect + pose", sum.detect},
+        {"sample (7x7)", sum.sample}, {"track (RANSAC, κ_t, κ_c)", sum.track},
+        {"field solve", sum.field},   {"render + balance", sum.render},
+        {"composite", sum.composite}, {"encode", sum.encode}};
+    for (const auto& [name, ms] : stages) std::printf("| %s | %.2f |\n", name, ms / n);
+    std::printf("| **end to end** | **%.2f** (%.1f fps) |\n", wallMs / n, 1000.0 * n / wallMs);
+    std::printf(
+        "\nCPU time of all threads (includes the extra evaluation render): %.1f ms per frame\n"
+        "RANSAC threshold %.1f ΔE76\n",
+        cpuMs / n, threshold);
+    return 0;
+  });
+}

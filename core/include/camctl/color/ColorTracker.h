@@ -1,0 +1,121 @@
+#pragma once
+// Robust and stable color tracking (thesis ch. 5 §5.2, Fig. 25): turns the colors read at
+// known positions of a marker in each video frame into color references (digital marker
+// color → video color) for the balancing field (camctl::ColorField), rejecting the
+// positions whose color changed for external reasons (occlusion, specular highlights,
+// tracking misalignment, §5.1) while following the global change of the camera's own
+// parameters (exposure, gain, white balance).
+//
+// Per frame, for the frame colors d_i (Lab; non-finite: not observed in this frame):
+//  step 2  outlier detection: RANSAC on the affine model d = A r + t between the current
+//          reference colors r_i and the d_i (camctl::RansacAffine, 4-pair sets, 99 %,
+//          ≈ 10 ΔE). A RANSAC inlier becomes a trusted inlier once it has been an inlier
+//          for κ_t consecutive frames (default 3); the others count as outliers.
+//  step 3  reconstruction: a trusted inlier stores its color as its last valid color. The
+//          last valid colors of all other samples follow the global affine change of the
+//          trusted inliers since the previous frame. An outlier whose most recent inlier
+//          run lasted at least κ_c frames (default 10) is a comeback point: its updated
+//          last valid color stands in for its corrupted one.
+//  step 4  references: (c_i, d_i) for every trusted inlier (d_i its frame color) and
+//          every comeback point (d_i its updated last valid color), c_i the digital color.
+//  step 5  reference update: trusted inliers' frame colors become their reference colors
+//          for the next frame; all other references are moved by the RANSAC model (A, t).
+//
+// Until κ_t frames have been tracked nothing can be trusted yet; during that warm-up the
+// RANSAC inliers of the frame are used as references (settings.warmUpWithInliers), so
+// that the first frames are balanced too.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "camctl/color/AffineColorMap.h"
+#include "camctl/color/ColorCorrespondence.h"
+#include "camctl/color/RansacAffine.h"
+
+namespace camctl {
+
+struct ColorTrackerSettings {
+  RansacAffineSettings ransac;
+  int trustedFrames = 3;    // κ_t (ch. 5 §5.2 step 2)
+  int comebackFrames = 10;  // κ_c (ch. 5 §5.2 step 3)
+  bool warmUpWithInliers = true;
+
+  // Throws camctl::Error naming the bad setting.
+  void validate() const;
+};
+
+// What the tracker knows about one sample position after a frame.
+struct ColorSampleState {
+  bool observed = false;      // a finite color was read this frame
+  bool ransacInlier = false;  // step 2, before the temporal test
+  bool trusted = false;       // RANSAC inlier for ≥ κ_t consecutive frames
+  bool comeback = false;      // outlier (or untrusted inlier) standing in with its last valid color
+  int inlierStreak = 0;       // consecutive RANSAC-inlier frames up to this one
+  int validRun = 0;           // length of the inlier run that last stored lastValid (κ_c test)
+  bool hasLastValid = false;
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();   // r_i for the next frame (step 5)
+  Eigen::Vector3d lastValid = Eigen::Vector3d::Zero();   // step 3
+  Eigen::Vector3d frameColor = Eigen::Vector3d::Zero();  // d_i as read this frame
+
+  bool isReference() const { return trusted || comeback; }
+};
+
+// Per-frame statistics (the diagnostics of camctl-ar).
+struct ColorTrackerFrame {
+  int frame = 0;
+  bool modelFound = false;    // RANSAC found an affine model
+  std::size_t observed = 0;   // samples with a finite color
+  std::size_t inliers = 0;    // RANSAC inliers (step 2)
+  std::size_t outliers = 0;   // observed samples that are not RANSAC inliers
+  std::size_t trusted = 0;    // trusted inliers
+  std::size_t comebacks = 0;  // comeback points (step 3)
+  std::size_t references = 0;
+  bool warmUp = false;  // references are this frame's RANSAC inliers (warm-up)
+  int ransacIterations = 0;
+  double meanInlierResidual = 0.0;  // ΔE76
+  AffineColorMap model;             // (A, t): references → frame colors
+  bool trustedChangeFound = false;  // the trusted-inlier affine change of step 3
+  AffineColorMap trustedChange;
+};
+
+class ColorTracker {
+ public:
+  // `digitalLab`: the digital reference colors c_i of the sample positions (Lab), which
+  // are also the first reference colors r_i. Throws camctl::Error for fewer than four
+  // samples, a non-finite color, coplanar colors (no affine model is determined by them)
+  // or bad settings.
+  explicit ColorTracker(std::span<const Eigen::Vector3d> digitalLab,
+                        const ColorTrackerSettings& settings = {});
+
+  // Steps 2–5 for one frame. `frameLab` holds one color per sample (non-finite: not
+  // observed, e.g. outside the image); throws camctl::Error for the wrong count.
+  const ColorTrackerFrame& update(std::span<const Eigen::Vector3d> frameLab);
+  // A frame without a usable marker (tracking lost): nothing is observed, streaks end, the
+  // reference set of the last frame is kept as it was.
+  const ColorTrackerFrame& skipFrame();
+
+  // Step 4's references of the last update: digital color → video color, Lab.
+  const std::vector<ColorCorrespondence>& correspondences() const { return _correspondences; }
+  // Sample index of each correspondence.
+  const std::vector<std::size_t>& referenceSamples() const { return _referenceSamples; }
+  const std::vector<ColorSampleState>& samples() const { return _samples; }
+  const ColorTrackerFrame& lastFrame() const { return _last; }
+  std::span<const Eigen::Vector3d> digitalColors() const { return _digital; }
+  const ColorTrackerSettings& settings() const { return _settings; }
+  std::size_t sampleCount() const { return _digital.size(); }
+  int framesTracked() const { return _frames; }
+
+ private:
+  ColorTrackerSettings _settings;
+  RansacAffine _ransac;
+  std::vector<Eigen::Vector3d> _digital;
+  std::vector<ColorSampleState> _samples;
+  std::vector<ColorCorrespondence> _correspondences;
+  std::vector<std::size_t> _referenceSamples;
+  ColorTrackerFrame _last;
+  int _frames = 0;
+};
+
+}  // namespace camctl

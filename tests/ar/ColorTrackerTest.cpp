@@ -1,0 +1,196 @@
+// ColorTracker (ch. 5 §5.2 steps 2–5) frame by frame on synthetic data: the trusted-inlier
+// and comeback state machine (κ_t = 3, κ_c = 10), comeback colors that follow the camera
+// change, reference updates, recall/precision under moving occlusions, degenerate input.
+#include "camctl/color/ColorTracker.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <set>
+#include <vector>
+
+#include "ArTestData.h"
+#include "camctl/Error.h"
+
+using camctl::ColorTracker;
+using camctl::ColorTrackerFrame;
+using Eigen::Vector3d;
+
+namespace {
+
+// The true frame colors at frame f: a transfer that drifts a little every frame.
+std::vector<Vector3d> transferred(const std::vector<Vector3d>& digital, int frame) {
+  const double amount = 0.05 * frame;
+  const Eigen::Matrix3d a = camctl_test::transferMatrix(amount);
+  const Vector3d t = camctl_test::transferOffset(amount);
+  std::vector<Vector3d> out;
+  for (const Vector3d& c : digital) out.push_back(a * c + t);
+  return out;
+}
+
+const Vector3d kOccluder(30.0, 15.0, 20.0);
+
+}  // namespace
+
+TEST(ColorTracker, TrustedAfterKappaTFramesAndComebackAfterKappaC) {
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(12, 3);
+  ColorTracker tracker(digital);
+  // Sample 0 occluded in frames 12–14 (inlier in frames 0–11: 12 ≥ κ_c); sample 1 in
+  // frames 5–7 (inlier only 5 frames before: no comeback).
+  for (int f = 0; f < 20; ++f) {
+    std::vector<Vector3d> frame = transferred(digital, f);
+    const std::vector<Vector3d> truth = frame;
+    if (f >= 12 && f <= 14) frame[0] = kOccluder;
+    if (f >= 5 && f <= 7) frame[1] = kOccluder;
+    const ColorTrackerFrame& stats = tracker.update(frame);
+    const auto& s0 = tracker.samples()[0];
+    const auto& s1 = tracker.samples()[1];
+    const auto& s2 = tracker.samples()[2];
+    SCOPED_TRACE("frame " + std::to_string(f));
+    ASSERT_TRUE(stats.modelFound);
+    EXPECT_EQ(stats.observed, 12u);
+    // Sample 2 is never disturbed: trusted from the third frame on.
+    EXPECT_EQ(s2.trusted, f >= 2);
+    EXPECT_EQ(s2.inlierStreak, f + 1);
+    // Warm-up: the first two frames use the RANSAC inliers.
+    EXPECT_EQ(stats.warmUp, f < 2);
+    // Sample 0.
+    const bool occluded0 = f >= 12 && f <= 14;
+    EXPECT_EQ(s0.ransacInlier, !occluded0);
+    EXPECT_EQ(s0.trusted, f >= 2 && (f < 12 || f >= 17));  // 15, 16: inlier, not yet trusted
+    EXPECT_EQ(s0.comeback, f >= 12 && f <= 16);
+    if (s0.comeback) {
+      // Its last valid color followed the camera change of the trusted inliers.
+      EXPECT_LT((s0.lastValid - truth[0]).norm(), 1e-6);
+    }
+    // Sample 1: an outlier run after only 5 inlier frames gives no comeback.
+    const bool occluded1 = f >= 5 && f <= 7;
+    EXPECT_EQ(s1.ransacInlier, !occluded1);
+    EXPECT_FALSE(s1.comeback);
+    EXPECT_EQ(s1.trusted, (f >= 2 && f < 5) || f >= 10);
+    // Step 4: references are the trusted inliers and comebacks, in sample order.
+    if (!stats.warmUp) {
+      std::size_t expected = 0;
+      for (const auto& s : tracker.samples()) expected += s.isReference() ? 1 : 0;
+      EXPECT_EQ(stats.references, expected);
+      EXPECT_EQ(tracker.correspondences().size(), expected);
+    }
+    EXPECT_EQ(stats.outliers, std::size_t(occluded0) + std::size_t(occluded1));
+    EXPECT_EQ(stats.comebacks, std::size_t(s0.comeback));
+    for (std::size_t k = 0; k < tracker.correspondences().size(); ++k) {
+      const std::size_t i = tracker.referenceSamples()[k];
+      EXPECT_EQ(tracker.correspondences()[k].source, digital[i]);
+      EXPECT_LT((tracker.correspondences()[k].target - truth[i]).norm(), 1e-6);
+    }
+  }
+}
+
+TEST(ColorTracker, ReferenceColorsFollowTheFrames) {
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(10, 4);
+  ColorTracker tracker(digital);
+  for (int f = 0; f < 6; ++f) {
+    std::vector<Vector3d> frame = transferred(digital, 10 * f);  // big jumps
+    if (f == 5) frame[4] = kOccluder;
+    tracker.update(frame);
+    const std::vector<Vector3d> truth = transferred(digital, 10 * f);
+    for (std::size_t i = 0; i < digital.size(); ++i) {
+      // Step 5: trusted inliers take their frame color, the others the RANSAC model's.
+      EXPECT_LT((tracker.samples()[i].reference - truth[i]).norm(), 1e-6) << i << " " << f;
+    }
+  }
+}
+
+TEST(ColorTracker, FindsMovingOcclusionsUnderCameraDrift) {
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(150, 8);
+  ColorTracker tracker(digital);
+  camctl::DeterministicRandom random(21);
+  std::size_t tp = 0, fp = 0, fn = 0, referencesWrong = 0, references = 0;
+  for (int f = 0; f < 60; ++f) {
+    const std::vector<Vector3d> truth = transferred(digital, f);
+    std::vector<Vector3d> frame = truth;
+    std::set<std::size_t> corrupt;
+    // A band of 30 samples sweeps across the card: occluded samples take the occluder's
+    // color, and a few highlighted ones turn white.
+    for (std::size_t k = 0; k < 30; ++k) corrupt.insert((std::size_t(f) * 2 + k) % 150);
+    for (std::size_t i : corrupt) {
+      // Occluder or highlight, whichever is clearly (> 25 ΔE) not the true color.
+      const Vector3d white(99.0, 0.0, 0.0);
+      Vector3d bad = i % 3 ? kOccluder : white;
+      if ((bad - truth[i]).norm() < 25.0) bad = i % 3 ? white : kOccluder;
+      frame[i] = bad + Vector3d(random.normal(), random.normal(), random.normal());
+    }
+    for (std::size_t i = 0; i < 150; ++i) {
+      if (!corrupt.count(i)) frame[i] += 0.3 * Vector3d(random.normal(), random.normal(), 0.0);
+    }
+    const ColorTrackerFrame& stats = tracker.update(frame);
+    ASSERT_TRUE(stats.modelFound);
+    for (std::size_t i = 0; i < 150; ++i) {
+      const bool flagged = !tracker.samples()[i].ransacInlier;
+      tp += flagged && corrupt.count(i);
+      fp += flagged && !corrupt.count(i);
+      fn += !flagged && corrupt.count(i);
+    }
+    for (std::size_t k = 0; k < tracker.correspondences().size(); ++k) {
+      const std::size_t i = tracker.referenceSamples()[k];
+      ++references;
+      referencesWrong += (tracker.correspondences()[k].target - truth[i]).norm() > 5.0;
+    }
+    // Samples behind the band had ≥ κ_c inlier frames before it reached them (from frame
+    // 20 on, i ≥ 49): they come back.
+    if (f >= 25) {
+      EXPECT_GT(stats.comebacks, 20u) << f;
+    }
+  }
+  EXPECT_GE(double(tp) / double(tp + fn), 0.99);
+  EXPECT_GE(double(tp) / double(tp + fp), 0.99);
+  EXPECT_EQ(referencesWrong, 0u) << "of " << references;
+}
+
+TEST(ColorTracker, UnobservedSamplesAndTrackingLoss) {
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(8, 9);
+  ColorTracker tracker(digital);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int f = 0; f < 12; ++f) tracker.update(transferred(digital, f));
+  std::vector<Vector3d> frame = transferred(digital, 12);
+  frame[2] = Vector3d(nan, nan, nan);  // outside the image
+  const ColorTrackerFrame& stats = tracker.update(frame);
+  EXPECT_EQ(stats.observed, 7u);
+  EXPECT_EQ(stats.outliers, 0u);
+  EXPECT_FALSE(tracker.samples()[2].observed);
+  EXPECT_TRUE(tracker.samples()[2].comeback);
+  EXPECT_EQ(stats.references, 8u);
+  // Tracking lost: the last references stay, nothing is trusted.
+  const auto kept = tracker.correspondences();
+  const ColorTrackerFrame& lost = tracker.skipFrame();
+  EXPECT_EQ(lost.observed, 0u);
+  EXPECT_EQ(tracker.correspondences().size(), kept.size());
+  for (const auto& s : tracker.samples()) EXPECT_FALSE(s.trusted);
+  // Fewer than four observed samples: no model, every observed sample is an outlier.
+  std::vector<Vector3d> sparse(8, Vector3d(nan, nan, nan));
+  sparse[0] = transferred(digital, 13)[0];
+  sparse[1] = transferred(digital, 13)[1];
+  const ColorTrackerFrame& few = tracker.update(sparse);
+  EXPECT_FALSE(few.modelFound);
+  EXPECT_EQ(few.inliers, 0u);
+  EXPECT_EQ(few.outliers, 2u);
+  EXPECT_EQ(few.trusted, 0u);
+  EXPECT_EQ(few.comebacks, 8u);  // all had long inlier runs
+}
+
+TEST(ColorTracker, RejectsDegenerateCardsAndFrames) {
+  EXPECT_THROW(ColorTracker(camctl_test::randomLabColors(3, 1)), camctl::Error);
+  const std::vector<Vector3d> same(10, Vector3d(50.0, 0.0, 0.0));
+  EXPECT_THROW(ColorTracker{same}, camctl::Error);
+  std::vector<Vector3d> withNan = camctl_test::randomLabColors(10, 2);
+  withNan[4].y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ColorTracker{withNan}, camctl::Error);
+  camctl::ColorTrackerSettings bad;
+  bad.trustedFrames = 0;
+  EXPECT_THROW(ColorTracker(camctl_test::randomLabColors(10, 2), bad), camctl::Error);
+  ColorTracker tracker(camctl_test::randomLabColors(10, 2));
+  EXPECT_THROW(tracker.update(camctl_test::randomLabColors(9, 2)), camctl::Error);
+  // All frame colors identical (a uniformly lit gray card region): no model.
+  const ColorTrackerFrame& flat = tracker.update(std::vector<Vector3d>(10, Vector3d(60, 0, 0)));
+  EXPECT_FALSE(flat.modelFound);
+  EXPECT_EQ(flat.references, 0u);
+}
