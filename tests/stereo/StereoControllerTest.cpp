@@ -270,3 +270,67 @@ TEST(StereoController, FailSafeWithoutTunedParametersCalibratesOnTheFirstFrame) 
   controller.reset();
   EXPECT_EQ(controller.parameters().interaxial, first.interaxial);
 }
+
+TEST(StereoController, FailSafeSurvivesAZoomThroughSetGeometry) {
+  // §6.1 with a focal-length change: zooming in (vertical angle 0.8 -> 0.4 rad) shrinks w_i
+  // (eq. 3), so the tuned (b, c_cvg) give larger parallaxes (eq. 4) and leave the target.
+  // The controller keeps its tuned parameters across the change, engages, and hands back
+  // to them once the zoom returns.
+  const StereoGeometry wide = pcGeometry();
+  const StereoGeometry zoomed(camctl::Display::pc(),
+                              camctl::VirtualCamera::vertical(0.4, 16.0 / 9.0));
+  const DepthRange scene{3, 250}, target{-8, 14};
+  const StereoParameters tuned = camctl::solveStereo(wide, scene, {-6, 10});
+  StereoController controller(
+      wide, {.targetRange = target, .velocity = 20.0, .mode = StereoController::Mode::FailSafe},
+      tuned);
+  controller.update(scene, kFrame);
+  ASSERT_EQ(controller.lastStep(), Step::Held);
+
+  controller.setGeometry(zoomed);
+  EXPECT_EQ(controller.geometry().camera().fieldOfView, 0.4);
+  // Same b and c_cvg; the image shift follows the new camera (eq. 9 over w_i).
+  EXPECT_EQ(controller.parameters().interaxial, tuned.interaxial);
+  EXPECT_EQ(controller.parameters().convergence, tuned.convergence);
+  EXPECT_NEAR(controller.parameters().sensorShift,
+              tuned.sensorShift * std::tan(0.4) / std::tan(0.2), 1e-12 * tuned.sensorShift);
+  const DepthRange zoomedRange = zoomed.perceivedRange(tuned, scene);
+  expectRangeNear(controller.perceivedRange(), zoomedRange, 1e-12);
+  ASSERT_FALSE(target.contains(zoomedRange));
+
+  controller.update(scene, kFrame);  // not reset: an interpolation step from zoomedRange
+  EXPECT_EQ(controller.lastStep(), Step::Interpolated);
+  EXPECT_TRUE(controller.engaged());
+  // eq. 30: the boundaries moved v Δt on average, starting from the zoomed view.
+  const DepthRange moved = controller.perceivedRange();
+  EXPECT_NEAR(
+      0.5 * (std::abs(moved.near - zoomedRange.near) + std::abs(moved.far - zoomedRange.far)),
+      20.0 * kFrame, 1e-9);
+  for (int i = 0; i < 2000; ++i) controller.update(scene, kFrame);
+  expectRangeNear(controller.perceivedRange(), target, 1e-9);
+
+  controller.setGeometry(wide);  // zoom back: the tuned mapping fits again
+  int frames = 0;
+  while (controller.engaged() && frames < 10000) {
+    controller.update(scene, kFrame);
+    ++frames;
+  }
+  EXPECT_LT(frames, 10000);
+  EXPECT_EQ(controller.parameters().interaxial, tuned.interaxial);
+  EXPECT_EQ(controller.parameters().convergence, tuned.convergence);
+  controller.update(scene, kFrame);
+  EXPECT_EQ(controller.lastStep(), Step::Held);
+}
+
+TEST(StereoController, SetGeometryRejectsADisplayTheTargetDoesNotFit) {
+  StereoController controller(pcGeometry(), pcSettings());
+  controller.update({3, 250}, kFrame);
+  const StereoParameters before = controller.parameters();
+  // d_v = 5 cm: z1 = -8 would lie behind the viewer's eyes.
+  const StereoGeometry close(camctl::Display::custom(50.0, 5.0),
+                             camctl::VirtualCamera::vertical(0.8, 16.0 / 9.0));
+  EXPECT_THROW(controller.setGeometry(close), camctl::Error);
+  EXPECT_EQ(controller.geometry().display().viewerDistance, 65.0);
+  EXPECT_EQ(controller.parameters().interaxial, before.interaxial);
+  expectRangeNear(controller.perceivedRange(), {-8, 14}, 1e-9);
+}

@@ -12,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <osg/Geode>
+#include <osg/Matrixd>
+#include <osg/Quat>
 #include <osg/ShapeDrawable>
 #include <osgDB/WriteFile>
 
@@ -457,4 +459,212 @@ TEST_F(CamctlView, InterruptedRunLeavesNothing) {
   EXPECT_EQ(run.status, 130) << run.err;
   EXPECT_NE(run.err.find("interrupted"), std::string::npos) << run.err;
   EXPECT_TRUE(listing(out()).empty()) << ::testing::PrintToString(listing(out()));
+}
+
+// --- stereo (thesis ch. 4) ------------------------------------------------------------------
+
+namespace {
+
+// A small screen seen from a normal distance: disparities of several pixels even at 64 px.
+const std::vector<std::string> kStrongStereo = {"--display", "10,65,6.5", "--target-range",
+                                                "-10,15"};
+
+// The stereo scene: a lit white box at the origin, seen obliquely from (4,-10,3), in front
+// of an unlit wall 40 units behind it in exactly the background color. The wall makes the
+// scene deep (the box lies at the front of the depth range: crossed disparity) but is
+// invisible in the pictures, so the box's silhouette is all that differs from the
+// background, in every channel alike.
+class CamctlViewStereo : public CamctlView {
+ protected:
+  void SetUp() override {
+    CamctlView::SetUp();
+    osg::ref_ptr<osg::Group> scene = new osg::Group;
+    osg::ref_ptr<osg::Geode> box = new osg::Geode;
+    box->addDrawable(shape(new osg::Box(osg::Vec3(0, 0, 0), 2.0f), {1, 1, 1, 1}));
+    scene->addChild(box.get());
+    osg::ref_ptr<osg::Geode> wall = new osg::Geode;
+    wall->addDrawable(
+        shape(new osg::Box(osg::Vec3(0, 40, 0), 400.0f, 1.0f, 400.0f), {0.2f, 0.2f, 0.4f, 1}));
+    wall->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    scene->addChild(wall.get());
+    ASSERT_TRUE(osgDB::writeNodeFile(*scene, (models() / "stereo.osgt").string()));
+  }
+
+  std::vector<std::string> stereoView(const std::string& layout, const std::string& out, bool fixed,
+                                      const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {model("stereo.osgt"),
+                                     "--size",
+                                     "64x48",
+                                     "--eye",
+                                     "4,-10,3",
+                                     "--center",
+                                     "0,0,0",
+                                     "--up",
+                                     "0,0,1",
+                                     "--stereo",
+                                     layout,
+                                     "--out",
+                                     output(out)};
+    args.insert(args.end(), kStrongStereo.begin(), kStrongStereo.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    if (fixed) args.push_back("--fixed-stereo");
+    return args;
+  }
+};
+
+// The box differs from the background (51, 51, 102 in R, G, B) in channel `c` (BGR order).
+bool boxIn(const cv::Vec3b& bgr, int c) {
+  return std::abs(int(bgr[c]) - int(kBackground[c])) > 30;
+}
+
+// Mean x (pixel centres) of the box pixels of channel `c` in a region of a top-down
+// image; NaN when there are none.
+double boxCentroidX(const cv::Mat& image, int c) {
+  double sum = 0.0;
+  int count = 0;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      if (boxIn(image.at<cv::Vec3b>(y, x), c)) {
+        sum += x + 0.5;
+        ++count;
+      }
+  return count ? sum / count : std::nan("");
+}
+
+// Screen disparity (right eye minus left eye, pixels) of the box in an anaglyph: red is
+// the left eye, green (and blue) the right eye.
+double anaglyphDisparity(const cv::Mat& image) {
+  return boxCentroidX(image, 1) - boxCentroidX(image, 2);
+}
+
+}  // namespace
+
+TEST_F(CamctlViewStereo, AnaglyphShowsTheEyesInRedAndCyan) {
+  const Result controlled = runView(stereoView("anaglyph", "controlled.png", false));
+  ASSERT_EQ(controlled.status, 0) << controlled.err;
+  const Result osg = runView(stereoView("anaglyph", "fixed.png", true));
+  ASSERT_EQ(osg.status, 0) << osg.err;
+  const cv::Mat anaglyph = cv::imread(output("controlled.png"));
+  const cv::Mat fixedImage = cv::imread(output("fixed.png"));
+  ASSERT_EQ(anaglyph.size(), cv::Size(64, 48));
+  ASSERT_EQ(fixedImage.size(), cv::Size(64, 48));
+  // The box lies at the front of the scene depth range, perceived in front of the screen
+  // (toward z1 = -10 cm): crossed (negative) disparity, the right eye's image to the left.
+  const double disparity = anaglyphDisparity(anaglyph);
+  EXPECT_LT(disparity, -2.0);
+  // Where the eyes disagree the pixel is the box in one channel and the background in
+  // the other: red-only (left eye sees the box) and cyan-only pixels.
+  int redOnly = 0, cyanOnly = 0;
+  for (int y = 0; y < anaglyph.rows; ++y)
+    for (int x = 0; x < anaglyph.cols; ++x) {
+      const cv::Vec3b p = anaglyph.at<cv::Vec3b>(y, x);
+      redOnly += boxIn(p, 2) && !boxIn(p, 1);
+      cyanOnly += boxIn(p, 1) && !boxIn(p, 2);
+    }
+  EXPECT_GT(redOnly, 10);
+  EXPECT_GT(cyanOnly, 10);
+  // OSG's own stereo (osg::DisplaySettings, SceneView's eyes) with the same first-frame
+  // calibration shows the same disparity.
+  EXPECT_NEAR(anaglyphDisparity(fixedImage), disparity, 0.75);
+}
+
+TEST_F(CamctlViewStereo, SideBySideAndTopBottomSqueezeBothEyesIntoTheFrame) {
+  // sbs with the controller, tb with OSG's fixed stereo: each half holds one eye.
+  ASSERT_EQ(runView(stereoView("sbs", "sbs.png", false)).status, 0);
+  ASSERT_EQ(runView(stereoView("tb", "tb.png", true)).status, 0);
+  const cv::Mat sbs = cv::imread(output("sbs.png")), tb = cv::imread(output("tb.png"));
+  ASSERT_EQ(sbs.size(), cv::Size(64, 48));
+  ASSERT_EQ(tb.size(), cv::Size(64, 48));
+  // Side by side: the left eye in the left half, squeezed to half width; the right eye's
+  // copy of the box sits further left within its half (crossed disparity).
+  const double left = boxCentroidX(sbs(cv::Rect(0, 0, 32, 48)), 1);
+  const double right = boxCentroidX(sbs(cv::Rect(32, 0, 32, 48)), 1);
+  EXPECT_NEAR(left, 16.0, 5.0);
+  EXPECT_NEAR(right, 16.0, 5.0);
+  EXPECT_LT(right - left, -0.5);
+  // Top-bottom: the left eye on top, full width, half height.
+  const double top = boxCentroidX(tb(cv::Rect(0, 0, 64, 24)), 1);
+  const double bottom = boxCentroidX(tb(cv::Rect(0, 24, 64, 24)), 1);
+  EXPECT_NEAR(top, 32.0, 8.0);
+  EXPECT_NEAR(bottom, 32.0, 8.0);
+  EXPECT_LT(bottom - top, -2.0);
+  // The wall between the halves is background: nothing but the two squeezed boxes.
+  EXPECT_TRUE(near(tb.at<cv::Vec3b>(23, 0), kBackground, 3));
+  EXPECT_TRUE(near(sbs.at<cv::Vec3b>(0, 31), kBackground, 3));
+}
+
+TEST_F(CamctlViewStereo, SeparateWritesOneOutputPerEye) {
+  for (const bool fixed : {false, true}) {
+    SCOPED_TRACE(fixed ? "fixed" : "controlled");
+    const Result run = runView(stereoView("separate", "eye_%d.png", fixed, {"--frames", "2"}));
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(listing(out()), (std::vector<std::string>{"eye_0-left.png", "eye_0-right.png",
+                                                        "eye_1-left.png", "eye_1-right.png"}));
+    const cv::Mat left = cv::imread(output("eye_1-left.png"));
+    const cv::Mat right = cv::imread(output("eye_1-right.png"));
+    ASSERT_EQ(left.size(), cv::Size(64, 48));
+    ASSERT_EQ(right.size(), cv::Size(64, 48));
+    EXPECT_LT(boxCentroidX(right, 1) - boxCentroidX(left, 1), -2.0);
+    for (const std::string& name : listing(out())) fs::remove(out() / name);
+  }
+}
+
+TEST_F(CamctlViewStereo, ControllerHoldsTheDisparityWhereFixedStereoGrows) {
+  // ch. 4 Fig. 13/14: the camera flies at the box along the diagonal from (4,-10,3) to 70 %
+  // of that distance, looking at it. Fixed stereo keeps the first frame's b and c_cvg, so
+  // the box comes ever further out of the screen (growing crossed disparity); the
+  // controller keeps the scene in the target range (fast v: settled in every frame).
+  const fs::path path = models() / "approach.path";
+  {
+    std::ofstream file(path);
+    for (const double t : {0.0, 1.0}) {
+      const osg::Vec3d eye = osg::Vec3d(4, -10, 3) * (1.0 - 0.3 * t);
+      const osg::Matrixd pose =
+          osg::Matrixd::inverse(osg::Matrixd::lookAt(eye, osg::Vec3d(), osg::Vec3d(0, 0, 1)));
+      const osg::Quat q = pose.getRotate();
+      file << t << ' ' << eye.x() << ' ' << eye.y() << ' ' << eye.z() << ' ' << q.x() << ' '
+           << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
+    }
+  }
+  const std::vector<std::string> flight = {"--path", path.string(), "--frames",
+                                           "8",      "--velocity",  "100000"};
+  std::vector<std::string> controlled = stereoView("anaglyph", "c_%d.png", false, flight);
+  std::vector<std::string> fixed = stereoView("anaglyph", "f_%d.png", true, flight);
+  for (auto* args : {&controlled, &fixed}) {  // the path replaces the fixed look-at
+    const auto eye = std::find(args->begin(), args->end(), "--eye");
+    args->erase(eye, eye + 6);
+  }
+  ASSERT_EQ(runView(controlled).status, 0);
+  ASSERT_EQ(runView(fixed).status, 0);
+  const double first = anaglyphDisparity(cv::imread(output("c_0.png")));
+  const double firstFixed = anaglyphDisparity(cv::imread(output("f_0.png")));
+  const double last = anaglyphDisparity(cv::imread(output("c_7.png")));
+  const double lastFixed = anaglyphDisparity(cv::imread(output("f_7.png")));
+  EXPECT_NEAR(first, firstFixed, 0.75);  // same calibration
+  EXPECT_LT(lastFixed, 1.5 * first);     // fixed: the crossed disparity grows
+  EXPECT_LT(std::abs(last - first), 0.5 * std::abs(lastFixed - first)) << last;
+}
+
+TEST_F(CamctlViewStereo, BadStereoOptionsAreNamed) {
+  const std::string box = model("box.osgt"), target = output("x.png");
+  expectError({box, "--stereo", "interlaced", "--out", target}, "'--stereo'", "anaglyph");
+  expectError({box, "--stereo", "sbs", "--display", "0,65,6.5", "--out", target}, "'--display'",
+              "w_s must be > 0");
+  expectError({box, "--stereo", "sbs", "--display", "50,-1,6.5", "--out", target}, "'--display'",
+              "d_v must be > 0");
+  expectError({box, "--stereo", "sbs", "--display", "50,65,0", "--out", target}, "'--display'",
+              "d_e must be > 0");
+  expectError({box, "--stereo", "tb", "--target-range", "14,-8", "--out", target},
+              "'--target-range'", "near < far");
+  expectError({box, "--stereo", "tb", "--target-range", "nan,14", "--out", target},
+              "'--target-range'", "finite");
+  expectError({box, "--stereo", "tb", "--target-range", "-8,inf", "--out", target},
+              "'--target-range'", "divergence limit");
+  expectError({box, "--display", "pc", "--out", target}, "'--display'", "needs '--stereo");
+  // Nothing in view on the first frame: no depth to calibrate fixed stereo from.
+  expectError({box, "--eye", "0,-10,0", "--center", "0,-20,0", "--up", "0,0,1", "--stereo",
+               "anaglyph", "--fixed-stereo", "--size", "64x48", "--out", target},
+              "'--fixed-stereo'", "shows nothing");
+  expectError({box, "--stereo", "separate", "--out", output("x.xyz")}, output("x-left.xyz"),
+              "unsupported output format");
 }

@@ -83,3 +83,98 @@ TEST(ViewOptions, StrictNumbers) {
                  "option '--size': bad value 'abc' (expected WIDTHxHEIGHT, e.g. 1280x720)");
   }
 }
+
+namespace {
+
+using camctl::view::StereoOptions;
+
+std::string errorOf(std::vector<const char*> args) {
+  try {
+    parse(std::move(args));
+  } catch (const camctl::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ViewOptions, StereoDefaultsToThePcPreset) {
+  EXPECT_FALSE(parse({"a.osgt"}).stereo);
+  const ViewOptions options = parse({"a.osgt", "--stereo", "anaglyph"});
+  ASSERT_TRUE(options.stereo);
+  EXPECT_EQ(options.stereo->layout, StereoOptions::Layout::Anaglyph);
+  EXPECT_EQ(options.stereo->display.name, "PC");
+  EXPECT_EQ(options.stereo->targetRange, (camctl::DepthRange{-8.0, 14.0}));  // Table 2
+  EXPECT_EQ(options.stereo->velocity, 10.0);
+  EXPECT_FALSE(options.stereo->fixed);
+}
+
+TEST(ViewOptions, ParsesEveryStereoOption) {
+  const ViewOptions tv = parse({"a.osgt", "--display", "tv", "--stereo=sbs", "--fixed-stereo"});
+  ASSERT_TRUE(tv.stereo);
+  EXPECT_EQ(tv.stereo->layout, StereoOptions::Layout::SideBySide);
+  EXPECT_EQ(tv.stereo->display.viewerDistance, 300.0);
+  EXPECT_EQ(tv.stereo->targetRange, (camctl::DepthRange{-51.4, 86.5}));
+  EXPECT_TRUE(tv.stereo->fixed);
+  EXPECT_EQ(parse({"a.osgt", "--stereo", "tb", "--display", "3ds"}).stereo->targetRange,
+            (camctl::DepthRange{-1.0, 1.5}));
+  const ViewOptions custom = parse({"a.osgt", "--stereo", "separate", "--display", "10,65,6",
+                                    "--target-range", "-20,30", "--velocity", "25"});
+  EXPECT_EQ(custom.stereo->layout, StereoOptions::Layout::Separate);
+  EXPECT_EQ(custom.stereo->display.screenWidth, 10.0);
+  EXPECT_EQ(custom.stereo->display.viewerDistance, 65.0);
+  EXPECT_EQ(custom.stereo->display.eyeSeparation, 6.0);
+  EXPECT_EQ(custom.stereo->targetRange, (camctl::DepthRange{-20.0, 30.0}));
+  EXPECT_EQ(custom.stereo->velocity, 25.0);
+  // Two lengths: the average eye separation.
+  EXPECT_EQ(parse({"a.osgt", "--stereo", "tb", "--display", "50,70", "--target-range", "-1,2"})
+                .stereo->display.eyeSeparation,
+            6.5);
+}
+
+TEST(ViewOptions, RejectsBadStereoValuesNamingTheOption) {
+  struct Case {
+    std::vector<const char*> args;
+    const char* says;
+  };
+  const std::vector<Case> cases = {
+      {{"--stereo", "interlaced"}, "option '--stereo': bad value 'interlaced' (expected one of"},
+      {{"--stereo", "anaglyph", "--display", "0,65,6.5"}, "screen width w_s must be > 0"},
+      {{"--stereo", "anaglyph", "--display", "-50,65,6.5"}, "screen width w_s must be > 0"},
+      {{"--stereo", "anaglyph", "--display", "50,0,6.5"}, "viewer distance d_v must be > 0"},
+      {{"--stereo", "anaglyph", "--display", "50,65,0"}, "eye separation d_e must be > 0"},
+      {{"--stereo", "anaglyph", "--display", "50,65,-6.5"}, "eye separation d_e must be > 0"},
+      {{"--stereo", "anaglyph", "--display", "nan,65,6.5"}, "option '--display': bad value"},
+      {{"--stereo", "anaglyph", "--display", "50,65,6.5,1"}, "w_s,d_v,d_e"},
+      {{"--stereo", "anaglyph", "--display", "hdtv"}, "expected tv, pc, 3ds"},
+      {{"--stereo", "anaglyph", "--target-range", "5,1"}, "needs near < far"},
+      {{"--stereo", "anaglyph", "--target-range", "2,2"}, "needs near < far"},
+      {{"--stereo", "anaglyph", "--target-range", "nan,14"}, "finite"},
+      {{"--stereo", "anaglyph", "--target-range", "-8,nan"}, "finite"},
+      {{"--stereo", "anaglyph", "--target-range", "-8,inf"}, "divergence limit"},
+      {{"--stereo", "anaglyph", "--target-range", "-8"}, "expected 2"},
+      {{"--stereo", "anaglyph", "--target-range", "-65,14"}, "z1 > -d_v = -65"},
+      {{"--stereo", "anaglyph", "--display", "50,65,6.5"}, "'--target-range' is needed"},
+      {{"--stereo", "anaglyph", "--velocity", "0"}, "option '--velocity': bad value '0'"},
+      {{"--stereo", "anaglyph", "--velocity", "nan"}, "option '--velocity': bad value 'nan'"},
+      {{"--display", "tv"}, "option '--display' needs '--stereo"},
+      {{"--fixed-stereo"}, "option '--fixed-stereo' needs '--stereo"},
+      {{"--target-range", "-1,1"}, "option '--target-range' needs '--stereo"},
+      {{"--stereo", "anaglyph", "--fixed-stereo=yes"}, "takes no value"},
+      {{"--stereo"}, "option '--stereo' needs a value"},
+  };
+  for (const Case& k : cases) {
+    std::vector<const char*> args = k.args;
+    args.insert(args.begin(), "a.osgt");
+    const std::string message = errorOf(args);
+    EXPECT_NE(message.find(k.says), std::string::npos)
+        << ::testing::PrintToString(k.args) << " -> '" << message << "'";
+  }
+}
+
+TEST(ViewOptions, SeparateEyesGetTheirOwnFileNames) {
+  EXPECT_EQ(StereoOptions::eyeOutput("out.png", true), "out-left.png");
+  EXPECT_EQ(StereoOptions::eyeOutput("dir/f_%04d.png", false), "dir/f_%04d-right.png");
+  EXPECT_EQ(StereoOptions::eyeOutput("/tmp/clip.mp4", true), "/tmp/clip-left.mp4");
+}

@@ -29,6 +29,7 @@ class FrameRenderer {
   // The last frame, 8-bit RGBA, rows bottom-up (see osgCamCtl::ImageIO for OpenCV).
   const osg::Image& color() const { return *_context.color(); }
   std::string renderer() { return _context.renderer(); }
+  osgCamCtl::HeadlessContext& context() { return _context; }
 
   // Scene time of a frame: frames are 1/30 s apart, the rate videos are written at, so
   // animated models move the same way however long a frame takes to render.

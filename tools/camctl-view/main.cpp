@@ -3,16 +3,20 @@
 #include <osg/Notify>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 
 #include "CameraPath.h"
 #include "FrameRenderer.h"
 #include "FrameStats.h"
 #include "FrameWriter.h"
 #include "SceneLoader.h"
+#include "StereoView.h"
+#include "TransitionShot.h"
 #include "ViewOptions.h"
 #include "camctl/Error.h"
 
@@ -41,20 +45,69 @@ int fail(std::string message, int status) {
   return status;
 }
 
-int run(const ViewOptions& options) {
+// The overview of a transition: the scene and the roadmap spheres with the path, from above.
+void writeOverview(const TransitionShot& shot, osg::Group* scene, const ViewOptions& options) {
+  osg::ref_ptr<osg::Group> group = new osg::Group;
+  group->addChild(scene);
+  group->addChild(shot.overview());
+  FrameWriter writer(options.transition->overview, options.size, 1);
+  FrameRenderer renderer(options.size, group.get());
+  const osg::BoundingSphere bound = scene->getBound();
+  const osg::Vec3d eye = bound.center() + osg::Vec3d(0, -0.35, 1) * (2.2 * bound.radius());
+  renderer.render(osg::Matrixd::lookAt(eye, osg::Vec3d(bound.center()), osg::Vec3d(0, 1, 0)), 0);
+  writer.write(0, renderer.color());
+  writer.commit();
+}
+
+int run(ViewOptions options) {
+  std::unique_ptr<TransitionShot> shot;
+  osg::ref_ptr<osg::Group> scene;
+  if (options.transition) {
+    // The transition's duration sets the frame count, so plan before the output opens.
+    scene = SceneLoader::load(options.models);
+    shot = std::make_unique<TransitionShot>(*scene, *options.transition);
+    for (const std::string& warning : shot->plan().warnings)
+      std::fprintf(stderr, "camctl-view: warning: %s\n", warning.c_str());
+    if (shot->plan().status == camctl::PlanStatus::Partial)
+      std::fprintf(stderr,
+                   "camctl-view: warning: the end is unreachable; flying the best partial path\n");
+    if (!options.framesGiven)
+      options.frames = std::max(1, static_cast<int>(std::ceil(shot->duration() * 30.0)) + 1);
+  }
   // Cheap checks first: an unwritable output is reported before models load.
-  FrameWriter writer(options.output, options.size, options.frames);
-  osg::ref_ptr<osg::Group> scene = SceneLoader::load(options.models);
+  const bool separate = options.stereo && options.stereo->layout == StereoOptions::Layout::Separate;
+  const std::string firstOutput =
+      separate ? StereoOptions::eyeOutput(options.output, true) : options.output;
+  FrameWriter writer(firstOutput, options.size, options.frames);
+  std::unique_ptr<FrameWriter> rightWriter;
+  if (separate)
+    rightWriter = std::make_unique<FrameWriter>(StereoOptions::eyeOutput(options.output, false),
+                                                options.size, options.frames);
+  if (!scene) scene = SceneLoader::load(options.models);
   FrameRenderer renderer(options.size, scene.get());
-  const CameraPath path =
-      CameraPath::fromOptions(options, scene->getBound(), FrameRenderer::kFovy, renderer.aspect());
+  const CameraPath path = shot ? CameraPath::animation(shot->animation())
+                               : CameraPath::fromOptions(options, scene->getBound(),
+                                                         FrameRenderer::kFovy, renderer.aspect());
+  std::unique_ptr<StereoView> stereo;
+  if (options.stereo)
+    stereo = std::make_unique<StereoView>(renderer, scene.get(), *options.stereo,
+                                          path.viewMatrix(0, options.frames));
   FrameStats stats;
   for (int frame = 0; frame < options.frames; ++frame) {
     if (interrupted) return fail("interrupted; no output written", 130);
-    stats.add(renderer.render(path.viewMatrix(frame, options.frames), frame));
-    writer.write(frame, renderer.color());
+    const osg::Matrixd view = path.viewMatrix(frame, options.frames);
+    if (!stereo) {
+      stats.add(renderer.render(view, frame));
+      writer.write(frame, renderer.color());
+      continue;
+    }
+    stats.add(stereo->render(view, frame));
+    writer.write(frame, stereo->image());
+    if (rightWriter) rightWriter->write(frame, stereo->rightImage());
   }
   writer.commit();
+  if (rightWriter) rightWriter->commit();
+  if (shot && !options.transition->overview.empty()) writeOverview(*shot, scene.get(), options);
   if (options.stats) std::cout << stats.summary() << std::endl;
   return 0;
 }

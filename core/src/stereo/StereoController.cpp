@@ -60,6 +60,22 @@ void StereoController::setVelocity(double velocity) {
   }
 }
 
+void StereoController::setGeometry(const StereoGeometry& geometry) {
+  const StereoGeometry previous = _geometry;
+  _geometry = geometry;
+  try {
+    validateSettings();  // the target range must be perceivable on the new display
+  } catch (...) {
+    _geometry = previous;
+    throw;
+  }
+  if (_tuned) _tuned = _geometry.parameters(_tuned->interaxial, _tuned->convergence);
+  if (_initialized) {
+    _current = _geometry.parameters(_current.interaxial, _current.convergence);
+    if (_lastScene) _perceived = _geometry.perceivedRange(_current, *_lastScene);  // eq. 11
+  }
+}
+
 void StereoController::reset() {
   _initialized = _tuned.has_value();
   if (_tuned) _current = *_tuned;
@@ -111,6 +127,7 @@ const StereoParameters& StereoController::update(const DepthRange& sceneRange, d
     _lastStep = Step::KeptPrevious;
     return _current;
   }
+  _lastScene = sceneRange;
   if (!_initialized) {
     snapTo(sceneRange, _settings.targetRange);
     if (_initialized && _settings.mode == Mode::FailSafe) {

@@ -61,6 +61,15 @@ class StereoController {
   Step lastStep() const { return _lastStep; }
 
   const Settings& settings() const { return _settings; }
+  const StereoGeometry& geometry() const { return _geometry; }
+  // A new camera or display mid-shot (zoom, focal-length change, vertigo shot: w_i of
+  // eq. 3 changes, so the same (b, c_cvg) give other parallaxes, eq. 4). Keeps the state:
+  // the current and, in fail-safe mode (§6.1), the tuned b and c_cvg (scene quantities;
+  // their image shifts are recomputed for the new camera), so fail-safe re-engages only if
+  // the tuned parameters no longer fit and homes back to them once they do. perceivedRange()
+  // is recomputed for the last scene range. Throws camctl::Error (and changes nothing)
+  // when the target range does not fit the new display.
+  void setGeometry(const StereoGeometry& geometry);
   void setTargetRange(const DepthRange& targetRange);  // e.g. key-framed by an artist
   void setVelocity(double velocity);
   // Forget the interpolation state: back to the tuned parameters, or to snapping.
@@ -85,6 +94,7 @@ class StereoController {
   std::optional<StereoParameters> _tuned;
   StereoParameters _current;
   DepthRange _perceived;
+  std::optional<DepthRange> _lastScene;  // the last valid scene range
   bool _initialized = false;
   bool _engaged = false;
   Step _lastStep = Step::None;
