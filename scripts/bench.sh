@@ -22,5 +22,8 @@ echo
 echo "## Stereo: ch. 4 Table 2 content scaling and solver cost (bench_stereo)"
 "$bin/bench_stereo"
 echo
-echo "## Color: RBF field and LUT throughput vs affine and un-normalized RBF (bench_color)"
+echo "## Color: held-out error vs affine, OpenCV ccm and root-polynomial; solve time; LUT (bench_color)"
 "$bin/bench_color"
+echo
+echo "## Color: ColorBalancePass frame time, headless (bench_color_pass)"
+"$bin/bench_color_pass"

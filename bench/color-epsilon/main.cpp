@@ -4,7 +4,7 @@
 // presets; see tools/make-colorchecker-dataset/README.md).
 //
 //   bench_color_epsilon [--frames N] [--out DIR] [--chart FILE] [--camera MAKER/MODEL]
-//                       [--seed S] [--no-plot]
+//                       [--seed S] [--no-plot] [--condition-limit K]
 //
 // Datasets: the six single-effect sweeps of Fig. 5 (N frames each) and one random walk of
 // all parameters (N frames). In every frame 50 % of the patches (fixed seed) are references
@@ -12,7 +12,8 @@
 // ΔE76. ε is swept per kernel on a log grid and refined (golden section) around the
 // optimum, for every frame (Table 1: mean and σ of the per-frame optima) and for every
 // dataset's mean curve (Fig. 5). The Gaussian is also run in the other readings of the
-// printed eq. 10: exp(−ε r²) and exp(−ε r).
+// printed eq. 10: exp(−ε r²) and exp(−ε r). --condition-limit K solves ill-conditioned Φ
+// with the ridge regularization of ColorFieldSettings::conditionLimit (default 0: exact).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
     std::string maker = "Canon", model = "EOS 5D Mark II";
     std::uint32_t seed = 1;
     bool plot = true;
+    double conditionLimit = 0.0;
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
       const auto value = [&]() -> std::string {
@@ -159,12 +161,17 @@ int main(int argc, char** argv) {
         model = camera.substr(slash + 1);
       } else if (flag == "--seed") {
         seed = static_cast<std::uint32_t>(std::strtoul(value().c_str(), nullptr, 10));
+      } else if (flag == "--condition-limit") {
+        conditionLimit = std::strtod(value().c_str(), nullptr);
+        if (!(conditionLimit == 0.0 || conditionLimit >= 1.0))
+          throw camctl::Error("--condition-limit: need 0 or a number >= 1");
       } else if (flag == "--no-plot") {
         plot = false;
       } else {
-        throw camctl::Error("unknown option " + flag +
-                            " (usage: bench_color_epsilon [--frames N] [--out DIR] [--chart FILE]"
-                            " [--camera MAKER/MODEL] [--seed S] [--no-plot])");
+        throw camctl::Error(
+            "unknown option " + flag +
+            " (usage: bench_color_epsilon [--frames N] [--out DIR] [--chart FILE]"
+            " [--camera MAKER/MODEL] [--seed S] [--no-plot] [--condition-limit K])");
       }
     }
     std::filesystem::create_directories(outDir);
@@ -192,6 +199,7 @@ int main(int argc, char** argv) {
       datasets.push_back({"walk", KernelEvaluation(data.evaluationFrames(), 0.5, seed)});
     }
     const std::size_t effectCount = datasets.size() - 1;
+    for (Dataset& dataset : datasets) dataset.evaluation.setConditionLimit(conditionLimit);
 
     std::cout << "# ch. 5 §2.2 kernel and ε optimisation (Fig. 5, Table 1)\n\n"
               << "chart: " << chart.name() << " (" << chart.size() << " patches, " << chartPath
@@ -200,7 +208,10 @@ int main(int argc, char** argv) {
               << " frames per dataset, 6 effect sweeps + 1 random walk, 50 % references per"
                  " frame (seed "
               << seed << "), noise shot " << sequence.shotNoise << " read " << sequence.readNoise
-              << ", JPEG q" << sequence.jpegQuality << "\n\n";
+              << ", JPEG q" << sequence.jpegQuality << ", Φ solve: "
+              << (conditionLimit > 0.0 ? "ridge above condition " + std::to_string(conditionLimit)
+                                       : std::string("exact"))
+              << "\n\n";
 
     // --- Fig. 5 curves and per-frame optima ---------------------------------------------
     std::ofstream curves(outDir / "fig5_curves.csv");

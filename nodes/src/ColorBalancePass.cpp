@@ -275,8 +275,10 @@ void ColorBalancePass::bakeLut() {
     _lutTexture->setInternalFormat(GL_RGB32F_ARB);
     _lutTexture->setSourceFormat(GL_RGB);
     _lutTexture->setSourceType(GL_FLOAT);
-    _lutTexture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
-    _lutTexture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
+    // Nearest: the shader reads the 4 corners of its tetrahedron itself (tetrahedral
+    // interpolation, as ColorLut3d and ffmpeg's lut3d; hardware filtering is trilinear).
+    _lutTexture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    _lutTexture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
     _lutTexture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
     _lutTexture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
     _lutTexture->setWrap(osg::Texture::WRAP_R, osg::Texture::CLAMP_TO_EDGE);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <limits>
 #include <random>
 #include <vector>
@@ -207,6 +209,60 @@ TEST(ColorField, RejectsBadInput) {
   ColorFieldSettings tolerance;
   tolerance.rankTolerance = 0.0;
   expectError([&] { ColorField(one, tolerance); }, "rank tolerance");
+  for (double limit : {0.5, -1.0, nan, std::numeric_limits<double>::infinity()}) {
+    ColorFieldSettings ridge;
+    ridge.conditionLimit = limit;
+    expectError([&] { ColorField(one, ridge); }, "condition limit");
+  }
+}
+
+TEST(ColorField, RidgeIsOptInAndLeavesWellConditionedSetsExact) {
+  // A regular set (references ≥ 3 apart, Table 1 kernels): the same exact solve with or
+  // without the condition limit.
+  const auto references = camctl::test::cameraLikeReferences(24, 31);
+  for (const RbfKernel& kernel : kKernels) {
+    SCOPED_TRACE(kernel.describe());
+    ColorFieldSettings settings = settingsWith(kernel);
+    const ColorField exact(references, settings);
+    settings.conditionLimit = 1e4;
+    const ColorField capped(references, settings);
+    EXPECT_EQ(exact.regularization(), 0.0);
+    EXPECT_EQ(capped.regularization(), 0.0);
+    for (std::size_t i = 0; i < exact.referenceCount(); ++i) {
+      EXPECT_EQ(exact.weights()[i], capped.weights()[i]);
+    }
+  }
+}
+
+TEST(ColorField, RidgeDampsTheWeightsOfAnIllConditionedPhi) {
+  // The flat limit of the inverse quadric (ε far below Table 1's): Φ is nearly the
+  // all-ones matrix, the exact weights interpolate the targets' jitter with huge,
+  // oscillating values; the ridge cuts them by orders of magnitude and keeps the field
+  // bounded, at the price of residuals at the references.
+  const auto references = camctl::test::cameraLikeReferences(30, 32);
+  ColorFieldSettings settings = settingsWith(RbfKernel::inverseQuadric(0.004));
+  const ColorField exact(references, settings);
+  settings.conditionLimit = 1e4;
+  const ColorField capped(references, settings);
+  EXPECT_EQ(exact.regularization(), 0.0);
+  EXPECT_GT(capped.regularization(), 0.0);
+  EXPECT_EQ(capped.rank(), capped.referenceCount());
+  double exactLargest = 0.0, cappedLargest = 0.0, largestVector = 0.0;
+  for (std::size_t i = 0; i < capped.referenceCount(); ++i) {
+    exactLargest = std::max(exactLargest, exact.weights()[i].norm());
+    cappedLargest = std::max(cappedLargest, capped.weights()[i].norm());
+    largestVector = std::max(largestVector, capped.references()[i].vector().norm());
+  }
+  std::cout << "[ ridge ] invquadric ε 0.004, 30 references: largest weight exact " << exactLargest
+            << ", ridge " << cappedLargest << " (largest vector " << largestVector
+            << "); reference residual exact " << exact.maxReferenceError() << ", ridge "
+            << capped.maxReferenceError() << " (λ " << capped.regularization() << ")" << std::endl;
+  EXPECT_GT(exactLargest, 100.0 * largestVector);
+  EXPECT_LT(cappedLargest, 0.01 * exactLargest);
+  EXPECT_GT(capped.maxReferenceError(), exact.maxReferenceError());
+  for (const Vector3d& lab : camctl::test::randomLabColors(200, 33)) {
+    EXPECT_LT(capped.vectorAt(lab).norm(), 2.0 * largestVector);
+  }
 }
 
 TEST(ColorField, ImageBuffersMatchSingleColorsOnAnyThreadCount) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 #include <vector>
 
@@ -48,6 +49,48 @@ TEST(ColorLut3d, CustomDomainMapsTheLattice) {
   EXPECT_LT((lut.lookup({0, 1, 2}) - Vector3d(9, 9, 9)).norm(), 1e-6);
 }
 
+TEST(ColorLut3d, InterpolatesTetrahedrallyLikeFfmpeg) {
+  // One cell with arbitrary corner outputs: inside, the result is the barycentric blend of
+  // the 4 corners of the tetrahedron (of the 6 around the 000–111 diagonal) that holds the
+  // input, chosen by the order of its fractions (ffmpeg lut3d's interp_tetrahedral).
+  ColorLut3d lut(2);
+  std::mt19937 random(85);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  Eigen::Vector3d c[2][2][2];
+  for (int b = 0; b < 2; ++b) {
+    for (int g = 0; g < 2; ++g) {
+      for (int r = 0; r < 2; ++r) {
+        const Eigen::Vector3f value(unit(random), unit(random), unit(random));
+        lut.setNode(r, g, b, value);
+        c[r][g][b] = value.cast<double>();
+      }
+    }
+  }
+  const auto expected = [&](double r, double g, double b) -> Vector3d {
+    if (r > g) {
+      if (g > b)
+        return (1 - r) * c[0][0][0] + (r - g) * c[1][0][0] + (g - b) * c[1][1][0] + b * c[1][1][1];
+      if (r > b)
+        return (1 - r) * c[0][0][0] + (r - b) * c[1][0][0] + (b - g) * c[1][0][1] + g * c[1][1][1];
+      return (1 - b) * c[0][0][0] + (b - r) * c[0][0][1] + (r - g) * c[1][0][1] + g * c[1][1][1];
+    }
+    if (b > g)
+      return (1 - b) * c[0][0][0] + (b - g) * c[0][0][1] + (g - r) * c[0][1][1] + r * c[1][1][1];
+    if (b > r)
+      return (1 - g) * c[0][0][0] + (g - b) * c[0][1][0] + (b - r) * c[0][1][1] + r * c[1][1][1];
+    return (1 - g) * c[0][0][0] + (g - r) * c[0][1][0] + (r - b) * c[1][1][0] + b * c[1][1][1];
+  };
+  // One input per tetrahedron, then random ones.
+  std::vector<Vector3d> inputs = {{0.7, 0.4, 0.1}, {0.7, 0.1, 0.4}, {0.4, 0.1, 0.7},
+                                  {0.1, 0.4, 0.7}, {0.1, 0.7, 0.4}, {0.4, 0.7, 0.1}};
+  for (int i = 0; i < 200; ++i) inputs.emplace_back(unit(random), unit(random), unit(random));
+  for (const Vector3d& x : inputs) {
+    EXPECT_LT((lut.lookup(x) - expected(x.x(), x.y(), x.z())).norm(), 1e-6) << x.transpose();
+  }
+  // The neutral diagonal only blends nodes 000 and 111 (unlike trilinear interpolation).
+  EXPECT_LT((lut.lookup({0.3, 0.3, 0.3}) - (0.7 * c[0][0][0] + 0.3 * c[1][1][1])).norm(), 1e-6);
+}
+
 TEST(ColorLut3d, BakedNodesHoldTheTransform) {
   const ColorField field(camctl::test::cameraLikeReferences(12, 81));
   const ColorLut3d lut = ColorLut3d::bake(field, 9, 0.8, 1);
@@ -86,6 +129,37 @@ TEST(ColorLut3d, ErrorShrinksWithLatticeSize) {
   const LutError affine = camctl::measureLutError(ColorLut3d::bake(camctl::srgbTransform(gain), 17),
                                                   camctl::srgbTransform(gain), 4000);
   EXPECT_LT(affine.maxDeltaE2000, 0.5);
+}
+
+TEST(ColorLut3d, LeastSquaresFitLowersTheErrorOfBaking) {
+  // A transform the interpolant represents exactly (affine in encoded sRGB) is fitted
+  // exactly: the least-squares nodes are its values.
+  const camctl::SrgbTransform affine = [](const Vector3d& rgb) -> Vector3d {
+    return Eigen::Matrix3d{{0.9, 0.1, 0.0}, {0.05, 0.8, 0.1}, {0.0, 0.2, 0.7}} * rgb +
+           Vector3d(0.02, -0.01, 0.05);
+  };
+  const ColorLut3d exact = ColorLut3d::fit(affine, 9);
+  for (int b = 0; b < 9; b += 4) {
+    for (int g = 0; g < 9; ++g) {
+      for (int r = 0; r < 9; r += 2) {
+        EXPECT_LT((exact.node(r, g, b).cast<double>() - affine(exact.nodeInput(r, g, b))).norm(),
+                  1e-5);
+      }
+    }
+  }
+  // A field: fitting beats sampling at the nodes, on the mean and on the largest error.
+  const ColorField field(camctl::test::cameraLikeReferences(24, 82));
+  const camctl::SrgbTransform direct = camctl::srgbTransform(field);
+  const LutError baked = camctl::measureLutError(ColorLut3d::bake(field, 17), direct, 8000);
+  const ColorLut3d fitted = ColorLut3d::fit(field, 17);
+  const LutError error = camctl::measureLutError(fitted, direct, 8000);
+  std::cout << "[ 17³ ] bake max ΔE2000 " << baked.maxDeltaE2000 << " mean " << baked.meanDeltaE2000
+            << "; least-squares fit max " << error.maxDeltaE2000 << " mean " << error.meanDeltaE2000
+            << std::endl;
+  EXPECT_LT(error.meanDeltaE2000, 0.8 * baked.meanDeltaE2000);
+  EXPECT_LT(error.maxDeltaE2000, baked.maxDeltaE2000);
+  EXPECT_EQ(ColorLut3d::fit(field, 17, 1.0, 1), fitted);  // any thread count
+  EXPECT_THROW(ColorLut3d::fit(field, 1), camctl::Error);
 }
 
 TEST(ColorLut3d, ImageApplyMatchesLookup) {

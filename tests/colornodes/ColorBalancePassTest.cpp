@@ -146,7 +146,7 @@ TEST(ColorBalancePass, FieldModeReproducesTheReferencedColors) {
 }
 
 // The LUT mode is checked twice: against the CPU's ColorLut3d (what the GPU must
-// reproduce: same nodes, trilinear interpolation) and against the field itself. The
+// reproduce: same nodes, tetrahedral interpolation) and against the field itself. The
 // latter also measures the LUT's own tabulation error, which depends on the field, not on
 // the GPU: for these strong random-reference fields a 33³ LUT is off by up to 3/255 (10
 // references) … 23/255 (256 Gaussian references), 65³ by up to 3/255, 129³ by up to 1–2/255

@@ -1,10 +1,11 @@
 #include "BalanceOptions.h"
 
-#include <charconv>
-#include <cmath>
+#include <algorithm>
+#include <cctype>
+#include <optional>
 #include <string_view>
-#include <system_error>
 
+#include "CommandLine.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorLut3d.h"
 
@@ -12,34 +13,12 @@ namespace camctl::balance {
 
 namespace {
 
-std::string quoted(std::string_view text) {
-  std::string result("'");
-  result += text;
-  result += '\'';
-  return result;
-}
-
-[[noreturn]] void fail(std::string_view option, std::string_view text, std::string_view why) {
-  std::string message("option ");
-  message += quoted(option);
-  message += ": bad value ";
-  message += quoted(text);
-  message += " (";
-  message += why;
-  message += ')';
-  throw camctl::Error(message);
-}
-
-// The whole text must be the number: no locale, no blanks, no trailing characters.
-bool parseInt(std::string_view text, long long& value) {
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc() && end == text.data() + text.size() && !text.empty();
-}
-
-bool parseDouble(std::string_view text, double& value) {
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc() && end == text.data() + text.size() && !text.empty() &&
-         std::isfinite(value);
+bool endsWithCube(std::string_view name) {
+  if (name.size() <= 5) return false;
+  std::string extension(name.substr(name.size() - 5));
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".cube";
 }
 
 }  // namespace
@@ -48,156 +27,164 @@ BalanceOptions BalanceOptions::parse(int argc, const char* const* argv) {
   BalanceOptions options;
   std::optional<double> epsilon;
   std::string kernelName = "shepard";
-  bool samplesGiven = false;
-  bool optionsEnded = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (optionsEnded || arg.size() < 2 || arg[0] != '-') {
+  bool samplesGiven = false, windowGiven = false, clusterGiven = false, lutSizeGiven = false;
+  cli::CommandLine line(argc, argv);
+  while (line.next()) {
+    if (line.positional()) {
       if (!options.input.empty()) {
-        std::string message("more than one input image (");
-        message += quoted(options.input);
-        message += " and ";
-        message += quoted(arg);
-        message += "); camctl-balance balances one image";
+        std::string message("more than one source image ('");
+        message.append(options.input).append("' and '").append(line.argument());
+        message.append("'); camctl-balance balances one image");
         throw camctl::Error(message);
       }
-      options.input = arg;
-      continue;
-    }
-    if (arg == "--") {
-      optionsEnded = true;
-      continue;
-    }
-    // Both "--blend 0.5" and "--blend=0.5".
-    std::string_view name = arg;
-    std::optional<std::string_view> inlineValue;
-    if (const auto equals = arg.find('='); equals != std::string_view::npos) {
-      name = arg.substr(0, equals);
-      inlineValue = arg.substr(equals + 1);
-    }
-    auto value = [&]() -> std::string_view {
-      if (inlineValue) return *inlineValue;
-      // "--pairs -o x.png" is a forgotten value, not a file called "-o".
-      const std::string_view next = i + 1 < argc ? argv[i + 1] : "";
-      if (i + 1 >= argc || next.starts_with("--") || next == "-o" || next == "-h") {
-        std::string message("option ");
-        message += quoted(name);
-        message += " needs a value";
-        throw camctl::Error(message);
-      }
-      return argv[++i];
-    };
-    auto fileName = [&]() -> std::string {
-      const std::string_view text = value();
-      if (text.empty()) fail(name, text, "needs a file name");
-      return std::string(text);
-    };
-    auto flag = [&]() {
-      if (inlineValue) {
-        std::string message("option ");
-        message += quoted(name);
-        message += " takes no value";
-        throw camctl::Error(message);
-      }
-      return true;
-    };
-    if (name == "-o" || name == "--output") {
-      options.output = fileName();
-    } else if (name == "--pairs") {
-      options.pairsFile = fileName();
-    } else if (name == "--reference") {
-      options.referenceFile = fileName();
-    } else if (name == "--mask") {
-      options.maskFile = fileName();
-    } else if (name == "--samples") {
-      const std::string_view text = value();
-      long long samples = 0;
-      if (!parseInt(text, samples) || samples < 1 || samples > kMaxSamples)
-        fail(name, text, std::string("expected a whole number 1..") + std::to_string(kMaxSamples));
-      options.samples = static_cast<int>(samples);
+      options.input = line.argument();
+    } else if (line.is("-o") || line.is("--output")) {
+      options.output = line.text();
+    } else if (line.is("--target")) {
+      options.targetFile = line.text();
+    } else if (line.is("--pairs")) {
+      options.pairsFile = line.text();
+    } else if (line.is("--colors")) {
+      options.colorsFile = line.text();
+    } else if (line.is("--reference")) {
+      options.referenceFile = line.text();
+    } else if (line.is("--mask")) {
+      options.maskFile = line.text();
+    } else if (line.is("--samples")) {
+      options.samples =
+          static_cast<int>(cli::parseInteger(line.name(), line.value(), 1, kMaxSamples));
       samplesGiven = true;
-    } else if (name == "--kernel") {
-      const std::string_view text = value();
-      if (text != "shepard" && text != "gaussian" && text != "invquadric")
-        fail(name, text, "expected shepard, gaussian or invquadric");
-      kernelName = text;
-    } else if (name == "--epsilon") {
-      const std::string_view text = value();
-      double e = 0.0;
-      if (!parseDouble(text, e) || !(e > 0.0)) fail(name, text, "expected a finite number > 0");
+    } else if (line.is("--window")) {
+      const std::string_view text = line.value();
+      const long long window = cli::parseInteger(line.name(), text, 1, kMaxWindow);
+      if (window % 2 == 0)
+        cli::badValue(line.name(), text, "expected an odd number of pixels, 1..99 (e.g. 7)");
+      options.window = static_cast<int>(window);
+      windowGiven = true;
+    } else if (line.is("--kernel")) {
+      kernelName = cli::parseChoice(line.name(), line.value(),
+                                    {"shepard", "gaussian", "invquadric", "affine"});
+    } else if (line.is("--epsilon")) {
+      const std::string_view text = line.value();
+      const double e = cli::parseNumber(line.name(), text);
+      if (!(e > 0.0)) cli::badValue(line.name(), text, "expected a finite number > 0");
       epsilon = e;
-    } else if (name == "--blend") {
-      const std::string_view text = value();
-      double b = 0.0;
-      if (!parseDouble(text, b) || b < 0.0 || b > 1.0)
-        fail(name, text, "expected a number in [0, 1]");
-      options.blend = b;
-    } else if (name == "--gpu") {
-      options.gpu = flag();
-    } else if (name == "--lut") {
-      const std::string_view text = value();
-      long long size = 0;
-      if (!parseInt(text, size) || size < camctl::ColorLut3d::kMinimumSize ||
-          size > camctl::ColorLut3d::kMaximumSize)
-        fail(name, text, "expected a whole number of nodes per axis, 2..256 (e.g. 33)");
-      options.lutSize = static_cast<int>(size);
-    } else if (name == "--cube") {
-      options.cubeFile = fileName();
-    } else if (name == "--help" || name == "-h") {
-      options.help = flag();
+    } else if (line.is("--cluster")) {
+      options.clusterRadius = cli::parseNumber(line.name(), line.value(), 0.0, 100.0);
+      clusterGiven = true;
+    } else if (line.is("--blend")) {
+      options.blend = cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
+    } else if (line.is("--gpu")) {
+      options.gpu = line.flag();
+    } else if (line.is("--lut") || line.is("--cube")) {
+      const std::string name = line.text();
+      if (!endsWithCube(name))
+        cli::badValue(line.name(), name,
+                      "expected the name of the .cube file to write, e.g. look.cube (the LUT "
+                      "size is '--lut-size N')");
+      options.lutFile = name;
+    } else if (line.is("--lut-size")) {
+      options.lutSize = static_cast<int>(cli::parseInteger(line.name(), line.value(),
+                                                           camctl::ColorLut3d::kMinimumSize,
+                                                           camctl::ColorLut3d::kMaximumSize));
+      lutSizeGiven = true;
+    } else if (line.is("--apply-lut")) {
+      options.applyLut = line.flag();
+    } else if (line.is("--help") || line.is("-h")) {
+      options.help = line.flag();
     } else {
-      std::string message("unknown option ");
-      message += quoted(arg);
-      message += " (see --help)";
-      throw camctl::Error(message);
+      line.unknown();
     }
   }
   if (options.help) return options;
 
-  const camctl::RbfKernel::Shape shape = camctl::RbfKernel::parseShape(kernelName);
-  options.kernel =
-      epsilon ? camctl::RbfKernel(shape, *epsilon) : camctl::RbfKernel::withDefaultEpsilon(shape);
+  if (kernelName == "affine") {
+    options.affine = true;
+    if (epsilon)
+      throw camctl::Error("option '--epsilon' applies to the RBF kernels, not to affine");
+    if (clusterGiven)
+      throw camctl::Error("option '--cluster' applies to the RBF kernels, not to affine");
+    if (options.gpu)
+      throw camctl::Error(
+          "option '--gpu' needs an RBF kernel (ColorBalancePass evaluates the RBF field)");
+  } else {
+    const camctl::RbfKernel::Shape shape = camctl::RbfKernel::parseShape(kernelName);
+    options.kernel =
+        epsilon ? camctl::RbfKernel(shape, *epsilon) : camctl::RbfKernel::withDefaultEpsilon(shape);
+  }
 
   if (options.input.empty())
     throw camctl::Error(
-        "no input image given (usage: camctl-balance IN.png -o OUT.png "
-        "--pairs PAIRS.csv | --reference REF.png; see --help)");
+        "no source image given (usage: camctl-balance SOURCE -o OUT (--target TARGET --pairs "
+        "PAIRS.csv | --colors COLORS.csv); see --help)");
   if (options.output.empty()) throw camctl::Error("no output image given (option '-o OUT.png')");
-  if (options.pairsFile.empty() == options.referenceFile.empty())
-    throw camctl::Error("give exactly one of '--pairs PAIRS.csv' and '--reference REF.png'");
+  if (!options.pairsFile.empty() && options.targetFile.empty())
+    throw camctl::Error(
+        "option '--pairs' (pixel positions) needs '--target TARGET'; explicit color pairs go in "
+        "'--colors COLORS.csv'");
+  if (!options.targetFile.empty() && options.pairsFile.empty())
+    throw camctl::Error("option '--target' needs '--pairs PAIRS.csv' (the pixel positions)");
+  const int sources = static_cast<int>(!options.pairsFile.empty()) +
+                      static_cast<int>(!options.colorsFile.empty()) +
+                      static_cast<int>(!options.referenceFile.empty());
+  if (sources != 1)
+    throw camctl::Error(
+        "give exactly one of '--target TARGET --pairs PAIRS.csv', '--colors COLORS.csv' and "
+        "'--reference REF'");
   if (!options.maskFile.empty() && options.referenceFile.empty())
     throw camctl::Error("option '--mask' needs '--reference'");
   if (samplesGiven && options.referenceFile.empty())
     throw camctl::Error("option '--samples' needs '--reference'");
+  if (windowGiven && options.pairsFile.empty())
+    throw camctl::Error("option '--window' needs '--target TARGET --pairs PAIRS.csv'");
+  if (lutSizeGiven && !options.wantsLut())
+    throw camctl::Error("option '--lut-size' needs '--lut OUT.cube' or '--apply-lut'");
   return options;
 }
 
 const char* BalanceOptions::usage() {
-  return R"(usage: camctl-balance IN.png -o OUT.png (--pairs PAIRS.csv | --reference REF.png [--mask MASK.png]) [options]
-Balances the colors of an image toward sparse color references with the normalized-RBF
-vector field of thesis ch. 5 (CIE Lab, eqs. 2-8).
+  return R"(usage: camctl-balance SOURCE -o OUT (--target TARGET --pairs PAIRS.csv | --colors COLORS.csv
+                      | --reference REF [--mask MASK] [--samples K])
+                      [--kernel shepard|gaussian|invquadric|affine] [--epsilon E] [--cluster R]
+                      [--blend B] [--window 7] [--lut OUT.cube] [--lut-size N] [--apply-lut] [--gpu]
+Balances the colors of an image toward sparse color correspondences with the normalized-RBF
+vector field of thesis ch. 5 (CIE Lab, eqs. 2-8), or the affine regression of Appendix A.
 
 correspondences (one of):
-  --pairs PAIRS.csv   lines "sr,sg,sb,tr,tg,tb": a source sRGB color (0-255) and the
-                      color it should become; an optional header line, '#' comments and
-                      blank lines are skipped
-  --reference REF.png an image of the same size and scene with the wanted colors: the
-                      source colors of IN are grouped (16 levels per channel) and each
-                      group's mean maps to the mean of the same pixels in REF
-  --mask MASK.png     only with --reference: sample only where MASK is not black
-  --samples K         only with --reference: use the K largest groups (default 64, 1..4096)
-field:
-  --kernel NAME       shepard (default), gaussian or invquadric (ch. 5 eqs. 9-11)
+  --target TARGET --pairs PAIRS.csv
+                      lines "sx,sy,tx,ty": a pixel of SOURCE (column, row from the top-left,
+                      0-based) and the pixel of TARGET that shows the same surface; each color is
+                      the mean of the --window neighbourhood around it (clipped at the border)
+  --window W          side of that neighbourhood in pixels, odd, 1..99 (default 7)
+  --colors COLORS.csv lines "sr,sg,sb,tr,tg,tb" (sRGB 0-255, the default) or, after the header
+                      "sL,sa,sb,tL,ta,tb", CIE Lab (D65; L 0..100, a and b -128..128): a source
+                      color and the color it should become
+  --reference REF     an image of the same size and scene with the wanted colors: the colors of
+                      SOURCE are grouped (16 levels per channel) and each group's mean maps to the
+                      mean of the same pixels in REF
+  --mask MASK         only with --reference: sample only where MASK is not black
+  --samples K         only with --reference: the K largest groups (default 64, 1..4096)
+  In the CSV files a header line, '#' comments and blank lines are skipped. A line repeated
+  exactly, or a source given two different targets, is an error.
+method:
+  --kernel NAME       shepard (default), gaussian, invquadric (ch. 5 eqs. 9-11) or affine
+                      (Appendix A; needs 4 correspondences whose sources are not coplanar)
   --epsilon E         the kernel's shape parameter (default: its optimum of ch. 5 Table 1)
+  --cluster R         merge sources within R (DE76) before solving, 0..100 (default 1; 0: off);
+                      near-identical sources with different targets get their mean target
   --blend B           move colors by B times the field's vector, 0..1 (default 1)
-evaluation:
-  --gpu               render through osgCamCtl::ColorBalancePass (headless EGL) instead of
-                      evaluating the field on the CPU
-  --lut N             evaluate through the field baked into an N^3 3D LUT (2..256)
-  --cube OUT.cube     write that LUT (N^3, 33^3 without --lut) as an Adobe .cube file
-                      (ffmpeg lut3d, OpenColorIO, editors)
+output:
+  --lut OUT.cube      also write the transform as an N^3 3D LUT, an Adobe .cube file (sRGB in,
+                      sRGB out; least-squares nodes for tetrahedral interpolation, which is
+                      ffmpeg lut3d's default interp, so it reproduces camctl exactly; also for
+                      OpenColorIO and editors); --cube is an alias
+  --lut-size N        nodes per axis of that LUT, 2..256 (default 33)
+  --apply-lut         evaluate the image through that LUT instead of the direct transform
+                      (with --gpu: ColorBalancePass's Lut3d mode, which samples its own nodes)
+  --gpu               render through osgCamCtl::ColorBalancePass (headless EGL; RBF kernels)
 
-Output appears only when everything succeeded. Exit status: 0 success, 2 bad input.
+Results outside the sRGB gamut (e.g. Lab targets beyond it) are clamped to 0..255. Output
+appears only when everything succeeded. Exit status: 0 success, 2 bad input.
 )";
 }
 

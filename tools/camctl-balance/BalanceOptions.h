@@ -1,8 +1,8 @@
 #pragma once
-// The command line of camctl-balance, parsed into a plain struct and validated completely
-// before any file is read, so a bad argument costs nothing and is reported as one
-// camctl::Error naming the option (the conventions of camctl-view's ViewOptions).
-#include <optional>
+// The command line of camctl-balance (issue 7 item 5), parsed with the shared
+// camctl::cli::CommandLine into a plain struct and validated completely before any file
+// is read, so a bad argument costs nothing and is reported as one camctl::Error naming
+// the option.
 #include <string>
 
 #include "camctl/color/RbfKernel.h"
@@ -13,23 +13,32 @@ struct BalanceOptions {
   static constexpr int kDefaultSamples = 64;
   static constexpr int kMaxSamples = 4096;
   static constexpr int kDefaultLutSize = 33;
+  static constexpr int kDefaultWindow = 7;
+  static constexpr int kMaxWindow = 99;
 
-  std::string input;
-  std::string output;
-  // Exactly one source of correspondences.
-  std::string pairsFile;      // --pairs: "sr,sg,sb,tr,tg,tb" lines, sRGB 0-255
-  std::string referenceFile;  // --reference: an image of the same scene with the wanted look
+  std::string input;   // SOURCE
+  std::string output;  // -o OUT
+  // Exactly one source of correspondences:
+  std::string targetFile;     // --target TARGET and
+  std::string pairsFile;      // --pairs PAIRS.csv: "sx,sy,tx,ty" pixel positions
+  std::string colorsFile;     // --colors COLORS.csv: explicit sRGB or Lab color pairs
+  std::string referenceFile;  // --reference REF: automatic sampling of a registered image
   std::string maskFile;       // --mask: where to sample the reference (non-black pixels)
   int samples = kDefaultSamples;
-  camctl::RbfKernel kernel;  // --kernel / --epsilon (default: adapted Shepard, Table 1 ε)
+  int window = kDefaultWindow;  // --window: side of the averaged neighbourhood (odd)
+
+  bool affine = false;         // --kernel affine: the Appendix A regression instead of RBF
+  camctl::RbfKernel kernel;    // --kernel / --epsilon (default: adapted Shepard, Table 1 ε)
+  double clusterRadius = 1.0;  // --cluster R (ΔE76; 0: no clustering)
   double blend = 1.0;
   bool gpu = false;
-  std::optional<int> lutSize;  // --lut N: apply through an N³ LUT
-  std::string cubeFile;        // --cube: export the baked LUT
+  std::string lutFile;            // --lut OUT.cube (alias --cube): export the baked LUT
+  int lutSize = kDefaultLutSize;  // --lut-size N
+  bool applyLut = false;          // --apply-lut: evaluate the image through the LUT
   bool help = false;
 
-  // The LUT size used for --lut and --cube (--cube alone bakes kDefaultLutSize³).
-  int effectiveLutSize() const { return lutSize.value_or(kDefaultLutSize); }
+  bool usesPositions() const { return !pairsFile.empty(); }
+  bool wantsLut() const { return applyLut || !lutFile.empty(); }
 
   // Throws camctl::Error("option '--blend': ...") etc. for anything malformed.
   static BalanceOptions parse(int argc, const char* const* argv);

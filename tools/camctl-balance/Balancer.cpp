@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "camctl/color/ColorSpace.h"
+#include "camctl/color/SrgbPixels.h"
 #include "osgCamCtl/ColorBalancePass.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/ImageIO.h"
@@ -48,6 +50,29 @@ cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::ColorField& field, double
     lut->applyToSrgb(rgb, rgb, 3);
   } else {
     field.applyToSrgb(rgb, rgb, 3, blend);
+  }
+  return fromSrgbFloats(rgb, bgr.cols, bgr.rows);
+}
+
+camctl::SrgbTransform blendedTransform(const camctl::AffineColorMap& map, double blend) {
+  return [map, blend](const Eigen::Vector3d& srgb) -> Eigen::Vector3d {
+    const Eigen::Vector3d lab = camctl::srgbToLab(srgb);
+    return camctl::labToSrgb(lab + blend * (map.apply(lab) - lab));
+  };
+}
+
+cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::AffineColorMap& map, double blend,
+                     const camctl::ColorLut3d* lut) {
+  std::vector<float> rgb = toSrgbFloats(bgr);
+  if (lut) {
+    lut->applyToSrgb(rgb, rgb, 3);
+  } else {
+    camctl::transformSrgbPixels(
+        rgb, rgb, 3, 0,
+        [&](const Eigen::Vector3d& lab) -> Eigen::Vector3d {
+          return lab + blend * (map.apply(lab) - lab);
+        },
+        "affine map");
   }
   return fromSrgbFloats(rgb, bgr.cols, bgr.rows);
 }

@@ -7,6 +7,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 
@@ -19,6 +20,13 @@ cv::Mat fromSrgbFloats(const std::vector<float>& rgb, int width, int height);
 
 // ColorField::applyToSrgb, or ColorLut3d::applyToSrgb when `lut` is given.
 cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
+                     const camctl::ColorLut3d* lut);
+
+// The affine map (Lab, Appendix A) blended along its displacement, e + blend·(A e + t − e),
+// as an unclamped sRGB transform (what a LUT tabulates).
+camctl::SrgbTransform blendedTransform(const camctl::AffineColorMap& map, double blend);
+// The affine map on the CPU, or through `lut` when given.
+cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::AffineColorMap& map, double blend,
                      const camctl::ColorLut3d* lut);
 
 // ColorBalancePass in Field mode, or Lut3d mode with lutSize³ nodes.

@@ -17,9 +17,11 @@
 
 #include "BalanceOptions.h"
 #include "Balancer.h"
+#include "CommandLine.h"
 #include "Correspondences.h"
 #include "FrameWriter.h"
 #include "camctl/Error.h"
+#include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/CubeFile.h"
@@ -36,12 +38,6 @@ void quietLibraries() {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
   if (!std::getenv("OPENCV_LOG_LEVEL"))
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-}
-
-int fail(std::string message, int status) {
-  std::replace(message.begin(), message.end(), '\n', ' ');  // always exactly one line
-  std::fprintf(stderr, "camctl-balance: %s\n", message.c_str());
-  return status;
 }
 
 [[noreturn]] void failOn(const std::string& what, const std::string& name, const std::string& why) {
@@ -127,53 +123,84 @@ void checkCubeName(const std::string& cube) {
   }
 }
 
+std::string sizeText(const cv::Mat& image) {
+  return std::to_string(image.cols).append("x").append(std::to_string(image.rows));
+}
+
+std::vector<camctl::ColorCorrespondence> readCorrespondences(const BalanceOptions& options,
+                                                             const cv::Mat& input) {
+  if (!options.colorsFile.empty()) return readColorsFile(options.colorsFile);
+  if (options.usesPositions()) {
+    const std::vector<PixelPair> pairs = readPixelPairsFile(options.pairsFile);
+    const cv::Mat target = readImage(options.targetFile, "target image", cv::IMREAD_COLOR);
+    return samplePixelPairs(input, target, pairs, options.window, options.pairsFile);
+  }
+  const cv::Mat reference = readImage(options.referenceFile, "reference image", cv::IMREAD_COLOR);
+  if (reference.size() != input.size()) {
+    std::string message("reference image '");
+    message.append(options.referenceFile).append("' is ").append(sizeText(reference));
+    message.append(", the source ").append(sizeText(input));
+    message.append(" (they must show the same scene)");
+    throw camctl::Error(message);
+  }
+  cv::Mat mask;
+  if (!options.maskFile.empty()) {
+    mask = readImage(options.maskFile, "mask", cv::IMREAD_GRAYSCALE);
+    if (mask.size() != input.size())
+      throw camctl::Error(
+          std::string("mask '").append(options.maskFile).append("' is not of the source's size"));
+  }
+  return sampleReference(input, reference, mask, options.samples);
+}
+
 int run(const BalanceOptions& options) {
-  const cv::Mat input = readImage(options.input, "input image", cv::IMREAD_COLOR);
+  const cv::Mat input = readImage(options.input, "source image", cv::IMREAD_COLOR);
   // Cheap checks first: an unwritable output is reported before the field is solved.
   checkOutputName(options.output);
   camctl::view::FrameWriter writer(options.output, {input.cols, input.rows}, 1);
-  const bool wantLut = options.lutSize.has_value() || !options.cubeFile.empty();
-  if (!options.cubeFile.empty()) checkCubeName(options.cubeFile);
+  if (!options.lutFile.empty()) checkCubeName(options.lutFile);
 
-  std::vector<camctl::ColorCorrespondence> correspondences;
-  if (!options.pairsFile.empty()) {
-    correspondences = readPairsFile(options.pairsFile);
-  } else {
-    const cv::Mat reference = readImage(options.referenceFile, "reference image", cv::IMREAD_COLOR);
-    if (reference.size() != input.size()) {
-      throw camctl::Error(std::string("reference image '") + options.referenceFile + "' is " +
-                          std::to_string(reference.cols) + "x" + std::to_string(reference.rows) +
-                          ", the input " + std::to_string(input.cols) + "x" +
-                          std::to_string(input.rows) + " (they must show the same scene)");
-    }
-    cv::Mat mask;
-    if (!options.maskFile.empty()) {
-      mask = readImage(options.maskFile, "mask", cv::IMREAD_GRAYSCALE);
-      if (mask.size() != input.size())
-        throw camctl::Error(std::string("mask '") + options.maskFile +
-                            "' is not of the input's size");
-    }
-    correspondences = sampleReference(input, reference, mask, options.samples);
-  }
+  const std::vector<camctl::ColorCorrespondence> correspondences =
+      readCorrespondences(options, input);
 
-  const camctl::ColorField field(correspondences, camctl::ColorFieldSettings{options.kernel});
+  // The LUT of --lut / --apply-lut: least-squares nodes (ColorLut3d::fit), the more
+  // accurate table for the same size (ffmpeg's tetrahedral lut3d interpolates it as we do).
   std::optional<camctl::ColorLut3d> lut;
-  if (wantLut) lut = camctl::ColorLut3d::bake(field, options.effectiveLutSize(), options.blend);
-
-  const cv::Mat result =
-      options.gpu ? balanceOnGpu(input, field, options.blend, options.lutSize)
-                  : balanceOnCpu(input, field, options.blend, options.lutSize ? &*lut : nullptr);
+  cv::Mat result;
+  if (options.affine) {
+    // Appendix A: at least 4 correspondences whose sources are not coplanar.
+    camctl::AffineColorMap map;
+    try {
+      map = camctl::AffineColorMap::fit(correspondences);
+    } catch (const camctl::Error& error) {
+      throw camctl::Error(std::string("--kernel affine: ").append(error.what()));
+    }
+    if (options.wantsLut())
+      lut = camctl::ColorLut3d::fit(blendedTransform(map, options.blend), options.lutSize);
+    result = balanceOnCpu(input, map, options.blend, options.applyLut ? &*lut : nullptr);
+  } else {
+    camctl::ColorFieldSettings settings;
+    settings.kernel = options.kernel;
+    settings.clusterRadius = options.clusterRadius;
+    const camctl::ColorField field(correspondences, settings);
+    if (options.wantsLut()) lut = camctl::ColorLut3d::fit(field, options.lutSize, options.blend);
+    result =
+        options.gpu
+            ? balanceOnGpu(input, field, options.blend,
+                           options.applyLut ? std::optional<int>(options.lutSize) : std::nullopt)
+            : balanceOnCpu(input, field, options.blend, options.applyLut ? &*lut : nullptr);
+  }
   writer.write(0, *osgCamCtl::ImageIO::toImage(result));
-  if (!options.cubeFile.empty()) {
+  if (!options.lutFile.empty()) {
     std::string title("camctl-balance ");
     title += fs::path(options.input).filename().string();
-    camctl::writeCubeFile(options.cubeFile, *lut, title);
+    camctl::writeCubeFile(options.lutFile, *lut, title);
   }
   try {
     writer.commit();
   } catch (...) {
     std::error_code error;
-    if (!options.cubeFile.empty()) fs::remove(options.cubeFile, error);  // all or nothing
+    if (!options.lutFile.empty()) fs::remove(options.lutFile, error);  // all or nothing
     throw;
   }
   return 0;
@@ -183,16 +210,12 @@ int run(const BalanceOptions& options) {
 
 int main(int argc, char** argv) {
   quietLibraries();
-  try {
+  return camctl::cli::runTool("camctl-balance", [&] {
     const BalanceOptions options = BalanceOptions::parse(argc, argv);
     if (options.help) {
       std::fputs(BalanceOptions::usage(), stdout);
       return 0;
     }
     return run(options);
-  } catch (const camctl::Error& e) {
-    return fail(e.what(), 2);  // bad input: the message names it
-  } catch (const std::exception& e) {
-    return fail(std::string("internal error: ") + e.what(), 1);
-  }
+  });
 }

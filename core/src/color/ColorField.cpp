@@ -39,6 +39,13 @@ ColorField::ColorField(std::span<const ColorCorrespondence> correspondences,
     message << "color field: the rank tolerance must lie in (0, 1), got " << settings.rankTolerance;
     throw Error(message.str());
   }
+  if (!(settings.conditionLimit == 0.0 || settings.conditionLimit >= 1.0) ||
+      !std::isfinite(settings.conditionLimit)) {
+    std::ostringstream message;
+    message << "color field: the condition limit must be 0 (off) or a finite value >= 1, got "
+            << settings.conditionLimit;
+    throw Error(message.str());
+  }
   validateCorrespondences(correspondences, "color field");
   if (settings.clusterRadius == 0.0) {
     _references.assign(correspondences.begin(), correspondences.end());
@@ -71,22 +78,42 @@ ColorField::ColorField(std::span<const ColorCorrespondence> correspondences,
 
   // ch. 5 eq. 7: one factorization of Φ serves the L, a and b systems of eq. 5. A
   // well-conditioned Φ (the usual case after clustering) is solved by LU with partial
-  // pivoting, the fastest exact solve. Otherwise a complete orthogonal decomposition
-  // (column-pivoted QR, then a QR of the numerically non-zero rows) takes over: it is
-  // rank-revealing, solves what is regular exactly and gives the minimum-norm
-  // least-squares weights in the directions where Φ is (nearly) singular.
+  // pivoting, the fastest exact solve.
   Eigen::MatrixX3d weights;
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(phi);
   // (rcond() can come out NaN or even spuriously large for an exactly singular Φ, so the
   // LU solution must also be finite.)
-  if (lu.rcond() >= kLuReciprocalConditionLimit) weights = lu.solve(vectors);
+  const bool ridge = settings.conditionLimit > 0.0;
+  if (lu.rcond() >= (ridge ? 1.0 / settings.conditionLimit : kLuReciprocalConditionLimit)) {
+    weights = lu.solve(vectors);
+  }
   if (weights.size() != 0 && weights.allFinite()) {
     _rank = _references.size();
-  } else {
+  } else if (ridge) {
+    // Tikhonov (ridge) regularization in the symmetric form of eq. 7: Φ = D⁻¹K with K the
+    // kernel matrix and D its row sums, so Φ w = v is K w = D v, solved as
+    // (K + λI) w = D v with λ = max(D) / conditionLimit ≥ λ_max(K) / conditionLimit; the
+    // condition number of K + λI is then at most ≈ conditionLimit. The field at the
+    // references becomes v − λ D⁻¹ w: they are no longer reproduced exactly (see
+    // maxReferenceError()), in exchange the noise of the targets is no longer amplified
+    // by the near-singular directions of Φ.
+    _regularization = rowSums.maxCoeff() / settings.conditionLimit;
+    Eigen::MatrixXd regularized = rowSums.asDiagonal() * phi;
+    regularized.diagonal().array() += _regularization;
+    weights =
+        Eigen::PartialPivLU<Eigen::MatrixXd>(regularized).solve(rowSums.asDiagonal() * vectors);
+    _rank = _references.size();
+  }
+  if (weights.size() == 0 || !weights.allFinite()) {
+    // Otherwise a complete orthogonal decomposition (column-pivoted QR, then a QR of the
+    // numerically non-zero rows) takes over: it is rank-revealing, solves what is regular
+    // exactly and gives the minimum-norm least-squares weights in the directions where Φ
+    // is (nearly) singular.
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
     solver.setThreshold(settings.rankTolerance);
     solver.compute(phi);
     _rank = static_cast<std::size_t>(solver.rank());
+    _regularization = 0.0;
     weights = solver.solve(vectors);
   }
   if (!weights.allFinite()) {

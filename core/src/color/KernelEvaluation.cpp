@@ -157,6 +157,7 @@ EvaluationScore KernelEvaluation::scoreKernel(std::size_t frame, const RbfKernel
   ColorFieldSettings settings;
   settings.kernel = kernel;
   settings.clusterRadius = _clusterRadius;
+  settings.conditionLimit = _conditionLimit;
   const ColorField field(pairsOf(_frames.at(frame), _references.at(frame)), settings);
   return score(frame, [&](const Eigen::Vector3d& lab) { return field.apply(lab); });
 }

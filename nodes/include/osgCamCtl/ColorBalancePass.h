@@ -9,8 +9,9 @@
 //     from a float data texture, moves the color by blend · v(e) (ch. 5 §4.2) and converts
 //     back to sRGB (Algorithm 2); any number of references (256 per data-texture row);
 //   - Lut3d mode: looks the color up in the field baked into an N³ camctl::ColorLut3d held
-//     in a float 3D texture (hardware trilinear filtering), and blends along the field in
-//     Lab for blend < 1.
+//     in a float 3D texture (ColorLut3d::bake, node-sampled, rebaked when the references
+//     change), interpolated tetrahedrally like ColorLut3d::lookup and ffmpeg's lut3d, and
+//     blends along the field in Lab for blend < 1.
 // The weights are solved on the CPU (camctl::ColorField) whenever the references change;
 // they may change every frame: the data image is rewritten in place (dirtied, no new
 // allocation while the reference count fits its capacity).

@@ -42,6 +42,18 @@ struct ColorFieldSettings {
   // them; the adapted Shepard's cusp keeps its field bounded by the conflict's size at any
   // distance (cf. ch. 5 §2.3, Fig. 7).
   double rankTolerance = 1e-7;
+  // Opt-in Tikhonov (ridge) regularization of an ill-conditioned Φ; 0 (the default) keeps
+  // the exact interpolation of the thesis. When > 0, a Φ whose estimated condition number
+  // exceeds it is solved as (K + λI) w = D v (K the kernel matrix, D its row sums, so
+  // that Φ = D⁻¹K) with λ = max(D) / conditionLimit, which caps the condition number at
+  // ≈ conditionLimit. That removes the error peak of the ε curves between the flat limit
+  // and the optimum (ch. 5 Fig. 5; ~0.2× the Table 1 ε, where noisy targets are
+  // interpolated through oscillating weights) and leaves the optimum itself untouched (a
+  // well-conditioned Φ is still solved exactly), but there the references are no longer
+  // reproduced (residuals of several ΔE: a smoothing fit, not an interpolation). 1e4
+  // is the value measured in README "Color, ch. 5 Table 1". (A discrepancy-principle λ
+  // that keeps every residual below 0.25 ΔE was tried and does not remove the peak.)
+  double conditionLimit = 0.0;
 };
 
 class ColorField {
@@ -86,6 +98,8 @@ class ColorField {
   // Largest DE76 distance between a (clustered) reference's target and where the field
   // maps its source: ~1e-12 for a regular Φ, the conflict's size for a singular one.
   double maxReferenceError() const { return _maxReferenceError; }
+  // The ridge λ of the solve (0: Φ was solved exactly); see ColorFieldSettings.
+  double regularization() const { return _regularization; }
 
  private:
   RbfKernel _kernel;
@@ -95,6 +109,7 @@ class ColorField {
   std::vector<Eigen::Vector3d> _weights;
   std::size_t _rank = 0;
   double _maxReferenceError = 0.0;
+  double _regularization = 0.0;
 };
 
 }  // namespace camctl

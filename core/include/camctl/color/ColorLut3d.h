@@ -1,8 +1,8 @@
 #pragma once
 // A 3D color lookup table: an N³ lattice of output colors over a box of input colors,
-// applied by trilinear interpolation. Baking a ColorField (or any color transform) into
-// one turns the O(n) per-pixel field evaluation into 8 table reads, the form ffmpeg's
-// lut3d, OpenColorIO, editors and a GPU 3D texture consume (issue 7 item 3). Inputs and
+// applied by tetrahedral interpolation (ffmpeg lut3d's default). Baking a ColorField (or any color
+// transform) into one turns the O(n) per-pixel field evaluation into 4 table reads, the form
+// ffmpeg's lut3d, OpenColorIO, editors and a GPU 3D texture consume (issue 7 item 3). Inputs and
 // outputs are encoded sRGB; the lattice is stored red-fastest, the .cube order
 // (camctl/color/CubeFile.h).
 #include <cstddef>
@@ -48,6 +48,20 @@ class ColorLut3d {
   static ColorLut3d bake(const ColorField& field, int size, double blend = 1.0,
                          unsigned threads = 0);
 
+  // Least-squares baking: the node outputs that make the tetrahedral interpolant fit
+  // `transform` best in the least-squares sense on the lattice of twice the resolution
+  // (the nodes and the midpoints of the cells' edges, face and space diagonals: 8× the
+  // samples of bake()), instead of taking the transform's values at the nodes. The LUT is
+  // still an ordinary one (ffmpeg's tetrahedral lut3d reproduces it exactly); its error
+  // between the nodes is spread around them, which lowers the largest one (bench_color:
+  // max ΔE2000 0.57 → 0.48 at 33³ for a 50-reference Shepard field) at ~10× the bake time.
+  // Solved by conjugate gradients on the normal equations, started from bake()'s nodes.
+  static ColorLut3d fit(const SrgbTransform& transform, int size, unsigned threads = 0,
+                        const Eigen::Vector3d& domainMin = Eigen::Vector3d::Zero(),
+                        const Eigen::Vector3d& domainMax = Eigen::Vector3d::Ones());
+  static ColorLut3d fit(const ColorField& field, int size, double blend = 1.0,
+                        unsigned threads = 0);
+
   int size() const { return _size; }
   std::size_t nodeCount() const { return static_cast<std::size_t>(_size) * _size * _size; }
   const Eigen::Vector3d& domainMin() const { return _domainMin; }
@@ -63,7 +77,9 @@ class ColorLut3d {
   Eigen::Vector3f node(std::size_t index) const { return _nodes[index].head<3>(); }
   void setNode(int r, int g, int b, const Eigen::Vector3f& output);
 
-  // Trilinear interpolation; inputs outside the domain are clamped onto it, the output is
+  // Tetrahedral interpolation (the cell split along its 000–111 diagonal into 6
+  // tetrahedra; ffmpeg lut3d's default "interp=tetrahedral", and ColorBalancePass's LUT
+  // shader); inputs outside the domain are clamped onto it, the output is
   // what the nodes give (not clamped).
   Eigen::Vector3d lookup(const Eigen::Vector3d& rgb) const;
   // Whole buffers (camctl/color/SrgbPixels.h layout, 3 or 4 channels, alpha copied), in

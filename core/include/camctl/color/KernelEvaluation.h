@@ -53,6 +53,8 @@ class KernelEvaluation {
   }
   std::span<const std::size_t> heldOutOf(std::size_t frame) const { return _heldOut.at(frame); }
 
+  // ColorFieldSettings::conditionLimit of the fields scoreKernel() builds (0: exact).
+  void setConditionLimit(double limit) { _conditionLimit = limit; }
   EvaluationScore scoreKernel(std::size_t frame, const RbfKernel& kernel) const;
   EvaluationScore scoreRadial(std::size_t frame, const RadialFunction& phi) const;
   // The affine regression baseline (Appendix A) fitted in Lab to the frame's references.
@@ -72,6 +74,7 @@ class KernelEvaluation {
   std::vector<std::vector<std::size_t>> _references;
   std::vector<std::vector<std::size_t>> _heldOut;
   double _clusterRadius;
+  double _conditionLimit = 0.0;
 };
 
 }  // namespace camctl

@@ -13,7 +13,8 @@ class RbfKernel {
  public:
   enum class Shape { Shepard, Gaussian, InverseQuadric };
 
-  // Optimal ε found by the thesis' parameter tests (ch. 5 Table 1).
+  // Optimal ε found by the thesis' parameter tests (ch. 5 Table 1), as printed (the
+  // Gaussian's is not reproduced by camctl's evaluation; see gaussian()).
   static constexpr double kShepardEpsilon = 3.7975;
   static constexpr double kGaussianEpsilon = 0.0846;
   static constexpr double kInverseQuadricEpsilon = 0.0690;
@@ -32,10 +33,14 @@ class RbfKernel {
   // sign. The form chosen here (i) decays, (ii) "starts with a smooth falloff before
   // declining" (zero slope at r = 0, which rules out the exponential exp(-ε r)), and
   // (iii) scales the distance by ε exactly as eq. 11 does, so its ε lives on the same
-  // scale as the inverse quadric's; this is what Table 1 shows (Gaussian 0.0846 next to
-  // inverse quadric 0.0690) and it makes Fig. 4 b)'s order of spreads come out right
+  // scale as the inverse quadric's, and Fig. 4 b)'s order of spreads comes out right
   // (Shepard narrowest, Gaussian in between, inverse quadric widest: half maximum at
-  // r ≈ 0.20, 9.8 and 14.6 for the Table 1 values).
+  // r ≈ 0.20, 9.8 and 14.6 for the Table 1 values). These are reasons of shape only:
+  // Table 1's ε is not reproduced. On camctl's color-checker evaluation
+  // (bench_color_epsilon, README "Color, ch. 5 Table 1") this form's optimum is
+  // ε ≈ 0.89 ± 0.27, often at the grid's edge, ten times the printed 0.0846 ± 0.019, and
+  // neither of the other readings (exp(-ε r²), exp(-ε r)) lands at the printed value
+  // either. The default ε is nevertheless the printed one, the thesis' recommendation.
   static RbfKernel gaussian(double epsilon = kGaussianEpsilon);
   // ch. 5 eq. 11: q(r) = (1 − α) / (1 + (ε r)²) + α.
   static RbfKernel inverseQuadric(double epsilon = kInverseQuadricEpsilon,
