@@ -15,6 +15,7 @@
 #include <osg/Matrixd>
 #include <osg/Quat>
 #include <osg/ShapeDrawable>
+#include <osgDB/ReadFile>
 #include <osgDB/WriteFile>
 
 #include <algorithm>
@@ -30,6 +31,10 @@
 #include <vector>
 
 #include "../support/ToolResult.h"
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/RoadmapBuilder.h"
+#include "camctl/planning/RoadmapFile.h"
+#include "osgCamCtl/SceneCollision.h"
 
 namespace fs = std::filesystem;
 
@@ -667,4 +672,60 @@ TEST_F(CamctlViewStereo, BadStereoOptionsAreNamed) {
               "'--fixed-stereo'", "shows nothing");
   expectError({box, "--stereo", "separate", "--out", output("x.xyz")}, output("x-left.xyz"),
               "unsupported output format");
+}
+
+// --roadmap --transition (thesis ch. 3): a planned flight through the house and its overview.
+class CamctlViewTransition : public CamctlView {
+ protected:
+  // A coarse roadmap of media/scenes/house.osgt, built in-process (well under a second).
+  std::string roadmapOf(const std::string& scene) {
+    const osg::ref_ptr<osg::Node> node = osgDB::readNodeFile(scene);
+    EXPECT_TRUE(node);
+    const camctl::CollisionScene collision(osgCamCtl::SceneCollision::triangles(*node));
+    camctl::RoadmapSettings settings;
+    settings.cellSize = 1.5f;
+    settings.visibilityRays = 8;
+    const std::string file = (models() / "house.camroadmap").string();
+    camctl::RoadmapFile::write(file, camctl::RoadmapBuilder(collision, settings).build());
+    return file;
+  }
+  const std::string house = std::string(CAMCTL_SOURCE_DIR) + "/media/scenes/house.osgt";
+};
+
+TEST_F(CamctlViewTransition, FliesThePlannedPathAndWritesTheOverview) {
+  const std::string roadmap = roadmapOf(house);
+  const Result run = runView({house, "--roadmap", roadmap, "--transition", "-8,-8,1.5", "8,8,1.5",
+                              "0,0,1.5", "--size", "64x48", "--out", output("flight.mp4"),
+                              "--overview", output("overview.png")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(listing(out()), (std::vector<std::string>{"flight.mp4", "overview.png"}));
+  cv::VideoCapture video(output("flight.mp4"));
+  ASSERT_TRUE(video.isOpened());
+  std::vector<cv::Mat> frames;
+  for (cv::Mat frame; video.read(frame);) frames.push_back(frame.clone());
+  // Without --frames the video lasts the transition: several seconds at 30 fps.
+  ASSERT_GT(frames.size(), 30u);
+  EXPECT_GT(difference(frames.front(), frames.back()), 0.0) << "the camera moved";
+  EXPECT_EQ(cv::imread(output("overview.png")).cols, 64);
+}
+
+TEST_F(CamctlViewTransition, BadTransitionsAreNamed) {
+  const std::string roadmap = roadmapOf(house);
+  const std::string target = output("x.mp4");
+  expectError({house, "--transition", "0,0,1", "1,1,1", "2,2,2", "--out", target}, "--transition",
+              "needs '--roadmap");
+  expectError({house, "--roadmap", roadmap, "--out", target}, "--roadmap", "needs '--transition");
+  expectError(
+      {house, "--roadmap", roadmap, "--transition", "0,0,1", "1,1", "2,2,2", "--out", target},
+      "--transition", "bad value '1,1'");
+  expectError({house, "--roadmap", roadmap, "--orbit", "--transition", "0,0,1", "1,1,1", "2,2,2",
+               "--out", target},
+              "--transition", "exclude each other");
+  expectError({house, "--roadmap", model("missing.camroadmap"), "--transition", "0,0,1", "1,1,1",
+               "2,2,2", "--out", target},
+              "missing.camroadmap", "");
+  // A roadmap of another scene is refused (the triangle fingerprint differs).
+  expectError({model("box.osgt"), "--roadmap", roadmap, "--transition", "0,0,1", "1,1,1", "2,2,2",
+               "--out", target},
+              "house.camroadmap", "");
 }
