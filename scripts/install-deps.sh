@@ -23,8 +23,10 @@ packages=(
   # ColorChecker reference values and per-camera white-balance presets (ch. 5 datasets)
   argyll-ref darktable
   python3-skimage  # CC0 test photographs (skimage/data/*.png) for the color balancing tests
-  npm  # fetches the AprilTag test photos with ground-truth corners (tests/ar), see below
 )
+# npm fetches the AprilTag test photos below; Debian's npm package only where no npm exists
+# (a NodeSource nodejs ships its own npm and conflicts with Debian's).
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 # Real AprilTag photos with ground-truth tag corners for the marker detector tests
 # (tests/ar): libapriltag's test data as shipped in the npm package
