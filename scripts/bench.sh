@@ -19,6 +19,10 @@ echo
 echo "## Roadmap precomputation, thesis ch. 3 Table 1 columns (bench_roadmap)"
 "$bin/bench_roadmap" media/scenes/*.osgt
 echo
+echo "## Transitions, thesis ch. 3 Table 1 run-time rows and quality vs baselines (bench_transitions)"
+"$bin/bench_transitions" media/scenes "$bsp" --spheres 3000 --triples 100 \
+  --cache .cache/bench-roadmaps 2>/dev/null
+echo
 echo "## Stereo: ch. 4 Table 2 content scaling and solver cost (bench_stereo)"
 "$bin/bench_stereo"
 echo

@@ -28,6 +28,14 @@ export OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")"
 "$bin/camctl-view" "$bsp" --size 640x360 --orbit --frames 60 --out "$out/oa_dm1_orbit.mp4" 2>/dev/null
 unset OSG_FILE_PATH
 
+echo "== visibility transition in the town (ch. 3, Fig. 15 top) -> $out/"
+# From a street crossing to the square, looking at the well: the planner flies over the
+# roofs to where the well is visible; the overview shows the path on the roadmap spheres.
+"$bin/camctl-roadmap" build media/scenes/town.osgt -o "$out/town.camroadmap" --dx 1.25
+"$bin/camctl-view" media/scenes/town.osgt --roadmap "$out/town.camroadmap" \
+  --transition -31.5,-31.5,2 -5,-5,2.5 0,0,1 --camera-radius 0.2 --size 640x360 \
+  --out "$out/town_transition.mp4" --overview "$out/town_transition.png"
+
 echo "== benchmarks -> $out/bench.md"
 scripts/bench.sh | tee "$out/bench.md"
 echo "== AR app (ch. 5 §5): sample video -> camctl-ar -> $out/ar_demo.mp4, $out/ar_side_by_side.mp4"
