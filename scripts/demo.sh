@@ -31,7 +31,7 @@ unset OSG_FILE_PATH
 echo "== visibility transition in the town (ch. 3, Fig. 15 top) -> $out/"
 # From a street crossing to the square, looking at the well: the planner flies over the
 # roofs to where the well is visible; the overview shows the path on the roadmap spheres.
-"$bin/camctl-roadmap" build media/scenes/town.osgt -o "$out/town.camroadmap" --dx 1.25
+"$bin/camctl-roadmap" build media/scenes/town.osgt -o "$out/town.camroadmap" --dx 2.5
 "$bin/camctl-view" media/scenes/town.osgt --roadmap "$out/town.camroadmap" \
   --transition -31.5,-31.5,2 -5,-5,2.5 0,0,1 --camera-radius 0.2 --size 640x360 \
   --out "$out/town_transition.mp4" --overview "$out/town_transition.png"
