@@ -11,34 +11,23 @@
 #include <cmath>
 #include <sstream>
 
+#include "ManipulatorView.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/EigenOsg.h"
 
 namespace osgCamCtl {
 
+using manipulator::finite;
+using manipulator::worldCenter;
+
 namespace {
 
 const osg::Vec3d kUp(0.0, 0.0, 1.0);
-
-bool finite(const osg::Vec3d& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
 
 [[noreturn]] void badSetting(const char* name, double value, const char* rule) {
   std::ostringstream message;
   message << "FollowManipulator: " << name << " " << value << " " << rule;
   throw camctl::Error(message.str());
-}
-
-// The centre of the node's bounding sphere in world coordinates (its first parental path;
-// the node's own transform is already part of its bound).
-osg::Vec3d worldCenter(osg::Node& node) {
-  const osg::BoundingSphere& bound = node.getBound();
-  osg::NodePathList paths = node.getParentalNodePaths();
-  if (paths.empty()) return bound.center();
-  osg::NodePath& path = paths.front();
-  if (!path.empty() && path.back() == &node) path.pop_back();
-  return osg::Vec3d(bound.center()) * osg::computeLocalToWorld(path);
 }
 
 Eigen::Vector3f eigen(const osg::Vec3d& v) {
@@ -310,30 +299,11 @@ void FollowManipulator::advance(double time) {
 }
 
 void FollowManipulator::turnToward(const osg::Vec3d& target, double dt) {
-  osg::Vec3d desired = target - _eye;
-  const double length = desired.length();
-  if (!(length > 1e-9)) return;
-  desired /= length;
-  const double angle = std::acos(std::clamp(_look * desired, -1.0, 1.0));
-  const double step = _turnRate * dt;
-  if (angle <= step) {
-    setLook(desired);
-    return;
-  }
-  if (step <= 0.0) return;
-  osg::Vec3d axis = _look ^ desired;
-  if (axis.length2() < 1e-18) axis = _side ^ _look;
-  if (axis.length2() < 1e-18) axis = kUp;
-  axis.normalize();
-  setLook(osg::Quat(step, axis) * _look);
+  manipulator::turnToward(_look, _side, _eye, target, _turnRate * dt, kUp);
 }
 
 void FollowManipulator::setLook(const osg::Vec3d& direction) {
-  const double length = direction.length();
-  if (!(length > 0.0) || !finite(direction)) return;
-  _look = direction / length;
-  const osg::Vec3d side = _look ^ kUp;
-  if (side.length2() > 1e-12) _side = side / side.length();
+  manipulator::setLook(_look, _side, direction, kUp);
 }
 
 // --- osgGA::CameraManipulator ----------------------------------------------------------
@@ -355,16 +325,7 @@ osg::Matrixd FollowManipulator::getMatrix() const {
 }
 
 osg::Matrixd FollowManipulator::getInverseMatrix() const {
-  // osg::Matrixd::lookAt with the fixed up axis; looking along it, the last side is kept.
-  const osg::Vec3d& f = _look;
-  osg::Vec3d s = f ^ kUp;
-  s = s.length2() > 1e-12 ? s / s.length() : _side;
-  osg::Vec3d u = s ^ f;
-  u.normalize();
-  osg::Matrixd view(s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0,
-                    0.0, 0.0, 1.0);
-  view.preMultTranslate(-_eye);
-  return view;
+  return manipulator::viewMatrix(_eye, _look, _side, kUp);
 }
 
 void FollowManipulator::home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {

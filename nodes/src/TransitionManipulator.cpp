@@ -11,6 +11,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ManipulatorView.h"
 #include "camctl/Error.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "osgCamCtl/EigenOsg.h"
@@ -18,11 +19,10 @@
 
 namespace osgCamCtl {
 
-namespace {
+using manipulator::finite;
+using manipulator::worldCenter;
 
-bool finite(const osg::Vec3d& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
+namespace {
 
 std::string text(const osg::Vec3d& v) {
   std::ostringstream s;
@@ -34,17 +34,6 @@ std::string text(const osg::Vec3d& v) {
   std::ostringstream message;
   message << "TransitionManipulator: " << name << " " << value << " " << rule;
   throw camctl::Error(message.str());
-}
-
-// The centre of the node's bounding sphere in world coordinates (its first parental path;
-// the node's own transform is already part of its bound).
-osg::Vec3d worldCenter(osg::Node& node) {
-  const osg::BoundingSphere& bound = node.getBound();
-  osg::NodePathList paths = node.getParentalNodePaths();
-  if (paths.empty()) return bound.center();
-  osg::NodePath& path = paths.front();
-  if (!path.empty() && path.back() == &node) path.pop_back();
-  return osg::Vec3d(bound.center()) * osg::computeLocalToWorld(path);
 }
 
 }  // namespace
@@ -309,31 +298,11 @@ void TransitionManipulator::advance(double time) {
 }
 
 void TransitionManipulator::turnToward(const osg::Vec3d& target, double dt) {
-  osg::Vec3d desired = target - _eye;
-  const double length = desired.length();
-  if (!(length > 1e-9)) return;
-  desired /= length;
-  const double angle = std::acos(std::clamp(_look * desired, -1.0, 1.0));
-  const double step = _turnRate * dt;
-  if (angle <= step) {
-    setLook(desired);
-    return;
-  }
-  if (step <= 0.0) return;
-  // Rate limit: rotate toward the focus by at most turnRate·dt about look × desired.
-  osg::Vec3d axis = _look ^ desired;
-  if (axis.length2() < 1e-18) axis = _side ^ _look;  // opposite: turn sideways about up
-  if (axis.length2() < 1e-18) axis = _up;
-  axis.normalize();
-  setLook(osg::Quat(step, axis) * _look);
+  manipulator::turnToward(_look, _side, _eye, target, _turnRate * dt, _up);
 }
 
 void TransitionManipulator::setLook(const osg::Vec3d& direction) {
-  const double length = direction.length();
-  if (!(length > 0.0) || !finite(direction)) return;
-  _look = direction / length;
-  osg::Vec3d side = _look ^ _up;
-  if (side.length2() > 1e-12) _side = side / side.length();
+  manipulator::setLook(_look, _side, direction, _up);
 }
 
 // --- osgGA::CameraManipulator ----------------------------------------------------------
@@ -355,16 +324,7 @@ osg::Matrixd TransitionManipulator::getMatrix() const {
 }
 
 osg::Matrixd TransitionManipulator::getInverseMatrix() const {
-  // osg::Matrixd::lookAt with the fixed up axis; looking along it, the last side is kept.
-  const osg::Vec3d& f = _look;
-  osg::Vec3d s = f ^ _up;
-  s = s.length2() > 1e-12 ? s / s.length() : _side;
-  osg::Vec3d u = s ^ f;
-  u.normalize();
-  osg::Matrixd view(s[0], u[0], -f[0], 0.0, s[1], u[1], -f[1], 0.0, s[2], u[2], -f[2], 0.0, 0.0,
-                    0.0, 0.0, 1.0);
-  view.preMultTranslate(-_eye);
-  return view;
+  return manipulator::viewMatrix(_eye, _look, _side, _up);
 }
 
 void TransitionManipulator::home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
