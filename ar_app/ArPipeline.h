@@ -29,6 +29,15 @@ struct StageTimes {
   double total() const {
     return decode + detect + sample + track + field + render + composite + encode;
   }
+  StageTimes& operator+=(const StageTimes& o) {
+    decode += o.decode, detect += o.detect, sample += o.sample, track += o.track;
+    field += o.field, render += o.render, composite += o.composite, encode += o.encode;
+    return *this;
+  }
+  StageTimes operator/(double n) const {
+    return {decode / n, detect / n, sample / n,    track / n,
+            field / n,  render / n, composite / n, encode / n};
+  }
 };
 
 struct FrameReport {

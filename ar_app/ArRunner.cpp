@@ -184,14 +184,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
     inliers += report.tracking.inliers;
     outliers += report.tracking.outliers;
     comebacks += report.tracking.comebacks;
-    sum.decode += report.times.decode;
-    sum.detect += report.times.detect;
-    sum.sample += report.times.sample;
-    sum.track += report.times.track;
-    sum.field += report.times.field;
-    sum.render += report.times.render;
-    sum.composite += report.times.composite;
-    sum.encode += report.times.encode;
+    sum += report.times;
     progress.update(summary.frames);
     if (options.maxFrames > 0 && summary.frames >= options.maxFrames) break;
     start = Clock::now();
@@ -226,8 +219,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   summary.meanInliers = inliers / n;
   summary.meanOutliers = outliers / n;
   summary.meanComebacks = comebacks / n;
-  summary.meanTimes = {sum.decode / n, sum.detect / n, sum.sample / n,    sum.track / n,
-                       sum.field / n,  sum.render / n, sum.composite / n, sum.encode / n};
+  summary.meanTimes = sum / n;
   summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return summary;
 }

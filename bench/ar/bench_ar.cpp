@@ -191,14 +191,7 @@ int main(int argc, char** argv) {
           std::chrono::duration<double, std::milli>(Clock::now() - encodeStart).count();
       report.times.decode = decodeMs;
       wallMs += decodeMs + std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-      sum.decode += report.times.decode;
-      sum.detect += report.times.detect;
-      sum.sample += report.times.sample;
-      sum.track += report.times.track;
-      sum.field += report.times.field;
-      sum.render += report.times.render;
-      sum.composite += report.times.composite;
-      sum.encode += report.times.encode;
+      sum += report.times;
 
       // Tracking and outliers against the truth masks.
       const bool visible = truth.number(row, "marker_visible") > 0.5;
