@@ -36,7 +36,12 @@ std::vector<PathPoint> anchorsOf(const std::vector<PathPoint>& path) {
 
 TransitionPlanner::TransitionPlanner(std::shared_ptr<const Roadmap> roadmap,
                                      PlannerSettings settings, OcclusionMapSource* maps)
-    : _planner(std::move(roadmap), settings), _maps(maps) {}
+    : _planner(std::move(roadmap), settings), _maps(maps) {
+  double meanRadius = 0.0;
+  for (const Sphere& s : _planner.freeRoadmap().spheres()) meanRadius += s.radius;
+  meanRadius /= static_cast<double>(_planner.freeRoadmap().sphereCount());
+  _smoothingStep = static_cast<float>(_planner.settings().sampleSpacing * meanRadius);
+}
 
 bool TransitionPlanner::inside(const Eigen::Vector3f& p, const DynamicOccluders* occluders) const {
   if (occluders && !occluders->clear(p)) return false;
@@ -80,12 +85,9 @@ TransitionPlan TransitionPlanner::plan(const TransitionRequest& request) const {
   shrinker.dropRedundant(path, visibility);
   plan.points = path;
 
-  double meanRadius = 0.0;
-  for (const Sphere& s : _planner.freeRoadmap().spheres()) meanRadius += s.radius;
-  meanRadius /= static_cast<double>(_planner.freeRoadmap().sphereCount());
   const PathSmoother smoother(
       [this, &request](const Eigen::Vector3f& p) { return inside(p, request.occluders); },
-      static_cast<float>(settings.sampleSpacing * meanRadius));
+      _smoothingStep);
   plan.path = smoother.smooth(plan.points);
   if (refiner) plan.refinement = refiner->statistics();
   plan.postProcessingMs = millisecondsSince(t1);

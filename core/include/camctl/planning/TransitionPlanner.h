@@ -56,6 +56,7 @@ class TransitionPlanner {
  private:
   Planner _planner;
   OcclusionMapSource* _maps;
+  float _smoothingStep = 0.0f;  // sampleSpacing × the mean free sphere radius
 };
 
 }  // namespace camctl
