@@ -36,6 +36,16 @@ echo "== visibility transition in the town (ch. 3, Fig. 15 top) -> $out/"
   --transition -31.5,-31.5,2 -5,-5,2.5 0,0,1 --camera-radius 0.2 --size 640x360 \
   --out "$out/town_transition.mp4" --overview "$out/town_transition.png"
 
+echo "== visibility transition in OpenArena oa_dm1 -> $out/"
+# Between two of the level's spawn points (info_player_deathmatch origins, Quake units
+# x 0.0254 m, y negated as OSG's bsp plugin loads it), looking at a third.
+export OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")"
+"$bin/camctl-roadmap" build "$bsp" -o "$out/oa_dm1.camroadmap" --dx 1 2>"$out/oa_dm1_roadmap.log"
+"$bin/camctl-view" "$bsp" --roadmap "$out/oa_dm1.camroadmap" \
+  --transition -16.66,-24.79,1.4 14.63,-19.1,1.4 2.64,-35.36,1.2 --camera-radius 0.15 \
+  --size 640x360 --out "$out/oa_dm1_transition.mp4" --overview "$out/oa_dm1_transition.png" 2>"$out/oa_dm1_transition.log"
+unset OSG_FILE_PATH
+
 echo "== benchmarks -> $out/bench.md"
 scripts/bench.sh | tee "$out/bench.md"
 echo "== AR app (ch. 5 §5): sample video -> camctl-ar -> $out/ar_demo.mp4, $out/ar_side_by_side.mp4"
