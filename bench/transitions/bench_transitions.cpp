@@ -174,7 +174,9 @@ struct Row {
   std::size_t polygons = 0, spheres = 0, nodes = 0, reachable = 0;
   int triples = 0, partial = 0, snapped = 0;
   double pathNodes = 0, searchMs = 0, postMs = 0, maps = 0;
-  std::vector<double> searchTimes, postTimes;
+  double searchCpuMs = 0, postCpuMs = 0, mapCpuMs = 0, pixelSearchCpuMs = 0, pixelSearches = 0,
+         straightStretches = 0;
+  std::vector<double> searchTimes, postTimes, postCpuTimes;
   std::map<std::string, Totals> cameras;
 };
 
@@ -266,6 +268,13 @@ Row run(const std::string& path, const Options& o) {
     row.searchMs += plan.searchMs;
     row.postMs += plan.postProcessingMs;
     row.maps += static_cast<double>(plan.refinement.occlusionMaps);
+    row.searchCpuMs += plan.searchCpuMs;
+    row.postCpuMs += plan.postProcessingCpuMs;
+    row.postCpuTimes.push_back(plan.postProcessingCpuMs);
+    row.mapCpuMs += plan.refinement.mapCpuMs;
+    row.pixelSearchCpuMs += plan.refinement.searchCpuMs;
+    row.pixelSearches += static_cast<double>(plan.refinement.mapSearches);
+    row.straightStretches += static_cast<double>(plan.refinement.straightStretches);
     const float radius = settings.cameraRadius;
     row.cameras["planner"].add(
         measure(scene, samplePath(plan.path, count), focus, radius, plan.path.length() / count));
@@ -316,6 +325,26 @@ void print(const std::vector<Row>& rows) {
   line("Avg. Post-processing [ms]", [](const Row& r) { return fixed(r.postMs / r.triples, 2); });
   line("Median Post-processing [ms]", [](const Row& r) { return fixed(median(r.postTimes), 2); });
   line("Avg. occlusion maps", [](const Row& r) { return fixed(r.maps / r.triples, 1); });
+  // The same stages in CPU time of the planning thread: on a loaded machine the wall clock
+  // also counts the time the thread waits for a core.
+  line("Avg. Search, thread CPU [ms]",
+       [](const Row& r) { return fixed(r.searchCpuMs / r.triples, 2); });
+  line("Avg. Post-processing, thread CPU [ms]",
+       [](const Row& r) { return fixed(r.postCpuMs / r.triples, 2); });
+  line("Median Post-processing, thread CPU [ms]",
+       [](const Row& r) { return fixed(median(r.postCpuTimes), 2); });
+  line("· of which occlusion maps, thread CPU [ms]",
+       [](const Row& r) { return fixed(r.mapCpuMs / r.triples, 2); });
+  line("· of which pixel A*, thread CPU [ms]",
+       [](const Row& r) { return fixed(r.pixelSearchCpuMs / r.triples, 2); });
+  line("Avg. pixel A* runs", [](const Row& r) { return fixed(r.pixelSearches / r.triples, 1); });
+  line("Avg. stretches kept straight (visible line)",
+       [](const Row& r) { return fixed(r.straightStretches / r.triples, 1); });
+  line("Must: avg. post-processing ≤ 2 ms (wall, thread CPU)", [](const Row& r) {
+    return std::string(r.postMs / r.triples <= 2.0 ? "yes" : "no")
+        .append(", ")
+        .append(r.postCpuMs / r.triples <= 2.0 ? "yes" : "no");
+  });
   std::cout << "\nThesis (GTX 580 era PC): search 1.8–27.7 ms, post-processing 0.41–6.61 ms "
                "(Town: 14.48 / 0.63 ms for 14.7 nodes).\n\n";
 

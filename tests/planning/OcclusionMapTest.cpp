@@ -1,12 +1,15 @@
-// Occlusion maps (thesis ch. 3 §2.2): the view tight around a sphere, and ray-cast maps
-// against analytic occluders.
+// Occlusion maps (thesis ch. 3 §2.2): the view tight around a sphere, ray-cast maps
+// against analytic occluders, and the refiner's use of them (straight visible stretches,
+// searches cached across the shrinking's re-runs).
 #include "camctl/planning/OcclusionMap.h"
 
 #include <gtest/gtest.h>
 
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/Shapes.h"
+#include "camctl/planning/PathRefiner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "camctl/planning/Roadmap.h"
 
 using namespace camctl;
 using Eigen::Vector3f;
@@ -63,4 +66,97 @@ TEST(OcclusionMap, RayCastMapSeesAroundAHalfWall) {
   EXPECT_GT(hidden, 300);
   EXPECT_GT(visible, 300);
   EXPECT_GT(outside, 100);
+}
+
+namespace {
+
+// A whole scene of the half wall above, for the refiner tests.
+struct HalfWall {
+  CollisionScene scene{[] {
+    TriangleSoup soup;
+    addQuad(soup, {5, -10, 0}, {0, 10, 0}, {0, 0, 10});
+    return soup;
+  }()};
+  Roadmap spheres{std::vector<Sphere>{Sphere{{10, 0, 0}, 2.0f}}};
+  std::vector<float> visibility{0.5f};  // partial: the refiner works here
+};
+
+// A source that renders whole maps only (like a GPU renderer).
+class WholeMaps : public OcclusionMapSource {
+ public:
+  explicit WholeMaps(OcclusionMapSource& inner) : _inner(inner) {}
+  OcclusionMap render(const OcclusionMapView& view) override { return _inner.render(view); }
+
+ private:
+  OcclusionMapSource& _inner;
+};
+
+PathPoint pointAt(const Vector3f& p, PathPoint::Kind kind, std::uint32_t sphere) {
+  PathPoint point;
+  point.position = p;
+  point.kind = kind;
+  point.sphere = sphere;
+  return point;
+}
+
+}  // namespace
+
+TEST(OcclusionMap, RayCastPixelsAreTheExactMap) {
+  HalfWall w;
+  RayCastOcclusionMapSource source(w.scene);
+  source.setBlockSize(1);
+  const auto view = OcclusionMapView::around(Vector3f::Zero(), w.spheres.spheres()[0], 32);
+  ASSERT_TRUE(view);
+  const OcclusionMap map = source.render(*view);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      ASSERT_EQ(source.pixel(*view, x, y), map.at(x, y)) << x << "," << y;
+  WholeMaps whole(source);
+  EXPECT_FALSE(whole.pixel(*view, 3, 3)) << "whole-map sources classify no single pixels";
+}
+
+TEST(PathRefiner, VisibleStraightStretchNeedsNoMap) {
+  HalfWall w;
+  RayCastOcclusionMapSource rays(w.scene);
+  WholeMaps whole(rays);
+  // Both ends in the visible (y > 0) half: the straight line sees the focus all along.
+  const std::vector<PathPoint> anchors{
+      pointAt({10, 1.0f, -1.2f}, PathPoint::Kind::Start, 0),
+      pointAt({10, 1.0f, 1.2f}, PathPoint::Kind::End, PathPoint::kNone)};
+  for (OcclusionMapSource* source :
+       {static_cast<OcclusionMapSource*>(&rays), static_cast<OcclusionMapSource*>(&whole)}) {
+    PathRefiner refiner(w.spheres, w.visibility, *source, Vector3f::Zero(), 32, 0.15f);
+    const std::vector<PathPoint> out = refiner.refine(anchors);
+    ASSERT_EQ(out.size(), 2u) << "kept straight";
+    EXPECT_EQ(refiner.statistics().straightStretches, 1u);
+    EXPECT_EQ(refiner.statistics().mapSearches, 0u);
+    // Single rays along the line for the ray caster; the whole map for the other.
+    EXPECT_EQ(refiner.statistics().occlusionMaps, source == &rays ? 0u : 1u);
+  }
+}
+
+TEST(PathRefiner, HiddenStretchIsSearchedOnceAndGetsBorderPoints) {
+  HalfWall w;
+  RayCastOcclusionMapSource rays(w.scene);
+  // From the visible half into the hidden one: a border point where the 2D path changes.
+  const std::vector<PathPoint> anchors{
+      pointAt({10, 1.2f, 0.3f}, PathPoint::Kind::Start, 0),
+      pointAt({10, -1.2f, -0.3f}, PathPoint::Kind::End, PathPoint::kNone)};
+  PathRefiner refiner(w.spheres, w.visibility, rays, Vector3f::Zero(), 32, 0.15f);
+  const std::vector<PathPoint> out = refiner.refine(anchors);
+  ASSERT_GE(out.size(), 3u);
+  EXPECT_EQ(refiner.statistics().straightStretches, 0u);
+  EXPECT_EQ(refiner.statistics().occlusionMaps, 1u);
+  EXPECT_EQ(refiner.statistics().mapSearches, 1u);
+  EXPECT_GE(refiner.statistics().borderPoints, 1u);
+  bool border = false;
+  for (const PathPoint& p : out) {
+    EXPECT_LE((p.position - w.spheres.spheres()[0].center).norm(), 2.0f + 1e-4f);
+    border |= p.kind == PathPoint::Kind::Border;
+  }
+  EXPECT_TRUE(border);
+  // The shrinking re-runs the refinement (§2.3): same ends, same pixels, no new search.
+  EXPECT_EQ(refiner.refine(anchors).size(), out.size());
+  EXPECT_EQ(refiner.statistics().mapSearches, 1u);
+  EXPECT_EQ(refiner.statistics().occlusionMaps, 1u);
 }

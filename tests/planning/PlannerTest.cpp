@@ -119,6 +119,23 @@ TEST(Planner, EdgeCostFollowsEquationOne) {
     EXPECT_LE((path.points[i + 1].position - s.center).norm(), s.radius * 1.0001f);
   }
   EXPECT_NEAR(path.cost, cost, 1e-3 * cost);
+  // The same search from a given row (the planner passes its row on to the refinement).
+  const CoarsePath again =
+      planner.search(planner.locate(kStart, "start"), planner.locate(kEnd, "end"), u);
+  ASSERT_EQ(again.points.size(), path.points.size());
+  for (std::size_t i = 0; i < path.points.size(); ++i)
+    EXPECT_EQ(again.points[i].position, path.points[i].position);
+  EXPECT_EQ(again.cost, path.cost);
+  // A row of the wrong length is refused, naming both sizes.
+  const std::vector<float> shortRow(u.begin(), u.end() - 1);
+  try {
+    planner.search(planner.locate(kStart, "start"), planner.locate(kEnd, "end"), shortRow);
+    FAIL() << "a short visibility row was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(shortRow.size()) + " entries"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Planner, GuaranteesHoldWithRefinementAndCameraRadius) {
@@ -149,8 +166,10 @@ TEST(Planner, RefinementFollowsTheOcclusionMaps) {
   const TransitionPlanner coarse(h.roadmap, settings, nullptr);
   const TransitionPlan a = coarse.plan({kStart, end, kFocus});
   const TransitionPlan b = refined.plan({kStart, end, kFocus});
-  EXPECT_GT(b.refinement.refinedSpheres, 0u);
-  EXPECT_GT(b.refinement.occlusionMaps, 0u);
+  // Spheres of partial visibility were refined: searched on their maps, or kept straight
+  // where the 2D line is visible all along (single ray-cast pixels, no whole map).
+  EXPECT_GT(b.refinement.refinedSpheres + b.refinement.straightStretches, 0u);
+  EXPECT_EQ(b.refinement.mapSearches > 0, b.refinement.occlusionMaps > 0);
   expectSafeAndSmooth(refined, h.scene, b, 0.0f);
   EXPECT_GE(visibleShare(h.scene, b.path, kFocus), visibleShare(h.scene, a.path, kFocus) - 0.02);
 }

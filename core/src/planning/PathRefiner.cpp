@@ -1,13 +1,22 @@
 #include "camctl/planning/PathRefiner.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <queue>
+#include <numbers>
 
 namespace camctl {
 
 namespace {
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 // The point on segment [a, b] closest to p.
 Eigen::Vector3f closestOnSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
@@ -33,57 +42,6 @@ struct Pixel {
   int x, y;
 };
 
-// A* on 8-connected pixels (ch. 3 §2.2): step cost = 2D length · (1 + α₂(1 − ū)), ū the
-// mean of the two pixel visibilities. α₂ exceeds any pixel path's length, so the path
-// minimizes the hidden distance first. Empty if e is unreachable.
-std::vector<Pixel> searchMap(const OcclusionMap& map, Pixel s, Pixel e) {
-  const int n = map.size();
-  const auto inside = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < n && y < n &&
-           (map.at(x, y) != OcclusionMap::Outside || (x == s.x && y == s.y) ||
-            (x == e.x && y == e.y));
-  };
-  const auto visible = [&](int x, int y) {
-    return map.at(x, y) == OcclusionMap::Visible ? 1.0 : 0.0;
-  };
-  const double alpha = 4.0 * n * n;
-  std::vector<double> g(static_cast<std::size_t>(n) * n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(g.size(), -1);
-  std::vector<bool> closed(g.size(), false);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const auto id = [n](int x, int y) { return y * n + x; };
-  const auto h = [&](int x, int y) { return std::hypot(double(e.x - x), double(e.y - y)); };
-  g[id(s.x, s.y)] = 0.0;
-  open.push({h(s.x, s.y), id(s.x, s.y)});
-  while (!open.empty()) {
-    const int current = open.top().second;
-    open.pop();
-    if (closed[current]) continue;
-    closed[current] = true;
-    const int cx = current % n, cy = current / n;
-    if (cx == e.x && cy == e.y) break;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = cx + dx, y = cy + dy;
-        if ((dx == 0 && dy == 0) || !inside(x, y) || closed[id(x, y)]) continue;
-        const double length = (dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0;
-        const double u = 0.5 * (visible(cx, cy) + visible(x, y));
-        const double candidate = g[current] + length * (1.0 + alpha * (1.0 - u));
-        if (candidate < g[id(x, y)]) {
-          g[id(x, y)] = candidate;
-          parent[id(x, y)] = current;
-          open.push({candidate + h(x, y), id(x, y)});
-        }
-      }
-  }
-  std::vector<Pixel> path;
-  if (!closed[id(e.x, e.y)]) return path;
-  for (int c = id(e.x, e.y); c >= 0; c = parent[c]) path.push_back({c % n, c / n});
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
 Pixel clampedPixel(const Eigen::Vector2f& p, int n) {
   return {std::clamp(static_cast<int>(std::floor(p.x())), 0, n - 1),
           std::clamp(static_cast<int>(std::floor(p.y())), 0, n - 1)};
@@ -107,12 +65,153 @@ const OcclusionMap* PathRefiner::map(std::uint32_t sphere) {
   if (it == _maps.end()) {
     std::optional<OcclusionMap> map;
     if (const auto view = OcclusionMapView::around(_focus, _spheres.spheres()[sphere], _mapSize)) {
+      const double t0 = threadCpuMs();
       map = _source.render(*view);
+      _statistics.mapCpuMs += threadCpuMs() - t0;
       ++_statistics.occlusionMaps;
     }
     it = _maps.emplace(sphere, std::move(map)).first;
   }
   return it->second ? &*it->second : nullptr;
+}
+
+// A* on 8-connected pixels (ch. 3 §2.2): step cost = 2D length · (1 + α₂(1 − ū)), ū the
+// mean of the two pixel visibilities. α₂ exceeds any pixel path's length, so the path
+// minimizes the hidden distance first. Ties go to the lower pixel index (the order of the
+// std::priority_queue this replaces), so the paths do not depend on the buffers' reuse.
+const std::vector<int>& PathRefiner::route(std::uint32_t sphere, const OcclusionMap& map, int from,
+                                           int to) {
+  const RouteKey key{sphere,
+                     (static_cast<std::uint64_t>(from) << 20) | static_cast<std::uint64_t>(to)};
+  if (const auto it = _routes.find(key); it != _routes.end()) return it->second;
+  ++_statistics.mapSearches;
+  const double t0 = threadCpuMs();
+  // The map padded by a wall ring (no bounds tests): 0 wall (outside the sphere, except
+  // the two ends), 1 hidden, 2 visible. Padded indices keep the row-major order.
+  const int n = map.size(), w = n + 2;
+  const std::uint8_t* pixels = map.pixels().data();
+  _state.assign(static_cast<std::size_t>(w) * w, 0);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::uint8_t p = pixels[y * n + x];
+      _state[(y + 1) * w + x + 1] = p == OcclusionMap::Visible  ? 2
+                                    : p == OcclusionMap::Hidden ? 1
+                                                                : 0;
+    }
+  const auto padded = [n, w](int id) { return (id / n + 1) * w + id % n + 1; };
+  const int start = padded(from), goal = padded(to);
+  for (const int end : {start, goal})
+    if (_state[end] == 0) _state[end] = 1;  // an end outside the sphere counts as hidden
+  // Step costs by (state here, state there, diagonal).
+  const double alpha = 4.0 * n * n;
+  double step[3][3][2] = {};
+  for (int a = 1; a <= 2; ++a)
+    for (int b = 1; b <= 2; ++b)
+      for (int d = 0; d < 2; ++d) {
+        const double u = 0.5 * ((a == 2 ? 1.0 : 0.0) + (b == 2 ? 1.0 : 0.0));
+        step[a][b][d] = (d ? std::numbers::sqrt2 : 1.0) * (1.0 + alpha * (1.0 - u));
+      }
+  const int offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+  const int ex = goal % w, ey = goal / w;
+  const auto h = [&](int id) {
+    const double dx = ex - id % w, dy = ey - id / w;
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  _cost.assign(_state.size(), std::numeric_limits<double>::infinity());
+  _parent.assign(_state.size(), -1);
+  _closed.assign(_state.size(), 0);
+  _open.clear();
+  const std::greater<> later;
+  _cost[start] = 0.0;
+  _open.emplace_back(h(start), start);
+  while (!_open.empty()) {
+    std::pop_heap(_open.begin(), _open.end(), later);
+    const int current = _open.back().second;
+    _open.pop_back();
+    if (_closed[current]) continue;
+    _closed[current] = 1;
+    if (current == goal) break;
+    const int here = _state[current];
+    for (int k = 0; k < 8; ++k) {
+      const int id = current + offsets[k];
+      const int there = _state[id];
+      if (there == 0 || _closed[id]) continue;
+      const double candidate =
+          _cost[current] + step[here][there][k == 0 || k == 2 || k == 5 || k == 7];
+      if (candidate < _cost[id]) {
+        _cost[id] = candidate;
+        _parent[id] = current;
+        _open.emplace_back(candidate + h(id), id);
+        std::push_heap(_open.begin(), _open.end(), later);
+      }
+    }
+  }
+  std::vector<int> path;
+  if (_closed[goal])
+    for (int c = goal; c >= 0; c = _parent[c]) path.push_back((c / w - 1) * n + c % w - 1);
+  std::reverse(path.begin(), path.end());
+  _statistics.searchCpuMs += threadCpuMs() - t0;
+  return _routes.emplace(key, std::move(path)).first->second;
+}
+
+bool PathRefiner::straightVisible(std::uint32_t sphere, const OcclusionMapView& view,
+                                  const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+  const int n = view.size;
+  const auto cached = _maps.find(sphere);
+  const OcclusionMap* map = cached != _maps.end() && cached->second ? &*cached->second : nullptr;
+  std::vector<std::uint8_t>* probes = nullptr;
+  const auto visible = [&](int x, int y) {
+    if (map) return map->at(x, y) == OcclusionMap::Visible;
+    if (!probes) {
+      probes = &_probes[sphere];
+      if (probes->empty()) probes->assign(static_cast<std::size_t>(n) * n, kUnknown);
+    }
+    std::uint8_t& p = (*probes)[static_cast<std::size_t>(y) * n + x];
+    if (p == kUnknown) {
+      const double t0 = threadCpuMs();
+      const std::optional<OcclusionMap::Pixel> classified = _source.pixel(view, x, y);
+      _statistics.mapCpuMs += threadCpuMs() - t0;
+      if (!classified) {
+        // A source of whole maps only: decide on the map (the A* needs it anyway).
+        map = this->map(sphere);
+        return map && map->at(x, y) == OcclusionMap::Visible;
+      }
+      p = *classified;
+    }
+    return p == OcclusionMap::Visible;
+  };
+  // The pixels the segment crosses (2D grid traversal), clamped into the map.
+  const auto clampCoordinate = [n](float v) {
+    return std::clamp(v, 0.0f, std::nextafter(static_cast<float>(n), 0.0f));
+  };
+  const Eigen::Vector2f from(clampCoordinate(a.x()), clampCoordinate(a.y()));
+  const Eigen::Vector2f to(clampCoordinate(b.x()), clampCoordinate(b.y()));
+  int x = static_cast<int>(from.x()), y = static_cast<int>(from.y());
+  const int endX = static_cast<int>(to.x()), endY = static_cast<int>(to.y());
+  const Eigen::Vector2f d = to - from;
+  const int stepX = d.x() > 0 ? 1 : -1, stepY = d.y() > 0 ? 1 : -1;
+  const float inf = std::numeric_limits<float>::infinity();
+  const float deltaX = d.x() != 0.0f ? std::abs(1.0f / d.x()) : inf;
+  const float deltaY = d.y() != 0.0f ? std::abs(1.0f / d.y()) : inf;
+  float nextX = d.x() != 0.0f ? ((stepX > 0 ? x + 1 - from.x() : from.x() - x) * deltaX) : inf;
+  float nextY = d.y() != 0.0f ? ((stepY > 0 ? y + 1 - from.y() : from.y() - y) * deltaY) : inf;
+  for (int guard = 0; guard < 4 * n; ++guard) {
+    if (!visible(x, y)) return false;
+    if (x == endX && y == endY) return true;
+    // At a corner both neighbours count (the segment may touch either).
+    if (std::abs(nextX - nextY) < 1e-6f) {
+      if (!visible(std::clamp(x + stepX, 0, n - 1), y) ||
+          !visible(x, std::clamp(y + stepY, 0, n - 1)))
+        return false;
+      x += stepX, y += stepY, nextX += deltaX, nextY += deltaY;
+    } else if (nextX < nextY) {
+      x += stepX, nextX += deltaX;
+    } else {
+      y += stepY, nextY += deltaY;
+    }
+    if (x < 0 || y < 0 || x >= n || y >= n) return false;
+  }
+  return false;
 }
 
 std::vector<PathPoint> PathRefiner::refine(std::span<const PathPoint> anchors) {
@@ -132,13 +231,25 @@ void PathRefiner::refineStretch(const PathPoint& entry, const PathPoint& exit,
   // Only partial visibility needs a map: 0 and 1 are exact for the whole sphere.
   const float p = _visibility[sphereIndex];
   if (p <= 0.0f || p >= 1.0f) return;
+  // Ends in one pixel: the 2D path is that pixel, nothing to refine (and no map needed).
+  const auto around = OcclusionMapView::around(_focus, _spheres.spheres()[sphereIndex], _mapSize);
+  if (!around) return;
+  const int n = around->size;
+  const Eigen::Vector2f s2 = around->project(entry.position), e2 = around->project(exit.position);
+  const Pixel s = clampedPixel(s2, n);
+  const Pixel e = clampedPixel(e2, n);
+  if (s.x == e.x && s.y == e.y) return;
+  if (straightVisible(sphereIndex, *around, s2, e2)) {
+    ++_statistics.straightStretches;
+    return;
+  }
   const OcclusionMap* map = this->map(sphereIndex);
   if (!map) return;
   const OcclusionMapView& view = map->view();
-  const Pixel s = clampedPixel(view.project(entry.position), view.size);
-  const Pixel e = clampedPixel(view.project(exit.position), view.size);
-  const std::vector<Pixel> pixels = searchMap(*map, s, e);
-  if (pixels.size() < 2) return;
+  const std::vector<int>& ids = route(sphereIndex, *map, s.y * n + s.x, e.y * n + e.x);
+  if (ids.size() < 2) return;
+  std::vector<Pixel> pixels(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) pixels[k] = {ids[k] % n, ids[k] / n};
   ++_statistics.refinedSpheres;
 
   const Sphere& sphere = view.sphere;

@@ -120,8 +120,20 @@ std::vector<float> Planner::visibilityRow(std::uint32_t focusSphere) const {
 CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
                            std::uint32_t focusSphere, const DynamicOccluders* occluders,
                            const Eigen::Vector3f& focus) const {
-  const Roadmap& free = freeRoadmap();
   const std::vector<float> u = visibilityRow(focusSphere);
+  return search(start, end, u, occluders, focus);
+}
+
+CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
+                           std::span<const float> u, const DynamicOccluders* occluders,
+                           const Eigen::Vector3f& focus) const {
+  const Roadmap& free = freeRoadmap();
+  if (u.size() != free.sphereCount())
+    throw Error(std::string("planner: the visibility row has ")
+                    .append(std::to_string(u.size()))
+                    .append(" entries for ")
+                    .append(std::to_string(free.sphereCount()))
+                    .append(" spheres"));
   const std::vector<std::uint8_t> shadowed =
       occluders ? occluders->shadowedSpheres(focus) : std::vector<std::uint8_t>();
   const std::uint32_t nodes = static_cast<std::uint32_t>(free.nodeCount());

@@ -1,5 +1,7 @@
 #include "camctl/planning/TransitionPlanner.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 
@@ -12,6 +14,12 @@ namespace {
 
 double millisecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 std::string snapWarning(const char* what, const LocatedPoint& p) {
@@ -52,19 +60,24 @@ bool TransitionPlanner::inside(const Eigen::Vector3f& p, const DynamicOccluders*
 
 TransitionPlan TransitionPlanner::plan(const TransitionRequest& request) const {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuMs();
   TransitionPlan plan;
   const LocatedPoint start = _planner.locate(request.start, "start");
   const LocatedPoint end = _planner.locate(request.end, "end");
   plan.focusSphere = _planner.focusSphere(request.focus);
   if (start.snapped) plan.warnings.push_back(snapWarning("start", start));
   if (end.snapped) plan.warnings.push_back(snapWarning("end", end));
-  plan.coarse = _planner.search(start, end, plan.focusSphere, request.occluders, request.focus);
+  // u of eq. 1 for every sphere: the search's edge costs, then the refinement's test for
+  // partial visibility (§2.2) and the shrinking's exact-visibility test.
+  const std::vector<float> visibility = _planner.visibilityRow(plan.focusSphere);
+  plan.coarse = _planner.search(start, end, visibility, request.occluders, request.focus);
   plan.status = plan.coarse.status;
   plan.searchMs = millisecondsSince(t0);
+  const double cpu1 = threadCpuMs();
+  plan.searchCpuMs = cpu1 - cpu0;
 
   const auto t1 = std::chrono::steady_clock::now();
   const PlannerSettings& settings = _planner.settings();
-  const std::vector<float> visibility = _planner.visibilityRow(plan.focusSphere);
   std::optional<PathRefiner> refiner;
   if (settings.refine && _maps)
     refiner.emplace(_planner.freeRoadmap(), visibility, *_maps, request.focus,
@@ -91,6 +104,7 @@ TransitionPlan TransitionPlanner::plan(const TransitionRequest& request) const {
   plan.path = smoother.smooth(plan.points);
   if (refiner) plan.refinement = refiner->statistics();
   plan.postProcessingMs = millisecondsSince(t1);
+  plan.postProcessingCpuMs = threadCpuMs() - cpu1;
   return plan;
 }
 

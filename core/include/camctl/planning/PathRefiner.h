@@ -9,6 +9,18 @@
 // shorter path; hidden stretches are then straight (the shortest way through the hidden
 // part), and visible stretches get points inserted where the 2D path bends, each lifted
 // as the closest point on its view line to the line through its 3D neighbours.
+//
+// The shrinking re-runs the refinement after each iteration (§2.3) with the same focus:
+// one refiner caches the maps per sphere and the pixel paths per (sphere, entry pixel,
+// exit pixel), so a stretch whose ends stay in their pixels is not searched again, and a
+// stretch whose ends share a pixel needs no map at all.
+//
+// A stretch whose straight 2D line (every pixel it crosses) is visible is kept straight:
+// the pixel A* would find a path of no hidden cost too, only bent along the 8 pixel
+// directions, so the straight segment (inside the convex sphere) sees the focus as much
+// and is shorter. Sources that classify single pixels (ray casting) answer this from the
+// line's pixels alone, before (and often instead of) a whole map.
+#include <cstdint>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -22,9 +34,13 @@ namespace camctl {
 
 struct RefinementStatistics {
   std::size_t refinedSpheres = 0;
-  std::size_t occlusionMaps = 0;  // rendered (maps are cached per sphere for one focus)
+  std::size_t occlusionMaps = 0;      // rendered (maps are cached per sphere for one focus)
+  std::size_t mapSearches = 0;        // pixel A* runs (cached per sphere, entry and exit pixel)
+  std::size_t straightStretches = 0;  // stretches whose straight 2D line is all visible
   std::size_t borderPoints = 0;
   std::size_t insertedPoints = 0;
+  double mapCpuMs = 0.0;     // thread CPU time rendering maps and casting single pixels
+  double searchCpuMs = 0.0;  // thread CPU time of the pixel A*
 };
 
 class PathRefiner {
@@ -45,6 +61,12 @@ class PathRefiner {
 
  private:
   void refineStretch(const PathPoint& entry, const PathPoint& exit, std::vector<PathPoint>& out);
+  // True if every pixel the 2D segment a→b (pixel coordinates) crosses is Visible.
+  bool straightVisible(std::uint32_t sphere, const OcclusionMapView& view, const Eigen::Vector2f& a,
+                       const Eigen::Vector2f& b);
+  // The 8-connected pixel path (pixel indices y·n + x) from `from` to `to` in the map of
+  // `sphere` (searched on first use; empty if `to` cannot be reached).
+  const std::vector<int>& route(std::uint32_t sphere, const OcclusionMap& map, int from, int to);
 
   const Roadmap& _spheres;
   std::span<const float> _visibility;
@@ -54,6 +76,28 @@ class PathRefiner {
   float _margin;
   const DynamicOccluders* _occluders;
   std::unordered_map<std::uint32_t, std::optional<OcclusionMap>> _maps;
+  // Key: sphere, entry pixel, exit pixel (pixel indices < 2^20: maps are at most 1024²).
+  struct RouteKey {
+    std::uint32_t sphere;
+    std::uint64_t pixels;
+    bool operator==(const RouteKey&) const = default;
+  };
+  struct RouteHash {
+    std::size_t operator()(const RouteKey& k) const {
+      return std::hash<std::uint64_t>()(k.pixels * 0x9E3779B97F4A7C15ull ^ k.sphere);
+    }
+  };
+  std::unordered_map<RouteKey, std::vector<int>, RouteHash> _routes;
+  // Single pixels classified by the source per sphere (kUnknown where not asked yet),
+  // before the sphere's map is rendered.
+  static constexpr std::uint8_t kUnknown = 0xFF;
+  std::unordered_map<std::uint32_t, std::vector<std::uint8_t>> _probes;
+  // The pixel A*'s buffers, reused between searches.
+  std::vector<std::uint8_t> _state;
+  std::vector<double> _cost;
+  std::vector<int> _parent;
+  std::vector<std::uint8_t> _closed;
+  std::vector<std::pair<double, int>> _open;
   RefinementStatistics _statistics;
 };
 

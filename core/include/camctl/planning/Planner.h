@@ -9,6 +9,7 @@
 // The camera travels in the "free roadmap": the roadmap's spheres shrunk by the camera
 // radius (PlannerSettings::cameraRadius); spheres not larger than it are not used.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,11 @@ class Planner {
   // focus point `focus`.
   CoarsePath search(const LocatedPoint& start, const LocatedPoint& end, std::uint32_t focusSphere,
                     const DynamicOccluders* occluders = nullptr,
+                    const Eigen::Vector3f& focus = Eigen::Vector3f::Zero()) const;
+  // The same search with the focus sphere's visibilityRow() given (one per sphere), for
+  // callers that need the row afterwards too (the refinement, §2.2).
+  CoarsePath search(const LocatedPoint& start, const LocatedPoint& end,
+                    std::span<const float> visibility, const DynamicOccluders* occluders = nullptr,
                     const Eigen::Vector3f& focus = Eigen::Vector3f::Zero()) const;
 
   // u of eq. 1 for every sphere against the focus sphere (row of the visibility table).

@@ -24,6 +24,10 @@ class RayCastOcclusionMapSource : public OcclusionMapSource {
       : _estimator(scene, grid) {}
 
   OcclusionMap render(const OcclusionMapView& view) override;
+  // One ray, exact (no lattice).
+  std::optional<OcclusionMap::Pixel> pixel(const OcclusionMapView& view, int x, int y) override {
+    return classify(view, x, y);
+  }
 
   // Moving occluders (their bounding spheres) that block the focus too (§3.2 "Extended
   // Path Smoothing"); set between plans, not while one runs.

@@ -37,8 +37,12 @@ struct TransitionPlan {
   TransitionPath path;                // the camera trajectory
   std::uint32_t focusSphere = PathPoint::kNone;
   RefinementStatistics refinement;
-  double searchMs = 0.0;          // coarse A*
-  double postProcessingMs = 0.0;  // refinement + shrinking + smoothing
+  double searchMs = 0.0;          // coarse A* (wall clock)
+  double postProcessingMs = 0.0;  // refinement + shrinking + smoothing (wall clock)
+  // The same two stages in CPU time of the planning thread (steadier than the wall clock
+  // on a loaded machine).
+  double searchCpuMs = 0.0;
+  double postProcessingCpuMs = 0.0;
 };
 
 class TransitionPlanner {
