@@ -10,6 +10,7 @@
 #include "PlanningScenes.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/geometry/Shapes.h"
 
 using camctl::CollisionScene;
 using camctl::OccupancyGrid;
@@ -83,6 +84,37 @@ TEST(RoadmapBuilder, SmallMinimumRadiusKeepsEveryFreeCell) {
       EXPECT_GE(scene.distance(c), 0.5f * settings.cellSize - 1e-4f);
       EXPECT_TRUE(covered(spheres, c)) << c.transpose();
     }
+}
+
+// Open space far from geometry gets r_max without a distance query where the grid's
+// clearance proves it; a wall just outside user bounds (not in the grid) must still limit
+// the spheres next to the bounds.
+TEST(RoadmapBuilder, RadiiInOpenSpaceAndNextToGeometryOutsideTheBounds) {
+  camctl::TriangleSoup soup;
+  camctl::addQuad(soup, {10, 10, 0}, {10, 0, 0}, {0, 10, 0});  // floor, 20 x 20
+  camctl::addBox(soup, {20.3f, 0, 0}, {21, 20, 12});           // wall outside the bounds
+  camctl::addBox(soup, {9, 9, 0}, {11, 11, 3});                // a block in the middle
+  const CollisionScene scene(soup);
+  RoadmapSettings settings;
+  settings.cellSize = 0.5f;
+  settings.maxRadius = 1.2f;
+  settings.bounds = camctl::Aabb{{0, 0, 0}, {20, 20, 10}};
+  const RoadmapBuilder builder(scene, settings);
+  ASSERT_FALSE(builder.occupancy().containsAllGeometry());
+  const std::vector<Sphere> spheres = builder.placeSpheres();
+  ASSERT_GT(spheres.size(), 100u);
+  std::size_t maximal = 0, nearWall = 0;
+  for (const Sphere& s : spheres) {
+    EXPECT_FALSE(scene.sphereOverlaps(s.center, s.radius)) << s.center.transpose();
+    // Every radius is the clearance less the margin, clamped to r_max.
+    const float expected = std::min(
+        scene.distance(s.center) - builder.radiusMargin(settings.cellSize), settings.maxRadius);
+    EXPECT_NEAR(s.radius, expected, 1e-5f) << s.center.transpose();
+    maximal += s.radius == settings.maxRadius;
+    nearWall += s.center.x() > 19.0f && s.center.z() > 2.0f;
+  }
+  EXPECT_GT(maximal, 20u);
+  EXPECT_GT(nearWall, 0u);
 }
 
 TEST(RoadmapBuilder, DeterministicForASeedOnAnyThreadCount) {

@@ -1,15 +1,38 @@
 #include "camctl/planning/OccupancyGrid.h"
 
 #include <atomic>
+#include <bit>
+#include <cstring>
 #include <string>
 
 #include <Eigen/Geometry>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "camctl/Error.h"
 #include "camctl/geometry/ParallelFor.h"
 #include "camctl/planning/TriangleBoxOverlap.h"
 
 namespace camctl {
+namespace {
+
+// Four floats / lane masks as one SSE register (GCC/Clang vector extensions; other targets
+// get the same operations lane by lane).
+using F4 = float __attribute__((vector_size(16)));
+using I4 = std::int32_t __attribute__((vector_size(16)));
+
+// Bit k set where lane k of a comparison result is true.
+unsigned laneMask(I4 m) {
+#if defined(__SSE2__)
+  return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(reinterpret_cast<__m128i>(m))));
+#else
+  return (m[0] ? 1u : 0u) | (m[1] ? 2u : 0u) | (m[2] ? 4u : 0u) | (m[3] ? 8u : 0u);
+#endif
+}
+
+}  // namespace
 
 Eigen::Vector3i OccupancyGrid::resolutionFor(const Aabb& region, float cellSize) {
   if (!(cellSize > 0.0f) || !std::isfinite(cellSize))
@@ -103,16 +126,33 @@ OccupancyGrid OccupancyGrid::build(const TriangleSoup& triangles, const Aabb& re
     for (std::size_t t = 0; t < cellsOf.size(); ++t)
       for (const std::uint32_t c : cellsOf[t])
         grid._cellTriangles[fill[c]++] = static_cast<std::uint32_t>(t);
-    grid._triangles.resize(triangles.triangleCount());
-    for (std::size_t t = 0; t < triangles.triangleCount(); ++t) {
-      const TriangleSoup::Triangle tri = triangles.triangle(t);
-      PackedTriangle& packed = grid._triangles[t];
-      packed.corner = tri[0];
-      packed.edge1 = tri[1] - tri[0];
-      packed.edge2 = tri[2] - tri[0];
-      packed.normal = packed.edge1.cross(packed.edge2);
-      packed.offset = packed.normal.dot(packed.corner);
-    }
+    // Each cell's triangles, four to a block (padding lanes stay all zero: degenerate).
+    grid._blockStart.assign(grid.cellCount() + 1, 0);
+    for (std::size_t c = 0; c < grid.cellCount(); ++c)
+      grid._blockStart[c + 1] =
+          grid._blockStart[c] + (grid._cellStart[c + 1] - grid._cellStart[c] + 3) / 4;
+    grid._blocks.assign(grid._blockStart.back(), TriangleBlock{});
+    parallelFor(
+        grid.cellCount(), threads,
+        [&](std::size_t c) {
+          for (std::uint32_t k = grid._cellStart[c]; k < grid._cellStart[c + 1]; ++k) {
+            const std::uint32_t slot = k - grid._cellStart[c];
+            TriangleBlock& block = grid._blocks[grid._blockStart[c] + slot / 4];
+            const std::uint32_t lane = slot % 4;
+            const TriangleSoup::Triangle tri = triangles.triangle(grid._cellTriangles[k]);
+            const Eigen::Vector3f e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
+            block.cx[lane] = tri[0].x();
+            block.cy[lane] = tri[0].y();
+            block.cz[lane] = tri[0].z();
+            block.ax[lane] = e1.x();
+            block.ay[lane] = e1.y();
+            block.az[lane] = e1.z();
+            block.bx[lane] = e2.x();
+            block.by[lane] = e2.y();
+            block.bz[lane] = e2.z();
+          }
+        },
+        4096);
   }
   return grid;
 }
@@ -127,48 +167,41 @@ std::optional<bool> OccupancyGrid::anyHit(const Eigen::Vector3f& from,
                                           const Eigen::Vector3f& to) const {
   if (_cellStart.empty()) return std::nullopt;
   const Eigen::Vector3f d = to - from;
-  const float length = d.norm();
   // A hit point lies in a cell its triangle touches, and the walk visits every such cell
-  // the segment crosses; so in each cell only the stretch [t0, t1] of the segment inside
-  // it (padded by the dilation) needs the plane test, which rejects almost every
-  // triangle. Survivors get an exact Möller–Trumbore test against the whole segment, with
-  // a small barycentric tolerance so a segment through an edge shared by two triangles
-  // hits at least one of them.
-  const float pad = length > 0.0f ? 2.0f * kDilation * _cellSize / length : 1.0f;
+  // the segment crosses, front to back; each crossed occupied cell's triangles get an
+  // exact Möller–Trumbore test against the whole segment, four at a time, with a small
+  // barycentric tolerance so a segment through an edge shared by two triangles hits at
+  // least one of them. (A triangle spanning several cells may be tested more than once;
+  // reading its copy in each cell's block is cheaper than remembering it.)
   constexpr float kEdge = 1e-6f;
-  auto crossesPlane = [&](const PackedTriangle& tri, float t0, float t1) {
-    const float side = tri.normal.dot(from) - tri.offset;  // side(t) = side + t·slope
-    const float slope = tri.normal.dot(d);
-    const float s0 = side + (t0 - pad) * slope, s1 = side + (t1 + pad) * slope;
-    return !((s0 > 0.0f && s1 > 0.0f) || (s0 < 0.0f && s1 < 0.0f));
-  };
-  auto hits = [&](const PackedTriangle& tri) {
-    const Eigen::Vector3f p = d.cross(tri.edge2);
-    const float det = tri.edge1.dot(p);
-    if (det == 0.0f) return false;  // segment parallel to the triangle's plane
-    const float invDet = 1.0f / det;
-    const Eigen::Vector3f s = from - tri.corner;
-    const float u = s.dot(p) * invDet;
-    if (u < -kEdge || u > 1.0f + kEdge) return false;
-    const Eigen::Vector3f q = s.cross(tri.edge1);
-    const float v = d.dot(q) * invDet;
-    if (v < -kEdge || u + v > 1.0f + kEdge) return false;
-    const float t = tri.edge2.dot(q) * invDet;
-    return t >= -kEdge && t <= 1.0f + kEdge;
-  };
-  // Triangles spanning several cells along the segment get the exact test once: a small
-  // direct-mapped memory of the triangles already tested against the whole segment.
-  std::uint32_t tested[32];
-  std::fill(std::begin(tested), std::end(tested), std::numeric_limits<std::uint32_t>::max());
-  const Traversal result = traverse(from, to, [&](std::size_t cell, float t0, float t1) {
-    for (std::uint32_t k = _cellStart[cell]; k < _cellStart[cell + 1]; ++k) {
-      const std::uint32_t t = _cellTriangles[k];
-      const PackedTriangle& tri = _triangles[t];
-      if (!crossesPlane(tri, t0, t1)) continue;
-      std::uint32_t& slot = tested[t & 31u];
-      if (slot == t) continue;
-      slot = t;
-      if (hits(tri)) return true;
+  const float dx = d.x(), dy = d.y(), dz = d.z();
+  const float fx = from.x(), fy = from.y(), fz = from.z();
+  const Traversal result = traverse(from, to, [&](std::size_t cell, float, float) {
+    for (std::uint32_t k = _blockStart[cell]; k < _blockStart[cell + 1]; ++k) {
+      const TriangleBlock& block = _blocks[k];
+      F4 cx, cy, cz, ax, ay, az, bx, by, bz;
+      std::memcpy(&cx, block.cx, sizeof cx);
+      std::memcpy(&cy, block.cy, sizeof cy);
+      std::memcpy(&cz, block.cz, sizeof cz);
+      std::memcpy(&ax, block.ax, sizeof ax);
+      std::memcpy(&ay, block.ay, sizeof ay);
+      std::memcpy(&az, block.az, sizeof az);
+      std::memcpy(&bx, block.bx, sizeof bx);
+      std::memcpy(&by, block.by, sizeof by);
+      std::memcpy(&bz, block.bz, sizeof bz);
+      // p = d × e2, det = e1 · p (0: segment parallel to the plane, or a padding lane)
+      const F4 px = dy * bz - dz * by, py = dz * bx - dx * bz, pz = dx * by - dy * bx;
+      const F4 det = ax * px + ay * py + az * pz;
+      const F4 invDet = 1.0f / det;
+      const F4 sx = fx - cx, sy = fy - cy, sz = fz - cz;
+      const F4 u = (sx * px + sy * py + sz * pz) * invDet;
+      // q = s × e1
+      const F4 qx = sy * az - sz * ay, qy = sz * ax - sx * az, qz = sx * ay - sy * ax;
+      const F4 v = (dx * qx + dy * qy + dz * qz) * invDet;
+      const F4 t = (bx * qx + by * qy + bz * qz) * invDet;
+      const I4 hit = (det != 0.0f) & (u >= -kEdge) & (u <= 1.0f + kEdge) & (v >= -kEdge) &
+                     (u + v <= 1.0f + kEdge) & (t >= -kEdge) & (t <= 1.0f + kEdge);
+      if (laneMask(hit)) return true;
     }
     return false;
   });
@@ -177,8 +210,9 @@ std::optional<bool> OccupancyGrid::anyHit(const Eigen::Vector3f& from,
 }
 
 std::size_t OccupancyGrid::memoryBytes() const {
-  return _clearance.capacity() + 4 * (_cellStart.capacity() + _cellTriangles.capacity()) +
-         sizeof(PackedTriangle) * _triangles.capacity();
+  return _clearance.capacity() +
+         4 * (_cellStart.capacity() + _cellTriangles.capacity() + _blockStart.capacity()) +
+         sizeof(TriangleBlock) * _blocks.capacity();
 }
 
 void OccupancyGrid::computeClearance(const std::vector<std::uint8_t>& occupied) {

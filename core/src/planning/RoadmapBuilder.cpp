@@ -45,13 +45,27 @@ class GridPlacement {
       if (!grid.occupied(c)) freeCells.push_back(static_cast<std::uint32_t>(c));
     _freeCells = freeCells.size();
     // Candidate radius: the exact distance to the nearest triangle (searched up to r_max),
-    // less the safety margin, clamped to r_max.
+    // less the safety margin, clamped to r_max. Every triangle point inside the grid lies
+    // in an occupied cell, so a cell centre with chessboard clearance k (cells) is at
+    // least (k - 1/2)·Δx from any geometry inside the grid, and at least its distance to
+    // the grid's faces from any outside it: where that bound reaches r_max + margin the
+    // radius is r_max without a distance query (most of the open space).
+    const float reachCells = (maxRadius + margin) / grid.cellSize();
+    const Eigen::Vector3i last = grid.resolution() - Eigen::Vector3i::Ones();
     std::vector<float> radius(freeCells.size());
     parallelFor(
         freeCells.size(), threads,
         [&](std::size_t i) {
-          const Eigen::Vector3f p = grid.cellCenter(grid.cell(freeCells[i]));
-          const float clearance = scene.distance(p, maxRadius + margin);
+          const Eigen::Vector3i c = grid.cell(freeCells[i]);
+          float bound = static_cast<float>(grid.clearance(freeCells[i])) - 0.5f;
+          if (!grid.containsAllGeometry())
+            bound = std::min(
+                bound, 0.5f + static_cast<float>(std::min(c.minCoeff(), (last - c).minCoeff())));
+          if (bound - 0.01f >= reachCells) {
+            radius[i] = maxRadius;
+            return;
+          }
+          const float clearance = scene.distance(grid.cellCenter(c), maxRadius + margin);
           radius[i] = std::min(clearance - margin, maxRadius);
         },
         64);

@@ -100,16 +100,22 @@ class OccupancyGrid {
   Eigen::Vector3i _resolution = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> _clearance;  // per cell, see clearance()
   bool _containsAllGeometry = true;
-  // Triangle lists: per cell an offset into _cellTriangles (cellCount + 1 entries), and
-  // the triangles as corner + two edges and their plane (normal · x = offset) for the
-  // segment test.
+  // Triangle lists: per cell an offset into _cellTriangles (cellCount + 1 entries), the
+  // indices trianglesIn() returns.
   std::vector<std::uint32_t> _cellStart;
   std::vector<std::uint32_t> _cellTriangles;
-  struct PackedTriangle {
-    Eigen::Vector3f corner, edge1, edge2, normal;
-    float offset;
+  // The segment test of anyHit(): each cell's triangles again, as corner + two edges packed
+  // four at a time in structure-of-arrays blocks, contiguous per cell, so the exact
+  // Möller–Trumbore test runs on 4-wide vectors over memory read in order (no lookup of
+  // each triangle elsewhere); a cell's last block is padded with degenerate triangles
+  // (zero edges) that no segment hits.
+  struct alignas(16) TriangleBlock {
+    float cx[4], cy[4], cz[4];  // corner
+    float ax[4], ay[4], az[4];  // edge 1
+    float bx[4], by[4], bz[4];  // edge 2
   };
-  std::vector<PackedTriangle> _triangles;
+  std::vector<std::uint32_t> _blockStart;  // per cell an offset into _blocks (cellCount + 1)
+  std::vector<TriangleBlock> _blocks;
 };
 
 template <typename OnCell>
