@@ -6,14 +6,21 @@
 // same first-frame calibration (what --fixed-stereo renders with osg::DisplaySettings:
 // constant b and c_cvg). Also: the linearity of the temporal transform after the cut
 // (Fig. 11b, against interpolating b and c_cvg directly, Fig. 11a), the controller update
-// cost, and the min-max reduction cost at 1280x720 and 1920x1080.
+// cost, the min-max reduction cost at 1280x720 and 1920x1080, and the cost of each
+// controller mode's pipeline per frame (depth pre-pass + reduction + controller + eyes).
 //
 //   bench_stereo_flythrough --out DIR [--size WxH] [--scene FILE]... [--map NAME | --no-map]
 //                           [--cache DIR] [--walls N] [--hold S] [--velocity V]
+//                           [--readback same-frame|previous-frame]
 //                           [--reduction-sizes WxH,...] [--reduction-frames N] [--no-plot]
+//
+// --readback: same-frame (default, StereoRig::CpuReadback: the controller runs between
+// the pre-pass/reduction and the eyes of the same frame) or previous-frame
+// (StereoRig::CpuPreviousFrame: the parameters come from the previous frame's depth).
 //
 // Writes DIR/<scene>.csv (one row per frame), DIR/fig16_<scene>.png and fig11_<scene>.png
 // (gnuplot), DIR/flythrough.md (the tables printed on stdout).
+#include <sys/resource.h>
 #include <osg/Notify>
 #include <osg/Texture2D>
 
@@ -66,6 +73,7 @@ struct Options {
   std::vector<ImageSize> reductionSizes{{1280, 720}, {1920, 1080}};
   int reductionFrames = 30;
   bool plot = true;
+  bool previousFrame = false;  // --readback previous-frame
 };
 
 Options parse(int argc, char** argv) {
@@ -104,6 +112,12 @@ Options parse(int argc, char** argv) {
         o.reductionSizes.push_back(ViewOptions::parseSize(arg, item));
     } else if (arg == "--reduction-frames") {
       o.reductionFrames = ViewOptions::parseFrames(arg, value());
+    } else if (arg == "--readback") {
+      const std::string mode = value();
+      if (mode != "same-frame" && mode != "previous-frame")
+        throw camctl::Error("option '--readback': '" + mode +
+                            "' is not one of same-frame, previous-frame");
+      o.previousFrame = mode == "previous-frame";
     } else if (arg == "--no-plot") {
       o.plot = false;
     } else {
@@ -191,6 +205,7 @@ struct SceneResult {
   double updateNanoseconds = 0.0;
   double frameMilliseconds = 0.0;
   double minNear = 0.0, maxFar = 0.0;
+  std::optional<DepthRange> firstSceneRange;  // frame 0's measured range
 };
 
 double median(std::vector<double> values) {
@@ -292,6 +307,8 @@ SceneResult runScene(const Options& options, const std::string& name, osg::Node*
   const StereoParameters fixed = *view.calibration();
   const camctl::StereoGeometry geometry = *view.geometry();
   osgCamCtl::StereoRig& rig = *view.rig();
+  rig.setComputation(options.previousFrame ? osgCamCtl::StereoRig::CpuPreviousFrame
+                                           : osgCamCtl::StereoRig::CpuReadback);
 
   SceneResult result;
   result.name = name;
@@ -323,12 +340,14 @@ SceneResult runScene(const Options& options, const std::string& name, osg::Node*
     frames.push_back(frame);
   }
   result.frameMilliseconds = median(milliseconds);
+  if (!frames.empty()) result.firstSceneRange = frames.front().scene;
 
   for (std::size_t f = 1; f < frames.size(); ++f)
     result.snaps += frames[f].step == camctl::StereoController::Step::Snapped;
   // Frames outside the target by more than one interpolation step (eq. 30: v Δt), and
-  // settled frames beyond it; those coincide with depth discontinuities (c1 or c2 changing
-  // by more than 10 % in one frame) that the CPU controller sees one frame late.
+  // settled frames beyond it; with --readback previous-frame those coincide with depth
+  // discontinuities (c1 or c2 changing by more than 10 % in one frame) that the controller
+  // sees one frame late.
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const Frame& frame = frames[f];
     if (!frame.scene) continue;
@@ -489,6 +508,68 @@ ReductionCost reductionCost(ImageSize size, osg::Node* scene, const osg::Matrixd
   return cost;
 }
 
+// Cost of each controller mode's whole stereo pipeline at `size` (one fixed view of the
+// scene): median wall time and process CPU time (all threads: llvmpipe's rasterizer threads
+// included) per frame, the modes interleaved frame by frame so that the load of a shared
+// machine hits them alike. "no pre-pass" is the rig with an explicit scene range (eyes and
+// composite only): the difference to it is what measuring the depth costs.
+struct PipelineCost {
+  std::string mode;
+  double wallMilliseconds = 0.0, cpuMilliseconds = 0.0;
+};
+
+double processCpuMilliseconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
+         (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-3;
+}
+
+std::vector<PipelineCost> pipelineCosts(ImageSize size, osg::Node* scene, const osg::Matrixd& view,
+                                        const DepthRange& sceneRange, int frames) {
+  osgCamCtl::HeadlessContext context({size.width, size.height, 24, /*readDepth*/ false});
+  context.camera()->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+  context.camera()->setProjectionMatrixAsPerspective(
+      camctl::view::FrameRenderer::kFovy, double(size.width) / size.height, 1.0, 10000.0);
+  context.camera()->setViewMatrix(view);
+  struct Mode {
+    std::string name;
+    osg::ref_ptr<osgCamCtl::StereoRig> rig;
+    std::vector<double> wall, cpu;
+  };
+  std::vector<Mode> modes;
+  const auto add = [&](const std::string& name, osgCamCtl::StereoRig::Computation computation,
+                       bool explicitRange) {
+    osg::ref_ptr<osgCamCtl::StereoRig> rig =
+        new osgCamCtl::StereoRig(camctl::Display::pc(), camctl::Display::pc().comfortRange);
+    rig->setComputation(computation);
+    if (explicitRange) rig->setSceneRange(sceneRange);
+    rig->addChild(scene);
+    modes.push_back({name, rig, {}, {}});
+  };
+  add("no pre-pass (explicit scene range)", osgCamCtl::StereoRig::CpuReadback, true);
+  add("CpuPreviousFrame", osgCamCtl::StereoRig::CpuPreviousFrame, false);
+  add("CpuReadback (same frame)", osgCamCtl::StereoRig::CpuReadback, false);
+  add("GpuResident", osgCamCtl::StereoRig::GpuResident, false);
+  for (int i = -3; i < frames; ++i) {  // three warm-up rounds
+    for (Mode& mode : modes) {
+      context.setSceneData(mode.rig.get());
+      const double cpu = processCpuMilliseconds();
+      const auto start = std::chrono::steady_clock::now();
+      context.frame();
+      const double wall =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      if (i < 0) continue;
+      mode.wall.push_back(wall);
+      mode.cpu.push_back(processCpuMilliseconds() - cpu);
+    }
+  }
+  std::vector<PipelineCost> costs;
+  for (const Mode& mode : modes) costs.push_back({mode.name, median(mode.wall), median(mode.cpu)});
+  return costs;
+}
+
 std::string fixed2(double value) {
   char text[64];
   if (std::isinf(value)) return "∞";
@@ -530,20 +611,26 @@ int main(int argc, char** argv) {
     std::ostringstream md;
     md << "Fly-through at " << options.size.width << "x" << options.size.height
        << ", PC display, target [-8, 14] cm, v = " << options.velocity
-       << " cm/s, 30 fps; perceived range from each frame's depth buffer (DepthRangePass) with "
+       << " cm/s, 30 fps, controller "
+       << (options.previousFrame
+               ? "StereoRig::CpuPreviousFrame (parameters from the previous frame's depth)"
+               : "StereoRig::CpuReadback (parameters from the same frame's depth: pre-pass, "
+                 "reduction, controller, then the eyes)")
+       << "; perceived range from each frame's depth buffer (DepthRangePass) with "
           "eq. 11; fixed = constant b, c_cvg of the first frame (--fixed-stereo).\n\n"
        << "Outside = more than one interpolation step v Δt = " << fixed2(options.velocity / 30.0)
        << " cm beyond the target; settled = the controller's own range for the frame is the "
-          "target; jumps = c1 or c2 changed by > 10 % since the previous frame (the CPU "
-          "controller uses the previous frame's depth).\n\n"
+          "target; jumps = c1 or c2 changed by > 10 % since the previous frame.\n\n"
        << "| scene | frames | c1 min / c2 max | frames outside: controller / fixed | "
           "max excess cm: controller / fixed | settled frames outside (at jumps) | "
           "linearity after the cut: Algorithm 1 / "
           "lerp(b, c_cvg), cm (travel) | snaps | controller update | frame ms |\n"
        << "|---|---:|---|---|---|---|---|---:|---:|---:|\n";
     std::vector<SceneResult> results;
+    std::optional<DepthRange> firstSceneRange;
     for (Level& level : levels) {
       const SceneResult r = runScene(options, level.name, level.node.get(), level.flight);
+      if (!firstSceneRange) firstSceneRange = r.firstSceneRange;
       md << "| " << r.name << " | " << r.frames << " | " << fixed2(r.minNear) << " / "
          << fixed2(r.maxFar) << " | " << r.outsideControlled << " / " << r.outsideFixed << " | "
          << fixed2(r.maxExcessControlled) << " / " << fixed2(r.maxExcessFixed) << " | "
@@ -572,6 +659,18 @@ int main(int argc, char** argv) {
         md << "| " << size.width << "x" << size.height << " | " << cost.passes << " | "
            << fixed2(cost.milliseconds) << " | " << fixed2(cost.baseline) << " |\n";
       }
+      md << "\nStereo pipeline per frame at " << options.size.width << "x" << options.size.height
+         << " (first view of " << levels.front().name << "; anaglyph; median of "
+         << options.reductionFrames
+         << " frames, modes interleaved; CPU = process CPU time, all threads):\n\n"
+            "| mode | wall ms | CPU ms |\n|---|---:|---:|\n";
+      if (!firstSceneRange)
+        throw camctl::Error("pipeline benchmark: the first frame measured no depth range");
+      for (const PipelineCost& cost :
+           pipelineCosts(options.size, levels.front().node.get(), flight.viewMatrix(0),
+                         *firstSceneRange, options.reductionFrames))
+        md << "| " << cost.mode << " | " << fixed2(cost.wallMilliseconds) << " | "
+           << fixed2(cost.cpuMilliseconds) << " |\n";
     }
     std::cout << "\n" << md.str();
     std::ofstream(options.out / "flythrough.md") << md.str();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "FullScreenPass.h"
@@ -60,7 +61,55 @@ bool cameraOf(const osg::Matrixd& projection, camctl::VirtualCamera& camera) {
   return camera.valid();
 }
 
+// The eye offset and frustum shift of one eye (ch. 4 eq. 9) as a change of projection:
+// view * T(∓b/2) * P * S equals view * (T(∓b/2) * P * S), so the centre view stays the
+// eye's view and the whole stereo part goes into the projection.
+osg::Matrixd eyeProjection(const osg::Matrixd& projection, const camctl::StereoParameters& stereo,
+                           double sign) {
+  osg::Matrixd shift;  // clip.x += sign * 2 s * clip.w
+  shift(3, 0) = sign * 2.0 * stereo.sensorShift;
+  return osg::Matrixd::translate(-sign * 0.5 * stereo.interaxial, 0.0, 0.0) * projection * shift;
+}
+
 }  // namespace
+
+// CpuReadback: the left eye camera's initial draw callback. By the time the left eye's
+// render stage starts, the pre-pass and the reduction of the same frame have drawn and
+// their 1x1 result has been read back (glReadPixels at the end of the last reduction
+// stage): run the controller on it and patch the eyes' projections of this frame.
+class StereoRig::InFrameUpdate : public osg::Camera::DrawCallback {
+ public:
+  explicit InFrameUpdate(StereoRig* rig) : _rig(rig) {}
+  void operator()(osg::RenderInfo& renderInfo) const override {
+    osg::ref_ptr<StereoRig> rig;
+    const osg::State* state = renderInfo.getState();
+    if (_rig.lock(rig)) rig->applyInFrame(state ? state->getFrameStamp() : nullptr);
+  }
+
+ private:
+  osg::observer_ptr<StereoRig> _rig;
+};
+
+// CpuReadback: records the projection matrix an eye camera's render leaves will use (the
+// RefMatrix the cull visitor pushed for the camera; near/far clamping later changes it in
+// place), then culls the rig's children.
+class StereoRig::CaptureEyeProjection : public osg::NodeCallback {
+ public:
+  CaptureEyeProjection(StereoRig* rig, int eye) : _rig(rig), _eye(eye) {
+    setNestedCallback(new detail::CullSubjectChildren(rig));
+  }
+  void operator()(osg::Node* node, osg::NodeVisitor* nv) override {
+    osgUtil::CullVisitor* cv = nv->asCullVisitor();
+    osg::ref_ptr<StereoRig> rig;
+    if (cv && _rig.lock(rig) && rig->_cullRecord)
+      rig->_cullRecord->projections[_eye] = cv->getProjectionMatrix();
+    traverse(node, nv);
+  }
+
+ private:
+  osg::observer_ptr<StereoRig> _rig;
+  int _eye;
+};
 
 StereoRig::StereoRig() : _display(camctl::Display::pc()), _targetRange(_display.comfortRange) {
   init();
@@ -268,6 +317,7 @@ void StereoRig::setReadBackParameters(bool readBack) {
 }
 
 void StereoRig::resetController() {
+  const std::lock_guard<std::mutex> lock(_mutex);
   _controller.reset();
   _parameters = {};
   _gpuStateDirty = true;
@@ -276,7 +326,10 @@ void StereoRig::resetController() {
 // --- results ----------------------------------------------------------------------------
 
 camctl::StereoParameters StereoRig::getParameters() const {
-  if (_builtComputation != GpuResident) return _parameters;
+  if (_builtComputation != GpuResident) {
+    const std::lock_guard<std::mutex> lock(_mutex);
+    return _parameters;
+  }
   if (!_parameterImage) return {};
   const auto* texel = reinterpret_cast<const float*>(_parameterImage->data());
   if (!(texel[3] > 0.5f)) return {};
@@ -291,9 +344,25 @@ camctl::DepthRange StereoRig::getPerceivedRange() const {
     const auto* texel = reinterpret_cast<const float*>(_parameterImage->data()) + 4;
     return {texel[0], texel[1]};
   }
+  const std::lock_guard<std::mutex> lock(_mutex);
   if (_geometry && _lastSceneRange && _parameters.valid())
     return _geometry->perceivedRange(_parameters, *_lastSceneRange);
   return {};
+}
+
+std::optional<camctl::DepthRange> StereoRig::getLastSceneRange() const {
+  const std::lock_guard<std::mutex> lock(_mutex);
+  return _lastSceneRange;
+}
+
+osg::Matrixd StereoRig::getEyeViewMatrix(Eye eye) const {
+  const std::lock_guard<std::mutex> lock(_mutex);
+  return _eyeView[eye];
+}
+
+osg::Matrixd StereoRig::getEyeProjectionMatrix(Eye eye) const {
+  const std::lock_guard<std::mutex> lock(_mutex);
+  return _eyeProjection[eye];
 }
 
 // --- per frame --------------------------------------------------------------------------
@@ -319,7 +388,8 @@ void StereoRig::updateEyeTargets(int width, int height) {
     } else {
       _eyeImages[eye] = nullptr;
     }
-    camera->setCullCallback(new detail::CullSubjectChildren(this));
+    camera->setCullCallback(new CaptureEyeProjection(this, eye));
+    if (eye == Left) camera->setInitialDrawCallback(new InFrameUpdate(this));
     osg::StateSet* state = camera->getOrCreateStateSet();
     state->addUniform(_eyeSign[eye].get());
     _eyeCameras[eye] = camera;
@@ -334,9 +404,14 @@ void StereoRig::updateEyeTargets(int width, int height) {
 camctl::StereoController& StereoRig::controllerFor(const camctl::StereoGeometry& geometry,
                                                    const camctl::DepthRange& target) {
   const camctl::VirtualCamera& camera = geometry.camera();
-  const bool sameCamera =
-      camera.fieldOfView == _controllerFovy && camera.aspect == _controllerAspect;
-  if (_controller && sameCamera) {
+  if (_controller) {
+    // A new projection (zoom, vertigo shot, Fig. 18) changes w_i of eq. 3: the controller
+    // keeps its state (current and fail-safe tuned b, c_cvg) and recomputes the shifts.
+    if (camera.fieldOfView != _controllerFovy || camera.aspect != _controllerAspect) {
+      _controller->setGeometry(geometry);
+      _controllerFovy = camera.fieldOfView;
+      _controllerAspect = camera.aspect;
+    }
     if (!(_controller->settings().targetRange == target)) _controller->setTargetRange(target);
     if (_controller->settings().velocity != _velocity) _controller->setVelocity(_velocity);
     return *_controller;
@@ -346,12 +421,7 @@ camctl::StereoController& StereoRig::controllerFor(const camctl::StereoGeometry&
       .velocity = _velocity,
       .mode = _adaptation == FailSafe ? camctl::StereoController::Mode::FailSafe
                                       : camctl::StereoController::Mode::Adaptive};
-  // A new projection (zoom, vertigo shot) changes w_i: carry the current parameters over
-  // (fail-safe restarts from its tuned parameters; see the report on StereoController).
-  if (_controller && _controller->initialized() && _adaptation == Adaptive)
-    _controller =
-        std::make_unique<camctl::StereoController>(geometry, settings, _controller->parameters());
-  else if (_initial)
+  if (_initial)
     _controller = std::make_unique<camctl::StereoController>(geometry, settings, *_initial);
   else
     _controller = std::make_unique<camctl::StereoController>(geometry, settings);
@@ -501,21 +571,38 @@ void StereoRig::cull(osgUtil::CullVisitor& cv) {
 
   int order = 0;
   const bool measure = !_sceneRange && computation != Fixed;
+  const bool cpu = computation == CpuReadback || computation == CpuPreviousFrame;
   if (measure) {
-    _depthPass->setReadBack(computation == CpuReadback);
+    _depthPass->setReadBack(cpu);
     for (auto& pass : _labelPasses) pass->setReadBack(true);
   }
+  // CpuReadback with a measured range: the controller runs in this frame's draw, between
+  // the reduction and the eyes (applyInFrame); the eyes are culled with the centre view.
+  const bool inFrame = perspective && measure && computation == CpuReadback;
+  std::optional<FrameRecord> record;
   if (perspective) {
     const camctl::StereoGeometry& geometry = *_geometry;
-    if (computation == CpuReadback && newFrame) {
-      updateCpuParameters(geometry, target, timeStep);  // reads last frame's read-back
+    if (inFrame) {
+      record.emplace(FrameRecord{.geometry = geometry,
+                                 .target = target,
+                                 .frame = frame,
+                                 .timeStep = timeStep,
+                                 .newFrame = newFrame,
+                                 .view = modelView,
+                                 .projections = {}});
+    } else if (cpu && newFrame) {
+      // CpuPreviousFrame: the read-back of the previous frame; an explicit scene range:
+      // nothing to wait for.
+      const std::lock_guard<std::mutex> lock(_mutex);
+      updateCpuParameters(geometry, target, timeStep);
     } else if (computation == Fixed) {
+      const std::lock_guard<std::mutex> lock(_mutex);
       _parameters = _initial ? geometry.parameters(_initial->interaxial, _initial->convergence)
                              : camctl::StereoParameters{};
     }
     if (measure) {
       order = _depthPass->cullPasses(cv, *this, order);
-      if (computation == CpuReadback)
+      if (cpu)
         for (auto& pass : _labelPasses) order = pass->cullPasses(cv, *this, order);
     }
     if (computation == GpuResident) {
@@ -535,33 +622,85 @@ void StereoRig::cull(osgUtil::CullVisitor& cv) {
   // The eyes: parallel cameras at x = ∓b/2 of the view, frusta shifted by the sensor
   // shift toward the other eye (ch. 4 eq. 9). Never a rotation: both view directions
   // stay the culling camera's.
-  const bool stereo = perspective && computation != GpuResident && _parameters.valid();
+  camctl::StereoParameters parameters;
+  if (!inFrame) {
+    const std::lock_guard<std::mutex> lock(_mutex);
+    parameters = _parameters;
+  }
+  const bool stereo = perspective && computation != GpuResident && !inFrame && parameters.valid();
+  _cullRecord = record ? &*record : nullptr;
   for (int eye = 0; eye < 2; ++eye) {
     const double sign = eye == Left ? -1.0 : 1.0;
     osg::Camera& camera = *_eyeCameras[eye];
     osg::Matrixd view = modelView;
-    osg::Matrixd eyeProjection = projection;
+    osg::Matrixd projectionOfEye = projection;
     if (stereo) {
-      view = modelView * osg::Matrixd::translate(-sign * 0.5 * _parameters.interaxial, 0.0, 0.0);
+      view = modelView * osg::Matrixd::translate(-sign * 0.5 * parameters.interaxial, 0.0, 0.0);
       osg::Matrixd shift;  // clip.x += sign * 2 s * clip.w
-      shift(3, 0) = sign * 2.0 * _parameters.sensorShift;
-      eyeProjection = projection * shift;
+      shift(3, 0) = sign * 2.0 * parameters.sensorShift;
+      projectionOfEye = projection * shift;
     }
     camera.setViewMatrix(view);
-    camera.setProjectionMatrix(eyeProjection);
+    camera.setProjectionMatrix(projectionOfEye);
     camera.setComputeNearFarMode(cv.getComputeNearFarMode());
     camera.setNearFarRatio(cv.getNearFarRatio());
-    // GpuResident: the CPU does not know the shifted frusta; do not cull at their sides.
+    // GpuResident, and CpuReadback before its draw: the cull does not know the shifted
+    // frusta; do not cull at their sides.
     unsigned int culling = cv.getCullingMode();
-    if (computation == GpuResident)
+    if (computation == GpuResident || inFrame)
       culling &= ~static_cast<unsigned int>(osg::CullSettings::VIEW_FRUSTUM_SIDES_CULLING |
                                             osg::CullSettings::SMALL_FEATURE_CULLING);
     camera.setCullingMode(culling);
     camera.setRenderOrder(osg::Camera::PRE_RENDER, order++);
     camera.accept(cv);
+    if (!inFrame) {
+      const std::lock_guard<std::mutex> lock(_mutex);
+      _eyeView[eye] = view;
+      _eyeProjection[eye] = projectionOfEye;
+    }
+  }
+  _cullRecord = nullptr;
+  if (record) {
+    const std::lock_guard<std::mutex> lock(_mutex);
+    // A frame culled but never drawn must not pile up records.
+    constexpr std::size_t kMaxPendingFrames = 4;
+    while (_records.size() >= kMaxPendingFrames) _records.pop_front();
+    _records.push_back(std::move(*record));
   }
   _layout->set(static_cast<float>(_output));
   _composite->accept(cv);
+}
+
+void StereoRig::applyInFrame(const osg::FrameStamp* stamp) {
+  const std::lock_guard<std::mutex> lock(_mutex);
+  if (_records.empty()) return;  // not an in-frame frame (another mode, orthographic)
+  // The record of the frame being drawn; records of frames culled but never drawn before
+  // it are dropped (their matrices belong to the cull visitor's pool again). Without a
+  // matching frame number the oldest record is this draw's (cull and draw alternate).
+  if (stamp) {
+    const auto match = std::find_if(_records.begin(), _records.end(), [&](const FrameRecord& r) {
+      return r.frame == stamp->getFrameNumber();
+    });
+    if (match != _records.end()) _records.erase(_records.begin(), match);
+  }
+  FrameRecord record = std::move(_records.front());
+  _records.pop_front();
+  // ch. 4 Algorithm 1 on this frame's min-max (read back at the end of the reduction).
+  // An exception must not leave the draw traversal: keep the previous parameters.
+  try {
+    if (record.newFrame) updateCpuParameters(record.geometry, record.target, record.timeStep);
+  } catch (const std::exception& error) {
+    OSG_WARN << "StereoRig: controller update failed, keeping the previous parameters: "
+             << error.what() << std::endl;
+  }
+  for (int eye = 0; eye < 2; ++eye) {
+    osg::RefMatrix* projection = record.projections[eye].get();
+    if (!projection) continue;
+    if (_parameters.valid())
+      projection->set(eyeProjection(*projection, _parameters, eye == Left ? -1.0 : 1.0));
+    _eyeView[eye] = record.view;
+    _eyeProjection[eye] = *projection;
+  }
 }
 
 void StereoRig::traverse(osg::NodeVisitor& nv) {

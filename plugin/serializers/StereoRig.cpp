@@ -204,6 +204,7 @@ REGISTER_OBJECT_WRAPPER(osgCamCtl_StereoRig, new osgCamCtl::StereoRig, osgCamCtl
   ADD_ENUM_VALUE(CpuReadback);
   ADD_ENUM_VALUE(GpuResident);
   ADD_ENUM_VALUE(Fixed);
+  ADD_ENUM_VALUE(CpuPreviousFrame);
   END_ENUM_SERIALIZER();
   ADD_BOOL_SERIALIZER(GpuTextured, false);
   ADD_BOOL_SERIALIZER(ReadBackEyes, false);

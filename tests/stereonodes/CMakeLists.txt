@@ -2,6 +2,7 @@
 # their serializers, rendered headless through HeadlessContext.
 camctl_add_test(test_stereonodes
   SOURCES DepthRangePassTest.cpp StereoRigTest.cpp GpuControllerTest.cpp ArtistControlTest.cpp
+          InFrameControllerTest.cpp
           SerializerTest.cpp ShaderSourceTest.cpp
   LIBS osgCamCtl)
 if(TARGET osgdb_serializers_osgcamctl)

@@ -103,6 +103,19 @@ TEST_F(Serializers, StereoRigRoundTripsThroughOsgt) {
   EXPECT_EQ(back->getNumChildren(), 1u);
 }
 
+TEST_F(Serializers, EveryComputationModeRoundTrips) {
+  for (StereoRig::Computation computation : {StereoRig::CpuReadback, StereoRig::GpuResident,
+                                             StereoRig::Fixed, StereoRig::CpuPreviousFrame}) {
+    osg::ref_ptr<StereoRig> rig = new StereoRig;
+    rig->setComputation(computation);
+    ASSERT_TRUE(osgDB::writeNodeFile(*rig, _path.string()));
+    osg::ref_ptr<osg::Node> read = osgDB::readNodeFile(_path.string());
+    auto* back = dynamic_cast<StereoRig*>(read.get());
+    ASSERT_NE(back, nullptr);
+    EXPECT_EQ(back->getComputation(), computation);
+  }
+}
+
 TEST_F(Serializers, StandaloneDepthRangePassRoundTrips) {
   osg::ref_ptr<osgCamCtl::DepthRangePass> pass = new osgCamCtl::DepthRangePass;
   pass->setReadBack(true);

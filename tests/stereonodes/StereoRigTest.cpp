@@ -229,15 +229,31 @@ TEST(StereoRig, MeasuresTheSceneRangeThroughItsDepthPass) {
   rig->addChild(rectangle(-1, -1, 1, 1, 5.0f, {1, 1, 1, 1}));
   rig->addChild(rectangle(-100, -100, 100, 100, 30.0f, {1, 0, 0, 1}));
   context.setSceneData(rig.get());
-  context.frame();  // measures; the CPU controller sees it next frame
-  EXPECT_FALSE(rig->getParameters().valid());
-  context.frame();
+  context.frame();  // measures, and the controller uses it in the same frame
+  ASSERT_TRUE(rig->getParameters().valid());
   ASSERT_TRUE(rig->getLastSceneRange().has_value());
   EXPECT_NEAR(rig->getLastSceneRange()->near, 5.0, 1e-3);
   EXPECT_NEAR(rig->getLastSceneRange()->far, 30.0, 1e-2);
   const camctl::DepthRange perceived = rig->getPerceivedRange();
   EXPECT_NEAR(perceived.near, kTarget.near, 1e-6);
   EXPECT_NEAR(perceived.far, kTarget.far, 1e-6);
+}
+
+TEST(StereoRig, PreviousFrameModeUsesTheMeasurementOneFrameLate) {
+  // CpuPreviousFrame: the first frame only measures; the controller sees it next frame.
+  HeadlessContext other(kWidth, kHeight);
+  stereo_test::setUpCamera(other);
+  osg::ref_ptr<StereoRig> late = new StereoRig(kDisplay, kTarget);
+  late->setComputation(StereoRig::CpuPreviousFrame);
+  late->setVelocity(std::numeric_limits<double>::infinity());
+  late->addChild(rectangle(-1, -1, 1, 1, 5.0f, {1, 1, 1, 1}));
+  late->addChild(rectangle(-100, -100, 100, 100, 30.0f, {1, 0, 0, 1}));
+  other.setSceneData(late.get());
+  other.frame();
+  EXPECT_FALSE(late->getParameters().valid());
+  other.frame();
+  EXPECT_TRUE(late->getParameters().valid());
+  EXPECT_NEAR(late->getPerceivedRange().near, kTarget.near, 1e-6);
 }
 
 TEST(StereoRig, LabelsAreSolvedInTheLeastSquaresSense) {

@@ -2,14 +2,15 @@
 // camctl-view --stereo (thesis ch. 4): renders a FrameRenderer's scene for two eyes.
 //
 // Controlled (default): the scene goes under an osgCamCtl::StereoRig whose DepthRangePass
-// measures the scene depth range of every frame on the GPU and whose CPU controller
-// (camctl::StereoController, Algorithm 1) moves the perceived depth range into the target
-// range at velocity v. Fixed (--fixed-stereo): OSG's own stereo (osg::DisplaySettings on the
-// camera, rendered by osgUtil::SceneView in its LEFT_EYE and RIGHT_EYE modes, one render
-// per eye, composed into the layout on the CPU like the rig's composite) with a constant
-// eye separation and fusion distance. Both start from the same calibration: the (b, c_cvg) that map
-// the scene depth range of the first frame exactly onto the target range (eq. 22, 29), so they
-// differ only once the scene depth changes.
+// measures the scene depth range of every frame on the GPU (a depth pre-pass of the centre
+// view) and whose CPU controller (camctl::StereoController, Algorithm 1; StereoRig::
+// CpuReadback, run between the pre-pass and the eyes of the same frame) moves the
+// perceived depth range into the target range at velocity v. Fixed (--fixed-stereo): OSG's own
+// stereo (osg::DisplaySettings on the camera, rendered by osgUtil::SceneView in its LEFT_EYE and
+// RIGHT_EYE modes, one render per eye, composed into the layout on the CPU like the rig's
+// composite) with a constant eye separation and fusion distance. Both start from the same
+// calibration: the (b, c_cvg) that map the scene depth range of the first frame exactly onto the
+// target range (eq. 22, 29), so they differ only once the scene depth changes.
 #include <optional>
 
 #include <osg/DisplaySettings>

@@ -8,15 +8,30 @@
 // Each frame: a DepthRangePass measures the scene depth range [c1, c2] of the subgraph
 // (unless it is set explicitly), the controller finds (b, c_cvg), two PRE_RENDER cameras
 // render the eyes into textures, and a full-screen pass composes the output layout.
-//   CpuReadback: the 1x1 min-max is read back, camctl::StereoController runs on the CPU
-//     (one frame of latency) and sets the eye cameras' view/projection matrices; works
-//     with any subgraph state. Labels (per-node-mask ranges, Fig. 15) need this mode.
+// The passes of one frame, in render order (ch. 4 §5, Fig. 12):
+//   1. depth-only pre-pass of the centre view (the culling camera's view and frustum),
+//   2. min-max reduction to 1x1 (DepthRangePass), 3. controller update, 4. the two eyes.
+//   CpuReadback (default): the 1x1 min-max is read back right after the reduction and
+//     camctl::StereoController runs in the left eye's initial draw callback, on the draw
+//     thread, before either eye draws; it writes the eye offset and frustum shift into
+//     the eyes' projection matrices of that frame (culled with the centre view, without
+//     side culling). So a frame's parameters come from that same frame's depth range:
+//     no frame of latency. Cost: the CPU waits for the pre-pass and the reduction to
+//     finish (one GPU->CPU sync per frame; the pre-pass itself is the same in all
+//     measuring modes). Works with any subgraph state (its own programs, fixed function);
+//     labels (per-node-mask ranges, Fig. 15) need a CPU mode. Nested cameras and
+//     osg::Projection nodes inside the subgraph keep their own projections (no stereo).
+//   CpuPreviousFrame: the controller runs in the cull traversal on the min-max read back
+//     in the previous frame (one frame of latency: geometry entering the view is seen
+//     one frame late); no draw-thread callback, eye matrices set on the eye cameras.
 //   GpuResident (§5): stereo_update.frag runs Algorithm 1 on the GPU from the 1x1 min-max
 //     and the previous state texture; the eyes' vertex shader (stereo_eye.vert) reads the
 //     parameters: no CPU round trip. The eyes then shade with vertex colors (and texture
 //     unit 0 when setGpuTextured(true)); the subgraph's own programs are overridden.
 //   Fixed: constant (b, c_cvg) from setInitialParameters (uncontrolled stereo).
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -42,7 +57,7 @@ namespace osgCamCtl {
 class StereoRig : public osg::Group {
  public:
   enum Output { Anaglyph, SideBySide, TopBottom, Separate };
-  enum Computation { CpuReadback, GpuResident, Fixed };
+  enum Computation { CpuReadback, GpuResident, Fixed, CpuPreviousFrame };
   enum Adaptation { Adaptive, FailSafe };  // camctl::StereoController::Mode
   enum Eye { Left = 0, Right = 1 };
 
@@ -116,12 +131,17 @@ class StereoRig : public osg::Group {
   bool getReadBackParameters() const { return _readBackParameters; }
 
   // --- results -----------------------------------------------------------------------------
-  // The parameters the eyes used in the last culled frame (GpuResident: those read back
-  // after the last frame, when setReadBackParameters(true); else zero).
+  // The parameters the eyes used in the last frame (CpuReadback: the last drawn frame;
+  // CpuPreviousFrame, Fixed: the last culled frame; GpuResident: those read back after
+  // the last frame, when setReadBackParameters(true); else zero).
   camctl::StereoParameters getParameters() const;
   // The scene range the controller used last, and its perceived range (eq. 11).
-  std::optional<camctl::DepthRange> getLastSceneRange() const { return _lastSceneRange; }
+  std::optional<camctl::DepthRange> getLastSceneRange() const;
   camctl::DepthRange getPerceivedRange() const;
+  // The view and projection matrices each eye drew with in the last frame (CpuReadback:
+  // the eye offset folded into the projection, the view is the centre view).
+  osg::Matrixd getEyeViewMatrix(Eye eye) const;
+  osg::Matrixd getEyeProjectionMatrix(Eye eye) const;
   // The stereo geometry of the last frame (display + the culling camera's projection).
   std::optional<camctl::StereoGeometry> getGeometry() const { return _geometry; }
   osg::Texture2D* getEyeTexture(Eye eye) const { return _eyeTextures[eye].get(); }
@@ -129,7 +149,8 @@ class StereoRig : public osg::Group {
   osg::Camera* getEyeCamera(Eye eye) const { return _eyeCameras[eye].get(); }
   // GpuResident state, 3x1 RGBA32F (see shaders/stereo_update.frag).
   osg::Texture2D* getParameterTexture() const { return _parameterTexture.get(); }
-  // The controller of CpuReadback mode (nullptr before the first frame).
+  // The controller of the CPU modes (nullptr before the first frame). CpuReadback updates
+  // it on the draw thread: read it between frames.
   const camctl::StereoController* getController() const { return _controller.get(); }
 
   // Forget the controller state (back to the initial parameters or to snapping).
@@ -141,9 +162,25 @@ class StereoRig : public osg::Group {
   ~StereoRig() override;
 
  private:
+  class InFrameUpdate;
+  class CaptureEyeProjection;
+  // CpuReadback: what the cull traversal of one frame hands to its draw (FIFO, so a draw
+  // thread running one frame behind the cull thread still pairs them up).
+  struct FrameRecord {
+    camctl::StereoGeometry geometry;
+    camctl::DepthRange target;
+    unsigned int frame = 0;  // frame number of the cull
+    double timeStep = 0.0;
+    bool newFrame = false;
+    osg::Matrixd view;
+    osg::ref_ptr<osg::RefMatrix> projections[2];  // the eye stages' projections, patched
+  };
+
   void init();
+  void applyInFrame(const osg::FrameStamp* stamp);  // draw thread, before the left eye
   void cull(osgUtil::CullVisitor& cv);
   void updateEyeTargets(int width, int height);
+  // Both: call with _mutex held.
   void updateCpuParameters(const camctl::StereoGeometry& geometry, const camctl::DepthRange& target,
                            double timeStep);
   void setUpGpuState(const camctl::StereoGeometry& geometry, const camctl::DepthRange& target,
@@ -181,6 +218,12 @@ class StereoRig : public osg::Group {
   bool _haveTime = false;
   bool _gpuStateDirty = true;
   Computation _builtComputation = CpuReadback;
+  // CpuReadback's hand-over from cull to draw; _mutex also guards the controller,
+  // _parameters, _lastSceneRange and the eye matrices.
+  mutable std::mutex _mutex;
+  std::deque<FrameRecord> _records;
+  FrameRecord* _cullRecord = nullptr;  // being filled by the eye cameras' cull
+  osg::Matrixd _eyeView[2], _eyeProjection[2];
 
   // rendering
   osg::ref_ptr<osg::Camera> _eyeCameras[2];
