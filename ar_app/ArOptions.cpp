@@ -42,10 +42,19 @@ usage: camctl-ar --video IN --card CARD.json --model MODEL -o OUT.mp4
   --frames N            process at most N frames
   --render-size N       object render window, pixels (default 256; larger objects are
                         rendered at reduced resolution and scaled up)
+  --lut-size N          rbf: bake the field into an N³ LUT per frame and look it up per pixel
+                        (default 17); 0: evaluate the field per pixel over every reference
   --decimate D          AprilTag quad decimation (default 2; 1 = full resolution)
   --hold-frames N       tracking loss: hold the last pose N frames, then hide (default 5)
   --threads N           detector threads (default 2)
   --ransac-threshold DE outlier threshold of the affine RANSAC, ΔE76 (default 10)
+  --ransac-adaptive K   extension: lower the threshold to K robust standard deviations of the
+                        frame's residuals (at least 3 ΔE; default 3; 0: the fixed threshold)
+  --anchor-smoothing A  extension: also reject samples drifting from their anchor color (the
+                        color when first trusted, carried by the RANSAC model, pulled toward
+                        the sample by A per trusted frame; default 0.3; 0: off)
+  --outlier-hysteresis H  extension: an outlier stays one while its residual exceeds H times
+                        the threshold (default 0.5; 0: off)
   --no-progress         no progress bar
   -h, --help            this text
 
@@ -101,6 +110,9 @@ ArOptions ArOptions::parse(int argc, const char* const* argv) {
           static_cast<int>(cli::parseInteger(line.name(), line.value(), 1, 10000000));
     } else if (line.is("--render-size")) {
       options.renderSize = static_cast<int>(cli::parseInteger(line.name(), line.value(), 16, 4096));
+    } else if (line.is("--lut-size")) {
+      options.lutSize = static_cast<int>(cli::parseInteger(line.name(), line.value(), 0, 129));
+      if (options.lutSize == 1) throw Error("--lut-size: 0 (per-pixel field) or 2 ... 129, not 1");
     } else if (line.is("--decimate")) {
       options.decimate = cli::parseNumber(line.name(), line.value(), 1.0, 8.0);
     } else if (line.is("--hold-frames")) {
@@ -109,6 +121,12 @@ ArOptions ArOptions::parse(int argc, const char* const* argv) {
       options.threads = static_cast<int>(cli::parseInteger(line.name(), line.value(), 1, 64));
     } else if (line.is("--ransac-threshold")) {
       options.ransacThreshold = cli::parseNumber(line.name(), line.value(), 0.5, 100.0);
+    } else if (line.is("--ransac-adaptive")) {
+      options.ransacAdaptive = cli::parseNumber(line.name(), line.value(), 0.0, 100.0);
+    } else if (line.is("--anchor-smoothing")) {
+      options.anchorSmoothing = cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
+    } else if (line.is("--outlier-hysteresis")) {
+      options.outlierHysteresis = cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
     } else if (line.is("--no-progress")) {
       options.progress = !line.flag();
     } else {

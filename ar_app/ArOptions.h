@@ -19,11 +19,17 @@ struct ArOptions {
   bool sideBySide = false;
   int maxFrames = 0;      // 0: all
   int renderSize = 256;   // side of the object render window, pixels
+  int lutSize = 17;       // rbf: N³ LUT baked from the field per frame; 0: per-pixel field
   double decimate = 2.0;  // libapriltag quad_decimate
   int holdFrames = 5;     // tracking loss: frames the last pose is held before hiding
   int threads = 2;
   double ransacThreshold = 10.0;  // ΔE76 (ch. 5 §5.1, Figs. 23–24)
-  bool progress = true;           // progress bar (only on a terminal)
+  // Extensions of step 2 (camctl::RansacAffineSettings::adaptiveFactor,
+  // camctl::ColorTrackerSettings::anchorSmoothing / hysteresis); 0 turns each off.
+  double ransacAdaptive = 3.0;
+  double anchorSmoothing = 0.3;
+  double outlierHysteresis = 0.5;
+  bool progress = true;  // progress bar (only on a terminal)
   bool help = false;
 
   static constexpr double kDefaultFov = 60.0;

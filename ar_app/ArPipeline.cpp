@@ -57,7 +57,11 @@ ArPipeline::ArPipeline(const MarkerCard& card, osg::Node* placedModel,
       _detector(card, settings.detector),
       _sampler(card),
       _tracker(card.digitalLab(), settings.tracker) {
-  _renderer = std::make_unique<ObjectRenderer>(placedModel, intrinsics, settings.renderSize);
+  std::vector<Eigen::Vector2d> positions;
+  for (const CardSample& sample : card.samples()) positions.push_back(sample.position);
+  _tracker.setSamplePositions(positions);
+  _renderer = std::make_unique<ObjectRenderer>(placedModel, intrinsics, settings.renderSize,
+                                               settings.lutSize);
 }
 
 ArPipeline::~ArPipeline() = default;
@@ -149,13 +153,13 @@ FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
 
   if (!_settings.sideBySide) {
     start = Clock::now();
-    ObjectLayer layer;
-    if (_displayedPose) layer = balancedLayer(*_displayedPose, _settings.balance);
+    _layer = ObjectLayer{};
+    if (_displayedPose) _layer = balancedLayer(*_displayedPose, _settings.balance);
     report.times.render = millisecondsSince(start);
     start = Clock::now();
     frame.copyTo(output);
-    compositeLayer(output, layer);
-    report.objectVisible = !layer.empty();
+    compositeLayer(output, _layer);
+    report.objectVisible = !_layer.empty();
     report.times.composite = millisecondsSince(start);
     return report;
   }
@@ -184,6 +188,7 @@ FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
     label(panel, names[i]);
   }
   report.objectVisible = !rbf.empty();
+  _layer = rbf;
   report.times.composite = millisecondsSince(start);
   return report;
 }

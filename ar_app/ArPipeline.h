@@ -55,6 +55,7 @@ struct ArPipelineSettings {
   BalanceMode balance = BalanceMode::Rbf;
   bool sideBySide = false;  // none | affine | rbf panels
   int renderSize = 256;
+  int lutSize = 0;  // > 0: the field baked into a lutSize³ LUT per frame (ObjectRenderer)
   int holdFrames = 5;
   MarkerDetectorSettings detector;
   camctl::ColorTrackerSettings tracker;
@@ -81,6 +82,9 @@ class ArPipeline {
   const std::optional<camctl::AffineColorMap>& affine() const { return _affine; }
   // The pose the object was last drawn at (nullopt while hidden).
   const std::optional<MarkerPose>& displayedPose() const { return _displayedPose; }
+  // The balanced object layer composited by the last process() (the rbf one with
+  // side-by-side panels); empty while hidden.
+  const ObjectLayer& lastLayer() const { return _layer; }
   ObjectRenderer& renderer() { return *_renderer; }
   const CardSampler& sampler() const { return _sampler; }
   const CameraIntrinsics& intrinsics() const { return _intrinsics; }
@@ -98,6 +102,7 @@ class ArPipeline {
   std::optional<camctl::AffineColorMap> _affine;
   std::unique_ptr<ObjectRenderer> _renderer;
   std::optional<MarkerPose> _lastPose, _displayedPose;
+  ObjectLayer _layer;
   int _framesSinceDetection = 0;
   int _frame = 0;
 };

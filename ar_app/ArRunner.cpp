@@ -3,14 +3,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "AtomicOutput.h"
+#include "BoundedQueue.h"
 #include "CameraIntrinsics.h"
 #include "MarkerCard.h"
 #include "ObjectRenderer.h"
@@ -25,6 +28,13 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of all threads of the process (ours, the decoder's and encoder's, llvmpipe's).
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 std::string lowerExtension(const std::string& name) {
@@ -79,6 +89,12 @@ std::string RunSummary::text() const {
                 seconds > 0.0 ? frames / seconds : 0.0, seconds, t.decode, t.detect, t.sample,
                 t.track, t.field, t.render, t.composite, t.encode);
   out << buffer;
+  std::snprintf(buffer, sizeof buffer,
+                "  frame loop: %.1f fps, %.1f ms CPU per frame (all threads; %.2f s CPU over "
+                "%.2f s)\n",
+                loopSeconds > 0.0 ? frames / loopSeconds : 0.0,
+                frames > 0 ? 1000.0 * loopCpuSeconds / frames : 0.0, loopCpuSeconds, loopSeconds);
+  out << buffer;
   return out.str();
 }
 
@@ -129,10 +145,16 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   settings.balance = options.balance;
   settings.sideBySide = options.sideBySide;
   settings.renderSize = options.renderSize;
+  settings.lutSize = options.lutSize;
   settings.holdFrames = options.holdFrames;
   settings.detector.decimate = static_cast<float>(options.decimate);
   settings.detector.threads = options.threads;
   settings.tracker.ransac.threshold = options.ransacThreshold;
+  settings.tracker.adaptiveFactor = options.ransacAdaptive;
+  settings.tracker.minThreshold =
+      std::min(camctl::ColorTrackerSettings{}.minThreshold, options.ransacThreshold);
+  settings.tracker.anchorSmoothing = options.anchorSmoothing;
+  settings.tracker.hysteresis = options.outlierHysteresis;
   ArPipeline pipeline(card, model.get(), intrinsics, settings);
 
   const cv::Size outputSize = pipeline.outputSize();
@@ -158,41 +180,102 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
           ? (frameCount > 0 ? std::min<long>(frameCount, options.maxFrames) : options.maxFrames)
           : frameCount;
   ProgressBar progress(total, options.progress);
-  cv::Mat composed;
-  double decodeMs = 0.0;  // the first frame was decoded above
+  const double cpuStart = processCpuSeconds();
+  const auto loopStart = Clock::now();
+
+  // Three threads (decode → process → encode), so that decoding frame k + 1 and encoding
+  // frame k − 1 overlap the processing of frame k. The processing (OSG, GL) stays on this
+  // thread; the encoder thread also keeps the per-frame books (diagnostics, summary,
+  // progress), which this thread reads only after joining it.
+  struct Decoded {
+    cv::Mat frame;
+    double decodeMs = 0.0;
+  };
+  struct Processed {
+    cv::Mat composed;
+    FrameReport report;
+  };
+  BoundedQueue<Decoded> decoded(3);
+  BoundedQueue<Processed> processed(3);
+  const long readLimit = options.maxFrames > 0 ? options.maxFrames : -1;
+  std::thread decoder([&, first = std::move(frame)]() mutable {
+    Decoded item{std::move(first), 0.0};  // the first frame was decoded above
+    for (long read = 1;; ++read) {
+      if (!decoded.push(std::move(item))) return;  // the consumer stopped
+      if (readLimit > 0 && read >= readLimit) break;
+      const auto start = Clock::now();
+      cv::Mat next;
+      if (!capture.read(next) || next.empty()) break;
+      item = Decoded{std::move(next), millisecondsSince(start)};
+    }
+    decoded.close();
+  });
   StageTimes sum;
   double references = 0, inliers = 0, outliers = 0, comebacks = 0;
-  while (!frame.empty()) {
-    if (interrupted && *interrupted) {
-      summary.interrupted = true;
-      break;
+  std::exception_ptr encodeError;
+  std::thread encoder([&]() {
+    try {
+      while (std::optional<Processed> item = processed.pop()) {
+        FrameReport& report = item->report;
+        const auto start = Clock::now();
+        writer.write(item->composed);
+        report.times.encode = millisecondsSince(start);
+        if (diagnostics.is_open()) diagnostics << diagnosticsRow(report);
+        ++summary.frames;
+        summary.detected += report.detected;
+        summary.held += report.poseHeld;
+        summary.visible += report.objectVisible;
+        references += report.tracking.references;
+        inliers += report.tracking.inliers;
+        outliers += report.tracking.outliers;
+        comebacks += report.tracking.comebacks;
+        sum += report.times;
+        progress.update(summary.frames);
+      }
+    } catch (...) {
+      encodeError = std::current_exception();
+      processed.close();
     }
-    if (frame.cols != width || frame.rows != height || frame.type() != CV_8UC3)
-      throw Error("video '" + options.video + "': frame " + std::to_string(summary.frames) +
-                  " changes size or type");
-    FrameReport report = pipeline.process(frame, composed);
-    report.times.decode = decodeMs;
-    auto start = Clock::now();
-    writer.write(composed);
-    report.times.encode = millisecondsSince(start);
-    if (diagnostics.is_open()) diagnostics << diagnosticsRow(report);
-    ++summary.frames;
-    summary.detected += report.detected;
-    summary.held += report.poseHeld;
-    summary.visible += report.objectVisible;
-    references += report.tracking.references;
-    inliers += report.tracking.inliers;
-    outliers += report.tracking.outliers;
-    comebacks += report.tracking.comebacks;
-    sum += report.times;
-    progress.update(summary.frames);
-    if (options.maxFrames > 0 && summary.frames >= options.maxFrames) break;
-    start = Clock::now();
-    if (!capture.read(frame)) frame.release();
-    decodeMs = millisecondsSince(start);
+  });
+  const auto stopThreads = [&]() {
+    decoded.close();
+    processed.close();
+    if (decoder.joinable()) decoder.join();
+    if (encoder.joinable()) encoder.join();
+  };
+  bool interruptedHere = false;
+  try {
+    int index = 0;
+    while (std::optional<Decoded> item = decoded.pop()) {
+      if (interrupted && *interrupted) {
+        interruptedHere = true;
+        break;
+      }
+      const cv::Mat& current = item->frame;
+      if (current.cols != width || current.rows != height || current.type() != CV_8UC3)
+        throw Error("video '" + options.video + "': frame " + std::to_string(index) +
+                    " changes size or type");
+      Processed out;
+      out.report = pipeline.process(current, out.composed);
+      out.report.times.decode = item->decodeMs;
+      if (!processed.push(std::move(out))) break;  // the encoder failed
+      ++index;
+    }
+  } catch (...) {
+    stopThreads();
+    throw;
   }
+  // Let the encoder drain what was processed, then stop the decoder.
+  processed.close();
+  encoder.join();
+  decoded.close();
+  decoder.join();
+  if (encodeError) std::rethrow_exception(encodeError);
+  summary.interrupted = interruptedHere;
   progress.finish();
   writer.release();  // writes the container's index: the file is complete only now
+  summary.loopSeconds = std::chrono::duration<double>(Clock::now() - loopStart).count();
+  summary.loopCpuSeconds = processCpuSeconds() - cpuStart;
 
   if (summary.interrupted && summary.frames == 0) {
     summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();

@@ -1,7 +1,8 @@
 #pragma once
 // camctl-ar end to end: opens and checks every input (cheap checks first), decodes the
-// video, runs ArPipeline on each frame, encodes the result through a temporary file, writes
-// the diagnostics CSV, shows progress and returns the summary.
+// video, runs ArPipeline on each frame, encodes the result through a temporary file (the
+// decoder, the processing and the encoder overlap in three threads), writes the diagnostics
+// CSV, shows progress and returns the summary.
 #include <csignal>
 #include <string>
 
@@ -13,7 +14,9 @@ namespace camctl::ar {
 struct RunSummary {
   int frames = 0, detected = 0, held = 0, visible = 0;
   bool interrupted = false;
-  double seconds = 0.0;
+  double seconds = 0.0;         // wall time of the whole run, start-up included
+  double loopSeconds = 0.0;     // wall time of the frame loop (decode, process, encode)
+  double loopCpuSeconds = 0.0;  // CPU time of all threads during the frame loop
   double meanReferences = 0.0, meanInliers = 0.0, meanOutliers = 0.0, meanComebacks = 0.0;
   StageTimes meanTimes;
   std::string text() const;  // the summary printed at the end

@@ -42,7 +42,7 @@ osg::ref_ptr<osg::MatrixTransform> ObjectRenderer::loadModel(const std::string& 
 }
 
 ObjectRenderer::ObjectRenderer(osg::Node* placedModel, const CameraIntrinsics& intrinsics,
-                               int renderSize)
+                               int renderSize, int lutSize)
     : _intrinsics(intrinsics) {
   if (renderSize < 16) throw Error("render size must be at least 16 pixels");
   _width = std::min(renderSize, intrinsics.width);
@@ -62,7 +62,11 @@ ObjectRenderer::ObjectRenderer(osg::Node* placedModel, const CameraIntrinsics& i
   camera->setClearColor(osg::Vec4(0.0f, 0.0f, 0.0f, 0.0f));  // alpha 0: the video shows
   camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
   _balance = new osgCamCtl::ColorBalancePass;
-  _balance->setMode(osgCamCtl::ColorBalancePass::Field);
+  if (lutSize > 0) {
+    _balance->setMode(osgCamCtl::ColorBalancePass::Lut3d, lutSize);  // throws for a bad size
+  } else {
+    _balance->setMode(osgCamCtl::ColorBalancePass::Field);
+  }
   _balance->addChild(placedModel);
   _context->setSceneData(_balance.get());
 }
@@ -144,9 +148,12 @@ ObjectLayer ObjectRenderer::render(const MarkerPose& pose, const camctl::ColorFi
   camera->setViewMatrix(matrix);
 
   if (field && !field->isIdentity()) {
+    _balance->setBlend(1.0f);
     _balance->setField(*field);
   } else {
-    _balance->setField(camctl::ColorField());
+    // Blend 0: both shaders pass the rendering through exactly, and the field (and, in
+    // Lut3d mode, its baked LUT) stays for the next balanced render.
+    _balance->setBlend(0.0f);
   }
   _context->frame();
 

@@ -45,7 +45,12 @@ class ObjectRenderer {
   static osg::ref_ptr<osg::MatrixTransform> loadModel(const std::string& path, double scale,
                                                       const Eigen::Vector3d& offset);
 
-  ObjectRenderer(osg::Node* placedModel, const CameraIntrinsics& intrinsics, int renderSize = 512);
+  // `lutSize` > 0: ColorBalancePass's Lut3d mode, the field baked into a lutSize³ LUT on
+  // the CPU whenever it changes (once per frame) and looked up per pixel, instead of the
+  // per-pixel field evaluation over every reference (Field mode, lutSize 0), which is what
+  // dominates the render on a software rasterizer (llvmpipe).
+  ObjectRenderer(osg::Node* placedModel, const CameraIntrinsics& intrinsics, int renderSize = 512,
+                 int lutSize = 0);
   ~ObjectRenderer();
   ObjectRenderer(const ObjectRenderer&) = delete;
   ObjectRenderer& operator=(const ObjectRenderer&) = delete;

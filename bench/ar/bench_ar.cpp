@@ -3,7 +3,9 @@
 //  - color: per-pixel ΔE2000 between the rendered object balanced by rbf / affine / none
 //    and the same (unbalanced) rendering passed through the video's true camera transfer
 //    (camctl::CameraColorModel::transferSrgb with the frame's CameraSettings), mean and
-//    95th percentile over the object's pixels in all frames where it is shown;
+//    95th percentile over the object's pixels in all frames where it is shown; rbf both as
+//    camctl-ar composited it (ColorBalancePass's 8-bit output, LUT or per-pixel field) and
+//    as the float field on the CPU;
 //  - outliers: precision and recall of the tracker's outlier decisions against the truth
 //    masks (occluded ∪ highlighted samples) — RANSAC (step 2) and the final reference set
 //    (steps 2–3: not a trusted inlier);
@@ -115,9 +117,13 @@ int main(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   return camctl::cli::runTool("bench_ar", [&]() -> int {
-    std::string video, cardPath = std::string(CAMCTL_SOURCE_DIR) + "/media/marker/card.json";
-    int maxFrames = 0, renderSize = 256, pixelStride = 2;
+    std::string video, samplesCsv,
+        cardPath = std::string(CAMCTL_SOURCE_DIR) + "/media/marker/card.json";
+    int maxFrames = 0, renderSize = 256, pixelStride = 2, lutSize = ArOptions{}.lutSize;
     double threshold = camctl::RansacAffineSettings{}.threshold;
+    const ArOptions defaults;
+    double adaptive = defaults.ransacAdaptive, anchor = defaults.anchorSmoothing,
+           hysteresis = defaults.outlierHysteresis;
     camctl::cli::CommandLine line(argc, argv);
     while (line.next()) {
       if (line.positional()) {
@@ -132,13 +138,30 @@ int main(int argc, char** argv) {
             static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 16, 4096));
       } else if (line.is("--threshold")) {
         threshold = camctl::cli::parseNumber(line.name(), line.value(), 0.5, 100.0);
+      } else if (line.is("--lut-size")) {
+        lutSize = static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 0, 129));
+      } else if (line.is("--adaptive")) {
+        adaptive = camctl::cli::parseNumber(line.name(), line.value(), 0.0, 100.0);
+      } else if (line.is("--anchor")) {
+        anchor = camctl::cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
+      } else if (line.is("--hysteresis")) {
+        hysteresis = camctl::cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
+      } else if (line.is("--thesis")) {  // step 2 exactly as in the thesis
+        line.flag();
+        adaptive = anchor = hysteresis = 0.0;
+      } else if (line.is("--samples")) {
+        samplesCsv = line.text();
       } else if (line.is("--pixel-stride")) {
         pixelStride = static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 1, 64));
       } else if (line.is("-h") || line.is("--help")) {
         line.flag();
         std::puts(
             "usage: bench_ar VIDEO.mp4 [--card CARD.json] [--frames N] [--render-size N]\n"
-            "       [--pixel-stride K]   (VIDEO.mp4.truth.csv from camctl-make-sample-video)");
+            "       [--lut-size N] [--threshold DE] [--adaptive K] [--anchor A] [--hysteresis H]\n"
+            "       [--thesis] [--pixel-stride K] [--samples CSV]\n"
+            "  (VIDEO.mp4.truth.csv from camctl-make-sample-video; --samples writes one row per\n"
+            "  frame and observed sample: truth masks, tracker decisions, RANSAC residual and the\n"
+            "  sample's distance to its clean true color)");
         return 0;
       } else {
         line.unknown();
@@ -163,7 +186,13 @@ int main(int argc, char** argv) {
     ArPipelineSettings settings;
     settings.balance = BalanceMode::Rbf;
     settings.renderSize = renderSize;
+    settings.lutSize = lutSize;
     settings.tracker.ransac.threshold = threshold;
+    settings.tracker.adaptiveFactor = adaptive;
+    settings.tracker.minThreshold =
+        std::min(camctl::ColorTrackerSettings{}.minThreshold, threshold);
+    settings.tracker.anchorSmoothing = anchor;
+    settings.tracker.hysteresis = hysteresis;
     ArPipeline pipeline(card, model.get(), k, settings);
     const fs::path encoded =
         fs::temp_directory_path() / ("bench_ar_" + std::to_string(getpid()) + ".mp4");
@@ -171,9 +200,17 @@ int main(int argc, char** argv) {
                            cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
                            pipeline.outputSize());
     const camctl::CameraColorModel cameraModel;
+    std::ofstream samplesOut;
+    if (!samplesCsv.empty()) {
+      samplesOut.open(samplesCsv);
+      if (!samplesOut) throw camctl::Error("samples '" + samplesCsv + "': cannot write it");
+      samplesOut << "frame,sample,region,occluded,highlighted,hand_touched,ransac_inlier,inlier,"
+                    "trusted,comeback,threshold,residual,drift_residual,clean_delta_e\n";
+    }
 
-    std::vector<double> errRbf, errAffine, errNone;
+    std::vector<double> errRbf, errRendered, errAffine, errNone;
     long tpRansac = 0, fpRansac = 0, fnRansac = 0, tpFinal = 0, fpFinal = 0, fnFinal = 0;
+    long tpStep2 = 0, fpStep2 = 0, fnStep2 = 0;
     int visibleFrames = 0, detectedVisible = 0, detectedInvisible = 0, frames = 0, shown = 0;
     StageTimes sum;
     double wallMs = 0.0;
@@ -202,12 +239,34 @@ int main(int argc, char** argv) {
         std::set<int> corrupt = truth.ids(row, "occluded_samples");
         const std::set<int> highlighted = truth.ids(row, "highlighted_samples");
         corrupt.insert(highlighted.begin(), highlighted.end());
+        const std::set<int> touched = truth.ids(row, "hand_touched_samples");
         const auto& samples = pipeline.tracker().samples();
+        const camctl::CameraSettings camera =
+            camctl::CameraSettings::fromCsv(truth.header, truth.rows[row], video + ".truth.csv");
+        const double illumination = truth.number(row, "illumination");
         for (std::size_t i = 0; i < samples.size(); ++i) {
           if (!samples[i].observed) continue;
-          const bool bad = corrupt.count(card.samples()[i].id) > 0;
+          const int id = card.samples()[i].id;
+          const bool bad = corrupt.count(id) > 0;
+          if (samplesOut.is_open()) {
+            // The sample's clean color: its digital color through the true transfer.
+            const Eigen::Vector3d clean = camctl::srgbToLab(
+                cameraModel.transferSrgb(card.samples()[i].srgb / 255.0, camera, illumination));
+            samplesOut << frames << ',' << id << ',' << card.samples()[i].region << ','
+                       << truth.ids(row, "occluded_samples").count(id) << ','
+                       << highlighted.count(id) << ',' << touched.count(id) << ','
+                       << samples[i].ransacInlier << ',' << samples[i].inlier << ','
+                       << samples[i].trusted << ',' << samples[i].comeback << ','
+                       << pipeline.tracker().lastFrame().threshold << ',' << samples[i].residual
+                       << ',' << samples[i].driftResidual << ','
+                       << (samples[i].frameColor - clean).norm() << '\n';
+          }
           const bool ransacOutlier = !samples[i].ransacInlier;
           const bool finalOutlier = !samples[i].trusted;
+          const bool step2Outlier = !samples[i].inlier;
+          tpStep2 += bad && step2Outlier;
+          fpStep2 += !bad && step2Outlier;
+          fnStep2 += bad && !step2Outlier;
           tpRansac += bad && ransacOutlier;
           fpRansac += !bad && ransacOutlier;
           fnRansac += bad && !ransacOutlier;
@@ -226,8 +285,13 @@ int main(int argc, char** argv) {
         const double illumination = truth.number(row, "illumination");
         const auto& field = pipeline.field();
         const auto& affine = pipeline.affine();
+        // What camctl-ar composited (rbf through ColorBalancePass, 8 bit): the same window.
+        const ObjectLayer& balanced = pipeline.lastLayer();
+        const bool aligned = !balanced.empty() && balanced.rect == raw.rect &&
+                             balanced.bgra.size() == raw.bgra.size();
         for (int y = 0; y < raw.bgra.rows; y += pixelStride) {
           const cv::Vec4b* p = raw.bgra.ptr<cv::Vec4b>(y);
+          const cv::Vec4b* b = aligned ? balanced.bgra.ptr<cv::Vec4b>(y) : nullptr;
           for (int x = 0; x < raw.bgra.cols; x += pixelStride) {
             if (p[x][3] != 255) continue;  // interior pixels only
             const Eigen::Vector3d srgb(p[x][2] / 255.0, p[x][1] / 255.0, p[x][0] / 255.0);
@@ -239,6 +303,10 @@ int main(int argc, char** argv) {
             };
             errNone.push_back(camctl::deltaE2000(lab, want));
             errRbf.push_back(camctl::deltaE2000(shown(field.apply(lab)), want));
+            if (b && b[x][3] == 255) {
+              const Eigen::Vector3d out(b[x][2] / 255.0, b[x][1] / 255.0, b[x][0] / 255.0);
+              errRendered.push_back(camctl::deltaE2000(camctl::srgbToLab(out), want));
+            }
             errAffine.push_back(camctl::deltaE2000(shown(affine ? affine->apply(lab) : lab), want));
           }
         }
@@ -257,15 +325,23 @@ int main(int argc, char** argv) {
     std::printf("video: %s, %d frames %dx%d, object %d frames, %zu object pixels evaluated\n\n",
                 video.c_str(), frames, k.width, k.height, shown, errRbf.size());
     std::printf("| balancing | mean ΔE2000 | 95th percentile ΔE2000 |\n|---|---:|---:|\n");
-    std::printf("| rbf (normalized Shepard field, ColorBalancePass) | %.2f | %.2f |\n",
-                mean(errRbf), percentile(errRbf, 0.95));
+    std::printf("| rbf as composited (ColorBalancePass, %s, 8 bit) | %.2f | %.2f |\n",
+                lutSize > 0 ? (std::to_string(lutSize) + "³ LUT").c_str() : "per-pixel field",
+                mean(errRendered), percentile(errRendered, 0.95));
+    std::printf("| rbf field (normalized Shepard, CPU, float) | %.2f | %.2f |\n", mean(errRbf),
+                percentile(errRbf, 0.95));
     std::printf("| affine (App. A, linear regression) | %.2f | %.2f |\n", mean(errAffine),
                 percentile(errAffine, 0.95));
     std::printf("| none | %.2f | %.2f |\n\n", mean(errNone), percentile(errNone, 0.95));
     const auto ratio = [](long a, long b) { return b > 0 ? 100.0 * a / b : NAN; };
     std::printf("| outlier decision vs truth masks | precision | recall |\n|---|---:|---:|\n");
-    std::printf("| RANSAC outliers (step 2) | %.1f %% | %.1f %% |\n",
-                ratio(tpRansac, tpRansac + fpRansac), ratio(tpRansac, tpRansac + fnRansac));
+    std::printf("| RANSAC outliers (step 2 as in the thesis, %.0f ΔE) | %.1f %% | %.1f %% |\n",
+                threshold, ratio(tpRansac, tpRansac + fpRansac),
+                ratio(tpRansac, tpRansac + fnRansac));
+    std::printf(
+        "| step-2 outliers with the extensions (adaptive threshold, anchor, hysteresis) "
+        "| %.1f %% | %.1f %% |\n",
+        ratio(tpStep2, tpStep2 + fpStep2), ratio(tpStep2, tpStep2 + fnStep2));
     std::printf("| not a trusted inlier (κ_t = 3) | %.1f %% | %.1f %% |\n\n",
                 ratio(tpFinal, tpFinal + fpFinal), ratio(tpFinal, tpFinal + fnFinal));
     std::printf(
@@ -283,8 +359,9 @@ int main(int argc, char** argv) {
     std::printf("| **end to end** | **%.2f** (%.1f fps) |\n", wallMs / n, 1000.0 * n / wallMs);
     std::printf(
         "\nCPU time of all threads (includes the extra evaluation render): %.1f ms per frame\n"
-        "RANSAC threshold %.1f ΔE76\n",
-        cpuMs / n, threshold);
+        "RANSAC threshold %.1f ΔE76; extensions: adaptive factor %.2f (min %.1f ΔE), anchor "
+        "smoothing %.2f, hysteresis %.2f\n",
+        cpuMs / n, threshold, adaptive, settings.tracker.minThreshold, anchor, hysteresis);
     return 0;
   });
 }

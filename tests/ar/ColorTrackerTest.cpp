@@ -194,3 +194,62 @@ TEST(ColorTracker, RejectsDegenerateCardsAndFrames) {
   EXPECT_FALSE(flat.modelFound);
   EXPECT_EQ(flat.references, 0u);
 }
+
+// The step-2 extensions (ColorTrackerSettings::adaptiveFactor, anchorSmoothing,
+// hysteresis, setSamplePositions): a sample that brightens by 3 ΔE per frame follows its
+// own reference under the thesis' step 5 and is never rejected; against its anchor the
+// drift accumulates and it is. Its neighbour on the card, corrupted by only 6 ΔE (below
+// the fixed 10 ΔE), is rejected next to it; clean samples stay trusted.
+TEST(ColorTracker, ExtensionsRejectSlowDriftAndWeakNeighboursOfOutliers) {
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(24, 11);
+  std::vector<Eigen::Vector2d> positions;
+  for (int i = 0; i < 24; ++i) positions.emplace_back(i % 6, i / 6);  // a 6 × 4 grid
+  camctl::ColorTrackerSettings thesis;
+  camctl::ColorTrackerSettings extended;
+  extended.adaptiveFactor = 3.0;
+  extended.anchorSmoothing = 0.3;
+  extended.hysteresis = 0.5;
+  ColorTracker plain(digital, thesis), robust(digital, extended);
+  robust.setSamplePositions(positions);
+  const Vector3d drift(3.0, 0.0, 0.0), weak(0.0, 6.0, 0.0);
+  bool plainRejected = false;
+  for (int f = 0; f < 16; ++f) {
+    std::vector<Vector3d> frame = transferred(digital, f);
+    // Sample 0 drifts from frame 6 on; sample 1 (its neighbour) is off by 6 ΔE from 10 on.
+    if (f >= 6) frame[0] += (f - 5) * drift;
+    if (f >= 10) frame[1] += weak;
+    plain.update(frame);
+    robust.update(frame);
+    SCOPED_TRACE("frame " + std::to_string(f));
+    plainRejected = plainRejected || !plain.samples()[0].ransacInlier;
+    if (f >= 9) {
+      EXPECT_FALSE(robust.samples()[0].inlier);
+    }
+    if (f >= 10 && f <= 12) {  // the onset, next to the drifting sample
+      EXPECT_FALSE(robust.samples()[1].inlier);
+      EXPECT_TRUE(plain.samples()[1].ransacInlier);  // 6 ΔE < 10 ΔE
+    }
+    // Samples away from the two (not their neighbours) stay trusted.
+    for (std::size_t i = 2; i < digital.size(); ++i) {
+      if (f >= 2 && (positions[i].x() >= 3 || positions[i].y() >= 2)) {
+        EXPECT_TRUE(robust.samples()[i].trusted) << "sample " << i;
+      }
+    }
+    if (f >= 4) {
+      EXPECT_LT(robust.lastFrame().threshold, thesis.ransac.threshold);
+    }
+  }
+  EXPECT_FALSE(plainRejected);  // 3 ΔE per frame: the thesis' reference follows it
+
+  camctl::ColorTrackerSettings bad;
+  bad.anchorSmoothing = 1.5;
+  EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
+  bad = {};
+  bad.hysteresis = -0.1;
+  EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
+  bad = {};
+  bad.adaptiveFactor = 3.0;
+  bad.minThreshold = 20.0;  // above the RANSAC threshold
+  EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
+  EXPECT_THROW(robust.setSamplePositions(std::vector<Eigen::Vector2d>(3)), camctl::Error);
+}

@@ -1,5 +1,8 @@
 #include "camctl/color/ColorTracker.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -12,6 +15,23 @@ void ColorTrackerSettings::validate() const {
   if (trustedFrames < 1) {
     throw Error("color tracker: κ_t (trusted frames) must be at least 1, not " +
                 std::to_string(trustedFrames));
+  }
+  if (!(adaptiveFactor >= 0.0 && std::isfinite(adaptiveFactor))) {
+    throw Error("color tracker: the adaptive threshold factor must be >= 0 (0: off), not " +
+                std::to_string(adaptiveFactor));
+  }
+  if (adaptiveFactor > 0.0 && !(minThreshold > 0.0 && minThreshold <= ransac.threshold)) {
+    throw Error("color tracker: the adaptive threshold's floor must lie in (0, " +
+                std::to_string(ransac.threshold) + "] (the RANSAC threshold), not " +
+                std::to_string(minThreshold));
+  }
+  if (!(anchorSmoothing >= 0.0 && anchorSmoothing <= 1.0)) {
+    throw Error("color tracker: the anchor smoothing must lie in [0, 1] (0: off), not " +
+                std::to_string(anchorSmoothing));
+  }
+  if (!(hysteresis >= 0.0 && hysteresis <= 1.0)) {
+    throw Error("color tracker: the outlier hysteresis must lie in [0, 1] (0: off), not " +
+                std::to_string(hysteresis));
   }
   if (comebackFrames < 1) {
     throw Error("color tracker: κ_c (comeback frames) must be at least 1, not " +
@@ -72,16 +92,83 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     previouslyObserved[i] = _samples[i].observed;
   }
 
-  // Step 2, temporal part: trusted after κ_t consecutive inlier frames.
+  // Step 2 with the extensions, then its temporal part: trusted after κ_t consecutive
+  // inlier frames.
+  const double fixed = _settings.ransac.threshold;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Extensions: the residual a sample is judged by is its distance to its anchor carried
+  // by (A, t) where it has one, else to its reference; the adaptive threshold comes from
+  // the samples trusted in the last frame (their reference or anchor is their own color).
+  const auto judged = [&](std::size_t i) {
+    const ColorSampleState& s = _samples[i];
+    if (!ransac.found || !frameLab[i].allFinite()) return nan;
+    if (_settings.anchorSmoothing > 0.0 && s.hasAnchor)
+      return (ransac.model.applyInSpace(s.anchor) - frameLab[i]).norm();
+    return ransac.residuals[i];
+  };
+  std::vector<double> judgedResiduals(n);
+  for (std::size_t i = 0; i < n; ++i) judgedResiduals[i] = judged(i);
+  double adaptive = fixed;
+  if (_settings.adaptiveFactor > 0.0 && ransac.found) {
+    std::vector<double> residuals;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (_samples[i].trusted && std::isfinite(judgedResiduals[i]))
+        residuals.push_back(judgedResiduals[i]);
+    }
+    if (residuals.size() >= 2 * RansacAffine::kMinimalSet) {
+      const auto middle = residuals.begin() + static_cast<long>(residuals.size() / 2);
+      std::nth_element(residuals.begin(), middle, residuals.end());
+      adaptive =
+          std::clamp(_settings.adaptiveFactor * 1.4826 * *middle, _settings.minThreshold, fixed);
+    }
+  }
+  stats.threshold = adaptive;
   for (std::size_t i = 0; i < n; ++i) {
     ColorSampleState& s = _samples[i];
+    const bool wasOutlier = s.observed && !s.inlier;
+    const bool wasTrusted = s.trusted;  // step 5 of the last frame: r_i = its color then
     s.observed = frameLab[i].allFinite();
     s.frameColor = s.observed ? frameLab[i] : Eigen::Vector3d::Zero();
+    s.threshold = wasTrusted ? adaptive : fixed;
+    s.residual = ransac.found ? ransac.residuals[i] : nan;
     s.ransacInlier = ransac.found && ransac.inliers[i];
-    s.inlierStreak = s.ransacInlier ? s.inlierStreak + 1 : 0;
+    const bool anchored = _settings.anchorSmoothing > 0.0 && s.hasAnchor;
+    s.driftResidual = anchored ? judgedResiduals[i] : nan;
+    const double r = judgedResiduals[i];
+    s.inlier = s.ransacInlier && r <= s.threshold;
+    s.driftOutlier = anchored && s.ransacInlier && !s.inlier;
+    const bool held = _settings.hysteresis > 0.0 && wasOutlier && s.inlier &&
+                      r > _settings.hysteresis * s.threshold;
+    if (s.driftOutlier || held) s.inlier = false;
+  }
+  // Spatial coherence (extension): occluders and highlights are contiguous on the card, so
+  // a weak deviation (above h times the threshold) next to a clear outlier is one too.
+  if (!_neighbours.empty() && _settings.hysteresis > 0.0) {
+    std::vector<bool> clear(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      const ColorSampleState& s = _samples[i];
+      clear[i] =
+          s.observed && ransac.found && (!s.ransacInlier || judgedResiduals[i] > s.threshold);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      ColorSampleState& s = _samples[i];
+      if (!s.inlier || !(judgedResiduals[i] > _settings.hysteresis * s.threshold)) continue;
+      for (std::size_t j : _neighbours[i]) {
+        if (clear[j]) {
+          s.inlier = false;
+          break;
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    ColorSampleState& s = _samples[i];
+    if (s.ransacInlier && !s.inlier) ++stats.extensionOutliers;
+    s.inlierStreak = s.inlier ? s.inlierStreak + 1 : 0;
     s.trusted = s.inlierStreak >= _settings.trustedFrames;
     if (s.observed) ++stats.observed;
-    if (s.ransacInlier) ++stats.inliers;
+    if (s.ransacInlier) ++stats.ransacInliers;
+    if (s.inlier) ++stats.inliers;
     if (s.trusted) ++stats.trusted;
   }
   stats.outliers = stats.observed - stats.inliers;
@@ -134,7 +221,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
   // frame's RANSAC inliers are the best references there are.
   if (_correspondences.empty() && _settings.warmUpWithInliers && ransac.found) {
     for (std::size_t i = 0; i < n; ++i) {
-      if (!_samples[i].ransacInlier) continue;
+      if (!_samples[i].inlier) continue;
       _correspondences.push_back({_digital[i], _samples[i].frameColor});
       _referenceSamples.push_back(i);
     }
@@ -150,10 +237,49 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     } else if (ransac.found) {
       s.reference = ransac.model.applyInSpace(s.reference);
     }
+    // The anchor (extension): set when the sample is first trusted, then carried by
+    // (A, t) and pulled toward the trusted frame color by α.
+    if (_settings.anchorSmoothing > 0.0) {
+      if (s.trusted && s.inlierStreak == _settings.trustedFrames) {  // trusted from now on
+        s.anchor = s.frameColor;
+        s.hasAnchor = true;
+      } else if (s.hasAnchor && ransac.found) {
+        const Eigen::Vector3d carried = ransac.model.applyInSpace(s.anchor);
+        s.anchor =
+            s.trusted
+                ? Eigen::Vector3d(carried + _settings.anchorSmoothing * (s.frameColor - carried))
+                : carried;
+      }
+    }
   }
   ++_frames;
   _last = stats;
   return _last;
+}
+
+void ColorTracker::setSamplePositions(std::span<const Eigen::Vector2d> positions) {
+  const std::size_t n = _digital.size();
+  if (positions.size() != n) {
+    throw Error("color tracker: " + std::to_string(positions.size()) + " sample positions for " +
+                std::to_string(n) + " samples");
+  }
+  // Neighbours: within 1.5 times the median nearest-neighbour distance.
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!positions[i].allFinite())
+      throw Error("color tracker: position of sample " + std::to_string(i) + " is not finite");
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) nearest[i] = std::min(nearest[i], (positions[i] - positions[j]).norm());
+  }
+  std::vector<double> sorted = nearest;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(n / 2), sorted.end());
+  const double radius = 1.5 * sorted[n / 2];
+  _neighbours.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j != i && (positions[i] - positions[j]).norm() <= radius) _neighbours[i].push_back(j);
+    }
+  }
 }
 
 const ColorTrackerFrame& ColorTracker::skipFrame() {
@@ -162,6 +288,8 @@ const ColorTrackerFrame& ColorTracker::skipFrame() {
   for (ColorSampleState& s : _samples) {
     s.observed = false;
     s.ransacInlier = false;
+    s.inlier = false;
+    s.driftOutlier = false;
     s.trusted = false;
     s.inlierStreak = 0;
     s.comeback = s.hasLastValid && s.validRun >= _settings.comebackFrames;

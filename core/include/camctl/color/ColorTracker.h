@@ -41,6 +41,29 @@ struct ColorTrackerSettings {
   int trustedFrames = 3;    // κ_t (ch. 5 §5.2 step 2)
   int comebackFrames = 10;  // κ_c (ch. 5 §5.2 step 3)
   bool warmUpWithInliers = true;
+  // Extensions of step 2 (not in the thesis), each off at 0.
+  //  - adaptiveFactor k: a sample trusted in the last frame has its own last color as
+  //    reference (step 5), so its residual is frame-to-frame noise (≈ 1 ΔE), not the
+  //    affine model's misfit of digital or carried references that the fixed ≈ 10 ΔE
+  //    (ch. 5 §5.1) has to tolerate. Such samples are inliers only within
+  //    clamp(k · 1.4826 · median residual of those samples, minThreshold, threshold), k
+  //    robust standard deviations of this frame's noise; the others keep the fixed one.
+  // Step 5 replaces a trusted inlier's reference by its frame color every frame, so a
+  // sample whose color drifts a little per frame (a highlight sliding onto it, the soft
+  // edge of an occluder) follows its own corruption and stays an inlier. Against that:
+  //  - anchorSmoothing α in (0, 1]: each sample also keeps an anchor, its color when it
+  //    became trusted, carried by the frame's RANSAC model (A, t) like the references of
+  //    untrusted samples, and moved only by α of its trusted frame color's deviation from
+  //    that prediction (an exponential average: a step-by-step drift accumulates against
+  //    it, noise averages out). A sample farther than the frame's RANSAC threshold from
+  //    A·anchor + t is an outlier (its threshold as above).
+  //  - hysteresis h in (0, 1]: an outlier of the last frame stays one while its residual
+  //    exceeds h times its threshold (occluders and highlights leave gradually), and, with
+  //    setSamplePositions(), so does one next to a clear outlier (they are contiguous).
+  double adaptiveFactor = 0.0;
+  double minThreshold = 3.0;  // ΔE76, the floor of the adaptive threshold
+  double anchorSmoothing = 0.0;
+  double hysteresis = 0.0;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;
@@ -49,11 +72,18 @@ struct ColorTrackerSettings {
 // What the tracker knows about one sample position after a frame.
 struct ColorSampleState {
   bool observed = false;      // a finite color was read this frame
-  bool ransacInlier = false;  // step 2, before the temporal test
-  bool trusted = false;       // RANSAC inlier for ≥ κ_t consecutive frames
-  bool comeback = false;      // outlier (or untrusted inlier) standing in with its last valid color
-  int inlierStreak = 0;       // consecutive RANSAC-inlier frames up to this one
-  int validRun = 0;           // length of the inlier run that last stored lastValid (κ_c test)
+  bool ransacInlier = false;  // RANSAC alone (step 2 as in the thesis)
+  bool inlier = false;        // step 2 with the extensions (anchor, hysteresis), before κ_t
+  bool driftOutlier = false;  // a RANSAC inlier rejected by the anchor test
+  double driftResidual = 0.0;  // ‖A anchor_i + t − d_i‖ (ΔE76); NaN: no anchor or not observed
+  bool hasAnchor = false;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+  bool trusted = false;    // step-2 inlier for ≥ κ_t consecutive frames
+  bool comeback = false;   // outlier (or untrusted inlier) standing in with its last valid color
+  double residual = 0.0;   // ‖A r_i + t − d_i‖ (ΔE76) of step 2; NaN: not observed
+  double threshold = 0.0;  // the inlier threshold applied to it (fixed or adaptive)
+  int inlierStreak = 0;    // consecutive RANSAC-inlier frames up to this one
+  int validRun = 0;        // length of the inlier run that last stored lastValid (κ_c test)
   bool hasLastValid = false;
   Eigen::Vector3d reference = Eigen::Vector3d::Zero();   // r_i for the next frame (step 5)
   Eigen::Vector3d lastValid = Eigen::Vector3d::Zero();   // step 3
@@ -65,10 +95,13 @@ struct ColorSampleState {
 // Per-frame statistics (the diagnostics of camctl-ar).
 struct ColorTrackerFrame {
   int frame = 0;
-  bool modelFound = false;    // RANSAC found an affine model
-  std::size_t observed = 0;   // samples with a finite color
-  std::size_t inliers = 0;    // RANSAC inliers (step 2)
-  std::size_t outliers = 0;   // observed samples that are not RANSAC inliers
+  bool modelFound = false;            // RANSAC found an affine model
+  std::size_t observed = 0;           // samples with a finite color
+  std::size_t inliers = 0;            // step-2 inliers (RANSAC and the extensions)
+  std::size_t outliers = 0;           // observed samples that are not step-2 inliers
+  std::size_t ransacInliers = 0;      // RANSAC alone
+  std::size_t extensionOutliers = 0;  // RANSAC inliers rejected by the anchor or hysteresis
+  double threshold = 0.0;     // the adaptive threshold of the trusted samples (ΔE76; else fixed)
   std::size_t trusted = 0;    // trusted inliers
   std::size_t comebacks = 0;  // comeback points (step 3)
   std::size_t references = 0;
@@ -88,6 +121,13 @@ class ColorTracker {
   // or bad settings.
   explicit ColorTracker(std::span<const Eigen::Vector3d> digitalLab,
                         const ColorTrackerSettings& settings = {});
+
+  // Extension: the samples' positions on the marker (any unit), for the spatial coherence
+  // of the outliers: with settings.hysteresis > 0, a RANSAC inlier whose residual exceeds
+  // hysteresis × its threshold next to (within 1.5 median nearest-neighbour distances of)
+  // a clear outlier is an outlier too. Throws camctl::Error for the wrong count or a
+  // non-finite position.
+  void setSamplePositions(std::span<const Eigen::Vector2d> positions);
 
   // Steps 2–5 for one frame. `frameLab` holds one color per sample (non-finite: not
   // observed, e.g. outside the image); throws camctl::Error for the wrong count.
@@ -112,6 +152,7 @@ class ColorTracker {
   RansacAffine _ransac;
   std::vector<Eigen::Vector3d> _digital;
   std::vector<ColorSampleState> _samples;
+  std::vector<std::vector<std::size_t>> _neighbours;  // setSamplePositions
   std::vector<ColorCorrespondence> _correspondences;
   std::vector<std::size_t> _referenceSamples;
   ColorTrackerFrame _last;
