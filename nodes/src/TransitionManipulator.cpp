@@ -103,6 +103,61 @@ camctl::OcclusionMapSource* TransitionManipulator::getOcclusionMapSource() const
   return _maps ? _maps : _collisionMaps.get();
 }
 
+void TransitionManipulator::invalidatePlanner() {
+  _transitionPlanner.reset();
+  if (_dynamicMode) _state = Idle;  // settings changed mid-flight: stop where the camera is
+  _dynamicMode = false;
+  _dynamic.reset();
+}
+
+void TransitionManipulator::setOccluders(std::vector<camctl::Sphere> occluders) {
+  for (std::size_t i = 0; i < occluders.size(); ++i)
+    if (!occluders[i].center.allFinite() || !std::isfinite(occluders[i].radius) ||
+        occluders[i].radius < 0.0f)
+      throw camctl::Error(std::string("TransitionManipulator: occluder ")
+                              .append(std::to_string(i))
+                              .append(" needs a finite centre and a radius >= 0"));
+  _occluders = std::move(occluders);
+  if (_dynamicMode) _dynamic->setOccluders(_occluders);
+}
+
+void TransitionManipulator::enterDynamic() {
+  if (!_dynamic) {
+    camctl::DynamicPlanner::Settings settings;
+    settings.maxSpeed = static_cast<float>(_maxSpeed);
+    planner();  // resolves the roadmap and the map source
+    _dynamic = std::make_unique<camctl::DynamicPlanner>(getRoadmap(), _planner,
+                                                        getOcclusionMapSource(), settings);
+  }
+  _dynamicSpeed = getSpeed();
+  _dynamic->setOccluders(_occluders);
+  _dynamic->follow(std::shared_ptr<const camctl::TransitionPath>(_plan, &_plan->path),
+                   static_cast<float>(_distance), toEigen(osg::Vec3f(_end)),
+                   toEigen(osg::Vec3f(getFocus())));
+  _dynamicMode = true;
+}
+
+void TransitionManipulator::advanceDynamic(double dt) {
+  // Ease in and out on what is left of the (changing) path: accelerate up to the maximum
+  // speed, brake so that the camera stops at the end.
+  _dynamic->setTargets(toEigen(osg::Vec3f(_end)), toEigen(osg::Vec3f(getFocus())));
+  const double remaining = _dynamic->remaining();
+  const double brake = std::sqrt(2.0 * _maxAcceleration * remaining);
+  _dynamicSpeed = std::min({_maxSpeed, _dynamicSpeed + _maxAcceleration * dt, brake});
+  // Never stall before the end: at least a crawl while anything is left.
+  const double step = std::max(_dynamicSpeed * dt, std::min(remaining, 1e-3 * _maxSpeed * dt));
+  const osg::Vec3d before = _eye;
+  _eye = osg::Vec3d(toOsg(_dynamic->advance(static_cast<float>(step))));
+  _distance += (_eye - before).length();
+  const camctl::DynamicPlanner::Status status = _dynamic->status();
+  if (status.holds > 0 && (_eye - before).length() < 1e-9) _dynamicSpeed = 0.0;
+  if (status.arrived) {
+    _state = Idle;
+    _dynamicMode = false;
+    _dynamicSpeed = 0.0;
+  }
+}
+
 const camctl::TransitionPlanner& TransitionManipulator::planner() {
   std::shared_ptr<const camctl::Roadmap> roadmap = getRoadmap();
   if (!roadmap)
@@ -222,9 +277,14 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
     throw camctl::Error("TransitionManipulator: end " + text(end) + " is not finite");
   if (!finite(focus))
     throw camctl::Error("TransitionManipulator: focus " + text(focus) + " is not finite");
+  const bool wasDynamic = _dynamicMode;
+  // The planner thread may still search with the same map source: stop it first (it
+  // abandons its search at the next occlusion map).
+  const double speed = getSpeed();
+  _dynamicMode = false;
+  _dynamic.reset();
   const camctl::TransitionPlanner& transitionPlanner = planner();
   // Replanning while moving: from where the camera is, at the speed it has (ch. 3 §3.1).
-  const double speed = getSpeed();
   const osg::Vec3f start(_eye);
   auto plan = std::make_shared<camctl::TransitionPlan>(transitionPlanner.plan(
       {toEigen(start), toEigen(osg::Vec3f(end)), toEigen(osg::Vec3f(focus))}));
@@ -234,6 +294,9 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
 
   _plan = std::move(plan);
   _profile = profile;
+  _dynamicMode = false;
+  _end = end;
+  _plannedFocus = focus;
   _distance = 0.0;
   _transitionStart = _time;
   _startPending = !_timeValid;
@@ -244,6 +307,12 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
   _focus = focus;
   _focusNode = focusNode;
   _lastError.clear();
+  // Occluders are set: hand over to the dynamic planner, which replans with them at once.
+  if (_state == Moving && (!_occluders.empty() || wasDynamic)) {
+    _dynamicSpeed = speed;
+    enterDynamic();
+    _dynamicSpeed = speed;
+  }
   if (_highlightPath && _roadmapNode) {
     std::vector<osg::Vec3> points;
     const float spacing = std::max(_plan->path.length() / 200.0f, 0.05f);
@@ -255,6 +324,8 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
 
 void TransitionManipulator::stop() {
   _state = Idle;
+  _dynamicMode = false;
+  _dynamicSpeed = 0.0;
   _profile = MotionProfile();
 }
 
@@ -262,11 +333,16 @@ void TransitionManipulator::stop() {
 
 double TransitionManipulator::getProgress() const {
   if (!_plan) return 0.0;
+  if (_dynamicMode) {
+    const double total = _distance + _dynamic->remaining();
+    return total > 0.0 ? std::clamp(_distance / total, 0.0, 1.0) : 1.0;
+  }
   const double length = _plan->path.length();
   return length > 0.0 ? std::clamp(_distance / length, 0.0, 1.0) : 1.0;
 }
 
 double TransitionManipulator::getSpeed() const {
+  if (_dynamicMode) return _state == Moving ? _dynamicSpeed : 0.0;
   if (_state != Moving || _startPending) return _state == Moving ? _profile.initialSpeed() : 0.0;
   return _profile.speed(_time - _transitionStart);
 }
@@ -285,7 +361,17 @@ void TransitionManipulator::advance(double time) {
     _transitionStart = time;
     _startPending = false;
   }
-  if (_state == Moving && _plan) {
+  if (_state == Moving && _plan && !_dynamicMode) {
+    // ch. 3 §3.1: the focus node moved (or occluders appeared): replan on the thread.
+    const bool focusMoved = _focusNode.valid() && (getFocus() - _plannedFocus).length() > 1e-3;
+    if (focusMoved || !_occluders.empty()) {
+      _dynamicSpeed = getSpeed();
+      enterDynamic();
+    }
+  }
+  if (_state == Moving && _dynamicMode) {
+    advanceDynamic(dt);
+  } else if (_state == Moving && _plan) {
     const double elapsed = time - _transitionStart;
     _distance = _profile.distance(elapsed);
     if (elapsed >= _profile.duration()) {

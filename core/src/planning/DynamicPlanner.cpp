@@ -1,14 +1,45 @@
 #include "camctl/planning/DynamicPlanner.h"
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
 
 #include "camctl/Error.h"
 
 namespace camctl {
 
+namespace {
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+// The (inflated) occluder the camera would enter, or be pushed deeper into, moving a→b.
+bool entersOccluder(const std::vector<Sphere>& occluders, float cameraRadius,
+                    const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  for (const Sphere& o : occluders) {
+    const float r = o.radius + cameraRadius;
+    const Eigen::Vector3f ab = b - a;
+    const float len2 = ab.squaredNorm();
+    const float t = len2 > 0.0f ? std::clamp((o.center - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
+    const float closest = (a + t * ab - o.center).norm();
+    if (closest > r) continue;
+    // Already inside (the occluder moved onto the camera): moving away is allowed.
+    if ((a - o.center).norm() <= r && (b - o.center).norm() > (a - o.center).norm()) continue;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 DynamicPlanner::DynamicPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings planning,
                                OcclusionMapSource* maps, Settings settings)
-    : _planner(std::move(roadmap), std::move(planning), maps), _settings(settings) {
+    : _maps(maps, _stopRequested),
+      _planner(std::move(roadmap), std::move(planning), maps ? &_maps : nullptr),
+      _settings(settings) {
   if (!std::isfinite(settings.maxSpeed) || !(settings.maxSpeed > 0.0f) ||
       !std::isfinite(settings.safety) || settings.safety < 1.0f ||
       !std::isfinite(settings.retargetDistance) || settings.retargetDistance < 0.0f)
@@ -16,7 +47,21 @@ DynamicPlanner::DynamicPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSe
   _thread = std::thread([this] { run(); });
 }
 
+OcclusionMap DynamicPlanner::StoppableMaps::render(const OcclusionMapView& view) {
+  if (_stop.load()) throw Stopped{};
+  OcclusionMap map = _maps->render(view);
+  if (_stop.load()) throw Stopped{};
+  return map;
+}
+
+std::optional<OcclusionMap::Pixel> DynamicPlanner::StoppableMaps::pixel(
+    const OcclusionMapView& view, int x, int y) {
+  if (_stop.load()) throw Stopped{};
+  return _maps->pixel(view, x, y);
+}
+
 DynamicPlanner::~DynamicPlanner() {
+  _stopRequested = true;
   {
     std::lock_guard lock(_mutex);
     _stop = true;
@@ -40,9 +85,39 @@ void DynamicPlanner::start(const Eigen::Vector3f& camera, const Eigen::Vector3f&
     _travelled = 0.0f;
     _started = true;
     _replan = true;
+    _held = false;
     _status.arrived = false;
+    _status.blocked = false;
   }
   _wake.notify_all();
+}
+
+void DynamicPlanner::follow(std::shared_ptr<const TransitionPath> path, float travelled,
+                            const Eigen::Vector3f& end, const Eigen::Vector3f& focus) {
+  if (!path || path->empty()) throw Error("dynamic planner: the path to follow is empty");
+  if (!std::isfinite(travelled) || !end.allFinite() || !focus.allFinite())
+    throw Error("dynamic planner: travelled distance, end and focus must be finite");
+  {
+    std::lock_guard lock(_mutex);
+    _travelled = std::clamp(travelled, 0.0f, path->length());
+    _camera = path->position(_travelled);
+    _path = std::move(path);
+    _end = end;
+    _focus = focus;
+    _pending.reset();
+    ++_generation;
+    _started = true;
+    _replan = true;
+    _held = false;
+    _status.arrived = false;
+    _status.blocked = false;
+  }
+  _wake.notify_all();
+}
+
+float DynamicPlanner::remaining() const {
+  std::lock_guard lock(_mutex);
+  return _path ? std::max(0.0f, _path->length() - _travelled) : 0.0f;
 }
 
 void DynamicPlanner::setTargets(const Eigen::Vector3f& end, const Eigen::Vector3f& focus) {
@@ -74,7 +149,9 @@ bool DynamicPlanner::targetsMoved() const {
 Eigen::Vector3f DynamicPlanner::advance(float distance) {
   std::lock_guard lock(_mutex);
   if (!_path) return _camera;
+  const float before = _travelled;
   _travelled += std::max(0.0f, distance);
+  bool switched = false;
   if (_pending && _pending->basedOn == _generation && _travelled >= _pending->switchAt) {
     // Switch; what the camera travelled past the switch point carries over.
     const float overshoot = _travelled - _pending->switchAt;
@@ -84,12 +161,31 @@ Eigen::Vector3f DynamicPlanner::advance(float distance) {
     ++_generation;
     ++_status.switches;
     _travelled = overshoot;
+    switched = true;
     _replan = _replan || targetsMoved();
     _wake.notify_all();
   }
   _travelled = std::min(_travelled, _path->length());
-  _camera = _path->position(_travelled);
-  _status.arrived = !_pending && !_replan && _travelled >= _path->length();
+  const Eigen::Vector3f next = _path->position(_travelled);
+  if (!_occluders.empty() &&
+      entersOccluder(_occluders, _planner.planner().settings().cameraRadius, _camera, next)) {
+    // §3.2: never fly into an occluder that moved onto a path planned for older positions:
+    // hold and replan from where the camera stands. A pending path branching off further
+    // ahead cannot be reached any more.
+    _travelled = switched ? 0.0f : before;
+    if (_pending && _pending->switchAt > _travelled) _pending.reset();
+    _held = true;
+    ++_status.holds;
+    _replan = true;
+    _wake.notify_all();
+  } else {
+    _camera = next;
+    _held = false;
+  }
+  // At the end of a path planned for the current end (a moving focus or occluder updates
+  // keep the thread searching, but the camera is where it was sent).
+  _status.arrived = !_pending && (_end - _plannedEnd).norm() <= _settings.retargetDistance &&
+                    !_status.blocked && _travelled >= _path->length();
   return _camera;
 }
 
@@ -106,6 +202,11 @@ std::shared_ptr<const TransitionPath> DynamicPlanner::path() const {
 DynamicPlanner::Status DynamicPlanner::status() const {
   std::lock_guard lock(_mutex);
   return _status;
+}
+
+std::vector<DynamicPlanner::PlanTiming> DynamicPlanner::timings() const {
+  std::lock_guard lock(_mutex);
+  return _timings;
 }
 
 bool DynamicPlanner::waitForPlans(std::size_t plans, std::chrono::milliseconds timeout) const {
@@ -127,7 +228,9 @@ void DynamicPlanner::run() {
     const std::uint64_t generation = _generation;
     float switchAt = 0.0f;
     Eigen::Vector3f from = _camera;
-    if (base) {
+    if (base && _held) {
+      switchAt = _travelled;  // the camera stands still: branch off where it is
+    } else if (base) {
       switchAt = std::min(base->length(), _travelled + static_cast<float>(lastSeconds) *
                                                            _settings.maxSpeed * _settings.safety);
       from = base->position(switchAt);
@@ -141,21 +244,34 @@ void DynamicPlanner::run() {
     std::shared_ptr<const TransitionPath> path;
     PlanStatus status = PlanStatus::Complete;
     std::string error;
+    bool blocked = false;
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = threadCpuMs();
     try {
       occluders.update(currentOccluders);
       request.occluders = currentOccluders.empty() ? nullptr : &occluders;
       TransitionPlan plan = _planner.plan(request);
       status = plan.status;
-      path = std::make_shared<TransitionPath>(std::move(plan.path));
+      blocked = status == PlanStatus::Partial && request.occluders;
+      if (blocked && _settings.holdWhenBlocked)
+        path = std::make_shared<TransitionPath>(TransitionPath::stationary(from, 0.0f));
+      else
+        path = std::make_shared<TransitionPath>(std::move(plan.path));
+    } catch (const StoppableMaps::Stopped&) {
+      return;  // asked to stop mid-search: the result is abandoned
     } catch (const std::exception& e) {
       error = e.what();
     }
     lastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpuMs = threadCpuMs() - cpu0;
 
     lock.lock();
     ++_status.plans;
     _status.lastPlanMs = 1e3 * lastSeconds;
+    _status.totalPlanCpuMs += cpuMs;
+    _status.blocked = blocked;
+    if (_timings.size() >= 100000) _timings.erase(_timings.begin(), _timings.begin() + 50000);
+    _timings.push_back({1e3 * lastSeconds, cpuMs});
     _status.error = error;
     if (!path) {
       // An error: keep the current path; a new request (targets, start) retries.

@@ -21,10 +21,19 @@
 // events they are rejected (the camera keeps its motion) and getLastError() says why.
 // Targets outside the free roadmap are snapped by the planner (see the plan's warnings).
 //
-// Planning runs synchronously in transitionTo() (a few ms, ch. 3 Table 1), so the
+// The first plan runs synchronously in transitionTo() (a few ms, ch. 3 Table 1), so the
 // occlusion-map source must answer on the calling thread: RayCastOcclusionMapSource, or an
 // OcclusionMapRenderer in Synchronous mode (a Queued renderer would wait for the frame
 // that is calling it).
+//
+// Moving targets and occluders (ch. 3 §3.1–3.2): while occluders are set (setOccluders(),
+// their bounding spheres, updated by the application every frame) or the followed focus
+// node moves, the transition is handed over to a camctl::DynamicPlanner: the camera keeps
+// flying its path while the planner thread replans from the switch point ahead with the
+// latest focus and occluders (Fig. 7), never enters an occluder, and holds still when the
+// occluders block every route. The speed then eases in and out on the remaining path
+// (maximum speed and acceleration as before). The map source is then also called from the
+// planner thread (the default ray-cast maps are safe there).
 //
 // Time is the viewer's simulation time (viewer.frame(t)), which follows the reference
 // time unless the application sets it.
@@ -39,6 +48,7 @@
 #include <osgGA/CameraManipulator>
 
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/DynamicPlanner.h"
 #include "camctl/planning/OcclusionMapSource.h"
 #include "camctl/planning/PlannerSettings.h"
 #include "camctl/planning/Roadmap.h"
@@ -142,6 +152,16 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   // Ends the transition where the camera is (at rest).
   void stop();
 
+  // --- moving occluders (ch. 3 §3.2) --------------------------------------------------
+  // This frame's occluder bounding spheres (none: an empty list). Throws camctl::Error for
+  // non-finite spheres or negative radii.
+  void setOccluders(std::vector<camctl::Sphere> occluders);
+  const std::vector<camctl::Sphere>& getOccluders() const { return _occluders; }
+  // The current transition runs on the dynamic planner (see above).
+  bool isReplanning() const { return _dynamicMode; }
+  // The dynamic planner (null until a transition needed it).
+  const camctl::DynamicPlanner* getDynamicPlanner() const { return _dynamic.get(); }
+
   // --- state -------------------------------------------------------------------------
   State getState() const { return _state; }
   bool isMoving() const { return _state == Moving; }
@@ -187,7 +207,10 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   void startTransition(const osg::Vec3d& end, const osg::Vec3d& focus, osg::Node* focusNode);
   void turnToward(const osg::Vec3d& target, double dt);
   void setLook(const osg::Vec3d& direction);
-  void invalidatePlanner() { _transitionPlanner.reset(); }
+  void invalidatePlanner();
+  // Hands the moving camera over to the dynamic planner (ch. 3 §3.1).
+  void enterDynamic();
+  void advanceDynamic(double dt);
 
   // Settings.
   double _maxSpeed = kDefaultMaxSpeed;
@@ -228,6 +251,14 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   osg::observer_ptr<osg::Node> _focusNode;
   int _stationIndex = -1;
   std::string _lastError;
+
+  // Dynamic replanning (ch. 3 §3.1–3.2).
+  std::vector<camctl::Sphere> _occluders;
+  std::unique_ptr<camctl::DynamicPlanner> _dynamic;  // built on demand
+  bool _dynamicMode = false;
+  double _dynamicSpeed = 0.0;
+  osg::Vec3d _end;           // of the current transition
+  osg::Vec3d _plannedFocus;  // the focus the synchronous plan was made for
 };
 
 }  // namespace osgCamCtl

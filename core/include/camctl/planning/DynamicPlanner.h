@@ -10,13 +10,20 @@
 //   4. the camera switches to the new path when it reaches the switch point; the distance
 //      it travelled past the point carries over onto the new path, so buffers never add up;
 //      a path that arrives after the camera passed its switch point is dropped and replanned.
+// Occluders (§3.2): the camera never steps into the latest occluders (inflated by the camera
+// radius) even while it is still on a path planned for older positions — it holds where it
+// is and a new search starts; a search that finds no route past the occluders (a Partial
+// plan while occluders are set) reports `blocked` and keeps the camera still instead of
+// flying a partial path (Settings::holdWhenBlocked).
 // The main thread calls advance() every frame; everything else may be called from any
 // thread. GPU occlusion maps come through the OcclusionMapSource (e.g. the queued
 // osgCamCtl::OcclusionMapRenderer, executed by the draw thread before it draws).
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -32,6 +39,15 @@ class DynamicPlanner {
     float safety = 1.5f;    // α of eq. 6
     // Targets that move less than this (scene units) do not trigger a new search.
     float retargetDistance = 1e-3f;
+    // A search that reaches the end only partially because of occluders keeps the camera
+    // where it is (until a later search finds a route) instead of flying the partial path.
+    bool holdWhenBlocked = true;
+  };
+
+  // One finished search: wall-clock latency and the planning thread's CPU time.
+  struct PlanTiming {
+    double wallMs = 0.0;
+    double cpuMs = 0.0;
   };
 
   struct Status {
@@ -41,13 +57,20 @@ class DynamicPlanner {
     double lastPlanMs = 0.0;
     PlanStatus plan = PlanStatus::Complete;  // of the path the camera is on
     bool arrived = false;                    // at the end of the current (final) path
-    std::string error;                       // the last planning error, if any
+    // The last search found no route past the occluders; the camera is held.
+    bool blocked = false;
+    // Frames in which advance() refused a step into an occluder (the camera stood still).
+    std::size_t holds = 0;
+    double totalPlanCpuMs = 0.0;  // planning thread CPU time over all searches
+    std::string error;            // the last planning error, if any
   };
 
   // `maps` (may be null) must outlive the planner and may be called from the planning thread.
   DynamicPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings planning,
                  OcclusionMapSource* maps, Settings settings);
-  ~DynamicPlanner();  // stops the thread (an ongoing search finishes first)
+  // Stops the thread. An ongoing search is abandoned at its next occlusion map (the map
+  // being rendered finishes first); an A* search without maps runs to its end.
+  ~DynamicPlanner();
   DynamicPlanner(const DynamicPlanner&) = delete;
   DynamicPlanner& operator=(const DynamicPlanner&) = delete;
 
@@ -55,6 +78,12 @@ class DynamicPlanner {
   // camctl::Error for non-finite points.
   void start(const Eigen::Vector3f& camera, const Eigen::Vector3f& end,
              const Eigen::Vector3f& focus);
+  // Takes over a camera already flying `path` (e.g. a synchronously planned transition
+  // whose focus started to move), `travelled` along it: the camera keeps flying it and the
+  // next search branches off at the switch point ahead (Fig. 7), so the handover is seamless.
+  // Throws camctl::Error for an empty path or non-finite targets.
+  void follow(std::shared_ptr<const TransitionPath> path, float travelled,
+              const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
   void setTargets(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
   // Occluder bounding spheres for the next searches (§3.2).
   void setOccluders(std::vector<Sphere> occluders);
@@ -63,8 +92,13 @@ class DynamicPlanner {
   // point) and returns where it is. Before the first path exists the camera stays put.
   Eigen::Vector3f advance(float distance);
   Eigen::Vector3f position() const;
+  // Arc length left on the camera's current path (0 before the first path).
+  float remaining() const;
   std::shared_ptr<const TransitionPath> path() const;
   Status status() const;
+
+  // Per finished search, oldest first (the latest 100000).
+  std::vector<PlanTiming> timings() const;
 
   // Blocks until `plans` searches have finished or the timeout passed; true if they have.
   bool waitForPlans(std::size_t plans, std::chrono::milliseconds timeout) const;
@@ -78,9 +112,26 @@ class DynamicPlanner {
     float switchAt = 0.0f;      // arc length on that path
     PlanStatus status = PlanStatus::Complete;
   };
+  // The user's map source, checked for a stop request before and after every map.
+  class StoppableMaps : public OcclusionMapSource {
+   public:
+    struct Stopped {};
+    StoppableMaps(OcclusionMapSource* maps, const std::atomic<bool>& stop)
+        : _maps(maps), _stop(stop) {}
+    OcclusionMap render(const OcclusionMapView& view) override;
+    std::optional<OcclusionMap::Pixel> pixel(const OcclusionMapView& view, int x, int y) override;
+    OcclusionMapSource* inner() const { return _maps; }
+
+   private:
+    OcclusionMapSource* _maps;
+    const std::atomic<bool>& _stop;
+  };
+
   void run();
   bool targetsMoved() const;  // with _mutex held
 
+  std::atomic<bool> _stopRequested{false};
+  StoppableMaps _maps;
   TransitionPlanner _planner;
   Settings _settings;
 
@@ -91,9 +142,11 @@ class DynamicPlanner {
                   _focus = Eigen::Vector3f::Zero();
   Eigen::Vector3f _plannedEnd = Eigen::Vector3f::Zero(), _plannedFocus = Eigen::Vector3f::Zero();
   std::vector<Sphere> _occluders;
+  std::vector<PlanTiming> _timings;
   std::shared_ptr<const TransitionPath> _path;  // the camera's
   std::uint64_t _generation = 0;                // of _path
   float _travelled = 0.0f;                      // arc length on _path
+  bool _held = false;                           // the last advance() refused its step
   std::unique_ptr<Pending> _pending;
   Status _status;
   std::thread _thread;

@@ -1,0 +1,439 @@
+// bench_dynamic: the dynamic scenarios of thesis ch. 3 §4 (Fig. 16–19) with real Bullet
+// worlds, per scenario: the share of frames the focus was hidden, collisions and jumps per
+// camera, the dynamic planner's replanning latency (median, 99th percentile; wall clock
+// and planning-thread CPU), the per-frame cost of the follow camera (main-thread local
+// model + planning-thread CPU, per frame) and the incremental occluder update per occluder
+// per frame (DynamicOccluders::update, thread CPU). Then the issue's must-check rows.
+//
+//   bench_dynamic [SCENE...] [--spheres N] [--trials T] [--seed S] [--cache DIR]
+//                 [--pace SECONDS] [--blocks N] [--no-hall]
+//
+// Scenarios: the analytic divided hall (door closing mid-transition, Fig. 17; blocks,
+// Fig. 16) and the platform hall (avatar dash, Fig. 18–19), then per SCENE (default
+// media/scenes/arena.osgt) on a roadmap of about N spheres (default 2000): T transitions
+// through Bullet-driven blocks between random free points, and T avatar dashes along random
+// shortest routes with the follow camera, with and without risk prediction. Frames are
+// 1/30 s of simulation time; --pace is the wall time slept per frame (default 1/30: real
+// time, so the planner thread's latency counts as it would in an application).
+#include <osgDB/ReadFile>
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "../common/BenchScenes.h"
+#include "CommandLine.h"
+#include "DynamicScenarios.h"
+#include "camctl/geometry/Shapes.h"
+#include "camctl/planning/RoadmapFile.h"
+
+namespace fs = std::filesystem;
+using namespace camctl::scenarios;
+using camctl::cli::CommandLine;
+using camctl::cli::parseInteger;
+using camctl::cli::parseNumber;
+using Eigen::Vector3f;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::size_t spheres = 2000;
+  int trials = 3;
+  std::uint64_t seed = 1;
+  std::string cache;
+  double pace = 1.0 / 30.0;
+  int blocks = 8;
+  bool hall = true;
+};
+
+Options parse(int argc, char** argv) {
+  CommandLine line(argc, argv);
+  Options o;
+  while (line.next()) {
+    if (line.positional())
+      o.scenes.emplace_back(line.argument());
+    else if (line.is("--spheres"))
+      o.spheres = static_cast<std::size_t>(parseInteger("--spheres", line.value(), 10, 100000));
+    else if (line.is("--trials"))
+      o.trials = static_cast<int>(parseInteger("--trials", line.value(), 0, 10000));
+    else if (line.is("--seed"))
+      o.seed = static_cast<std::uint64_t>(parseInteger("--seed", line.value(), 0, 1LL << 62));
+    else if (line.is("--cache"))
+      o.cache = line.text();
+    else if (line.is("--pace"))
+      o.pace = parseNumber("--pace", line.value(), 0.0, 1.0);
+    else if (line.is("--blocks"))
+      o.blocks = static_cast<int>(parseInteger("--blocks", line.value(), 0, 1000));
+    else if (line.is("--no-hall"))
+      o.hall = !line.flag();
+    else
+      line.unknown();
+  }
+  if (o.scenes.empty() && o.trials > 0)
+    o.scenes.push_back(std::string(CAMCTL_SOURCE_DIR).append("/media/scenes/arena.osgt"));
+  return o;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// One table row: a camera (or planner) in a scenario, summed over its trials.
+struct Row {
+  std::string scenario, camera;
+  CameraRecord total;
+  std::vector<camctl::DynamicPlanner::PlanTiming> plans;
+  double followMs = 0.0, followMainMs = 0.0;  // per frame, averaged over trials
+  double occluderMs = 0.0;                    // per occluder per frame, max over trials
+  int trials = 0, arrived = 0;
+  std::size_t spheres = 0;
+  bool planner = false;  // a row of the camera the planner drives
+  bool follow = false;
+};
+
+void add(Row& row, const CameraRecord& c) {
+  row.total.frames += c.frames;
+  row.total.occluded += c.occluded;
+  row.total.collisions += c.collisions;
+  row.total.jumps += c.jumps;
+  row.total.maxStep = std::max(row.total.maxStep, c.maxStep);
+  row.total.minClearance = std::min(row.total.minClearance, c.minClearance);
+}
+
+// Rows keyed by scenario and camera, in insertion order.
+struct Table {
+  std::vector<Row> rows;
+  Row& at(const std::string& scenario, const std::string& camera) {
+    for (Row& r : rows)
+      if (r.scenario == scenario && r.camera == camera) return r;
+    Row row;
+    row.scenario = scenario;
+    row.camera = camera;
+    rows.push_back(std::move(row));
+    return rows.back();
+  }
+  void addResult(const std::string& scenario, const ScenarioResult& r, std::size_t spheres,
+                 bool followScenario) {
+    if (!r.error.empty()) std::cerr << "bench_dynamic: " << scenario << ": " << r.error << "\n";
+    for (std::size_t k = 0; k < r.cameras.size(); ++k) {
+      Row& row = at(scenario, r.cameras[k].name);
+      add(row, r.cameras[k]);
+      row.spheres = spheres;
+      ++row.trials;
+      if (k != 0) continue;
+      row.planner = true;
+      row.follow = followScenario;
+      row.plans.insert(row.plans.end(), r.plans.begin(), r.plans.end());
+      if (r.arrived) ++row.arrived;
+      row.followMs += r.followCpuMsPerFrame;
+      row.followMainMs += r.followMainCpuMsPerFrame;
+      row.occluderMs = std::max(row.occluderMs, r.occluderUpdateMs);
+    }
+  }
+};
+
+Level hallLevel(camctl::TriangleSoup soup) {
+  Level level;
+  level.scene = std::make_shared<const camctl::CollisionScene>(std::move(soup));
+  camctl::RoadmapSettings s;
+  s.cellSize = 0.5f;
+  s.minRadius = 0.2f;
+  s.maxRadius = 2.0f;
+  s.visibilityRays = 32;
+  level.roadmap =
+      std::make_shared<const camctl::Roadmap>(camctl::RoadmapBuilder(*level.scene, s).build());
+  return level;
+}
+
+Level sceneLevel(const std::string& path, const Options& o) {
+  Level level;
+  level.scene =
+      std::make_shared<const camctl::CollisionScene>(camctl::bench::loadSceneTriangles(path));
+  fs::path cached;
+  if (!o.cache.empty()) {
+    fs::create_directories(o.cache);
+    cached = fs::path(o.cache) / (fs::path(path).stem().string() + "-" + std::to_string(o.spheres) +
+                                  camctl::RoadmapFile::kExtension);
+    if (fs::exists(cached)) {
+      try {
+        level.roadmap = std::make_shared<const camctl::Roadmap>(
+            camctl::RoadmapFile::read(cached, level.scene->triangles()));
+        return level;
+      } catch (const camctl::Error& e) {
+        std::cerr << "bench_dynamic: rebuilding (" << e.what() << ")\n";
+      }
+    }
+  }
+  camctl::RoadmapSettings settings;
+  settings.cellSize = camctl::bench::cellSizeForSpheres(*level.scene, settings, o.spheres);
+  auto roadmap =
+      std::make_shared<camctl::Roadmap>(camctl::RoadmapBuilder(*level.scene, settings).build());
+  if (!cached.empty()) {
+    // Written next to its final name and renamed, so an interrupted run leaves no half file.
+    const fs::path temporary = cached.string() + ".tmp";
+    camctl::RoadmapFile::write(temporary, *roadmap);
+    fs::rename(temporary, cached);
+  }
+  level.roadmap = std::move(roadmap);
+  return level;
+}
+
+// The usable free spheres connected to the most others (closed solids and the void round a
+// level get spheres too, which no camera can reach).
+std::vector<std::uint32_t> largestComponent(const camctl::Planner& planner) {
+  const camctl::Roadmap& free = planner.freeRoadmap();
+  std::vector<int> component(free.sphereCount(), -1);
+  std::vector<std::uint32_t> best;
+  for (std::uint32_t seed = 0; seed < free.sphereCount(); ++seed) {
+    if (component[seed] >= 0 || !planner.usable(seed)) continue;
+    std::vector<std::uint32_t> members{seed};
+    component[seed] = static_cast<int>(seed);
+    for (std::size_t k = 0; k < members.size(); ++k)
+      for (const std::uint32_t node : free.portalsOf(members[k])) {
+        const camctl::Portal& p = free.portals()[node];
+        const std::uint32_t next = p.spheres[0] == members[k] ? p.spheres[1] : p.spheres[0];
+        if (component[next] >= 0 || !planner.usable(next)) continue;
+        component[next] = static_cast<int>(seed);
+        members.push_back(next);
+      }
+    if (members.size() > best.size()) best = std::move(members);
+  }
+  return best;
+}
+
+// The divided hall of the planning tests: 24 x 12 x 4, a wall at y ≈ 7 from x = 6 to 18;
+// the platform hall adds height (6) and two corner platforms for the dash.
+camctl::TriangleSoup dividedHall(float height, bool platforms) {
+  camctl::TriangleSoup soup;
+  camctl::addBox(soup, {0, 0, 0}, {24, 12, height});
+  camctl::addBox(soup, {6, 6.8f, 0}, {18, 7.2f, height});
+  if (platforms) {
+    camctl::addBox(soup, {0, 0, 0}, {4, 4, 2});
+    camctl::addBox(soup, {20, 0, 0}, {24, 4, 3});
+  }
+  return soup;
+}
+
+void runHalls(Table& table, const Options& o) {
+  const Level hall = hallLevel(dividedHall(4.0f, false));
+  const std::size_t spheres = hall.roadmap->sphereCount();
+  // Fig. 17: the door closes the short way round the west end 0.2–0.6 s into the flight.
+  CrossingSpec door;
+  door.start = {11, 10, 2};
+  door.end = {11, 3, 2};
+  door.focus = {11, 2, 1};
+  door.alpha = 0.0f;
+  door.pace = o.pace;
+  Door d;
+  d.halfExtents = {3.0f, 0.2f, 2.0f};
+  d.closed = {3, 7, 2};
+  d.open = {3, 7, -8};
+  d.closeFrom = 0.2;
+  d.closeTo = 0.6;
+  door.door = d;
+  door.occluderMargin = 0.05f;
+  table.addResult("hall: door closes (Fig. 17)", runCrossing(hall, door), spheres, false);
+
+  // Fig. 16: blocks south of the wall, the camera along the south side.
+  for (int t = 0; t < std::max(1, o.trials); ++t) {
+    CrossingSpec blocks;
+    blocks.start = {2, 4, 2};
+    blocks.end = {22, 4, 2};
+    blocks.focus = {12, 10, 2};
+    blocks.alpha = 0.0f;
+    blocks.pace = o.pace;
+    blocks.blocks.count = std::min(o.blocks, 8);
+    blocks.blocks.halfExtents = {0.35f, 0.35f, 0.35f};
+    blocks.blocks.speed = 0.8f;
+    blocks.blocks.region.min = {6, 0.5f, 0.5f};
+    blocks.blocks.region.max = {18, 6.3f, 3.5f};
+    blocks.blocks.seed = static_cast<std::uint32_t>(o.seed + static_cast<std::uint64_t>(t));
+    table.addResult("hall: Bullet blocks (Fig. 16)", runCrossing(hall, blocks), spheres, false);
+  }
+
+  // Fig. 18–19: the dash round the wall's end and up onto the platforms.
+  const Level platforms = hallLevel(dividedHall(6.0f, true));
+  for (bool risk : {false, true}) {
+    DashSpec dash;
+    dash.route = {{2, 2, 3},     {6, 2, 1},     {17, 2, 1},  {22, 2, 4},
+                  {22, 5.5f, 4}, {22, 9.5f, 1}, {8, 9.5f, 1}};
+    dash.riskPrediction = risk;
+    dash.pace = o.pace;
+    table.addResult("platform hall: dash (Fig. 18–19)", runDash(platforms, dash),
+                    platforms.roadmap->sphereCount(), true);
+  }
+}
+
+void runScene(Table& table, const std::string& path, const Options& o) {
+  const Level level = sceneLevel(path, o);
+  const std::string name = fs::path(path).stem().string();
+  const std::size_t spheres = level.roadmap->sphereCount();
+  const float cell = level.roadmap->info().settings.cellSize;
+  camctl::PlannerSettings plain;
+  plain.cameraRadius = 0.1f * cell;
+  plain.alpha = 0.0f;
+  plain.refine = false;
+  const camctl::TransitionPlanner shortest(level.roadmap, plain, nullptr);
+  const auto& free = shortest.planner().freeRoadmap();
+  const std::vector<std::uint32_t> reachable = largestComponent(shortest.planner());
+  if (reachable.empty()) throw camctl::Error("scene '" + path + "' has no usable free sphere");
+  std::mt19937_64 random(o.seed);
+  std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
+  const auto sphereCenter = [&] {
+    return Vector3f(free.spheres()[reachable[pick(random)]].center);
+  };
+  // Two free points at least `apart` away from each other (the best of 50 draws otherwise).
+  const auto farPair = [&](float apart) {
+    std::pair<Vector3f, Vector3f> best{sphereCenter(), sphereCenter()};
+    for (int k = 0; k < 50 && (best.first - best.second).norm() < apart; ++k) {
+      const Vector3f a = sphereCenter(), b = sphereCenter();
+      if ((a - b).norm() > (best.first - best.second).norm()) best = {a, b};
+    }
+    return best;
+  };
+  const float size = level.scene->bounds().size().maxCoeff();
+  for (int t = 0; t < o.trials; ++t) {
+    // Fig. 16: a transition through Bullet blocks moving round the middle of the way.
+    const auto [start, end] = farPair(0.4f * size);
+    CrossingSpec blocks;
+    blocks.start = start;
+    blocks.end = end;
+    blocks.focus = sphereCenter();
+    blocks.speed = 2.0f * cell / 0.25f;  // about 8 cells per second
+    blocks.cameraRadius = 0.1f * cell;
+    blocks.pace = o.pace;
+    blocks.maxSeconds = 60.0;
+    const Vector3f middle = 0.5f * (start + end);
+    const Vector3f reach = (end - start).cwiseAbs() * 0.3f + Vector3f::Constant(3.0f * cell);
+    blocks.blocks.count = o.blocks;
+    blocks.blocks.halfExtents = Vector3f::Constant(1.2f * cell);
+    blocks.blocks.speed = 0.25f * blocks.speed;
+    blocks.blocks.region.min = middle - reach;
+    blocks.blocks.region.max = middle + reach;
+    blocks.blocks.seed = static_cast<std::uint32_t>(o.seed * 7919 + static_cast<std::uint64_t>(t));
+    blocks.occluderMargin = 0.5f * cell;
+    try {
+      table.addResult(name + ": Bullet blocks (Fig. 16)", runCrossing(level, blocks), spheres,
+                      false);
+    } catch (const camctl::Error& e) {
+      std::cerr << "bench_dynamic: " << name << " blocks trial " << t << " skipped: " << e.what()
+                << "\n";
+    }
+
+    // Fig. 18–19: the avatar dashes along the shortest route between two far free points.
+    const auto [from, to] = farPair(0.5f * size);
+    const camctl::TransitionPlan route = shortest.plan({from, to, to});
+    std::vector<Vector3f> points;
+    for (const camctl::PathSample& p : route.path.samples(2.0f * cell))
+      points.push_back(p.position);
+    if (points.size() < 2) continue;
+    for (bool risk : {false, true}) {
+      DashSpec dash;
+      dash.route = points;
+      dash.avatarSpeed = 1.25 * blocks.speed;
+      dash.cameraSpeed = 2.0 * blocks.speed;
+      dash.cameraRadius = 0.1f * cell;
+      dash.distance = 6.0 * cell;
+      dash.jumpThreshold = 2.0 * cell;
+      dash.riskPrediction = risk;
+      dash.pace = o.pace;
+      table.addResult(name + ": avatar dash (Fig. 18–19)", runDash(level, dash), spheres, true);
+    }
+  }
+}
+
+void print(const Table& table) {
+  std::cout << "### Dynamic scenarios, ch. 3 §4 (per scenario and camera; frames at 30 Hz)\n\n"
+            << "| scenario | camera | trials | spheres | frames | focus hidden [%] | collisions "
+               "[frames] | jumps [frames] | min clearance | searches | replan wall median / p99 "
+               "[ms] | replan CPU median / p99 [ms] | follow per frame, CPU [ms] (main thread) | "
+               "occluder update per occluder, CPU [ms] |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : table.rows) {
+    const auto [wallMedian, wallP99] = latency(r.plans);
+    const auto [cpuMedian, cpuP99] = latency(r.plans, true);
+    std::cout << "| " << r.scenario << " | " << r.camera << " | " << r.trials << " | " << r.spheres
+              << " | " << r.total.frames << " | " << fixed(100.0 * r.total.occludedShare(), 1)
+              << " | " << r.total.collisions << " | " << r.total.jumps << " | "
+              << fixed(r.total.minClearance, 3) << " | ";
+    if (r.planner)
+      std::cout << r.plans.size() << " | " << fixed(wallMedian, 2) << " / " << fixed(wallP99, 2)
+                << " | " << fixed(cpuMedian, 2) << " / " << fixed(cpuP99, 2) << " | ";
+    else
+      std::cout << "– | – | – | ";
+    if (r.follow)
+      std::cout << fixed(r.followMs / r.trials, 3) << " (" << fixed(r.followMainMs / r.trials, 3)
+                << ") | – |\n";
+    else if (r.planner)
+      std::cout << "– | " << fixed(r.occluderMs, 4) << " |\n";
+    else
+      std::cout << "– | – |\n";
+  }
+
+  // The must-check rows of the issue, from the rows above.
+  bool collisionsOk = true, occluderOk = true, followOk = true, hiddenOk = true,
+       hiddenTeleport = true;
+  double worstOccluder = 0.0, worstFollow = 0.0;
+  int planned = 0;
+  std::string followWhere = "no roadmap of 1500–2500 spheres was run";
+  for (const Row& r : table.rows) {
+    if (r.planner) {
+      collisionsOk = collisionsOk && r.total.collisions == 0;
+      ++planned;
+    }
+    if (r.planner && !r.follow) {
+      worstOccluder = std::max(worstOccluder, r.occluderMs);
+      occluderOk = occluderOk && r.occluderMs <= 0.5;
+    }
+    if (r.follow && r.spheres >= 1500 && r.spheres <= 2500) {
+      worstFollow = std::max(worstFollow, r.followMs / r.trials);
+      followOk = followOk && r.followMs / r.trials <= 2.0;
+      followWhere = "worst " + fixed(worstFollow, 3) + " ms";
+    }
+  }
+  for (const Row& r : table.rows)
+    if (r.follow)
+      for (const Row& other : table.rows) {
+        if (other.scenario != r.scenario || other.planner) continue;
+        if (other.camera == "ray-cast camera, speed-limited")
+          hiddenOk = hiddenOk && r.total.occluded < other.total.occluded;
+        if (other.camera == "ray-cast camera")
+          hiddenTeleport = hiddenTeleport && r.total.occluded < other.total.occluded;
+      }
+  const auto yes = [](bool ok) { return ok ? "yes" : "no"; };
+  std::cout << "\n| must | met | figure |\n|---|---|---|\n"
+            << "| follow camera ≤ 2 ms per frame (CPU: local model + planning thread) on a "
+               "≈ 2000-sphere roadmap | "
+            << (followWhere.rfind("worst", 0) == 0 ? yes(followOk) : "not run") << " | "
+            << followWhere << " |\n"
+            << "| incremental occluder update ≤ 0.5 ms per occluder per frame | " << yes(occluderOk)
+            << " | worst " << fixed(worstOccluder, 4) << " ms |\n"
+            << "| zero collisions (planner-driven cameras, " << planned << " rows) | "
+            << yes(collisionsOk) << " | see the collisions column |\n"
+            << "| follow camera hidden less than the ray-cast camera held to its speed, every dash "
+               "scenario | "
+            << yes(hiddenOk) << " | per-frame line of sight |\n"
+            << "| … and less than the teleporting ray-cast camera | " << yes(hiddenTeleport)
+            << " | it sits on the line of sight by construction and pays with jumps |\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return camctl::cli::runTool("bench_dynamic", [&] {
+    const Options o = parse(argc, argv);
+    Table table;
+    if (o.hall) runHalls(table, o);
+    for (const std::string& scene : camctl::bench::expandScenes(o.scenes))
+      runScene(table, scene, o);
+    print(table);
+    return 0;
+  });
+}
