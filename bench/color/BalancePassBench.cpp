@@ -3,6 +3,10 @@
 // (EGL; Mesa llvmpipe here, so these are CPU-rasterizer times). The scene is a
 // full-screen textured quad showing a photo-like test frame; the baseline is the same
 // scene without the pass (render + read-back), and the pass's cost is the difference.
+// Rows with references changing every frame include the re-solve and, in Lut3d mode, the
+// rebake. Then the accuracy of the rendered output: a frame of random 8-bit colors through
+// the pass, read back, against the direct field (ColorField in double precision) — the
+// must-check of issue 7 ("LUT vs direct max ΔE ≤ 0.5") on what the pass really draws.
 //
 //   bench_color_pass [--quick] [--size WxH] [--frames N]
 #include <osg/Geode>
@@ -18,11 +22,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "camctl/color/ColorLut3d.h"
 #include "camctl/color/ColorSpace.h"
+#include "camctl/color/DeltaE.h"
 #include "osgCamCtl/ColorBalancePass.h"
 #include "osgCamCtl/HeadlessContext.h"
 
@@ -82,17 +89,66 @@ std::vector<camctl::ColorCorrespondence> references(std::size_t count, unsigned 
   return pairs;
 }
 
-double medianFrameMs(osgCamCtl::HeadlessContext& context, int frames) {
+// `beforeFrame(i)` runs inside the timed frame (e.g. new references every frame).
+double medianFrameMs(osgCamCtl::HeadlessContext& context, int frames,
+                     const std::function<void(int)>& beforeFrame = {}) {
   for (int i = 0; i < 2; ++i) context.frame();  // warm-up: shaders, textures, FBOs
   std::vector<double> ms;
   for (int i = 0; i < frames; ++i) {
     const auto start = std::chrono::steady_clock::now();
+    if (beforeFrame) beforeFrame(i);
     context.frame();
     ms.push_back(1e3 *
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
+}
+
+// Every pixel its own uniformly random 8-bit color (the accuracy frame).
+osg::ref_ptr<osg::Image> randomColors(int width, int height, unsigned seed) {
+  osg::ref_ptr<osg::Image> image = new osg::Image;
+  image->allocateImage(width, height, 1, GL_RGB, GL_UNSIGNED_BYTE);
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> level(0, 255);
+  for (int y = 0; y < height; ++y) {
+    unsigned char* row = image->data(0, y);
+    for (int x = 0; x < 3 * width; ++x) row[x] = static_cast<unsigned char>(level(random));
+  }
+  return image;
+}
+
+struct Accuracy {
+  double max = 0.0, mean = 0.0;   // ΔE2000 vs the direct field
+  double maxRounded = 0.0;        // ΔE2000 vs the direct field rounded to 8 bits
+  double offByMoreThanOne = 0.0;  // share of pixels with a channel > 1 level off the rounded field
+};
+
+// The rendered pass output (read back, 8 bits) against ColorField::apply on the same 8-bit
+// inputs in double precision (srgbTransform: sRGB -> Lab -> field -> sRGB, clamped).
+Accuracy accuracy(const osg::Image& input, const osg::Image& output,
+                  const camctl::SrgbTransform& direct) {
+  Accuracy a;
+  std::size_t off = 0, count = 0;
+  for (int y = 0; y < input.t(); ++y) {
+    for (int x = 0; x < input.s(); ++x) {
+      const unsigned char* in = input.data(x, y);
+      const unsigned char* out = output.data(x, y);
+      const Vector3d expected = direct(Vector3d(in[0], in[1], in[2]) / 255.0);
+      const Vector3d rounded = (255.0 * expected).array().round() / 255.0;
+      const Vector3d got = Vector3d(out[0], out[1], out[2]) / 255.0;
+      const Vector3d gotLab = camctl::srgbToLab(got);
+      const double e = camctl::deltaE2000(camctl::srgbToLab(expected), gotLab);
+      a.max = std::max(a.max, e);
+      a.mean += e;
+      a.maxRounded = std::max(a.maxRounded, camctl::deltaE2000(camctl::srgbToLab(rounded), gotLab));
+      off += (255.0 * (got - rounded)).cwiseAbs().maxCoeff() > 1.5;
+      ++count;
+    }
+  }
+  a.mean /= static_cast<double>(count);
+  a.offByMoreThanOne = static_cast<double>(off) / static_cast<double>(count);
+  return a;
 }
 
 }  // namespace
@@ -159,6 +215,140 @@ int main(int argc, char** argv) {
       pass.setCorrespondences(references(50, 150));
       pass.setMode(osgCamCtl::ColorBalancePass::Lut3d, size);
     });
+  }
+  // References changing every frame (a tracked marker, ar_app): Field mode re-solves and
+  // re-uploads the data texture; Lut3d mode also rebakes and re-uploads the LUT.
+  const std::vector<camctl::ColorCorrespondence> alternate[2] = {references(50, 150),
+                                                                 references(50, 151)};
+  const auto changingRow = [&](const std::string& name, std::optional<int> lutSize) {
+    osg::ref_ptr<osgCamCtl::ColorBalancePass> pass = new osgCamCtl::ColorBalancePass;
+    pass->setCorrespondences(alternate[0]);
+    if (lutSize) pass->setMode(osgCamCtl::ColorBalancePass::Lut3d, *lutSize);
+    pass->addChild(quad.get());
+    context.setSceneData(pass.get());
+    const double ms = medianFrameMs(
+        context, frames, [&](int i) { pass->setCorrespondences(alternate[(i + 1) % 2]); });
+    const double passMs = std::max(ms - baseline, 1e-3);
+    std::printf("| %s | %.1f | %.1f | %.1f |\n", name.c_str(), ms, passMs, 1e-3 * pixels / passMs);
+  };
+  changingRow("Field mode, 50 references changed every frame", std::nullopt);
+  for (int size : {33, 65}) {
+    changingRow("Lut3d mode, " + std::to_string(size) +
+                    "³, 50 references changed every frame (rebake + upload)",
+                size);
+  }
+
+  // --- accuracy of the rendered output -----------------------------------------------------
+  // Every pixel a random 8-bit color, balanced by the pass and read back (8-bit RGBA target,
+  // as a window's), against the direct field on the same inputs.
+  const int side = quick ? 64 : 512;
+  osgCamCtl::HeadlessContext exact(osgCamCtl::HeadlessContext::Options{side, side, 24, false});
+  exact.camera()->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+  exact.camera()->setProjectionMatrix(osg::Matrixd::ortho2D(0.0, 1.0, 0.0, 1.0));
+  exact.camera()->setViewMatrix(osg::Matrixd::identity());
+  const osg::ref_ptr<osg::Image> colors = randomColors(side, side, 5);
+  const osg::ref_ptr<osg::Geode> colorQuad = imageQuad(colors.get());
+  const camctl::ColorField field(references(50, 150));
+  const camctl::SrgbTransform direct = camctl::srgbTransform(field);
+  std::printf(
+      "\n## Rendered pass output vs the direct field (%d×%d random 8-bit colors, 50-reference "
+      "Shepard field, read back from the 8-bit target and from a float one)\n\n",
+      side, side);
+  std::printf(
+      "| configuration | float target: max ΔE00 vs direct | mean ΔE00 | 8-bit target: max ΔE00 vs "
+      "direct | mean ΔE00 | max ΔE00 vs direct rounded to 8 bits | pixels > 1 level off the "
+      "rounded field |\n|---|---:|---:|---:|---:|---:|---:|\n");
+  double floorMax = 0.0;
+  {
+    // The floor: the direct field itself rounded to the 8-bit target.
+    osg::ref_ptr<osg::Image> rounded = new osg::Image(*colors, osg::CopyOp::DEEP_COPY_ALL);
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const unsigned char* in = colors->data(x, y);
+        unsigned char* out = rounded->data(x, y);
+        const Vector3d v = direct(Vector3d(in[0], in[1], in[2]) / 255.0);
+        for (int c = 0; c < 3; ++c) out[c] = static_cast<unsigned char>(std::lround(255.0 * v[c]));
+      }
+    }
+    const Accuracy a = accuracy(*colors, *rounded, direct);
+    floorMax = a.max;
+    std::printf(
+        "| direct field rounded to 8 bits (the floor of any 8-bit output) | — | — | %.3f | "
+        "%.4f | %.3f | %.2f %% |\n",
+        a.max, a.mean, a.maxRounded, 100.0 * a.offByMoreThanOne);
+  }
+  bool checked = false;
+  Accuracy defaultLut;
+  double defaultFloatMax = 0.0;
+  const auto accuracyRow = [&](const std::string& name, std::optional<int> lutSize) {
+    osg::ref_ptr<osgCamCtl::ColorBalancePass> pass = new osgCamCtl::ColorBalancePass;
+    pass->setField(field);
+    if (lutSize) pass->setMode(osgCamCtl::ColorBalancePass::Lut3d, *lutSize);
+    pass->addChild(colorQuad.get());
+    exact.setSceneData(pass.get());
+    exact.frame();
+    // The read-back is RGBA; compare its RGB with the RGB input.
+    osg::ref_ptr<osg::Image> output = new osg::Image;
+    output->allocateImage(side, side, 1, GL_RGB, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const unsigned char* p = exact.color()->data(x, y);
+        std::copy(p, p + 3, output->data(x, y));
+      }
+    }
+    const Accuracy a = accuracy(*colors, *output, direct);
+    // The same pass under a camera rendering into a float (RGBA32F) texture: the shader's
+    // own output, before any 8-bit target rounds it.
+    osg::ref_ptr<osg::Image> target = new osg::Image;
+    target->allocateImage(side, side, 1, GL_RGBA, GL_FLOAT);
+    target->setInternalTextureFormat(GL_RGBA32F_ARB);
+    osg::ref_ptr<osg::Camera> floatCamera = new osg::Camera;
+    floatCamera->setRenderOrder(osg::Camera::PRE_RENDER);
+    floatCamera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+    floatCamera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+    floatCamera->setProjectionMatrix(osg::Matrixd::ortho2D(0.0, 1.0, 0.0, 1.0));
+    floatCamera->setViewMatrix(osg::Matrixd::identity());
+    floatCamera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+    floatCamera->setViewport(0, 0, side, side);
+    floatCamera->attach(osg::Camera::COLOR_BUFFER, target.get());
+    floatCamera->addChild(pass.get());
+    exact.setSceneData(floatCamera.get());
+    exact.frame();
+    double floatMax = 0.0, floatMean = 0.0;
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const unsigned char* in = colors->data(x, y);
+        const auto* p = reinterpret_cast<const float*>(target->data(x, y));
+        const double e =
+            camctl::deltaE2000(camctl::srgbToLab(direct(Vector3d(in[0], in[1], in[2]) / 255.0)),
+                               camctl::srgbToLab(Vector3d(p[0], p[1], p[2])));
+        floatMax = std::max(floatMax, e);
+        floatMean += e / (static_cast<double>(side) * side);
+      }
+    }
+    std::printf("| %s | %.3f | %.4f | %.3f | %.4f | %.3f | %.2f %% |\n", name.c_str(), floatMax,
+                floatMean, a.max, a.mean, a.maxRounded, 100.0 * a.offByMoreThanOne);
+    if (lutSize && *lutSize == osgCamCtl::ColorBalancePass::kDefaultLutSize) {
+      defaultLut = a;
+      defaultFloatMax = floatMax;
+      checked = true;
+    }
+  };
+  accuracyRow("Field mode (Algorithm 2 per pixel)", std::nullopt);
+  for (int size : {33, 65}) {
+    accuracyRow("Lut3d mode, " + std::to_string(size) + "³" +
+                    (size == osgCamCtl::ColorBalancePass::kDefaultLutSize ? " (default)" : ""),
+                size);
+  }
+  if (checked) {
+    std::printf(
+        "\n## Issue 7 must-check (rendered)\n\n| check | measured | result |\n|---|---|---|\n");
+    std::printf(
+        "| ColorBalancePass Lut3d mode at its default %d³, rendered into a float target and "
+        "read back: max ΔE2000 ≤ 0.5 vs the direct field | %.3f (8-bit target: %.3f, where the "
+        "field's own 8-bit rounding gives %.3f; vs the rounded field %.3f) | %s |\n",
+        osgCamCtl::ColorBalancePass::kDefaultLutSize, defaultFloatMax, defaultLut.max, floorMax,
+        defaultLut.maxRounded, defaultFloatMax <= 0.5 ? "pass" : "FAIL");
   }
   return 0;
 }

@@ -262,9 +262,13 @@ void ColorBalancePass::uploadField() {
   _countUniform->set(count);
 }
 
-void ColorBalancePass::bakeLut() {
+camctl::ColorLut3d ColorBalancePass::bakeLut(const camctl::ColorField& field, int lutSize) {
+  return camctl::ColorLut3d::bake(field, lutSize, 1.0);
+}
+
+void ColorBalancePass::rebakeLut() {
   _lutDirty = false;
-  const camctl::ColorLut3d lut = camctl::ColorLut3d::bake(_field, _lutSize, 1.0);
+  const camctl::ColorLut3d lut = bakeLut(_field, _lutSize);
   if (!_lutImage || _lutImage->s() != _lutSize) {
     _lutImage = new osg::Image;
     _lutImage->setDataVariance(osg::Object::DYNAMIC);
@@ -342,7 +346,7 @@ void ColorBalancePass::traverse(osg::NodeVisitor& nv) {
   if (width <= 0 || height <= 0) return;
   if (width != _sceneWidth || height != _sceneHeight) buildSceneTarget(width, height);
 
-  if (_mode == Lut3d && (_lutDirty || !_lutImage)) bakeLut();
+  if (_mode == Lut3d && (_lutDirty || !_lutImage)) rebakeLut();
   osg::StateSet* state = _quad->getOrCreateStateSet();
   state->setAttributeAndModes(
       _mode == Lut3d ? _lutProgram.get() : _fieldProgram.get(),

@@ -2,5 +2,6 @@
 # baseline, 3D LUTs and .cube files.
 camctl_add_test(test_color
   SOURCES ColorSpaceTest.cpp DeltaETest.cpp RbfKernelTest.cpp ReferenceClustersTest.cpp
-          ColorFieldTest.cpp AffineColorMapTest.cpp ColorLut3dTest.cpp CubeFileTest.cpp
+          ColorFieldTest.cpp AffineColorMapTest.cpp ColorLut3dTest.cpp FixedPointLut3dTest.cpp
+          CubeFileTest.cpp
   LIBS camctl_core)

@@ -221,9 +221,15 @@ TEST_F(CamctlBalance, LutAndCubeExport) {
   const camctl::ColorLut3d written = camctl::readCubeFile(out("look.cube"));
   EXPECT_EQ(written, expected);
   const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
-  EXPECT_EQ(maxDifference(cv::imread(out("lut.png"), cv::IMREAD_COLOR),
-                          camctl::balance::balanceOnCpu(photo, libraryField(), 0.8, &expected)),
-            0);
+  const cv::Mat lutImage = cv::imread(out("lut.png"), cv::IMREAD_COLOR);
+  EXPECT_EQ(
+      maxDifference(lutImage, camctl::balance::balanceOnCpu(photo, libraryField(), 0.8, &expected)),
+      0);
+  // The tool's 8-bit LUT path (ColorLut3d::applyToSrgb8) is the float path to one level.
+  std::vector<float> rgb = camctl::balance::toSrgbFloats(photo);
+  expected.applyToSrgb(rgb, rgb, 3);
+  EXPECT_LE(maxDifference(lutImage, camctl::balance::fromSrgbFloats(rgb, photo.cols, photo.rows)),
+            1);
   // --lut alone bakes 33³ and leaves the image to the direct field (--cube: its alias).
   ASSERT_EQ(
       run({_photo, "-o", out("direct.png"), "--colors", _pairs, "--cube", out("c33.cube")}).status,

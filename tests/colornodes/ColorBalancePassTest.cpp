@@ -13,6 +13,8 @@
 #include <osg/TexEnv>
 #include <osg/Texture2D>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -20,6 +22,7 @@
 #include "ColorTestSupport.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorLut3d.h"
+#include "camctl/color/DeltaE.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/ImageIO.h"
 
@@ -188,6 +191,96 @@ TEST(ColorBalancePass, LutModeMatchesTheCpuLutAndTheField) {
       EXPECT_LE(field.maxDifference, fieldTolerance) << c.name << ": " << describe(field);
     }
     scene.pass().setMode(ColorBalancePass::Field);
+  }
+}
+
+// Issue 7's "LUT vs direct max ΔE2000 ≤ 0.5" on what the pass draws, for bench_color's
+// 50-reference camera change, in the default Lut3d mode (65³ node-sampled, float texture):
+//   - into a float (RGBA32F) target, the shader's own output: within 0.5 of the field in
+//     double precision on the same 8-bit inputs;
+//   - into the context's 8-bit target: no worse than the field's own rounding to 8 bits.
+//     Against the unrounded field no 8-bit output can beat that rounding (up to ~0.67
+//     ΔE2000 in dark colors here), so the 8-bit figure is bounded by it, not by 0.5.
+// And the uploaded nodes are exactly ColorBalancePass::bakeLut (what bench_color measures).
+TEST(ColorBalancePass, DefaultLutModeStaysWithinHalfADeltaE2000OfTheField) {
+  std::vector<camctl::ColorCorrespondence> pairs;
+  std::mt19937 random(150);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector3d lab = camctl::srgbToLab({unit(random), unit(random), unit(random)});
+    const double l = std::clamp(lab.x(), 0.0, 100.0);
+    pairs.push_back({lab,
+                     {100.0 * std::pow(l / 100.0, 0.8) + 2.0, 1.1 * lab.y() - 0.15 * lab.z() + 3.0,
+                      0.15 * lab.y() + 0.9 * lab.z() - 4.0 + 0.002 * lab.y() * lab.y()}});
+  }
+  const std::vector<Rgb8> colors = testColors(4096, 33);
+  PassScene scene(colors);
+  scene.pass().setCorrespondences(pairs);
+  scene.pass().setMode(ColorBalancePass::Lut3d);
+  EXPECT_EQ(scene.pass().getLutSize(), 65);
+  const camctl::ColorField& field = scene.pass().getField();
+  const camctl::SrgbTransform direct = camctl::srgbTransform(field);
+
+  // The 8-bit target.
+  const std::vector<Rgb8> gpu = scene.render();
+  double worst8 = 0.0, floor = 0.0;
+  int maxLevels = 0;
+  for (std::size_t i = 0; i < colors.size(); ++i) {
+    const Eigen::Vector3d expected = direct(toUnit(colors[i]));
+    const Eigen::Vector3d levels = (255.0 * expected).array().round();
+    const Eigen::Vector3d lab = camctl::srgbToLab(expected);
+    worst8 = std::max(worst8, camctl::deltaE2000(lab, camctl::srgbToLab(toUnit(gpu[i]))));
+    floor = std::max(floor, camctl::deltaE2000(lab, camctl::srgbToLab(levels / 255.0)));
+    const Eigen::Vector3d got(gpu[i].r, gpu[i].g, gpu[i].b);
+    maxLevels = std::max(maxLevels, static_cast<int>((got - levels).cwiseAbs().maxCoeff()));
+  }
+  // The LUT's tabulation error is up to 3 levels in saturated colors, where a level is a
+  // small ΔE (the largest ΔE2000 above is the 8-bit rounding's, in a dark color).
+  EXPECT_LE(maxLevels, 3);
+
+  // The same pass under a camera that renders into a float texture, read back as floats.
+  const int width = kColumns * kCell, rows = static_cast<int>(colors.size() / kColumns);
+  osg::ref_ptr<osg::Image> target = new osg::Image;
+  target->allocateImage(width, rows * kCell, 1, GL_RGBA, GL_FLOAT);
+  target->setInternalTextureFormat(GL_RGBA32F_ARB);
+  osg::ref_ptr<osg::Camera> floatCamera = new osg::Camera;
+  floatCamera->setRenderOrder(osg::Camera::PRE_RENDER);
+  floatCamera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+  floatCamera->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+  floatCamera->setProjectionMatrix(osg::Matrixd::ortho(0, kColumns, 0, rows, -1, 1));
+  floatCamera->setViewMatrix(osg::Matrixd::identity());
+  floatCamera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+  floatCamera->setViewport(0, 0, width, rows * kCell);
+  floatCamera->setClearColor({0.0f, 0.0f, 0.0f, 1.0f});
+  floatCamera->attach(osg::Camera::COLOR_BUFFER, target.get());
+  floatCamera->addChild(&scene.pass());
+  scene.context().setSceneData(floatCamera.get());
+  scene.context().frame();
+  double worst = 0.0, mean = 0.0;
+  for (std::size_t i = 0; i < colors.size(); ++i) {
+    const int x = static_cast<int>(i % kColumns) * kCell,
+              y = static_cast<int>(i / kColumns) * kCell;
+    const auto* p = reinterpret_cast<const float*>(target->data(x, y));
+    const double e = camctl::deltaE2000(camctl::srgbToLab(direct(toUnit(colors[i]))),
+                                        camctl::srgbToLab(Eigen::Vector3d(p[0], p[1], p[2])));
+    worst = std::max(worst, e);
+    mean += e / static_cast<double>(colors.size());
+  }
+  std::cout << "[ default lut ] float target vs direct field: max ΔE2000 " << worst << ", mean "
+            << mean << "; 8-bit target: max " << worst8
+            << " (the field's own 8-bit rounding: " << floor << "), max " << maxLevels
+            << " level(s) off the rounded field" << std::endl;
+  EXPECT_LE(worst, 0.5);
+  EXPECT_GT(worst, 0.0);  // really the pass's output, not the input or a copy of the field
+  EXPECT_LE(worst8, floor + 0.1);  // measured: equal
+
+  const camctl::ColorLut3d lut = ColorBalancePass::bakeLut(field, 65);
+  const osg::Image* image = scene.pass().getLutImage();
+  ASSERT_NE(image, nullptr);
+  ASSERT_EQ(image->s(), 65);
+  const auto* texels = reinterpret_cast<const float*>(image->data());
+  for (std::size_t n = 0; n < lut.nodeCount(); n += 97) {
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(texels[3 * n + c], lut.node(n)[c]) << n;
   }
 }
 

@@ -5,8 +5,12 @@
 #include <osg/TexEnv>
 #include <osg/Texture2D>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/SrgbPixels.h"
@@ -43,14 +47,23 @@ cv::Mat fromSrgbFloats(const std::vector<float>& rgb, int width, int height) {
   return bgr;
 }
 
+cv::Mat applyLut(const cv::Mat& bgr, const camctl::ColorLut3d& lut) {
+  // The 8-bit path (fixed-point tetrahedral, within 1/255 of the float path): the image
+  // is 8-bit already, so nothing is converted to floats and back.
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);  // a new, continuous buffer
+  const std::span<std::uint8_t> bytes(rgb.data, rgb.total() * rgb.elemSize());
+  lut.applyToSrgb8(bytes, bytes, 3);
+  cv::Mat out;
+  cv::cvtColor(rgb, out, cv::COLOR_RGB2BGR);
+  return out;
+}
+
 cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
                      const camctl::ColorLut3d* lut) {
+  if (lut) return applyLut(bgr, *lut);
   std::vector<float> rgb = toSrgbFloats(bgr);
-  if (lut) {
-    lut->applyToSrgb(rgb, rgb, 3);
-  } else {
-    field.applyToSrgb(rgb, rgb, 3, blend);
-  }
+  field.applyToSrgb(rgb, rgb, 3, blend);
   return fromSrgbFloats(rgb, bgr.cols, bgr.rows);
 }
 
@@ -63,17 +76,14 @@ camctl::SrgbTransform blendedTransform(const camctl::AffineColorMap& map, double
 
 cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::AffineColorMap& map, double blend,
                      const camctl::ColorLut3d* lut) {
+  if (lut) return applyLut(bgr, *lut);
   std::vector<float> rgb = toSrgbFloats(bgr);
-  if (lut) {
-    lut->applyToSrgb(rgb, rgb, 3);
-  } else {
-    camctl::transformSrgbPixels(
-        rgb, rgb, 3, 0,
-        [&](const Eigen::Vector3d& lab) -> Eigen::Vector3d {
-          return lab + blend * (map.apply(lab) - lab);
-        },
-        "affine map");
-  }
+  camctl::transformSrgbPixels(
+      rgb, rgb, 3, 0,
+      [&](const Eigen::Vector3d& lab) -> Eigen::Vector3d {
+        return lab + blend * (map.apply(lab) - lab);
+      },
+      "affine map");
   return fromSrgbFloats(rgb, bgr.cols, bgr.rows);
 }
 

@@ -18,7 +18,11 @@ namespace camctl::balance {
 std::vector<float> toSrgbFloats(const cv::Mat& bgr);
 cv::Mat fromSrgbFloats(const std::vector<float>& rgb, int width, int height);
 
-// ColorField::applyToSrgb, or ColorLut3d::applyToSrgb when `lut` is given.
+// `lut` on an 8-bit BGR image: ColorLut3d::applyToSrgb8 (fixed point, within 1/255 per
+// channel of the float ColorLut3d::applyToSrgb, rounded).
+cv::Mat applyLut(const cv::Mat& bgr, const camctl::ColorLut3d& lut);
+
+// ColorField::applyToSrgb, or applyLut when `lut` is given.
 cv::Mat balanceOnCpu(const cv::Mat& bgr, const camctl::ColorField& field, double blend,
                      const camctl::ColorLut3d* lut);
 

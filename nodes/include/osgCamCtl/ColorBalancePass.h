@@ -9,9 +9,13 @@
 //     from a float data texture, moves the color by blend · v(e) (ch. 5 §4.2) and converts
 //     back to sRGB (Algorithm 2); any number of references (256 per data-texture row);
 //   - Lut3d mode: looks the color up in the field baked into an N³ camctl::ColorLut3d held
-//     in a float 3D texture (ColorLut3d::bake, node-sampled, rebaked when the references
-//     change), interpolated tetrahedrally like ColorLut3d::lookup and ffmpeg's lut3d, and
-//     blends along the field in Lab for blend < 1.
+//     in a float (RGB32F) 3D texture (bakeLut: ColorLut3d::bake, node-sampled, rebaked
+//     when the references change), interpolated tetrahedrally like ColorLut3d::lookup and
+//     ffmpeg's lut3d, and blends along the field in Lab for blend < 1. The default N = 65
+//     keeps the LUT within max ΔE2000 0.5 of the direct field (bench_color: 0.20 at 65³ vs
+//     0.57 at 33³ for a 50-reference Shepard field; the least-squares ColorLut3d::fit of
+//     33³ reaches 0.48 but samples the transform on the same 65³ lattice and then solves,
+//     so it costs more than the 65³ bake it would replace).
 // The weights are solved on the CPU (camctl::ColorField) whenever the references change;
 // they may change every frame: the data image is rewritten in place (dirtied, no new
 // allocation while the reference count fits its capacity).
@@ -37,6 +41,7 @@
 
 #include "camctl/color/ColorCorrespondence.h"
 #include "camctl/color/ColorField.h"
+#include "camctl/color/ColorLut3d.h"
 #include "camctl/color/RbfKernel.h"
 
 namespace osgCamCtl {
@@ -44,7 +49,7 @@ namespace osgCamCtl {
 class ColorBalancePass : public osg::Group {
  public:
   enum Mode { Field, Lut3d };
-  static constexpr int kDefaultLutSize = 33;
+  static constexpr int kDefaultLutSize = 65;
   // References per row of the data texture (one texel row of centres, one of weights).
   static constexpr int kReferencesPerRow = 256;
 
@@ -101,6 +106,9 @@ class ColorBalancePass : public osg::Group {
   int getReferenceCapacity() const { return _referenceCapacity; }
   // The baked LUT of Lut3d mode (blend 1); nullptr in Field mode or before the first cull.
   const osg::Image* getLutImage() const { return _lutImage.get(); }
+  // The LUT that Lut3d mode uploads for `field` (at blend 1; node-sampled, on all hardware
+  // threads): what bench_color measures against the direct field.
+  static camctl::ColorLut3d bakeLut(const camctl::ColorField& field, int lutSize);
   // The render-to-texture camera of the children and its color texture.
   osg::Camera* getSceneCamera() const { return _sceneCamera.get(); }
   osg::Texture2D* getSceneTexture() const { return _sceneTexture.get(); }
@@ -115,7 +123,7 @@ class ColorBalancePass : public osg::Group {
   void solve(std::span<const camctl::ColorCorrespondence> correspondences,
              const camctl::RbfKernel& kernel, double clusterRadius);
   void uploadField();
-  void bakeLut();
+  void rebakeLut();
   void buildSceneTarget(int width, int height);
   void updateKernelUniforms();
 

@@ -6,6 +6,7 @@
 // outputs are encoded sRGB; the lattice is stored red-fastest, the .cube order
 // (camctl/color/CubeFile.h).
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
@@ -86,6 +87,14 @@ class ColorLut3d {
   // place allowed; the outputs are clamped to [0, 1] like every sRGB buffer path.
   void applyToSrgb(std::span<const float> in, std::span<float> out, int channels,
                    unsigned threads = 0) const;
+  // The same for 8-bit buffers (video frames, PNGs; 3 or 4 bytes per pixel, alpha copied,
+  // in place allowed), in fixed point through a camctl::FixedPointLut3d prepared for this
+  // call (camctl/color/FixedPointLut3d.h: ~0.1 ms for 33³, ~1 ms for 65³); within 1/255
+  // per channel of applyToSrgb on the same levels, rounded. Code that applies one LUT to
+  // many frames prepares the FixedPointLut3d once and calls its apply(). Throws
+  // camctl::Error for channels other than 3 or 4, or buffers of different or partial sizes.
+  void applyToSrgb8(std::span<const std::uint8_t> in, std::span<std::uint8_t> out, int channels,
+                    unsigned threads = 0) const;
 
   // Same size, domain and node outputs.
   bool operator==(const ColorLut3d& other) const;
