@@ -75,6 +75,13 @@ const OcclusionMap* PathRefiner::map(std::uint32_t sphere) {
   return it->second ? &*it->second : nullptr;
 }
 
+std::vector<int> PathRefiner::pixelPath(std::uint32_t sphere, int from, int to) {
+  const OcclusionMap* m = map(sphere);
+  const int cells = m ? m->size() * m->size() : 0;
+  if (!m || from < 0 || to < 0 || from >= cells || to >= cells) return {};
+  return route(sphere, *m, from, to);
+}
+
 // A* on 8-connected pixels (ch. 3 §2.2): step cost = 2D length · (1 + α₂(1 − ū)), ū the
 // mean of the two pixel visibilities. α₂ exceeds any pixel path's length, so the path
 // minimizes the hidden distance first. Ties go to the lower pixel index (the order of the
@@ -112,10 +119,32 @@ const std::vector<int>& PathRefiner::route(std::uint32_t sphere, const Occlusion
         step[a][b][d] = (d ? std::numbers::sqrt2 : 1.0) * (1.0 + alpha * (1.0 - u));
       }
   const int offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+  // The heuristic: the octile distance (the exact 8-connected length on a free grid) plus a
+  // lower bound of the hidden cost. Leaving a non-visible pixel x costs at least
+  // α·b(D(x)), D(x) the octile distance to the nearest visible pixel (of the map, walls
+  // ignored) and b(D) = max(D/2, D − √2/2): the steps up to the first visible pixel are
+  // hidden except the last, which is half hidden. Entering a non-visible goal costs the
+  // same at the goal's end. A path from a non-visible pixel either reaches a visible pixel
+  // (≥ B(x) + B(goal)) or stays hidden (≥ α·octile). Both terms change by at most a
+  // step's cost between neighbours, so the heuristic is admissible and consistent and the
+  // search finds the same cost as with the Euclidean distance, expanding far fewer pixels
+  // where the hidden cost dominates (scaled by 0.999 against rounding).
+  const std::vector<float>& distance = visibleDistance(sphere, w);
+  const auto octile = [](int dx, int dy) {
+    dx = std::abs(dx), dy = std::abs(dy);
+    return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
+  };
+  const auto bound = [&](int id) {
+    if (_state[id] == 2) return 0.0;
+    const double d = distance[id];
+    return 0.999 * alpha * std::max(0.5 * d, d - 0.5 * std::numbers::sqrt2);
+  };
   const int ex = goal % w, ey = goal / w;
+  const double goalBound = bound(goal);
   const auto h = [&](int id) {
-    const double dx = ex - id % w, dy = ey - id / w;
-    return std::sqrt(dx * dx + dy * dy);
+    const double length = octile(ex - id % w, ey - id / w);
+    if (_state[id] == 2) return length + goalBound;
+    return length + std::min(0.999 * alpha * length, bound(id) + goalBound);
   };
   _cost.assign(_state.size(), std::numeric_limits<double>::infinity());
   _parent.assign(_state.size(), -1);
@@ -152,6 +181,40 @@ const std::vector<int>& PathRefiner::route(std::uint32_t sphere, const Occlusion
   std::reverse(path.begin(), path.end());
   _statistics.searchCpuMs += threadCpuMs() - t0;
   return _routes.emplace(key, std::move(path)).first->second;
+}
+
+// Octile distances to the nearest visible pixel of the padded state grid (two raster
+// passes of the 3×3 chamfer mask with weights 1 and √2 give the exact 8-connected
+// distances on a grid without obstacles), cached per sphere with its map.
+const std::vector<float>& PathRefiner::visibleDistance(std::uint32_t sphere, int w) {
+  std::vector<float>& d = _visibleDistances[sphere];
+  if (!d.empty()) return d;
+  const float inf = std::numeric_limits<float>::infinity();
+  const float diagonal = std::numbers::sqrt2_v<float>;
+  d.assign(_state.size(), inf);
+  for (std::size_t i = 0; i < _state.size(); ++i)
+    if (_state[i] == 2) d[i] = 0.0f;
+  for (int y = 0; y < w; ++y)
+    for (int x = 0; x < w; ++x) {
+      float& v = d[y * w + x];
+      if (x > 0) v = std::min(v, d[y * w + x - 1] + 1.0f);
+      if (y > 0) {
+        v = std::min(v, d[(y - 1) * w + x] + 1.0f);
+        if (x > 0) v = std::min(v, d[(y - 1) * w + x - 1] + diagonal);
+        if (x + 1 < w) v = std::min(v, d[(y - 1) * w + x + 1] + diagonal);
+      }
+    }
+  for (int y = w - 1; y >= 0; --y)
+    for (int x = w - 1; x >= 0; --x) {
+      float& v = d[y * w + x];
+      if (x + 1 < w) v = std::min(v, d[y * w + x + 1] + 1.0f);
+      if (y + 1 < w) {
+        v = std::min(v, d[(y + 1) * w + x] + 1.0f);
+        if (x + 1 < w) v = std::min(v, d[(y + 1) * w + x + 1] + diagonal);
+        if (x > 0) v = std::min(v, d[(y + 1) * w + x - 1] + diagonal);
+      }
+    }
+  return d;
 }
 
 bool PathRefiner::straightVisible(std::uint32_t sphere, const OcclusionMapView& view,

@@ -43,8 +43,12 @@ OcclusionMap RayCastOcclusionMapSource::render(const OcclusionMapView& view) {
       const bool uniform =
           p == corner(i + 1, j) && p == corner(i, j + 1) && p == corner(i + 1, j + 1);
       for (int y = j * b; y < std::min(n, (j + 1) * b); ++y)
-        for (int x = i * b; x < std::min(n, (i + 1) * b); ++x)
-          map.set(x, y, uniform ? p : classify(view, x, y));
+        for (int x = i * b; x < std::min(n, (i + 1) * b); ++x) {
+          // A lattice pixel (a block's first, or the clamped last row/column) is known.
+          const int li = x % b == 0 ? x / b : x == n - 1 ? cells : -1;
+          const int lj = y % b == 0 ? y / b : y == n - 1 ? cells : -1;
+          map.set(x, y, uniform ? p : li >= 0 && lj >= 0 ? corner(li, lj) : classify(view, x, y));
+        }
     }
   return map;
 }

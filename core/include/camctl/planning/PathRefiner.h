@@ -58,6 +58,9 @@ class PathRefiner {
   const RefinementStatistics& statistics() const { return _statistics; }
   // The occlusion map of a sphere (rendered on first use), or null if the focus is inside it.
   const OcclusionMap* map(std::uint32_t sphere);
+  // The minimum-cost 8-connected pixel path (pixel indices y·n + x) from `from` to `to` in
+  // the sphere's map, as the refinement searches it; empty if there is none (or no map).
+  std::vector<int> pixelPath(std::uint32_t sphere, int from, int to);
 
  private:
   void refineStretch(const PathPoint& entry, const PathPoint& exit, std::vector<PathPoint>& out);
@@ -67,6 +70,9 @@ class PathRefiner {
   // The 8-connected pixel path (pixel indices y·n + x) from `from` to `to` in the map of
   // `sphere` (searched on first use; empty if `to` cannot be reached).
   const std::vector<int>& route(std::uint32_t sphere, const OcclusionMap& map, int from, int to);
+  // The octile distance of every padded pixel (width w) to the nearest visible pixel of the
+  // sphere's map, from the padded states of the current search (computed on first use).
+  const std::vector<float>& visibleDistance(std::uint32_t sphere, int w);
 
   const Roadmap& _spheres;
   std::span<const float> _visibility;
@@ -92,6 +98,8 @@ class PathRefiner {
   // before the sphere's map is rendered.
   static constexpr std::uint8_t kUnknown = 0xFF;
   std::unordered_map<std::uint32_t, std::vector<std::uint8_t>> _probes;
+  // The A* heuristic's distance fields per sphere (see visibleDistance).
+  std::unordered_map<std::uint32_t, std::vector<float>> _visibleDistances;
   // The pixel A*'s buffers, reused between searches.
   std::vector<std::uint8_t> _state;
   std::vector<double> _cost;
