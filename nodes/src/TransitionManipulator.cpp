@@ -147,10 +147,12 @@ void TransitionManipulator::advanceDynamic(double dt) {
   // Never stall before the end: at least a crawl while anything is left.
   const double step = std::max(_dynamicSpeed * dt, std::min(remaining, 1e-3 * _maxSpeed * dt));
   const osg::Vec3d before = _eye;
+  const std::size_t holdsBefore = _dynamic->status().holds;
   _eye = osg::Vec3d(toOsg(_dynamic->advance(static_cast<float>(step))));
   _distance += (_eye - before).length();
   const camctl::DynamicPlanner::Status status = _dynamic->status();
-  if (status.holds > 0 && (_eye - before).length() < 1e-9) _dynamicSpeed = 0.0;
+  // Held in front of an occluder in this very frame: start again from rest.
+  if (status.holds > holdsBefore) _dynamicSpeed = 0.0;
   if (status.arrived) {
     _state = Idle;
     _dynamicMode = false;

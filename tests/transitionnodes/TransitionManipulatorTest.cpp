@@ -1,6 +1,7 @@
 // TransitionManipulator (thesis ch. 3 §2.2-2.3): planned transitions flown in an
 // osgViewer driven by HeadlessContext frames, with the eye inside the free roadmap, the
-// focus in view, exact arrival; event triggers; bad input and replanning while moving.
+// focus in view, exact arrival; event triggers; bad input and replanning while moving;
+// moving focus nodes and ball occluders handed to the DynamicPlanner (ch. 3 §3.1-3.2).
 #include "osgCamCtl/TransitionManipulator.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,9 @@
 #include <osg/ShapeDrawable>
 #include <osgGA/EventQueue>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "TransitionScenes.h"
@@ -155,6 +158,98 @@ TEST(TransitionManipulator, FollowsAMovingFocusNode) {
     EXPECT_TRUE(flight.inView(at)) << "frame " << frames;
   }
   EXPECT_LT((m->getEye() - kEnd).length(), 1e-4);
+}
+
+namespace {
+
+// Moving occluders (ch. 3 §3.2, Fig. 7-8): flies kStart → kEnd with one ball occluder at
+// ballAt(frame) (radius `ball`; none before frame `appearsAt`), handed to the
+// DynamicPlanner, and checks that the camera arrives at the end, never steps into the ball
+// grown by the camera radius, stays in the free roadmap and never moves more than the
+// maximum speed per frame.
+void flyPastBall(const std::function<osg::Vec3d(int)>& ballAt, float ball, int appearsAt = 0) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  Flight flight(m.get());
+  placeAt(*m, kStart, kSouthFocus);
+  flight.frame();
+  constexpr double kCameraRadius = 0.2;
+  const auto occludersAt = [&](int frame) {
+    return frame < appearsAt
+               ? std::vector<camctl::Sphere>()
+               : std::vector<camctl::Sphere>{{osgCamCtl::toEigen(osg::Vec3f(ballAt(frame))), ball}};
+  };
+  m->setOccluders(occludersAt(0));
+  m->transitionTo(kEnd, kSouthFocus);
+  ASSERT_TRUE(m->isMoving()) << m->getLastError();
+  const camctl::TransitionPlanner freeSpace(hall().roadmap->roadmap(), m->getPlannerSettings());
+  int frames = 0;
+  osg::Vec3d previous = m->getEye();
+  double closest = std::numeric_limits<double>::infinity();
+  while (m->isMoving() && frames < 3000) {
+    ++frames;
+    m->setOccluders(occludersAt(frames));
+    flight.frame();
+    const osg::Vec3d eye = m->getEye();
+    if (frames >= appearsAt) {
+      EXPECT_TRUE(m->isReplanning() || !m->isMoving()) << "frame " << frames;
+      // The camera's own step never takes it into the grown ball (a ball rolling onto a
+      // standing camera is the ball's doing).
+      const double before = (previous - ballAt(frames)).length();
+      const double after = (eye - ballAt(frames)).length();
+      if (after < before) {
+        EXPECT_GE(after, ball + kCameraRadius - 1e-3) << "frame " << frames;
+      }
+      closest = std::min(closest, after);
+    }
+    EXPECT_LE((eye - previous).length(), 6.0 * kFrame + 1e-4) << "frame " << frames;
+    EXPECT_TRUE(freeSpace.inside(osgCamCtl::toEigen(osg::Vec3f(eye)))) << "frame " << frames;
+    previous = eye;
+  }
+  ASSERT_NE(m->getDynamicPlanner(), nullptr);
+  const camctl::DynamicPlanner::Status status = m->getDynamicPlanner()->status();
+  EXPECT_FALSE(m->isMoving()) << "stalled at " << m->getEye().x() << " " << m->getEye().y() << " "
+                              << m->getEye().z() << " after " << frames << " frames, holds "
+                              << status.holds << ", plans " << status.plans << ", blocked "
+                              << status.blocked;
+  EXPECT_LT((m->getEye() - kEnd).length(), 1e-3);
+  EXPECT_GE(closest, ball + kCameraRadius - 1e-3);
+  EXPECT_GT(status.plans, 1u);
+  EXPECT_FALSE(status.blocked);
+}
+
+}  // namespace
+
+TEST(TransitionManipulator, AvoidsABallRollingAcrossThePath) {
+  // Across the straight south route at x = 12 (y from 1.5 to 5.5 at 1.5 m/s), then
+  // resting on it at y = 4.
+  flyPastBall(
+      [](int frame) {
+        return osg::Vec3d(12, frame < 200 ? std::min(5.5, 1.5 + 1.5 * kFrame * frame) : 4.0, 2);
+      },
+      0.8f);
+}
+
+TEST(TransitionManipulator, GoesAroundABallSittingOnThePath) {
+  flyPastBall([](int) { return osg::Vec3d(12, 4, 2); }, 1.0f);
+}
+
+TEST(TransitionManipulator, PassesABallBesideThePath) {
+  flyPastBall([](int) { return osg::Vec3d(12, 2.2, 1.5); }, 0.8f);
+}
+
+TEST(TransitionManipulator, AvoidsABallThatAppearsMidFlight) {
+  flyPastBall([](int) { return osg::Vec3d(12, 4, 2); }, 1.0f, 40);
+}
+
+TEST(TransitionManipulator, AvoidsABigBallThatAppearsMidFlight) {
+  flyPastBall([](int) { return osg::Vec3d(12, 3.5, 2); }, 1.5f, 30);
+}
+
+TEST(TransitionManipulator, OvertakesABallRollingAlongThePath) {
+  // Ahead of the camera, rolling the same way at 1 m/s (x from 9 to 16): the camera
+  // overtakes it on a route around it.
+  flyPastBall([](int frame) { return osg::Vec3d(std::min(16.0, 9 + 1.0 * kFrame * frame), 4, 2); },
+              1.0f, 20);
 }
 
 TEST(TransitionManipulator, GpuOcclusionMapsDriveTheRefinement) {

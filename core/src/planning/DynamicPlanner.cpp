@@ -166,7 +166,15 @@ Eigen::Vector3f DynamicPlanner::advance(float distance) {
     _wake.notify_all();
   }
   _travelled = std::min(_travelled, _path->length());
-  const Eigen::Vector3f next = _path->position(_travelled);
+  Eigen::Vector3f next = _path->position(_travelled);
+  // The arc-length parametrisation of the smoothed path is approximate, and a new path may
+  // start a little off the switch point (a snapped start): never let the camera move more
+  // than `distance` in space (the maximum speed per frame).
+  const float limit = std::max(0.0f, distance);
+  for (int k = 0; k < 3 && (next - _camera).norm() > limit; ++k) {
+    _travelled = std::max(switched ? 0.0f : before, _travelled - ((next - _camera).norm() - limit));
+    next = _path->position(_travelled);
+  }
   if (!_occluders.empty() &&
       entersOccluder(_occluders, _planner.planner().settings().cameraRadius, _camera, next)) {
     // §3.2: never fly into an occluder that moved onto a path planned for older positions:
@@ -235,10 +243,30 @@ void DynamicPlanner::run() {
                                                            _settings.maxSpeed * _settings.safety);
       from = base->position(switchAt);
     }
-    TransitionRequest request{from, _end, _focus};
     _plannedEnd = _end;
     _plannedFocus = _focus;
-    const std::vector<Sphere> currentOccluders = _occluders;
+    // §3.2: search around the occluders grown by a clearance skin of 5 % of their grown
+    // radius, while advance() refuses steps into the exact grown ball. Without it a path
+    // smoothed along the ball's boundary dips into it between the smoother's samples, the
+    // camera is held at the boundary, the search from there finds the same tangent path,
+    // and the camera stalls in front of the ball. Where the camera already stands inside
+    // the skin (the ball moved), the skin shrinks so that the search can start there.
+    const float cameraRadius = _planner.planner().settings().cameraRadius;
+    std::vector<Sphere> currentOccluders = _occluders;
+    for (Sphere& o : currentOccluders) {
+      const float skin = 0.05f * (o.radius + cameraRadius);
+      // A camera held at the boundary: start the search just outside the skin, straight
+      // away from the ball (the camera's first step there moves away from it, which
+      // advance() allows); from the boundary itself every route would graze the ball again.
+      const Eigen::Vector3f away = from - o.center;
+      const float d = away.norm();
+      if (base && _held && d > 0.0f && d >= o.radius + cameraRadius &&
+          d < o.radius + cameraRadius + skin)
+        from = o.center + away * ((o.radius + cameraRadius + 1.2f * skin) / d);
+      const float room = (from - o.center).norm() - cameraRadius - 0.1f * skin;
+      o.radius = std::max(0.0f, std::min(o.radius + skin, std::max(room, o.radius)));
+    }
+    TransitionRequest request{from, _end, _focus};
     lock.unlock();
 
     std::shared_ptr<const TransitionPath> path;
