@@ -23,6 +23,9 @@ echo "## Transitions, thesis ch. 3 Table 1 run-time rows and quality vs baseline
 "$bin/bench_transitions" media/scenes "$bsp" --spheres 3000 --triples 100 \
   --cache .cache/bench-roadmaps 2>/dev/null
 echo
+echo "## Dynamic scenarios, thesis ch. 3 §4 Fig. 16-19: occluded share, collisions, replanning latency, follow cost (bench_dynamic)"
+"$bin/bench_dynamic" --cache .cache/bench-roadmaps 2>/dev/null
+echo
 echo "## Stereo: ch. 4 Table 2 content scaling and solver cost (bench_stereo)"
 "$bin/bench_stereo"
 echo

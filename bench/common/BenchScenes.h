@@ -1,17 +1,24 @@
 #pragma once
 // Scene handling shared by the planning benchmarks: scene files (or folders of them) to
-// triangles, and the Δx that gives a roadmap of about N spheres.
+// triangles, the Δx that gives a roadmap of about N spheres, roadmaps cached on disk, and
+// the largest connected free part of a roadmap.
 #include <osgDB/ReadFile>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/Planner.h"
 #include "camctl/planning/RoadmapBuilder.h"
+#include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/SceneCollision.h"
 
 namespace camctl::bench {
@@ -71,6 +78,62 @@ inline float cellSizeForSpheres(const camctl::CollisionScene& scene,
     if (error < bestError) bestError = error, best = dx;
     if (error < 0.03) break;
     dx *= static_cast<float>(std::cbrt(ratio));
+  }
+  return best;
+}
+
+// The roadmap of `scene` read from `cacheDir`/<scene stem>-<key>.camroadmap when that file is
+// valid for the scene (otherwise rebuilt, with a note from `who` on stderr), else built with
+// `settings()` and cached: written under a temporary name and renamed, so an interrupted run
+// leaves no half file. An empty `cacheDir` never caches.
+inline std::shared_ptr<const camctl::Roadmap> cachedRoadmap(
+    const std::string& scenePath, const camctl::CollisionScene& scene, const std::string& cacheDir,
+    const std::string& key, const std::function<camctl::RoadmapSettings()>& settings,
+    const char* who) {
+  namespace fs = std::filesystem;
+  fs::path cached;
+  if (!cacheDir.empty()) {
+    fs::create_directories(cacheDir);
+    cached = fs::path(cacheDir) /
+             (fs::path(scenePath).stem().string() + "-" + key + camctl::RoadmapFile::kExtension);
+    if (fs::exists(cached)) {
+      try {
+        return std::make_shared<const camctl::Roadmap>(
+            camctl::RoadmapFile::read(cached, scene.triangles()));
+      } catch (const camctl::Error& e) {
+        std::cerr << who << ": rebuilding (" << e.what() << ")\n";
+      }
+    }
+  }
+  auto roadmap =
+      std::make_shared<const camctl::Roadmap>(camctl::RoadmapBuilder(scene, settings()).build());
+  if (!cached.empty()) {
+    const fs::path temporary = cached.string() + ".tmp";
+    camctl::RoadmapFile::write(temporary, *roadmap);
+    fs::rename(temporary, cached);
+  }
+  return roadmap;
+}
+
+// The usable free spheres connected (through portals between usable spheres) to the most
+// others: closed solids and the void round a level get spheres too, which no camera reaches.
+inline std::vector<std::uint32_t> largestComponent(const camctl::Planner& planner) {
+  const camctl::Roadmap& free = planner.freeRoadmap();
+  std::vector<int> component(free.sphereCount(), -1);
+  std::vector<std::uint32_t> best;
+  for (std::uint32_t seed = 0; seed < free.sphereCount(); ++seed) {
+    if (component[seed] >= 0 || !planner.usable(seed)) continue;
+    std::vector<std::uint32_t> members{seed};
+    component[seed] = static_cast<int>(seed);
+    for (std::size_t k = 0; k < members.size(); ++k)
+      for (const std::uint32_t node : free.portalsOf(members[k])) {
+        const camctl::Portal& p = free.portals()[node];
+        const std::uint32_t next = p.spheres[0] == members[k] ? p.spheres[1] : p.spheres[0];
+        if (component[next] >= 0 || !planner.usable(next)) continue;
+        component[next] = static_cast<int>(seed);
+        members.push_back(next);
+      }
+    if (members.size() > best.size()) best = std::move(members);
   }
   return best;
 }

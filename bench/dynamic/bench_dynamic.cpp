@@ -156,56 +156,15 @@ Level sceneLevel(const std::string& path, const Options& o) {
   Level level;
   level.scene =
       std::make_shared<const camctl::CollisionScene>(camctl::bench::loadSceneTriangles(path));
-  fs::path cached;
-  if (!o.cache.empty()) {
-    fs::create_directories(o.cache);
-    cached = fs::path(o.cache) / (fs::path(path).stem().string() + "-" + std::to_string(o.spheres) +
-                                  camctl::RoadmapFile::kExtension);
-    if (fs::exists(cached)) {
-      try {
-        level.roadmap = std::make_shared<const camctl::Roadmap>(
-            camctl::RoadmapFile::read(cached, level.scene->triangles()));
-        return level;
-      } catch (const camctl::Error& e) {
-        std::cerr << "bench_dynamic: rebuilding (" << e.what() << ")\n";
-      }
-    }
-  }
-  camctl::RoadmapSettings settings;
-  settings.cellSize = camctl::bench::cellSizeForSpheres(*level.scene, settings, o.spheres);
-  auto roadmap =
-      std::make_shared<camctl::Roadmap>(camctl::RoadmapBuilder(*level.scene, settings).build());
-  if (!cached.empty()) {
-    // Written next to its final name and renamed, so an interrupted run leaves no half file.
-    const fs::path temporary = cached.string() + ".tmp";
-    camctl::RoadmapFile::write(temporary, *roadmap);
-    fs::rename(temporary, cached);
-  }
-  level.roadmap = std::move(roadmap);
+  level.roadmap = camctl::bench::cachedRoadmap(
+      path, *level.scene, o.cache, std::to_string(o.spheres),
+      [&] {
+        camctl::RoadmapSettings settings;
+        settings.cellSize = camctl::bench::cellSizeForSpheres(*level.scene, settings, o.spheres);
+        return settings;
+      },
+      "bench_dynamic");
   return level;
-}
-
-// The usable free spheres connected to the most others (closed solids and the void round a
-// level get spheres too, which no camera can reach).
-std::vector<std::uint32_t> largestComponent(const camctl::Planner& planner) {
-  const camctl::Roadmap& free = planner.freeRoadmap();
-  std::vector<int> component(free.sphereCount(), -1);
-  std::vector<std::uint32_t> best;
-  for (std::uint32_t seed = 0; seed < free.sphereCount(); ++seed) {
-    if (component[seed] >= 0 || !planner.usable(seed)) continue;
-    std::vector<std::uint32_t> members{seed};
-    component[seed] = static_cast<int>(seed);
-    for (std::size_t k = 0; k < members.size(); ++k)
-      for (const std::uint32_t node : free.portalsOf(members[k])) {
-        const camctl::Portal& p = free.portals()[node];
-        const std::uint32_t next = p.spheres[0] == members[k] ? p.spheres[1] : p.spheres[0];
-        if (component[next] >= 0 || !planner.usable(next)) continue;
-        component[next] = static_cast<int>(seed);
-        members.push_back(next);
-      }
-    if (members.size() > best.size()) best = std::move(members);
-  }
-  return best;
 }
 
 // The divided hall of the planning tests: 24 x 12 x 4, a wall at y ≈ 7 from x = 6 to 18;
@@ -282,7 +241,7 @@ void runScene(Table& table, const std::string& path, const Options& o) {
   plain.refine = false;
   const camctl::TransitionPlanner shortest(level.roadmap, plain, nullptr);
   const auto& free = shortest.planner().freeRoadmap();
-  const std::vector<std::uint32_t> reachable = largestComponent(shortest.planner());
+  const std::vector<std::uint32_t> reachable = camctl::bench::largestComponent(shortest.planner());
   if (reachable.empty()) throw camctl::Error("scene '" + path + "' has no usable free sphere");
   std::mt19937_64 random(o.seed);
   std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);

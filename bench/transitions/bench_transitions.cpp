@@ -138,29 +138,6 @@ Samples jumpCamera(const camctl::CollisionScene& scene, const Vector3f& a, const
   return s;
 }
 
-// The usable free spheres connected (through portals between usable spheres) to the most
-// others.
-std::vector<std::uint32_t> largestComponent(const camctl::Planner& planner) {
-  const camctl::Roadmap& free = planner.freeRoadmap();
-  std::vector<int> component(free.sphereCount(), -1);
-  std::vector<std::uint32_t> best;
-  for (std::uint32_t seed = 0; seed < free.sphereCount(); ++seed) {
-    if (component[seed] >= 0 || !planner.usable(seed)) continue;
-    std::vector<std::uint32_t> members{seed};
-    component[seed] = static_cast<int>(seed);
-    for (std::size_t k = 0; k < members.size(); ++k)
-      for (const std::uint32_t node : free.portalsOf(members[k])) {
-        const camctl::Portal& p = free.portals()[node];
-        const std::uint32_t next = p.spheres[0] == members[k] ? p.spheres[1] : p.spheres[0];
-        if (component[next] >= 0 || !planner.usable(next)) continue;
-        component[next] = static_cast<int>(seed);
-        members.push_back(next);
-      }
-    if (members.size() > best.size()) best = std::move(members);
-  }
-  return best;
-}
-
 struct Totals {
   double visible = 0, collided = 0, length = 0, curvature = 0, jump = 0;
   void add(const Quality& q) {
@@ -189,29 +166,17 @@ double median(std::vector<double> v) {
 std::shared_ptr<const camctl::Roadmap> roadmapFor(const std::string& path,
                                                   const camctl::CollisionScene& scene,
                                                   const Options& o) {
-  camctl::RoadmapSettings settings;
-  settings.threads = o.threads;
-  fs::path cached;
-  if (!o.cache.empty()) {
-    fs::create_directories(o.cache);
-    cached =
-        fs::path(o.cache) / (fs::path(path).stem().string() + "-" +
-                             (o.dx > 0 ? "dx" + std::to_string(o.dx) : std::to_string(o.spheres)) +
-                             camctl::RoadmapFile::kExtension);
-    if (fs::exists(cached)) {
-      try {
-        return std::make_shared<camctl::Roadmap>(
-            camctl::RoadmapFile::read(cached, scene.triangles()));
-      } catch (const camctl::Error& e) {
-        std::cerr << "bench_transitions: rebuilding (" << e.what() << ")\n";
-      }
-    }
-  }
-  settings.cellSize =
-      o.dx > 0 ? o.dx : camctl::bench::cellSizeForSpheres(scene, settings, o.spheres);
-  auto roadmap = std::make_shared<camctl::Roadmap>(camctl::RoadmapBuilder(scene, settings).build());
-  if (!cached.empty()) camctl::RoadmapFile::write(cached, *roadmap);
-  return roadmap;
+  const std::string key = o.dx > 0 ? "dx" + std::to_string(o.dx) : std::to_string(o.spheres);
+  return camctl::bench::cachedRoadmap(
+      path, scene, o.cache, key,
+      [&] {
+        camctl::RoadmapSettings settings;
+        settings.threads = o.threads;
+        settings.cellSize =
+            o.dx > 0 ? o.dx : camctl::bench::cellSizeForSpheres(scene, settings, o.spheres);
+        return settings;
+      },
+      "bench_transitions");
 }
 
 Row run(const std::string& path, const Options& o) {
@@ -242,7 +207,7 @@ Row run(const std::string& path, const Options& o) {
   // §2.1, which no transition can reach), uniformly over its spheres.
   std::mt19937_64 random(o.seed);
   const auto& free = planner.planner().freeRoadmap();
-  const std::vector<std::uint32_t> reachable = largestComponent(planner.planner());
+  const std::vector<std::uint32_t> reachable = camctl::bench::largestComponent(planner.planner());
   std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   auto randomPoint = [&] {
