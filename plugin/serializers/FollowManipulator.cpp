@@ -15,47 +15,18 @@
 #include <osgDB/ObjectWrapper>
 #include <osgDB/OutputStream>
 
-#include <exception>
+#include "CheckedProperty.h"
 
 using osgCamCtl::FollowManipulator;
 
-namespace {
-
-template <typename Apply>
-bool applyOrWarn(Apply apply) {
-  try {
-    apply();
-  } catch (const std::exception& error) {
-    OSG_WARN << "osgCamCtl::FollowManipulator: " << error.what() << std::endl;
-  }
-  return true;
-}
-
-}  // namespace
-
-// A property whose setter validates: read into a local, set through the setter.
-#define CAMCTL_CHECKED_PROPERTY(NAME, TYPE)                                      \
-  static bool check##NAME(const FollowManipulator&) {                            \
-    return true;                                                                 \
-  }                                                                              \
-  static bool read##NAME(osgDB::InputStream& is, FollowManipulator& m) {         \
-    TYPE value{};                                                                \
-    is >> value;                                                                 \
-    return applyOrWarn([&] { m.set##NAME(value); });                             \
-  }                                                                              \
-  static bool write##NAME(osgDB::OutputStream& os, const FollowManipulator& m) { \
-    os << m.get##NAME() << std::endl;                                            \
-    return true;                                                                 \
-  }
-
-CAMCTL_CHECKED_PROPERTY(Distance, double)
-CAMCTL_CHECKED_PROPERTY(Elevation, double)
-CAMCTL_CHECKED_PROPERTY(MaxSpeed, double)
-CAMCTL_CHECKED_PROPERTY(CameraRadius, float)
-CAMCTL_CHECKED_PROPERTY(JumpThreshold, double)
-CAMCTL_CHECKED_PROPERTY(TurnRate, double)
-CAMCTL_CHECKED_PROPERTY(RiskC, float)
-CAMCTL_CHECKED_PROPERTY(RiskThreshold, float)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, Distance, double)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, Elevation, double)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, MaxSpeed, double)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, CameraRadius, float)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, JumpThreshold, double)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, TurnRate, double)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, RiskC, float)
+CAMCTL_CHECKED_PROPERTY(FollowManipulator, RiskThreshold, float)
 
 REGISTER_OBJECT_WRAPPER(osgCamCtl_FollowManipulator, new osgCamCtl::FollowManipulator,
                         osgCamCtl::FollowManipulator, "osg::Object osgCamCtl::FollowManipulator") {

@@ -18,46 +18,17 @@
 #include <exception>
 #include <vector>
 
+#include "CheckedProperty.h"
+
 using osgCamCtl::TransitionManipulator;
 
-namespace {
-
-// The value was consumed either way: a rejected one is reported and the object keeps
-// its default, so the rest of the file still loads.
-template <typename Apply>
-bool applyOrWarn(Apply apply) {
-  try {
-    apply();
-  } catch (const std::exception& error) {
-    OSG_WARN << "osgCamCtl::TransitionManipulator: " << error.what() << std::endl;
-  }
-  return true;
-}
-
-}  // namespace
-
-// A property whose setter validates: read into a local, set through the setter.
-#define CAMCTL_CHECKED_PROPERTY(NAME, TYPE)                                          \
-  static bool check##NAME(const TransitionManipulator&) {                            \
-    return true;                                                                     \
-  }                                                                                  \
-  static bool read##NAME(osgDB::InputStream& is, TransitionManipulator& m) {         \
-    TYPE value{};                                                                    \
-    is >> value;                                                                     \
-    return applyOrWarn([&] { m.set##NAME(value); });                                 \
-  }                                                                                  \
-  static bool write##NAME(osgDB::OutputStream& os, const TransitionManipulator& m) { \
-    os << m.get##NAME() << std::endl;                                                \
-    return true;                                                                     \
-  }
-
-CAMCTL_CHECKED_PROPERTY(MaxSpeed, double)
-CAMCTL_CHECKED_PROPERTY(MaxAcceleration, double)
-CAMCTL_CHECKED_PROPERTY(TurnRate, double)
-CAMCTL_CHECKED_PROPERTY(CameraRadius, float)
-CAMCTL_CHECKED_PROPERTY(Alpha, float)
-CAMCTL_CHECKED_PROPERTY(OcclusionMapSize, int)
-CAMCTL_CHECKED_PROPERTY(UpAxis, osg::Vec3d)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, MaxSpeed, double)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, MaxAcceleration, double)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, TurnRate, double)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, CameraRadius, float)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, Alpha, float)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, OcclusionMapSize, int)
+CAMCTL_CHECKED_PROPERTY(TransitionManipulator, UpAxis, osg::Vec3d)
 
 // --- Stations: end and focus of each -----------------------------------------------------
 static bool checkStations(const TransitionManipulator& m) {
@@ -83,7 +54,8 @@ static bool readStations(osgDB::InputStream& is, TransitionManipulator& m) {
   is >> is.BEGIN_BRACKET;
   for (TransitionManipulator::Station& station : stations) is >> station.end >> station.focus;
   is >> is.END_BRACKET;
-  return applyOrWarn([&] { m.setStations(stations); });
+  return osgCamCtl::serializers::applyOrWarn("osgCamCtl::TransitionManipulator",
+                                             [&] { m.setStations(stations); });
 }
 
 REGISTER_OBJECT_WRAPPER(osgCamCtl_TransitionManipulator, new osgCamCtl::TransitionManipulator,
