@@ -80,14 +80,8 @@ void DynamicPlanner::start(const Eigen::Vector3f& camera, const Eigen::Vector3f&
     _end = end;
     _focus = focus;
     _path.reset();
-    _pending.reset();
-    ++_generation;
     _travelled = 0.0f;
-    _started = true;
-    _replan = true;
-    _held = false;
-    _status.arrived = false;
-    _status.blocked = false;
+    restartLocked();
   }
   _wake.notify_all();
 }
@@ -104,15 +98,19 @@ void DynamicPlanner::follow(std::shared_ptr<const TransitionPath> path, float tr
     _path = std::move(path);
     _end = end;
     _focus = focus;
-    _pending.reset();
-    ++_generation;
-    _started = true;
-    _replan = true;
-    _held = false;
-    _status.arrived = false;
-    _status.blocked = false;
+    restartLocked();
   }
   _wake.notify_all();
+}
+
+void DynamicPlanner::restartLocked() {
+  _pending.reset();
+  ++_generation;
+  _started = true;
+  _replan = true;
+  _held = false;
+  _status.arrived = false;
+  _status.blocked = false;
 }
 
 float DynamicPlanner::remaining() const {

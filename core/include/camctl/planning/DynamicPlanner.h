@@ -129,6 +129,8 @@ class DynamicPlanner {
 
   void run();
   bool targetsMoved() const;  // with _mutex held
+  // Drops any pending path and asks the thread for a new search (with _mutex held).
+  void restartLocked();
 
   std::atomic<bool> _stopRequested{false};
   StoppableMaps _maps;
