@@ -12,6 +12,20 @@ function(camctl_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# tests/support: header-only helpers shared by the suites. camctl_test_support: running
+# the tools as processes (ToolProcess.h), file helpers (TestFiles.h). camctl_test_plugins
+# adds this build's osgDB plugins, built first and found through CAMCTL_OSG_LIBRARY_DIR,
+# for the serializer and plugin tests (SerializerTest.h).
+add_library(camctl_test_support INTERFACE)
+target_include_directories(camctl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+add_library(camctl_test_plugins INTERFACE)
+target_link_libraries(camctl_test_plugins INTERFACE camctl_test_support)
+if(TARGET osgdb_serializers_osgcamctl)
+  add_dependencies(camctl_test_plugins osgdb_serializers_osgcamctl osgdb_camroadmap)
+  target_compile_definitions(camctl_test_plugins INTERFACE
+    CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
+endif()
+
 camctl_add_test(test_geometry SOURCES geometry/TriangleSoupTest.cpp geometry/CollisionSceneTest.cpp
   LIBS camctl_core)
 camctl_add_test(test_nodes SOURCES nodes/HeadlessContextTest.cpp nodes/SceneCollisionTest.cpp

@@ -22,7 +22,7 @@ camctl_add_test(test_ar_app SOURCES ArComponentsTest.cpp LIBS camctl_ar)
 target_compile_definitions(test_ar_app PRIVATE
   CAMCTL_APRILTAG_TEST_DATA="${CAMCTL_APRILTAG_TEST_DATA}")
 
-camctl_add_test(test_ar_cli SOURCES CamctlArTest.cpp LIBS camctl_ar)
+camctl_add_test(test_ar_cli SOURCES CamctlArTest.cpp LIBS camctl_ar camctl_test_support)
 target_compile_definitions(test_ar_cli PRIVATE CAMCTL_AR="$<TARGET_FILE:camctl-ar>")
 add_dependencies(test_ar_cli camctl-ar)
 # The end-to-end test on the simulated sample video runs the generator itself (a few small

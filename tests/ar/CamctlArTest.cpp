@@ -3,10 +3,7 @@
 // side-by-side output, Ctrl-C, and every bad input of the issue (missing or corrupt video,
 // a video with no marker, a bad card.json, an unreadable model, an unwritable output):
 // exit status 2, one line on stderr naming the input, nothing left in the output folder.
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -22,67 +19,24 @@
 #include <opencv2/videoio.hpp>
 #include <osgDB/WriteFile>
 
-#include "../support/ToolResult.h"
 #include "CameraIntrinsics.h"
 #include "MarkerCard.h"
 #include "SyntheticCardView.h"
+#include "ToolProcess.h"
 #include "ToyModel.h"
 
 namespace fs = std::filesystem;
-using camctl_test::readText;
+using camctl_test::listing;
 using camctl_test::ToolResult;
+using Process = camctl_test::ToolProcess;
 
 namespace {
 
 constexpr int kWidth = 320, kHeight = 240, kFrames = 12;
 constexpr double kFov = 50.0;
 
-class Process {
- public:
-  Process(const std::string& program, const std::vector<std::string>& args, const fs::path& logs)
-      : _out(logs / "stdout.txt"), _err(logs / "stderr.txt") {
-    _pid = fork();
-    if (_pid == 0) {
-      const int out = open(_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int err = open(_err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(126);
-      std::vector<char*> argv{const_cast<char*>(program.c_str())};
-      for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-      argv.push_back(nullptr);
-      execv(program.c_str(), argv.data());
-      _exit(127);
-    }
-  }
-  pid_t pid() const { return _pid; }
-  ToolResult wait(std::chrono::seconds timeout = std::chrono::seconds(240)) {
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (waitpid(_pid, &status, WNOHANG) == 0) {
-      if (std::chrono::steady_clock::now() > deadline) {
-        kill(_pid, SIGKILL);
-        waitpid(_pid, &status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    ToolResult result;
-    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    result.out = readText(_out);
-    result.err = readText(_err);
-    return result;
-  }
-
- private:
-  fs::path _out, _err;
-  pid_t _pid = -1;
-};
-
-std::vector<std::string> listing(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+// The AR runs take longer than ToolProcess's default allows on a busy machine.
+constexpr std::chrono::seconds kToolTimeout{240};
 
 int frameCount(const fs::path& video) {
   cv::VideoCapture capture(video.string());
@@ -154,7 +108,7 @@ class CamctlAr : public ::testing::Test {
   }
 
   ToolResult run(const std::vector<std::string>& args) {
-    return Process(CAMCTL_AR, args, logs()).wait();
+    return Process(CAMCTL_AR, args, logs()).wait(kToolTimeout);
   }
 
   void expectOneLineError(const ToolResult& result, const std::string& mentions) {
@@ -245,7 +199,7 @@ TEST_F(CamctlAr, SampleVideoWithGroundTruth) {
                                   {"--card", card(), "-o", video.string(), "--frames", "8",
                                    "--size", "320x180", "--supersample", "1"},
                                   logs())
-                              .wait();
+                              .wait(kToolTimeout);
   ASSERT_EQ(made.status, 0) << made.err;
   const auto truth = readCsv(video.string() + ".truth.csv");
   ASSERT_EQ(truth.size(), 9u);
@@ -309,7 +263,7 @@ TEST_F(CamctlAr, InterruptFinalizesWhatWasWritten) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(process.pid(), SIGINT);
-  const ToolResult result = process.wait();
+  const ToolResult result = process.wait(kToolTimeout);
   // Either it finished first (0) or it stopped and finalized the frames so far (130);
   // never a temporary or a corrupt file.
   ASSERT_TRUE(result.status == 0 || result.status == 130) << result.status << result.err;

@@ -17,7 +17,7 @@ if(CAMCTL_DPKG)
 endif()
 
 set(colornodes_sources ColorBalancePassTest.cpp ColorBalanceSerializerTest.cpp)
-set(colornodes_libs osgCamCtl ${OpenCV_LIBS})
+set(colornodes_libs osgCamCtl ${OpenCV_LIBS} camctl_test_plugins)
 if(TARGET camctl-balance)
   list(APPEND colornodes_sources CamctlBalanceTest.cpp)
   list(APPEND colornodes_libs camctl_balance)
@@ -28,9 +28,4 @@ target_compile_definitions(test_colornodes PRIVATE
 if(TARGET camctl-balance)
   target_compile_definitions(test_colornodes PRIVATE CAMCTL_BALANCE="$<TARGET_FILE:camctl-balance>")
   add_dependencies(test_colornodes camctl-balance)
-endif()
-if(TARGET osgdb_serializers_osgcamctl)
-  add_dependencies(test_colornodes osgdb_serializers_osgcamctl)
-  target_compile_definitions(test_colornodes PRIVATE
-    CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
 endif()

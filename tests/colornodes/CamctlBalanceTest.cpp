@@ -2,8 +2,6 @@
 // what it writes against the library (camctl::ColorField, ColorLut3d, ColorBalancePass)
 // and how it fails: exit status 2, one line on stderr naming the bad input, and nothing
 // left in the output folder.
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -20,54 +18,23 @@
 #include "Balancer.h"
 #include "ColorTestSupport.h"
 #include "Correspondences.h"
+#include "ToolProcess.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/CubeFile.h"
 
-#include "../support/ToolResult.h"
-
 namespace fs = std::filesystem;
 
 namespace {
 
 using Result = camctl_test::ToolResult;
+using camctl_test::listing;
 using camctl_test::readText;
 
 void writeText(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;
-}
-
-// fork/exec: the arguments go through unquoted.
-Result runBalance(const std::vector<std::string>& args, const fs::path& logs) {
-  const fs::path out = logs / "stdout.txt", err = logs / "stderr.txt";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(126);
-    std::vector<char*> argv{const_cast<char*>(CAMCTL_BALANCE)};
-    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-    argv.push_back(nullptr);
-    execv(CAMCTL_BALANCE, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  Result result;
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = readText(out);
-  result.err = readText(err);
-  fs::remove(out);
-  fs::remove(err);
-  return result;
-}
-
-std::vector<std::string> filesIn(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename());
-  return names;
 }
 
 int maxDifference(const cv::Mat& a, const cv::Mat& b) {
@@ -131,7 +98,9 @@ class CamctlBalance : public ::testing::Test {
     if (!_dir.empty()) fs::remove_all(_dir, error);
   }
 
-  Result run(const std::vector<std::string>& args) { return runBalance(args, _dir / "logs"); }
+  Result run(const std::vector<std::string>& args) {
+    return camctl_test::runTool(CAMCTL_BALANCE, args, _dir / "logs");
+  }
   std::string out(const std::string& name) const { return (_dir / "out" / name).string(); }
 
   // Expects a clean failure: status 2, one line naming `needle`, an empty output folder.
@@ -143,7 +112,7 @@ class CamctlBalance : public ::testing::Test {
     EXPECT_EQ(lines[0].rfind("camctl-balance: ", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find(needle), std::string::npos)
         << lines[0] << " (wanted '" << needle << "')";
-    EXPECT_TRUE(filesIn(_dir / "out").empty()) << "left behind: " << filesIn(_dir / "out").front();
+    EXPECT_TRUE(listing(_dir / "out").empty()) << "left behind: " << listing(_dir / "out").front();
   }
 
   camctl::ColorField libraryField(const camctl::RbfKernel& kernel = {}) const {
@@ -172,7 +141,7 @@ TEST_F(CamctlBalance, CpuResultEqualsTheLibrary) {
       photo.cols, photo.rows);
   EXPECT_EQ(maxDifference(written, expected), 0);
   EXPECT_GT(meanDifference(written, photo), 2.0);  // it did change the image
-  EXPECT_EQ(filesIn(_dir / "out"), std::vector<std::string>{"balanced.png"});
+  EXPECT_EQ(listing(_dir / "out"), std::vector<std::string>{"balanced.png"});
 }
 
 TEST_F(CamctlBalance, KernelEpsilonAndBlendReachTheField) {

@@ -1,38 +1,27 @@
 // The ColorBalancePass wrapper in plugin/ (osgdb_serializers_osgcamctl): a scene with a
 // pass written to .osgt and .osgb and read back keeps every setting and the same field.
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <osgDB/ReadFile>
-#include <osgDB/Registry>
 #include <osgDB/WriteFile>
 
 #include <filesystem>
 
 #include "ColorTestSupport.h"
+#include "SerializerTest.h"
 #include "osgCamCtl/ColorBalancePass.h"
 
 using osgCamCtl::ColorBalancePass;
 
 namespace {
 
-class ColorBalanceSerializer : public ::testing::TestWithParam<const char*> {
+class ColorBalanceSerializer
+    : public camctl_test::SerializerTest<::testing::TestWithParam<const char*>> {
  protected:
+  ColorBalanceSerializer() : SerializerTest("camctl_colorbalance_") {}
   void SetUp() override {
-#ifdef CAMCTL_OSG_LIBRARY_DIR
-    osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
-    if (paths.empty() || paths.front() != CAMCTL_OSG_LIBRARY_DIR)
-      paths.push_front(CAMCTL_OSG_LIBRARY_DIR);
-#else
-    GTEST_SKIP() << "the serializer plugin is not built";
-#endif
-    _path = std::filesystem::temp_directory_path() /
-            ("camctl_colorbalance_" + std::to_string(::getpid()) + GetParam());
-  }
-  void TearDown() override {
-    std::error_code error;
-    std::filesystem::remove(_path, error);
+    SerializerTest::SetUp();
+    _path = path(GetParam());
   }
   std::filesystem::path _path;
 };

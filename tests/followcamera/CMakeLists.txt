@@ -3,9 +3,4 @@
 # plain advance() loops), and their serializers.
 camctl_add_test(test_followcamera
   SOURCES FollowManipulatorTest.cpp SpectatorManipulatorTest.cpp FollowSerializerTest.cpp
-  LIBS osgCamCtl Threads::Threads)
-if(TARGET osgdb_serializers_osgcamctl)
-  add_dependencies(test_followcamera osgdb_serializers_osgcamctl)
-  target_compile_definitions(test_followcamera PRIVATE
-    CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
-endif()
+  LIBS osgCamCtl Threads::Threads camctl_test_plugins)

@@ -2,16 +2,10 @@
 // (osgdb_serializers_osgcamctl): their settings survive .osgt and .osgb round trips; bad
 // values in a file are reported and left at their defaults.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <osgDB/ReadFile>
-#include <osgDB/Registry>
 #include <osgDB/WriteFile>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
+#include "SerializerTest.h"
 #include "osgCamCtl/SpectatorManipulator.h"
 
 using osgCamCtl::FollowManipulator;
@@ -19,32 +13,13 @@ using osgCamCtl::SpectatorManipulator;
 
 namespace {
 
-class FollowSerializer : public ::testing::Test {
+class FollowSerializer : public camctl_test::SerializerTest<> {
  protected:
-  void SetUp() override {
-#ifdef CAMCTL_OSG_LIBRARY_DIR
-    osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
-    if (paths.empty() || paths.front() != CAMCTL_OSG_LIBRARY_DIR)
-      paths.push_front(CAMCTL_OSG_LIBRARY_DIR);
-#else
-    GTEST_SKIP() << "the serializer plugin is not built";
-#endif
-    _base =
-        std::filesystem::temp_directory_path() / ("camctl_follow_" + std::to_string(::getpid()));
-  }
-  void TearDown() override {
-    for (const char* ext : {".osgt", ".osgb"}) std::filesystem::remove(_base.string() + ext);
-  }
-  std::string path(const char* ext) const {
-    return _base.string() + ext;
-  }
+  FollowSerializer() : SerializerTest("camctl_follow_") {}
   template <typename T>
   osg::ref_ptr<T> roundTrip(const T& object, const char* ext) {
-    EXPECT_TRUE(osgDB::writeObjectFile(object, path(ext))) << ext;
-    osg::ref_ptr<osg::Object> read = osgDB::readRefObjectFile(path(ext));
-    return dynamic_cast<T*>(read.get());
+    return camctl_test::roundTrip(object, path(ext));
   }
-  std::filesystem::path _base;
 };
 
 void configure(FollowManipulator& m) {
@@ -107,19 +82,10 @@ TEST_F(FollowSerializer, BadValuesInAFileKeepTheDefaults) {
   osg::ref_ptr<FollowManipulator> m = new FollowManipulator;
   configure(*m);
   ASSERT_TRUE(osgDB::writeObjectFile(*m, path(".osgt")));
-  std::stringstream text;
-  text << std::ifstream(path(".osgt")).rdbuf();
-  std::string s = text.str();
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const std::size_t at = s.find(from);
-    ASSERT_NE(at, std::string::npos) << from << " not in\n" << s;
-    s.replace(at, from.size(), to);
-  };
-  replace("Distance 5.5", "Distance -3");
-  replace("RiskThreshold 0.3", "RiskThreshold 7");
-  std::ofstream(path(".osgt")) << s;
-  osg::ref_ptr<osg::Object> read = osgDB::readRefObjectFile(path(".osgt"));
-  auto* back = dynamic_cast<FollowManipulator*>(read.get());
+  camctl_test::editText(
+      path(".osgt"), {{"Distance 5.5", "Distance -3"}, {"RiskThreshold 0.3", "RiskThreshold 7"}});
+  osg::ref_ptr<FollowManipulator> read = camctl_test::readBack<FollowManipulator>(path(".osgt"));
+  auto* back = read.get();
   ASSERT_NE(back, nullptr);
   EXPECT_DOUBLE_EQ(back->getDistance(), FollowManipulator::kDefaultDistance);
   EXPECT_FLOAT_EQ(back->getRiskThreshold(), FollowManipulator::kDefaultRiskThreshold);

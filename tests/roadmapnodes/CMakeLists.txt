@@ -3,14 +3,11 @@
 # the build tree's plugin folder, and the camctl-roadmap CLI run as a real process.
 camctl_add_test(test_roadmapnodes
   SOURCES RoadmapNodeTest.cpp RoadmapPluginTest.cpp
-  LIBS osgCamCtl)
-add_dependencies(test_roadmapnodes osgdb_camroadmap osgdb_serializers_osgcamctl)
-target_compile_definitions(test_roadmapnodes PRIVATE
-  CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
+  LIBS osgCamCtl camctl_test_plugins)
 
 if(TARGET camctl-roadmap)
   camctl_add_test(test_camctl_roadmap SOURCES CamctlRoadmapTest.cpp RoadmapOptionsTest.cpp
-    LIBS camctl_roadmap_cli osgCamCtl ${OpenCV_LIBS})
+    LIBS camctl_roadmap_cli osgCamCtl ${OpenCV_LIBS} camctl_test_support)
   target_compile_definitions(test_camctl_roadmap PRIVATE
     CAMCTL_ROADMAP="$<TARGET_FILE:camctl-roadmap>")
   add_dependencies(test_camctl_roadmap camctl-roadmap)

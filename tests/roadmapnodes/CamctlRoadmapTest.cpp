@@ -20,24 +20,16 @@
 #include <string>
 #include <vector>
 
-#include "../support/ToolResult.h"
 #include "RoadmapScenes.h"
 #include "ToolProcess.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/RoadmapNode.h"
 
 namespace fs = std::filesystem;
+using camctl_test::listing;
 using camctl_test::ToolResult;
 
 namespace {
-
-std::vector<std::string> listing(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 // The value printed after `label` on its "  label  value" line.
 std::string figure(const std::string& out, const std::string& label) {
@@ -94,7 +86,7 @@ class CamctlRoadmap : public ::testing::Test {
   static std::string corruptFile() { return (scenes() / "corrupt.camroadmap").string(); }
 
   ToolResult run(const std::vector<std::string>& args) {
-    return roadmap_test::runTool(CAMCTL_ROADMAP, args, logs());
+    return camctl_test::runTool(CAMCTL_ROADMAP, args, logs());
   }
   // A bad input: exit 2, one stderr line "camctl-roadmap: ..." containing `expected`,
   // nothing on stdout, and an empty output folder.

@@ -19,12 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "../support/ToolResult.h"
 #include "RoadmapScenes.h"
+#include "SerializerTest.h"
+#include "TestFiles.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/RoadmapNode.h"
 
 namespace fs = std::filesystem;
+using camctl_test::listing;
 using osgCamCtl::RoadmapNode;
 
 namespace {
@@ -49,20 +51,10 @@ void writeBytes(const fs::path& file, const std::vector<char>& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-std::vector<std::string> listing(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 class RoadmapPlugin : public ::testing::Test {
  protected:
   void SetUp() override {
-    osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
-    if (paths.empty() || paths.front() != CAMCTL_OSG_LIBRARY_DIR)
-      paths.push_front(CAMCTL_OSG_LIBRARY_DIR);
+    camctl_test::useBuildPlugins();
     char name[] = "/tmp/camctl_roadmap_plugin_XXXXXX";
     ASSERT_NE(mkdtemp(name), nullptr);
     _dir = name;

@@ -2,6 +2,6 @@
 if(NOT TARGET camctl-stereo)
   return()  # CAMCTL_BUILD_TOOLS=OFF
 endif()
-camctl_add_test(test_stereocli SOURCES CamctlStereoTest.cpp LIBS camctl_core)
+camctl_add_test(test_stereocli SOURCES CamctlStereoTest.cpp LIBS camctl_core camctl_test_support)
 target_compile_definitions(test_stereocli PRIVATE CAMCTL_STEREO="$<TARGET_FILE:camctl-stereo>")
 add_dependencies(test_stereocli camctl-stereo)

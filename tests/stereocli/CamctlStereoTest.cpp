@@ -1,8 +1,6 @@
 // Runs the real camctl-stereo binary and checks its numbers against the core functions
 // (ch. 4 Table 1 office monitor, Table 2 presets) and that every bad input gives exit
 // status 2 and one line on stderr naming it.
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -17,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "../support/ToolResult.h"
+#include "ToolProcess.h"
 #include "camctl/stereo/Display.h"
 #include "camctl/stereo/Retarget.h"
 #include "camctl/stereo/SolveStereo.h"
@@ -32,28 +30,12 @@ using camctl_test::ToolResult;
 
 constexpr double kDegrees = std::numbers::pi / 180.0;
 
+// Each run's output in a folder of its own, removed again.
 ToolResult runStereo(const std::vector<std::string>& args) {
   const fs::path logs =
       fs::temp_directory_path() / ("camctl_stereo_test_" + std::to_string(getpid()));
   fs::create_directories(logs);
-  const fs::path out = logs / "stdout.txt", err = logs / "stderr.txt";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(126);
-    std::vector<char*> argv{const_cast<char*>(CAMCTL_STEREO)};
-    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-    argv.push_back(nullptr);
-    execv(CAMCTL_STEREO, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ToolResult result;
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = camctl_test::readText(out);
-  result.err = camctl_test::readText(err);
+  ToolResult result = camctl_test::runTool(CAMCTL_STEREO, args, logs);
   fs::remove_all(logs);
   return result;
 }

@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <osgDB/ReadFile>
-#include <osgDB/Registry>
 #include <osgDB/WriteFile>
 
 #include <filesystem>
 
+#include "SerializerTest.h"
 #include "StereoScene.h"
 #include "osgCamCtl/StereoRig.h"
 
@@ -21,21 +21,12 @@ void expectRangeEq(const camctl::DepthRange& actual, const camctl::DepthRange& e
   EXPECT_DOUBLE_EQ(actual.far, expected.far);
 }
 
-class Serializers : public ::testing::Test {
+class Serializers : public camctl_test::SerializerTest<> {
  protected:
+  Serializers() : SerializerTest("camctl_stereorig_") {}
   void SetUp() override {
-#ifdef CAMCTL_OSG_LIBRARY_DIR
-    osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
-    if (paths.empty() || paths.front() != CAMCTL_OSG_LIBRARY_DIR)
-      paths.push_front(CAMCTL_OSG_LIBRARY_DIR);
-#else
-    GTEST_SKIP() << "the serializer plugin is not built";
-#endif
-    _path = std::filesystem::temp_directory_path() /
-            ("camctl_stereorig_" + std::to_string(::getpid()) + ".osgt");
-  }
-  void TearDown() override {
-    std::filesystem::remove(_path);
+    SerializerTest::SetUp();
+    _path = path(".osgt");
   }
   std::filesystem::path _path;
 };

@@ -1,10 +1,10 @@
 #pragma once
 // What a CLI test gets back from running a tool: exit status and captured output.
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "TestFiles.h"
 
 namespace camctl_test {
 
@@ -18,12 +18,5 @@ struct ToolResult {
     return lines;
   }
 };
-
-inline std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 }  // namespace camctl_test

@@ -4,9 +4,4 @@
 camctl_add_test(test_transitionnodes
   SOURCES MotionProfileTest.cpp OcclusionMapRendererTest.cpp TransitionManipulatorTest.cpp
           TransitionSerializerTest.cpp
-  LIBS osgCamCtl Threads::Threads)
-if(TARGET osgdb_serializers_osgcamctl)
-  add_dependencies(test_transitionnodes osgdb_serializers_osgcamctl)
-  target_compile_definitions(test_transitionnodes PRIVATE
-    CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
-endif()
+  LIBS osgCamCtl Threads::Threads camctl_test_plugins)

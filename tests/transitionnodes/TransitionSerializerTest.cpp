@@ -2,42 +2,20 @@
 // and stations survive .osgt and .osgb round trips; bad values in a file are reported and
 // left at their defaults.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <osgDB/ReadFile>
-#include <osgDB/Registry>
 #include <osgDB/WriteFile>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
+#include "SerializerTest.h"
 #include "osgCamCtl/TransitionManipulator.h"
 
 using osgCamCtl::TransitionManipulator;
 
 namespace {
 
-class TransitionSerializer : public ::testing::Test {
+class TransitionSerializer : public camctl_test::SerializerTest<> {
  protected:
-  void SetUp() override {
-#ifdef CAMCTL_OSG_LIBRARY_DIR
-    osgDB::FilePathList& paths = osgDB::Registry::instance()->getLibraryFilePathList();
-    if (paths.empty() || paths.front() != CAMCTL_OSG_LIBRARY_DIR)
-      paths.push_front(CAMCTL_OSG_LIBRARY_DIR);
-#else
-    GTEST_SKIP() << "the serializer plugin is not built";
-#endif
-    _base = std::filesystem::temp_directory_path() /
-            ("camctl_transition_" + std::to_string(::getpid()));
-  }
-  void TearDown() override {
-    for (const char* ext : {".osgt", ".osgb"}) std::filesystem::remove(_base.string() + ext);
-  }
-  std::string path(const char* ext) const {
-    return _base.string() + ext;
-  }
-  std::filesystem::path _base;
+  TransitionSerializer() : SerializerTest("camctl_transition_") {}
 };
 
 osg::ref_ptr<TransitionManipulator> configured() {
@@ -90,8 +68,9 @@ TEST_F(TransitionSerializer, SettingsRoundTripThroughOsgtAndOsgb) {
   // Defaults round-trip too (no stations written).
   osg::ref_ptr<TransitionManipulator> plain = new TransitionManipulator;
   ASSERT_TRUE(osgDB::writeObjectFile(*plain, path(".osgt")));
-  osg::ref_ptr<osg::Object> read = osgDB::readRefObjectFile(path(".osgt"));
-  auto* back = dynamic_cast<TransitionManipulator*>(read.get());
+  osg::ref_ptr<TransitionManipulator> read =
+      camctl_test::readBack<TransitionManipulator>(path(".osgt"));
+  auto* back = read.get();
   ASSERT_NE(back, nullptr);
   EXPECT_DOUBLE_EQ(back->getMaxSpeed(), TransitionManipulator::kDefaultMaxSpeed);
   EXPECT_TRUE(back->getRefine());
@@ -101,19 +80,11 @@ TEST_F(TransitionSerializer, SettingsRoundTripThroughOsgtAndOsgb) {
 
 TEST_F(TransitionSerializer, BadValuesInAFileKeepTheDefaults) {
   ASSERT_TRUE(osgDB::writeObjectFile(*configured(), path(".osgt")));
-  std::stringstream text;
-  text << std::ifstream(path(".osgt")).rdbuf();
-  std::string s = text.str();
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const std::size_t at = s.find(from);
-    ASSERT_NE(at, std::string::npos) << from << " not in\n" << s;
-    s.replace(at, from.size(), to);
-  };
-  replace("MaxSpeed 7.25", "MaxSpeed -3");
-  replace("OcclusionMapSize 48", "OcclusionMapSize 0");
-  std::ofstream(path(".osgt")) << s;
-  osg::ref_ptr<osg::Object> read = osgDB::readRefObjectFile(path(".osgt"));
-  auto* back = dynamic_cast<TransitionManipulator*>(read.get());
+  camctl_test::editText(path(".osgt"), {{"MaxSpeed 7.25", "MaxSpeed -3"},
+                                        {"OcclusionMapSize 48", "OcclusionMapSize 0"}});
+  osg::ref_ptr<TransitionManipulator> read =
+      camctl_test::readBack<TransitionManipulator>(path(".osgt"));
+  auto* back = read.get();
   ASSERT_NE(back, nullptr);
   EXPECT_DOUBLE_EQ(back->getMaxSpeed(), TransitionManipulator::kDefaultMaxSpeed);
   EXPECT_EQ(back->getOcclusionMapSize(), camctl::PlannerSettings{}.occlusionMapSize);

@@ -1,10 +1,8 @@
 // Runs the real camctl-view binary on small hand-made scenes and checks what it writes
 // (images, image sequences, videos) and how it fails: exit status 2, one line on stderr
 // naming the bad input, and nothing left in the output folder.
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -30,7 +28,7 @@
 #include <utility>
 #include <vector>
 
-#include "../support/ToolResult.h"
+#include "ToolProcess.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapFile.h"
@@ -44,66 +42,10 @@ constexpr int kWidth = 64, kHeight = 48;
 const cv::Vec3b kBackground(102, 51, 51);  // osgviewer's (0.2, 0.2, 0.4) as BGR
 
 using Result = camctl_test::ToolResult;
-using camctl_test::readText;
 
-using Environment = std::vector<std::pair<std::string, std::string>>;
-
-// fork/exec instead of std::system: arguments go through unquoted (names with spaces or
-// '%'), the environment and working folder change for the child only, and the child can
-// be signalled.
-class Process {
- public:
-  Process(const std::vector<std::string>& args, const fs::path& logs, const Environment& env = {},
-          const fs::path& cwd = {})
-      : _out(logs / "stdout.txt"), _err(logs / "stderr.txt") {
-    _pid = fork();
-    if (_pid == 0) {
-      const int out = open(_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int err = open(_err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(126);
-      for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
-      if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
-      std::vector<char*> argv{const_cast<char*>(CAMCTL_VIEW)};
-      for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-      argv.push_back(nullptr);
-      execv(CAMCTL_VIEW, argv.data());
-      _exit(127);
-    }
-  }
-  pid_t pid() const { return _pid; }
-
-  // Waits for the exit; a child still running after `timeout` is killed (status 137), so
-  // a broken tool fails the test instead of hanging it.
-  Result wait(std::chrono::seconds timeout = std::chrono::seconds(120)) {
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (waitpid(_pid, &status, WNOHANG) == 0) {
-      if (std::chrono::steady_clock::now() > deadline) {
-        kill(_pid, SIGKILL);
-        waitpid(_pid, &status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    Result run;
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    run.out = readText(_out);
-    run.err = readText(_err);
-    return run;
-  }
-
- private:
-  fs::path _out, _err;
-  pid_t _pid = -1;
-};
-
-std::vector<std::string> listing(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using camctl_test::Environment;
+using camctl_test::listing;
+using Process = camctl_test::ToolProcess;
 
 osg::ref_ptr<osg::ShapeDrawable> shape(osg::Shape* s, const osg::Vec4& color) {
   osg::ref_ptr<osg::ShapeDrawable> drawable = new osg::ShapeDrawable(s);
@@ -146,7 +88,7 @@ class CamctlView : public ::testing::Test {
 
   Result runView(const std::vector<std::string>& args, const Environment& env = {},
                  const fs::path& cwd = {}) {
-    return Process(args, logs(), env, cwd).wait();
+    return Process(CAMCTL_VIEW, args, logs(), env, cwd).wait();
   }
 
   // The fixed front view of box + marks used by several tests.
@@ -451,7 +393,8 @@ TEST_F(CamctlView, NoEglIsAClearError) {
 
 TEST_F(CamctlView, InterruptedRunLeavesNothing) {
   // A long sequence, stopped with SIGINT once its first frames exist as temporaries.
-  Process process({model("box.osgt"), "--size", "64x48", "--orbit", "--frames", "1000000", "--out",
+  Process process(CAMCTL_VIEW,
+                  {model("box.osgt"), "--size", "64x48", "--orbit", "--frames", "1000000", "--out",
                    output("long_%07d.png")},
                   logs());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -3,13 +3,10 @@
 // The output is a pure function of the code and its two real-data inputs (argyll-ref's
 // ColorChecker Passport values, scikit-image's CC0 coffee.png): byte-identical on every
 // run, which tests/ar_media checks against media/marker. Exit status 2 on bad input.
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
-#include <system_error>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -17,6 +14,7 @@
 
 #include "CommandLine.h"
 #include "MarkerCard.h"
+#include "OutputFiles.h"
 #include "camctl/Error.h"
 
 namespace fs = std::filesystem;
@@ -30,33 +28,6 @@ constexpr const char* kUsage =
     "           (default /usr/share/color/argyll/ref/ColorCheckerPassport.cie)\n"
     "  --photo  the photograph, at least 600x315 px\n"
     "           (default /usr/lib/python3/dist-packages/skimage/data/coffee.png)\n";
-
-std::string cannotWrite(const fs::path& path, const std::string& why) {
-  return std::string("cannot write '") + path.string() + "': " + why;
-}
-
-// Writes `bytes` to `path` through a temporary file and a rename: never a partial file.
-void writeFile(const fs::path& path, const char* bytes, std::size_t size) {
-  fs::path temporary = path;
-  temporary += ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw camctl::Error(cannotWrite(path, std::strerror(errno)));
-    out.write(bytes, static_cast<std::streamsize>(size));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw camctl::Error(cannotWrite(path, "write failed"));
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw camctl::Error(cannotWrite(path, ec.message()));
-  }
-}
 
 }  // namespace
 
@@ -84,12 +55,7 @@ int main(int argc, char** argv) {
     if (outDirText.empty()) throw camctl::Error("no OUTDIR given (see --help)");
     const fs::path outDir = outDirText;
 
-    std::error_code ec;
-    fs::create_directories(outDir, ec);
-    if (ec || !fs::is_directory(outDir)) {
-      throw camctl::Error(std::string("cannot use output directory '") + outDir.string() +
-                          "': " + (ec ? ec.message() : std::string("not a directory")));
-    }
+    camctl::cli::makeOutputDirectory(outDir);
 
     const camctl::card::MarkerCard card = camctl::card::MarkerCard::build(sources);
     cv::Mat bgr;
@@ -100,8 +66,10 @@ int main(int argc, char** argv) {
     }
     const std::string json = card.toJson("card.png");
 
-    writeFile(outDir / "card.png", reinterpret_cast<const char*>(png.data()), png.size());
-    writeFile(outDir / "card.json", json.data(), json.size());
+    camctl::cli::writeFileAtomically(
+        outDir / "card.png",
+        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    camctl::cli::writeFileAtomically(outDir / "card.json", json);
     std::size_t photoSamples = 0;
     for (const auto& sample : card.samples()) {
       photoSamples += sample.region == camctl::card::SampleRegion::Photo;

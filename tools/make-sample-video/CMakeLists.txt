@@ -2,10 +2,10 @@
 # card rendered with OSG (headless) and filmed by a simulated hand-held camera — with its
 # per-frame ground truth (pose, intrinsics, camera color transfer, occlusion/highlight).
 add_executable(make-sample-video
-  main.cpp CardDescription.cpp CardScene.cpp ClipScript.cpp HandShape.cpp SampleVideoOutput.cpp
-  TruthCsv.cpp)
+  main.cpp CardScene.cpp ClipScript.cpp HandShape.cpp SampleVideoOutput.cpp TruthCsv.cpp)
 set_target_properties(make-sample-video PROPERTIES OUTPUT_NAME camctl-make-sample-video)
-target_link_libraries(make-sample-video PRIVATE osgCamCtl camctl_cli opencv_core opencv_imgproc
-  opencv_imgcodecs opencv_videoio camctl_warnings)
+# camctl_ar (ar_app): the card.json reader camctl-ar uses (MarkerCard.h).
+target_link_libraries(make-sample-video PRIVATE camctl_ar osgCamCtl camctl_cli opencv_core
+  opencv_imgproc opencv_imgcodecs opencv_videoio camctl_warnings)
 target_include_directories(make-sample-video SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 install(TARGETS make-sample-video RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

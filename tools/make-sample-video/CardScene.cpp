@@ -84,18 +84,18 @@ cv::Mat tableTexture(std::uint32_t seed) {
 
 }  // namespace
 
-CardScene::CardScene(const CardDescription& card, const Intrinsics& intrinsics, double illumination,
+CardScene::CardScene(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination,
                      int supersample, std::uint32_t seed)
     : _card(card), _intrinsics(intrinsics), _illumination(illumination), _supersample(supersample) {
-  const cv::Mat cardBgr = cv::imread(card.imagePath, cv::IMREAD_COLOR);
+  const cv::Mat cardBgr = cv::imread(card.imagePath(), cv::IMREAD_COLOR);
   if (cardBgr.empty())
-    throw Error(std::string("card image '").append(card.imagePath).append("': cannot read it"));
+    throw Error(std::string("card image '").append(card.imagePath()).append("': cannot read it"));
   for (int i = 0; i < 256; ++i) {
     _linear[i] = static_cast<float>(illumination * srgbToLinear(i / 255.0));
   }
 
   _root = new osg::Group;
-  const double w = card.sizeM.x() / 2, h = card.sizeM.y() / 2;
+  const double w = card.size().x() / 2, h = card.size().y() / 2;
   _root->addChild(
       quad(-w, -h, w, h, 0.0, 1.0, texture(osgCamCtl::ImageIO::toImage(cardBgr), false)));
   _root->addChild(quad(-0.6, -0.6, 0.6, 0.6, -0.0004, 3.0,
@@ -145,7 +145,7 @@ void CardScene::renderOne(const CameraPose& pose, const Highlight& highlight,
   // Highlight: pixel ray → card plane (z = 0) in card coordinates.
   const Eigen::Matrix3d toCard = pose.rotation.transpose();
   const Eigen::Vector3d centre = -toCard * pose.translation;
-  const double halfW = _card.sizeM.x() / 2, halfH = _card.sizeM.y() / 2;
+  const double halfW = _card.size().x() / 2, halfH = _card.size().y() / 2;
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       float rgb[3] = {0, 0, 0};

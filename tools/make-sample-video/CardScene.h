@@ -13,8 +13,8 @@
 #include <osg/Group>
 #include <osg/ref_ptr>
 
-#include "CardDescription.h"
 #include "ClipScript.h"
+#include "MarkerCard.h"
 
 namespace osgCamCtl {
 class HeadlessContext;
@@ -25,7 +25,7 @@ namespace camctl::samplevideo {
 class CardScene {
  public:
   // Throws camctl::Error for an unreadable card image or no EGL context.
-  CardScene(const CardDescription& card, const Intrinsics& intrinsics, double illumination,
+  CardScene(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination,
             int supersample, std::uint32_t seed);
   ~CardScene();
   CardScene(const CardScene&) = delete;
@@ -38,7 +38,7 @@ class CardScene {
  private:
   void renderOne(const CameraPose& pose, const Highlight& highlight, std::vector<float>& sum);
 
-  CardDescription _card;
+  ar::MarkerCard _card;
   Intrinsics _intrinsics;
   double _illumination;
   int _supersample;

@@ -27,7 +27,7 @@ std::string idList(const std::vector<int>& ids) {
 
 }  // namespace
 
-TruthCsv::TruthCsv(const CardDescription& card, const Intrinsics& intrinsics, double illumination)
+TruthCsv::TruthCsv(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination)
     : _card(card), _intrinsics(intrinsics), _illumination(illumination) {}
 
 FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
@@ -48,18 +48,18 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
   // A tag is visible when its whole border is in the frame, at least 12 px on a side,
   // untouched by the hand, not washed out by the highlight, in a frame without heavy
   // motion blur.
-  for (const CardTag& tag : _card.tags) {
+  for (const ar::MarkerTag& tag : _card.tags()) {
     if (plan.heavyBlur) break;
     bool visible = true;
     Eigen::Vector2d corners[4];
     for (int c = 0; c < 4 && visible; ++c) {
-      visible = project(tag.cornersM[c], &corners[c]) && inFrame(corners[c], 2.0);
+      visible = project(tag.corners[c], &corners[c]) && inFrame(corners[c], 2.0);
     }
     for (int c = 0; c < 4 && visible; ++c)
       visible = (corners[(c + 1) % 4] - corners[c]).norm() >= 12.0;
     // Hand: sampled over the tag and its one-module quiet zone.
-    const Eigen::Vector2d lo = tag.cornersM[0], hi = tag.cornersM[2];
-    const double quiet = tag.sizeM / 8.0;
+    const Eigen::Vector2d lo = tag.corners[0], hi = tag.corners[2];
+    const double quiet = tag.size / 8.0;
     for (int i = 0; i <= 12 && visible; ++i) {
       for (int j = 0; j <= 12 && visible; ++j) {
         const Eigen::Vector2d m(lo.x() - quiet + (hi.x() - lo.x() + 2 * quiet) * i / 12.0,
@@ -75,7 +75,7 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
   // Mean linear radiance of the sample window at the pixel nearest to p.
   auto windowMean = [&](const std::vector<float>& linear, const Eigen::Vector2d& p) {
     const int cu = static_cast<int>(std::lround(p.x())), cv = static_cast<int>(std::lround(p.y()));
-    const int half = _card.sampleWindow / 2;
+    const int half = _card.sampleWindow() / 2;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int v = cv - half; v <= cv + half; ++v) {
       for (int u = cu - half; u <= cu + half; ++u) {
@@ -83,7 +83,7 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
         sum += Eigen::Vector3d(px[0], px[1], px[2]);
       }
     }
-    return Eigen::Vector3d(sum / double(_card.sampleWindow * _card.sampleWindow));
+    return Eigen::Vector3d(sum / double(_card.sampleWindow() * _card.sampleWindow()));
   };
   auto trueDeltaE = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     return deltaE76(srgbToLab(_model.processPixel(a, plan.settings, nullptr)),
@@ -93,16 +93,16 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
   // Samples: occluded when the hand moves the window's true color by > kCorruptDeltaE
   // (touched when it reaches the window at all); highlighted when the highlight moves the
   // sample's true camera color by more than kCorruptDeltaE.
-  for (const CardSampleRef& sample : _card.samples) {
+  for (const ar::CardSample& sample : _card.samples()) {
     Eigen::Vector2d p;
-    if (!project(sample.positionM, &p) || !inFrame(p, _card.sampleWindow / 2)) continue;
-    if (hand.touchesWindow(p, _card.sampleWindow)) {
+    if (!project(sample.position, &p) || !inFrame(p, _card.sampleWindow() / 2)) continue;
+    if (hand.touchesWindow(p, _card.sampleWindow())) {
       truth.handTouchedSamples.push_back(sample.id);
       if (trueDeltaE(windowMean(withoutHand, p), windowMean(withHand, p)) > kCorruptDeltaE) {
         truth.occludedSamples.push_back(sample.id);
       }
     }
-    const double added = plan.highlight.at(sample.positionM);
+    const double added = plan.highlight.at(sample.position);
     if (added > 0.0) {
       const Eigen::Vector3d linear = _illumination * srgbToLinear(sample.srgb / 255.0);
       if (trueDeltaE(linear, linear + Eigen::Vector3d::Constant(_illumination * added)) >
@@ -116,8 +116,8 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
 
 void TruthCsv::writeHeader(std::ostream& out, const std::string& description) const {
   out << "# camctl-make-sample-video ground truth (thesis ch. 5 §5): " << description << "\n"
-      << "# card: " << _card.jsonPath << " (" << _card.tags.size() << " tags, "
-      << _card.samples.size() << " samples, sample window " << _card.sampleWindow << " px)\n";
+      << "# card: " << _card.path() << " (" << _card.tags().size() << " tags, "
+      << _card.samples().size() << " samples, sample window " << _card.sampleWindow() << " px)\n";
   const char* const lines[] = {
       "geometry: card frame z = 0 (origin card centre, x right, y up, metres); R (R00..R22,",
       "  row-major) and t map card to camera, OpenCV camera x right, y down, z forward;",

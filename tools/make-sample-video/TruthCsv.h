@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "CardDescription.h"
 #include "ClipScript.h"
 #include "HandShape.h"
+#include "MarkerCard.h"
 #include "camctl/color/CameraColorModel.h"
 
 namespace camctl::samplevideo {
@@ -37,7 +37,7 @@ class TruthCsv {
   // not counted as visible: the highlight washes its black modules out.
   static constexpr double kTagHighlight = 0.25;
 
-  TruthCsv(const CardDescription& card, const Intrinsics& intrinsics, double illumination);
+  TruthCsv(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination);
 
   // An occluded (highlighted) sample: the hand (highlight) moves the true camera color of
   // the sample window's mean by more than this (CIE ΔE*76), half the outlier threshold
@@ -56,7 +56,7 @@ class TruthCsv {
                 double fps) const;
 
  private:
-  CardDescription _card;
+  ar::MarkerCard _card;
   Intrinsics _intrinsics;
   double _illumination;
   CameraColorModel _model;

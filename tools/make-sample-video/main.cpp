@@ -5,17 +5,19 @@
 // the per-frame ground truth next to it as OUT.mp4.truth.csv (TruthCsv.h). Thesis ch. 5 §5.
 // Output is written to temporary names and renamed on success; bad input is one line on
 // stderr and exit status 2.
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <opencv2/imgproc.hpp>
 
-#include "CardDescription.h"
 #include "CardScene.h"
 #include "ClipScript.h"
 #include "CommandLine.h"
 #include "HandShape.h"
+#include "MarkerCard.h"
 #include "SampleVideoOutput.h"
 #include "TruthCsv.h"
 #include "camctl/Error.h"
@@ -100,7 +102,16 @@ int main(int argc, char** argv) {
     if (o.card.empty()) throw camctl::Error("no card given (--card CARD.json, see --help)");
     if (o.out.empty()) throw camctl::Error("no output given (-o OUT.mp4, see --help)");
 
-    const CardDescription card = CardDescription::read(o.card);
+    // The card as camctl-ar reads it; its image must exist before any output is made.
+    const camctl::ar::MarkerCard card = camctl::ar::MarkerCard::load(o.card);
+    std::error_code missing;
+    if (!std::filesystem::is_regular_file(card.imagePath(), missing)) {
+      throw camctl::Error(std::string("card '")
+                              .append(o.card)
+                              .append("': image '")
+                              .append(card.imagePath())
+                              .append("' does not exist"));
+    }
     SampleVideoOutput output(o.out, o.width, o.height);  // unwritable: fail before any work
     const camctl::WhiteBalancePresets presets = camctl::WhiteBalancePresets::read(o.presets);
     const camctl::WhiteBalancePreset& daylight = presets.find(o.maker, o.model, "Daylight");

@@ -2,19 +2,17 @@
 // valley) as OSG ascii files OUTDIR/<name>.osgt. The output is a pure function of the
 // code: byte-identical on every run, which tests/scenes checks against media/scenes.
 // Exit status: 0 on success, 2 on bad usage or an unwritable OUTDIR.
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <system_error>
 
 #include <osgDB/Options>
 #include <osgDB/ReaderWriter>
 #include <osgDB/Registry>
 
+#include "CommandLine.h"
+#include "OutputFiles.h"
 #include "Scenes.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/SceneCollision.h"
@@ -50,34 +48,6 @@ std::string toOsgt(const osg::Node& node) {
   return text.str();
 }
 
-std::string cannotWrite(const fs::path& path, const std::string& why) {
-  return std::string("cannot write '") + path.string() + "': " + why;
-}
-
-// Writes `text` to `path` through a temporary file and a rename, so that an interrupted
-// or failed write leaves no half-written scene behind.
-void writeFile(const fs::path& path, const std::string& text) {
-  fs::path temporary = path;
-  temporary += ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw camctl::Error(cannotWrite(path, std::strerror(errno)));
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw camctl::Error(cannotWrite(path, "write failed"));
-    }
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw camctl::Error(cannotWrite(path, ec.message()));
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,24 +57,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path outDir = argv[1];
-  try {
-    std::error_code ec;
-    fs::create_directories(outDir, ec);
-    if (ec || !fs::is_directory(outDir))
-      throw camctl::Error(std::string("cannot use output directory '") + outDir.string() +
-                          "': " + (ec ? ec.message() : std::string("not a directory")));
+  return camctl::cli::runTool("camctl-make-scenes", [&]() {
+    camctl::cli::makeOutputDirectory(outDir);
     for (const Scene& scene : kScenes) {
       const osg::ref_ptr<osg::Group> root = scene.build();
       const std::string text = toOsgt(*root);
       const fs::path path = outDir / (std::string(scene.name) + ".osgt");
-      writeFile(path, text);
+      camctl::cli::writeFileAtomically(path, text);
       const std::size_t triangles = osgCamCtl::SceneCollision::triangles(*root).triangleCount();
       std::cout << path.string() << ": " << triangles << " triangles, " << text.size()
                 << " bytes\n";
     }
-  } catch (const camctl::Error& error) {
-    std::cerr << "camctl-make-scenes: " << error.what() << "\n";
-    return 2;
-  }
-  return 0;
+    return 0;
+  });
 }

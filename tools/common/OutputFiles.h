@@ -1,0 +1,18 @@
+#pragma once
+// The output conventions of the camctl media generators (DESIGN.md "Errors": nothing
+// half-written is left behind): an output folder made on demand, and files written to a
+// temporary name and renamed on success.
+#include <filesystem>
+#include <string_view>
+
+namespace camctl::cli {
+
+// Creates `dir` (and its parents) if needed; throws camctl::Error("cannot use output
+// directory 'DIR': why") when that fails or `dir` is not a directory.
+void makeOutputDirectory(const std::filesystem::path& dir);
+
+// Writes `bytes` to `path` through `path`.partial and a rename: never a partial file.
+// Throws camctl::Error("cannot write 'PATH': why"), leaving no temporary behind.
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace camctl::cli
