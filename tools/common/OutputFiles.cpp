@@ -46,7 +46,8 @@ void writeFileAtomically(const fs::path& path, std::string_view bytes) {
   std::error_code ec;
   fs::rename(temporary, path, ec);
   if (ec) {
-    fs::remove(temporary, ec);
+    std::error_code ignored;  // keep the rename's error for the message
+    fs::remove(temporary, ignored);
     throw camctl::Error(cannotWrite(path, ec.message()));
   }
 }
