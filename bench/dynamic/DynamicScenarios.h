@@ -6,7 +6,11 @@
 //  - BlockWorld: randomly moving blocks driven by Bullet dynamics (btDiscreteDynamicsWorld,
 //    zero gravity, elastic contacts with the static level and each other), Fig. 16.
 //  - runCrossing(): a DynamicPlanner transition through the blocks (or past a door that
-//    closes mid-transition, Fig. 17) against the same transition planned once.
+//    closes mid-transition, Fig. 17) against the same transition planned once. The planner
+//    gets the blocks as Bullet boxes (camctl::Occluder at the bodies' world transforms):
+//    their bounding spheres for the roadmap side of §3.2, the exact boxes for the ray-cast
+//    occlusion maps of its refinement ("Extended Path Smoothing"); CrossingSpec::maps
+//    switches to bounding-sphere maps or no maps for comparison.
 //  - runDash(): an avatar dashing along a route; the follow camera (§4.2, Fig. 18–19)
 //    against the plain ray-cast camera (the same local model, teleporting) and the ray-cast
 //    camera limited to the same maximum speed (no teleports, no planner).
@@ -35,6 +39,8 @@
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/DynamicOccluders.h"
 #include "camctl/planning/DynamicPlanner.h"
+#include "camctl/planning/Occluder.h"
+#include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/Roadmap.h"
 #include "camctl/planning/TransitionPlanner.h"
 #include "osgCamCtl/EigenOsg.h"
@@ -50,6 +56,23 @@ inline double threadCpuMs() {
 
 inline btVector3 bt(const Eigen::Vector3f& v) {
   return btVector3(v.x(), v.y(), v.z());
+}
+
+inline Eigen::Isometry3f pose(const btTransform& t) {
+  Eigen::Isometry3f p = Eigen::Isometry3f::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) p.linear()(r, c) = t.getBasis()[r][c];
+  p.translation() = Eigen::Vector3f(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  // Bullet's basis is orthonormal to float rounding; make it exactly so for Occluder.
+  p.linear() = Eigen::Quaternionf(p.linear()).normalized().toRotationMatrix();
+  return p;
+}
+
+// A box's half extents grown so that its bounding sphere grows by `margin`: by margin/√3
+// per axis, which for a cube gives the bounding radius |h| + margin exactly (and at most
+// that for other boxes).
+inline Eigen::Vector3f grownHalfExtents(const Eigen::Vector3f& halfExtents, float margin) {
+  return halfExtents + Eigen::Vector3f::Constant(margin / std::sqrt(3.0f));
 }
 
 // Boxes moving at constant speed in random directions inside `region`, bouncing off the
@@ -158,7 +181,16 @@ class BlockWorld {
   }
 
   std::size_t count() const { return _bodies.size(); }
-  // The blocks' bounding spheres grown by `margin` (what the planner is told, §3.2).
+  // The blocks as boxes at their bodies' world transforms, grown so that their bounding
+  // spheres grow by `margin` (what the planner is told, §3.2).
+  std::vector<Occluder> occluders(float margin = 0.0f) const {
+    std::vector<Occluder> boxes;
+    for (const auto& body : _bodies)
+      boxes.push_back(Occluder::box(grownHalfExtents(_settings.halfExtents, margin),
+                                    pose(body->getWorldTransform())));
+    return boxes;
+  }
+  // The blocks' bounding spheres grown by `margin`.
   std::vector<Sphere> boundingSpheres(float margin = 0.0f) const {
     std::vector<Sphere> spheres;
     for (const auto& body : _bodies)
@@ -216,6 +248,12 @@ struct Door {
   }
   Sphere bound(double time, float margin = 0.0f) const {
     return {center(time), halfExtents.norm() + margin};
+  }
+  // The door as a box grown like BlockWorld::occluders().
+  Occluder occluder(double time, float margin = 0.0f) const {
+    Eigen::Isometry3f p = Eigen::Isometry3f::Identity();
+    p.translation() = center(time);
+    return Occluder::box(grownHalfExtents(halfExtents, margin), p);
   }
   float distance(const Eigen::Vector3f& p, double time) const {
     return ((p - center(time)).cwiseAbs() - halfExtents).cwiseMax(0.0f).norm();
@@ -298,12 +336,42 @@ struct CrossingSpec {
   // Moving blocks (count 0: none) and/or a door.
   BlockWorld::Settings blocks;
   std::optional<Door> door;
+  // Standing occluders of any shape (e.g. the U-shaped block of Fig. 12), given exactly;
+  // line of sight and clearance are exact (see shapeDistance()).
+  std::vector<Occluder> shapes;
   float occluderMargin = 0.3f;  // added to the bounding spheres the planner gets
+  // What the planner's ray-cast occlusion maps see of the occluders: the exact (grown)
+  // boxes, their bounding spheres (the boxes' bounding spheres are then the occluders), or
+  // no maps at all (no refinement).
+  enum class Maps { ExactShapes, BoundingSpheres, None };
+  Maps maps = Maps::ExactShapes;
   double frame = 1.0 / 30.0;
   double maxSeconds = 30.0;  // simulation time limit
   double pace = 0.003;       // wall seconds slept per frame (the planner thread runs)
   bool baseline = true;      // also fly the path planned once, blind to the occluders
 };
+
+// Distance from p to an occluder's shape (0 inside): exact for spheres, boxes and compounds
+// of them; the distance to the bounding sphere (a lower bound) for other shapes.
+inline float shapeDistance(const Occluder& o, const Eigen::Vector3f& p) {
+  const Eigen::Vector3f local = o.pose().inverse(Eigen::Isometry) * p;
+  switch (o.kind()) {
+    case Occluder::Kind::Sphere:
+      return std::max(0.0f, (p - o.boundingSphere().center).norm() - o.boundingSphere().radius);
+    case Occluder::Kind::Box: {
+      const btVector3 h =
+          static_cast<const btBoxShape*>(o.collisionShape().get())->getHalfExtentsWithMargin();
+      return (local.cwiseAbs() - Eigen::Vector3f(h.x(), h.y(), h.z())).cwiseMax(0.0f).norm();
+    }
+    case Occluder::Kind::Compound: {
+      float best = std::numeric_limits<float>::infinity();
+      for (const Occluder& child : o.children()) best = std::min(best, shapeDistance(child, local));
+      return best;
+    }
+    default:
+      return std::max(0.0f, (p - o.boundingSphere().center).norm() - o.boundingSphere().radius);
+  }
+}
 
 // A DynamicPlanner transition past moving occluders (Fig. 16, 17). Cameras: "dynamic
 // planner" and "planned once" (the initial path without occluders, flown at the same speed).
@@ -320,23 +388,34 @@ inline ScenarioResult runCrossing(const Level& level, const CrossingSpec& spec) 
   planning.alpha = s.alpha;
   DynamicPlanner::Settings dynamic;
   dynamic.maxSpeed = s.speed;
-  DynamicPlanner planner(level.roadmap, planning, nullptr, dynamic);
+  // The planner's occlusion maps, ray cast on the level (Bullet for each ray).
+  RayCastOcclusionMapSource maps(*level.scene);
+  DynamicPlanner planner(level.roadmap, planning,
+                         s.maps == CrossingSpec::Maps::None ? nullptr : &maps, dynamic);
   // The same incremental update the planning thread makes, timed on the main thread.
   DynamicOccluders measured(planner.planner().planner().freeRoadmap(), s.cameraRadius);
 
   auto occluders = [&](double time) {
-    std::vector<Sphere> o = blocks.boundingSpheres(s.occluderMargin);
-    if (s.door) o.push_back(s.door->bound(time, s.occluderMargin));
+    std::vector<Occluder> o = blocks.occluders(s.occluderMargin);
+    if (s.door) o.push_back(s.door->occluder(time, s.occluderMargin));
+    o.insert(o.end(), s.shapes.begin(), s.shapes.end());
+    if (s.maps == CrossingSpec::Maps::BoundingSpheres)
+      for (Occluder& shape : o) shape = Occluder::sphere(shape.boundingSphere());
     return o;
   };
   auto clearance = [&](const Eigen::Vector3f& p, double time) {
     float c = std::min(level.scene->distance(p), blocks.distance(p));
     if (s.door) c = std::min(c, s.door->distance(p, time));
+    for (const Occluder& shape : s.shapes) c = std::min(c, shapeDistance(shape, p));
     return c;
   };
   auto hidden = [&](const Eigen::Vector3f& p, double time) {
-    return level.scene->anyHit(p, s.focus) || blocks.blocksRay(p, s.focus) ||
-           (s.door && s.door->blocksRay(p, s.focus, time));
+    if (level.scene->anyHit(p, s.focus) || blocks.blocksRay(p, s.focus) ||
+        (s.door && s.door->blocksRay(p, s.focus, time)))
+      return true;
+    for (const Occluder& shape : s.shapes)
+      if (shape.blocks(p, s.focus)) return true;
+    return false;
   };
 
   TransitionPath once;
@@ -355,9 +434,10 @@ inline ScenarioResult runCrossing(const Level& level, const CrossingSpec& spec) 
   int frames = 0;
   for (double time = 0.0; time <= s.maxSeconds; time += s.frame, ++frames) {
     if (frames > 0) blocks.step(s.frame);
-    const std::vector<Sphere> o = occluders(time);
+    const std::vector<Occluder> o = occluders(time);
+    const std::vector<Sphere> spheres = boundingSpheres(o);
     const double t0 = threadCpuMs();
-    measured.update(o);
+    measured.update(spheres);
     updateMs += threadCpuMs() - t0;
     updates += o.size();
     planner.setOccluders(o);
@@ -380,7 +460,7 @@ inline ScenarioResult runCrossing(const Level& level, const CrossingSpec& spec) 
   result.cameras.push_back(dyn);
   if (s.baseline) result.cameras.push_back(blind);
   result.plans = planner.timings();
-  result.occluders = blocks.count() + (s.door ? 1 : 0);
+  result.occluders = blocks.count() + (s.door ? 1 : 0) + s.shapes.size();
   result.occluderUpdateMs = updates ? updateMs / static_cast<double>(updates) : 0.0;
   result.holds = status.holds;
   result.arrived = status.arrived;

@@ -6,15 +6,20 @@
 // per frame (DynamicOccluders::update, thread CPU). Then the must-check rows.
 //
 //   bench_dynamic [SCENE...] [--spheres N] [--trials T] [--seed S] [--cache DIR]
-//                 [--pace SECONDS] [--blocks N] [--no-hall]
+//                 [--pace SECONDS] [--blocks N] [--no-hall] [--maps exact|spheres|none]
 //
-// Scenarios: the analytic divided hall (door closing mid-transition, Fig. 17; blocks,
-// Fig. 16) and the platform hall (avatar dash, Fig. 18–19), then per SCENE (default
-// media/scenes/arena.osgt) on a roadmap of about N spheres (default 2000): T transitions
-// through Bullet-driven blocks between random free points, and T avatar dashes along random
-// shortest routes with the follow camera, with and without risk prediction. Frames are
-// 1/30 s of simulation time; --pace is the wall time slept per frame (default 1/30: real
-// time, so the planner thread's latency counts as it would in an application).
+// Scenarios: the analytic divided hall (door closing mid-transition, Fig. 17; a U-shaped
+// block near the focus, Fig. 12; blocks, Fig. 16) and the platform hall (avatar dash,
+// Fig. 18–19), then per SCENE (default media/scenes/arena.osgt) on a roadmap of about N
+// spheres (default 2000): T transitions through Bullet-driven blocks between random free
+// points, and T avatar dashes along random shortest routes with the follow camera, with and
+// without risk prediction. Frames are 1/30 s of simulation time; --pace is the wall time
+// slept per frame (default 1/30: real time, so the planner thread's latency counts as it
+// would in an application).
+// The crossings' planner refines with ray-cast occlusion maps that see the blocks, the door
+// and the U's three boxes exactly (ch. 3 §3.2 "Extended Path Smoothing"); --maps spheres
+// gives the maps the occluders' bounding spheres instead, --maps none plans without maps
+// (no refinement), to compare.
 #include <osgDB/ReadFile>
 
 #include <algorithm>
@@ -34,6 +39,7 @@
 namespace fs = std::filesystem;
 using namespace camctl::scenarios;
 using camctl::cli::CommandLine;
+using camctl::cli::parseChoice;
 using camctl::cli::parseInteger;
 using camctl::cli::parseNumber;
 using Eigen::Vector3f;
@@ -49,6 +55,7 @@ struct Options {
   double pace = 1.0 / 30.0;
   int blocks = 8;
   bool hall = true;
+  CrossingSpec::Maps maps = CrossingSpec::Maps::ExactShapes;
 };
 
 Options parse(int argc, char** argv) {
@@ -71,7 +78,12 @@ Options parse(int argc, char** argv) {
       o.blocks = static_cast<int>(parseInteger("--blocks", line.value(), 0, 1000));
     else if (line.is("--no-hall"))
       o.hall = !line.flag();
-    else
+    else if (line.is("--maps")) {
+      const std::string_view m = parseChoice("--maps", line.value(), {"exact", "spheres", "none"});
+      o.maps = m == "exact"     ? CrossingSpec::Maps::ExactShapes
+               : m == "spheres" ? CrossingSpec::Maps::BoundingSpheres
+                                : CrossingSpec::Maps::None;
+    } else
       line.unknown();
   }
   if (o.scenes.empty() && o.trials > 0)
@@ -198,7 +210,34 @@ void runHalls(Table& table, const Options& o) {
   d.closeTo = 0.6;
   door.door = d;
   door.occluderMargin = 0.05f;
+  door.maps = o.maps;
   table.addResult("hall: door closes (Fig. 17)", runCrossing(hall, door), spheres, false);
+
+  // Fig. 12: a U-shaped block (three boxes) stands 2.5 in front of the focus, south-west of
+  // the wall, its opening toward the north side, which the camera crosses from west to east.
+  CrossingSpec u;
+  u.start = {2, 10, 2};
+  u.end = {22, 10, 2};
+  u.focus = {3, 4, 2};
+  u.pace = o.pace;
+  u.maps = o.maps;
+  {
+    const Vector3f toward = (Vector3f(8.5f, 10, 2) - u.focus).normalized();
+    Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
+    pose.translation() = u.focus + 2.5f * toward;
+    pose.rotate(Eigen::AngleAxisf(std::atan2(toward.y(), toward.x()), Vector3f::UnitZ()));
+    const auto part = [](float y, float z) {
+      Eigen::Isometry3f p = Eigen::Isometry3f::Identity();
+      p.translation() = Vector3f(0, y, z);
+      return p;
+    };
+    const camctl::Occluder parts[] = {
+        camctl::Occluder::box({0.1f, 0.45f, 1.2f}, part(-0.75f, 0.0f)),
+        camctl::Occluder::box({0.1f, 0.45f, 1.2f}, part(0.75f, 0.0f)),
+        camctl::Occluder::box({0.1f, 1.2f, 0.2f}, part(0.0f, -1.0f))};
+    u.shapes.push_back(camctl::Occluder::compound(parts, pose));
+  }
+  table.addResult("hall: U block (Fig. 12)", runCrossing(hall, u), spheres, false);
 
   // Fig. 16: blocks south of the wall, the camera along the south side.
   for (int t = 0; t < std::max(1, o.trials); ++t) {
@@ -214,6 +253,7 @@ void runHalls(Table& table, const Options& o) {
     blocks.blocks.region.min = {6, 0.5f, 0.5f};
     blocks.blocks.region.max = {18, 6.3f, 3.5f};
     blocks.blocks.seed = static_cast<std::uint32_t>(o.seed + static_cast<std::uint64_t>(t));
+    blocks.maps = o.maps;
     table.addResult("hall: Bullet blocks (Fig. 16)", runCrossing(hall, blocks), spheres, false);
   }
 
@@ -278,6 +318,7 @@ void runScene(Table& table, const std::string& path, const Options& o) {
     blocks.blocks.region.max = middle + reach;
     blocks.blocks.seed = static_cast<std::uint32_t>(o.seed * 7919 + static_cast<std::uint64_t>(t));
     blocks.occluderMargin = 0.5f * cell;
+    blocks.maps = o.maps;
     try {
       table.addResult(name + ": Bullet blocks (Fig. 16)", runCrossing(level, blocks), spheres,
                       false);
@@ -308,8 +349,13 @@ void runScene(Table& table, const std::string& path, const Options& o) {
   }
 }
 
-void print(const Table& table) {
+void print(const Table& table, CrossingSpec::Maps maps) {
   std::cout << "### Dynamic scenarios, ch. 3 §4 (per scenario and camera; frames at 30 Hz)\n\n"
+            << "Crossings: the planner's occlusion maps see the occluders as "
+            << (maps == CrossingSpec::Maps::ExactShapes       ? "their exact boxes"
+                : maps == CrossingSpec::Maps::BoundingSpheres ? "their bounding spheres"
+                                                              : "nothing (no maps, no refinement)")
+            << " (--maps).\n\n"
             << "| scenario | camera | trials | spheres | frames | focus hidden [%] | collisions "
                "[frames] | jumps [frames] | min clearance | searches | replan wall median / p99 "
                "[ms] | replan CPU median / p99 [ms] | follow per frame, CPU [ms] (main thread) | "
@@ -392,7 +438,7 @@ int main(int argc, char** argv) {
     if (o.hall) runHalls(table, o);
     for (const std::string& scene : camctl::bench::expandScenes(o.scenes))
       runScene(table, scene, o);
-    print(table);
+    print(table, o.maps);
     return 0;
   });
 }

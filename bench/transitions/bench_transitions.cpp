@@ -151,8 +151,8 @@ struct Row {
   std::size_t polygons = 0, spheres = 0, nodes = 0, reachable = 0;
   int triples = 0, partial = 0, snapped = 0;
   double pathNodes = 0, searchMs = 0, postMs = 0, maps = 0;
-  double searchCpuMs = 0, postCpuMs = 0, mapCpuMs = 0, pixelSearchCpuMs = 0, pixelSearches = 0,
-         straightStretches = 0;
+  double searchCpuMs = 0, postCpuMs = 0, mapMs = 0, probeMs = 0, pixelSearchMs = 0,
+         pixelSearches = 0, straightStretches = 0;
   std::vector<double> searchTimes, postTimes, postCpuTimes;
   std::map<std::string, Totals> cameras;
 };
@@ -236,8 +236,9 @@ Row run(const std::string& path, const Options& o) {
     row.searchCpuMs += plan.searchCpuMs;
     row.postCpuMs += plan.postProcessingCpuMs;
     row.postCpuTimes.push_back(plan.postProcessingCpuMs);
-    row.mapCpuMs += plan.refinement.mapCpuMs;
-    row.pixelSearchCpuMs += plan.refinement.searchCpuMs;
+    row.mapMs += plan.refinement.mapMs;
+    row.probeMs += plan.refinement.probeMs;
+    row.pixelSearchMs += plan.refinement.searchMs;
     row.pixelSearches += static_cast<double>(plan.refinement.mapSearches);
     row.straightStretches += static_cast<double>(plan.refinement.straightStretches);
     const float radius = settings.cameraRadius;
@@ -298,10 +299,12 @@ void print(const std::vector<Row>& rows) {
        [](const Row& r) { return fixed(r.postCpuMs / r.triples, 2); });
   line("Median Post-processing, thread CPU [ms]",
        [](const Row& r) { return fixed(median(r.postCpuTimes), 2); });
-  line("· of which occlusion maps, thread CPU [ms]",
-       [](const Row& r) { return fixed(r.mapCpuMs / r.triples, 2); });
-  line("· of which pixel A*, thread CPU [ms]",
-       [](const Row& r) { return fixed(r.pixelSearchCpuMs / r.triples, 2); });
+  line("· of which occlusion maps [ms]",
+       [](const Row& r) { return fixed(r.mapMs / r.triples, 2); });
+  line("· of which straight-line pixel probes [ms]",
+       [](const Row& r) { return fixed(r.probeMs / r.triples, 2); });
+  line("· of which pixel A* [ms]",
+       [](const Row& r) { return fixed(r.pixelSearchMs / r.triples, 2); });
   line("Avg. pixel A* runs", [](const Row& r) { return fixed(r.pixelSearches / r.triples, 1); });
   line("Avg. stretches kept straight (visible line)",
        [](const Row& r) { return fixed(r.straightStretches / r.triples, 1); });

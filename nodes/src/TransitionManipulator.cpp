@@ -110,15 +110,25 @@ void TransitionManipulator::invalidatePlanner() {
   _dynamic.reset();
 }
 
-void TransitionManipulator::setOccluders(std::vector<camctl::Sphere> occluders) {
-  for (std::size_t i = 0; i < occluders.size(); ++i)
-    if (!occluders[i].center.allFinite() || !std::isfinite(occluders[i].radius) ||
-        occluders[i].radius < 0.0f)
-      throw camctl::Error(std::string("TransitionManipulator: occluder ")
-                              .append(std::to_string(i))
-                              .append(" needs a finite centre and a radius >= 0"));
+void TransitionManipulator::setOccluders(std::vector<camctl::Occluder> occluders) {
   _occluders = std::move(occluders);
   if (_dynamicMode) _dynamic->setOccluders(_occluders);
+}
+
+void TransitionManipulator::setOccluders(const std::vector<camctl::Sphere>& occluders) {
+  std::vector<camctl::Occluder> shapes;
+  shapes.reserve(occluders.size());
+  for (std::size_t i = 0; i < occluders.size(); ++i) {
+    try {
+      shapes.push_back(camctl::Occluder::sphere(occluders[i]));
+    } catch (const camctl::Error& e) {
+      throw camctl::Error(std::string("TransitionManipulator: occluder ")
+                              .append(std::to_string(i))
+                              .append(": ")
+                              .append(e.what()));
+    }
+  }
+  setOccluders(std::move(shapes));
 }
 
 void TransitionManipulator::enterDynamic() {
@@ -286,6 +296,9 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
   _dynamicMode = false;
   _dynamic.reset();
   const camctl::TransitionPlanner& transitionPlanner = planner();
+  // The maps of this plan see the occluders as they are now (ch. 3 §3.2 "Extended Path
+  // Smoothing"), not as a stopped planner thread last handed them over.
+  if (camctl::OcclusionMapSource* maps = getOcclusionMapSource()) maps->setOccluders(_occluders);
   // Replanning while moving: from where the camera is, at the speed it has (ch. 3 §3.1).
   const osg::Vec3f start(_eye);
   auto plan = std::make_shared<camctl::TransitionPlan>(transitionPlanner.plan(

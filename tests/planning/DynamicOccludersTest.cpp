@@ -10,6 +10,7 @@
 #include "PlanningScenes.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/Occluder.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/TransitionPlanner.h"
@@ -139,7 +140,8 @@ TEST(DynamicOccluders, RayCastMapsSeeOccluders) {
   const auto view = OcclusionMapView::around({2, 5, 2}, Sphere{{10, 5, 2}, 1.5f}, 16);
   ASSERT_TRUE(view);
   const OcclusionMap open = source.render(*view);
-  source.setOccluders({Sphere{{6, 5, 2}, 3.0f}});
+  const Occluder ball = Occluder::sphere({6, 5, 2}, 3.0f);
+  source.setOccluders(std::span<const Occluder>(&ball, 1));
   const OcclusionMap covered = source.render(*view);
   int openVisible = 0, coveredVisible = 0;
   for (int y = 0; y < 16; ++y)

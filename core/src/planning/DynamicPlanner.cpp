@@ -60,6 +60,10 @@ std::optional<OcclusionMap::Pixel> DynamicPlanner::StoppableMaps::pixel(
   return _maps->pixel(view, x, y);
 }
 
+void DynamicPlanner::StoppableMaps::setOccluders(std::span<const Occluder> occluders) {
+  if (_maps) _maps->setOccluders(occluders);
+}
+
 DynamicPlanner::~DynamicPlanner() {
   _stopRequested = true;
   {
@@ -130,13 +134,23 @@ void DynamicPlanner::setTargets(const Eigen::Vector3f& end, const Eigen::Vector3
   _wake.notify_all();
 }
 
-void DynamicPlanner::setOccluders(std::vector<Sphere> occluders) {
+void DynamicPlanner::setOccluders(std::vector<Occluder> occluders) {
+  std::vector<Sphere> spheres = boundingSpheres(occluders);
   {
     std::lock_guard lock(_mutex);
     _occluders = std::move(occluders);
+    _occluderSpheres = std::move(spheres);
+    _occludersGiven = true;
     _replan = true;
   }
   _wake.notify_all();
+}
+
+void DynamicPlanner::setOccluders(const std::vector<Sphere>& spheres) {
+  std::vector<Occluder> occluders;
+  occluders.reserve(spheres.size());
+  for (const Sphere& s : spheres) occluders.push_back(Occluder::sphere(s));
+  setOccluders(std::move(occluders));
 }
 
 bool DynamicPlanner::targetsMoved() const {
@@ -173,8 +187,8 @@ Eigen::Vector3f DynamicPlanner::advance(float distance) {
     _travelled = std::max(switched ? 0.0f : before, _travelled - ((next - _camera).norm() - limit));
     next = _path->position(_travelled);
   }
-  if (!_occluders.empty() &&
-      entersOccluder(_occluders, _planner.planner().settings().cameraRadius, _camera, next)) {
+  if (!_occluderSpheres.empty() &&
+      entersOccluder(_occluderSpheres, _planner.planner().settings().cameraRadius, _camera, next)) {
     // §3.2: never fly into an occluder that moved onto a path planned for older positions:
     // hold and replan from where the camera stands. A pending path branching off further
     // ahead cannot be reached any more.
@@ -250,7 +264,10 @@ void DynamicPlanner::run() {
     // and the camera stalls in front of the ball. Where the camera already stands inside
     // the skin (the ball moved), the skin shrinks so that the search can start there.
     const float cameraRadius = _planner.planner().settings().cameraRadius;
-    std::vector<Sphere> currentOccluders = _occluders;
+    std::vector<Sphere> currentOccluders = _occluderSpheres;
+    // The exact shapes for the occlusion maps (§3.2 "Extended Path Smoothing", Fig. 12).
+    const std::vector<Occluder> shapes = _occluders;
+    const bool handShapes = _occludersGiven;
     for (Sphere& o : currentOccluders) {
       const float skin = 0.05f * (o.radius + cameraRadius);
       // A camera held at the boundary: start the search just outside the skin, straight
@@ -276,6 +293,7 @@ void DynamicPlanner::run() {
     try {
       occluders.update(currentOccluders);
       request.occluders = currentOccluders.empty() ? nullptr : &occluders;
+      if (handShapes) _maps.setOccluders(shapes);  // only this thread touches the source
       TransitionPlan plan = _planner.plan(request);
       status = plan.status;
       blocked = status == PlanStatus::Partial && request.occluders;

@@ -1,8 +1,7 @@
 #include "camctl/planning/PathRefiner.h"
 
-#include <time.h>
-
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -12,10 +11,13 @@ namespace camctl {
 
 namespace {
 
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+// The breakdown of the refinement's time is taken on the monotonic clock: a thread-CPU
+// clock read is a system call (about 2 µs on a virtual machine), which at a few hundred
+// reads per path would cost more than the stretches it times.
+double nowMs() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 // The point on segment [a, b] closest to p.
@@ -65,9 +67,9 @@ const OcclusionMap* PathRefiner::map(std::uint32_t sphere) {
   if (it == _maps.end()) {
     std::optional<OcclusionMap> map;
     if (const auto view = OcclusionMapView::around(_focus, _spheres.spheres()[sphere], _mapSize)) {
-      const double t0 = threadCpuMs();
+      const double t0 = nowMs();
       map = _source.render(*view);
-      _statistics.mapCpuMs += threadCpuMs() - t0;
+      _statistics.mapMs += nowMs() - t0;
       ++_statistics.occlusionMaps;
     }
     it = _maps.emplace(sphere, std::move(map)).first;
@@ -84,31 +86,24 @@ std::vector<int> PathRefiner::pixelPath(std::uint32_t sphere, int from, int to) 
 
 // A* on 8-connected pixels (ch. 3 §2.2): step cost = 2D length · (1 + α₂(1 − ū)), ū the
 // mean of the two pixel visibilities. α₂ exceeds any pixel path's length, so the path
-// minimizes the hidden distance first. Ties go to the lower pixel index (the order of the
-// std::priority_queue this replaces), so the paths do not depend on the buffers' reuse.
+// minimizes the hidden distance first. Among equal estimates the deeper pixel (larger
+// cost so far) goes first, then the lower pixel index, so paths are deterministic.
 const std::vector<int>& PathRefiner::route(std::uint32_t sphere, const OcclusionMap& map, int from,
                                            int to) {
   const RouteKey key{sphere,
                      (static_cast<std::uint64_t>(from) << 20) | static_cast<std::uint64_t>(to)};
   if (const auto it = _routes.find(key); it != _routes.end()) return it->second;
   ++_statistics.mapSearches;
-  const double t0 = threadCpuMs();
-  // The map padded by a wall ring (no bounds tests): 0 wall (outside the sphere, except
-  // the two ends), 1 hidden, 2 visible. Padded indices keep the row-major order.
+  const double t0 = nowMs();
   const int n = map.size(), w = n + 2;
-  const std::uint8_t* pixels = map.pixels().data();
-  _state.assign(static_cast<std::size_t>(w) * w, 0);
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const std::uint8_t p = pixels[y * n + x];
-      _state[(y + 1) * w + x + 1] = p == OcclusionMap::Visible  ? 2
-                                    : p == OcclusionMap::Hidden ? 1
-                                                                : 0;
-    }
+  SearchGrid& grid = searchGrid(sphere, map);
+  std::vector<std::uint8_t>& state = grid.state;
   const auto padded = [n, w](int id) { return (id / n + 1) * w + id % n + 1; };
   const int start = padded(from), goal = padded(to);
-  for (const int end : {start, goal})
-    if (_state[end] == 0) _state[end] = 1;  // an end outside the sphere counts as hidden
+  // An end outside the sphere counts as hidden (for this search only).
+  const std::uint8_t startState = state[start], goalState = state[goal];
+  if (state[start] == 0) state[start] = 1;
+  if (state[goal] == 0) state[goal] = 1;
   // Step costs by (state here, state there, diagonal).
   const double alpha = 4.0 * n * n;
   double step[3][3][2] = {};
@@ -118,7 +113,8 @@ const std::vector<int>& PathRefiner::route(std::uint32_t sphere, const Occlusion
         const double u = 0.5 * ((a == 2 ? 1.0 : 0.0) + (b == 2 ? 1.0 : 0.0));
         step[a][b][d] = (d ? std::numbers::sqrt2 : 1.0) * (1.0 + alpha * (1.0 - u));
       }
-  const int offsets[8] = {-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1};
+  // Around the pixel, diagonals at even k.
+  const int offsets[8] = {-w - 1, -w, -w + 1, 1, w + 1, w, w - 1, -1};
   // The heuristic: the octile distance (the exact 8-connected length on a free grid) plus a
   // lower bound of the hidden cost. Leaving a non-visible pixel x costs at least
   // α·b(D(x)), D(x) the octile distance to the nearest visible pixel (of the map, walls
@@ -128,93 +124,120 @@ const std::vector<int>& PathRefiner::route(std::uint32_t sphere, const Occlusion
   // (≥ B(x) + B(goal)) or stays hidden (≥ α·octile). Both terms change by at most a
   // step's cost between neighbours, so the heuristic is admissible and consistent and the
   // search finds the same cost as with the Euclidean distance, expanding far fewer pixels
-  // where the hidden cost dominates (scaled by 0.999 against rounding).
-  const std::vector<float>& distance = visibleDistance(sphere, w);
+  // where the hidden cost dominates. The bounds are scaled by 1 − 10⁻⁹ against rounding
+  // only: α ≈ 4n² turns any looser scale into pixels of slack, and the search then
+  // expands whole visible regions before it pays the hidden cost to the goal.
+  constexpr double kSafe = 1.0 - 1e-9;
+  const std::vector<double>& distance = grid.distance;
   const auto octile = [](int dx, int dy) {
     dx = std::abs(dx), dy = std::abs(dy);
     return std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy);
   };
   const auto bound = [&](int id) {
-    if (_state[id] == 2) return 0.0;
+    if (state[id] == 2) return 0.0;
     const double d = distance[id];
-    return 0.999 * alpha * std::max(0.5 * d, d - 0.5 * std::numbers::sqrt2);
+    return kSafe * alpha * std::max(0.5 * d, d - 0.5 * std::numbers::sqrt2);
   };
+  // Per-search buffers by generation stamps (no clearing): a pixel's cost and parent are
+  // valid if it was reached in this search, and it is closed if closed in this search.
+  const std::size_t cells = state.size();
+  if (_reached.size() != cells || _generation >= 0xFFFFFFFEu) {
+    _reached.assign(cells, 0);
+    _closedIn.assign(cells, 0);
+    _cost.resize(cells);
+    _estimate.resize(cells);
+    _parent.resize(cells);
+    _column.resize(cells);
+    _row.resize(cells);
+    for (std::size_t i = 0; i < cells; ++i)
+      _column[i] = static_cast<std::int16_t>(i % w), _row[i] = static_cast<std::int16_t>(i / w);
+    _generation = 0;
+  }
   const int ex = goal % w, ey = goal / w;
   const double goalBound = bound(goal);
   const auto h = [&](int id) {
-    const double length = octile(ex - id % w, ey - id / w);
-    if (_state[id] == 2) return length + goalBound;
-    return length + std::min(0.999 * alpha * length, bound(id) + goalBound);
+    const double length = octile(ex - _column[id], ey - _row[id]);
+    if (state[id] == 2) return length + goalBound;
+    return length + std::min(kSafe * alpha * length, bound(id) + goalBound);
   };
-  _cost.assign(_state.size(), std::numeric_limits<double>::infinity());
-  _parent.assign(_state.size(), -1);
-  _closed.assign(_state.size(), 0);
+  const std::uint32_t generation = ++_generation;
+  // h is computed once per pixel and search (a pixel may be reached several times).
+  const auto reach = [&](int id, double cost, int parent) {
+    if (_reached[id] != generation) _estimate[id] = h(id);
+    _reached[id] = generation;
+    _cost[id] = cost;
+    _parent[id] = parent;
+    _open.push_back({cost + _estimate[id], cost, id});
+    std::push_heap(_open.begin(), _open.end(), Later{});
+  };
   _open.clear();
-  const std::greater<> later;
-  _cost[start] = 0.0;
-  _open.emplace_back(h(start), start);
+  reach(start, 0.0, -1);
   while (!_open.empty()) {
-    std::pop_heap(_open.begin(), _open.end(), later);
-    const int current = _open.back().second;
+    std::pop_heap(_open.begin(), _open.end(), Later{});
+    const int current = _open.back().id;
     _open.pop_back();
-    if (_closed[current]) continue;
-    _closed[current] = 1;
+    if (_closedIn[current] == generation) continue;
+    _closedIn[current] = generation;
     if (current == goal) break;
-    const int here = _state[current];
+    const int here = state[current];
     for (int k = 0; k < 8; ++k) {
       const int id = current + offsets[k];
-      const int there = _state[id];
-      if (there == 0 || _closed[id]) continue;
+      const int there = state[id];
+      if (there == 0 || _closedIn[id] == generation) continue;
       const double candidate =
-          _cost[current] + step[here][there][k == 0 || k == 2 || k == 5 || k == 7];
-      if (candidate < _cost[id]) {
-        _cost[id] = candidate;
-        _parent[id] = current;
-        _open.emplace_back(candidate + h(id), id);
-        std::push_heap(_open.begin(), _open.end(), later);
-      }
+          _cost[current] + step[here][there][k & 1 ? 0 : 1];  // even k: diagonal
+      if (_reached[id] != generation || candidate < _cost[id]) reach(id, candidate, current);
     }
   }
   std::vector<int> path;
-  if (_closed[goal])
+  if (_closedIn[goal] == generation)
     for (int c = goal; c >= 0; c = _parent[c]) path.push_back((c / w - 1) * n + c % w - 1);
   std::reverse(path.begin(), path.end());
-  _statistics.searchCpuMs += threadCpuMs() - t0;
+  state[start] = startState;
+  state[goal] = goalState;
+  _statistics.searchMs += nowMs() - t0;
   return _routes.emplace(key, std::move(path)).first->second;
 }
 
-// Octile distances to the nearest visible pixel of the padded state grid (two raster
-// passes of the 3×3 chamfer mask with weights 1 and √2 give the exact 8-connected
-// distances on a grid without obstacles), cached per sphere with its map.
-const std::vector<float>& PathRefiner::visibleDistance(std::uint32_t sphere, int w) {
-  std::vector<float>& d = _visibleDistances[sphere];
-  if (!d.empty()) return d;
-  const float inf = std::numeric_limits<float>::infinity();
-  const float diagonal = std::numbers::sqrt2_v<float>;
-  d.assign(_state.size(), inf);
-  for (std::size_t i = 0; i < _state.size(); ++i)
-    if (_state[i] == 2) d[i] = 0.0f;
-  for (int y = 0; y < w; ++y)
-    for (int x = 0; x < w; ++x) {
-      float& v = d[y * w + x];
-      if (x > 0) v = std::min(v, d[y * w + x - 1] + 1.0f);
-      if (y > 0) {
-        v = std::min(v, d[(y - 1) * w + x] + 1.0f);
-        if (x > 0) v = std::min(v, d[(y - 1) * w + x - 1] + diagonal);
-        if (x + 1 < w) v = std::min(v, d[(y - 1) * w + x + 1] + diagonal);
-      }
+// The map padded by a wall ring (no bounds tests): 0 wall (outside the sphere), 1 hidden,
+// 2 visible, in row-major order; and the octile distance of every padded pixel to the
+// nearest visible pixel (two raster passes of the 3×3 chamfer mask with weights 1 and √2
+// give the exact 8-connected distances on a grid without obstacles). Built on the
+// sphere's first search and kept with its map.
+PathRefiner::SearchGrid& PathRefiner::searchGrid(std::uint32_t sphere, const OcclusionMap& map) {
+  SearchGrid& grid = _searchGrids[sphere];
+  if (!grid.state.empty()) return grid;
+  const int n = map.size(), w = n + 2;
+  const std::uint8_t* pixels = map.pixels().data();
+  grid.state.assign(static_cast<std::size_t>(w) * w, 0);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::uint8_t p = pixels[y * n + x];
+      grid.state[(y + 1) * w + x + 1] = p == OcclusionMap::Visible  ? 2
+                                        : p == OcclusionMap::Hidden ? 1
+                                                                    : 0;
     }
-  for (int y = w - 1; y >= 0; --y)
-    for (int x = w - 1; x >= 0; --x) {
-      float& v = d[y * w + x];
-      if (x + 1 < w) v = std::min(v, d[y * w + x + 1] + 1.0f);
-      if (y + 1 < w) {
-        v = std::min(v, d[(y + 1) * w + x] + 1.0f);
-        if (x + 1 < w) v = std::min(v, d[(y + 1) * w + x + 1] + diagonal);
-        if (x > 0) v = std::min(v, d[(y + 1) * w + x - 1] + diagonal);
-      }
+  const double inf = std::numeric_limits<double>::infinity();
+  const double diagonal = std::numbers::sqrt2;
+  std::vector<double>& d = grid.distance;
+  d.assign(grid.state.size(), inf);
+  for (std::size_t i = 0; i < grid.state.size(); ++i)
+    if (grid.state[i] == 2) d[i] = 0.0;
+  // Only the map's pixels (the wall ring is never searched from): the octile distance
+  // within the map's square equals the one on an unbounded grid (a square is convex).
+  for (int y = 1; y < w - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      const int i = y * w + x;
+      d[i] = std::min(
+          {d[i], d[i - 1] + 1.0, d[i - w] + 1.0, d[i - w - 1] + diagonal, d[i - w + 1] + diagonal});
     }
-  return d;
+  for (int y = w - 2; y >= 1; --y)
+    for (int x = w - 2; x >= 1; --x) {
+      const int i = y * w + x;
+      d[i] = std::min(
+          {d[i], d[i + 1] + 1.0, d[i + w] + 1.0, d[i + w + 1] + diagonal, d[i + w - 1] + diagonal});
+    }
+  return grid;
 }
 
 bool PathRefiner::straightVisible(std::uint32_t sphere, const OcclusionMapView& view,
@@ -231,9 +254,7 @@ bool PathRefiner::straightVisible(std::uint32_t sphere, const OcclusionMapView& 
     }
     std::uint8_t& p = (*probes)[static_cast<std::size_t>(y) * n + x];
     if (p == kUnknown) {
-      const double t0 = threadCpuMs();
       const std::optional<OcclusionMap::Pixel> classified = _source.pixel(view, x, y);
-      _statistics.mapCpuMs += threadCpuMs() - t0;
       if (!classified) {
         // A source of whole maps only: decide on the map (the A* needs it anyway).
         map = this->map(sphere);
@@ -302,7 +323,11 @@ void PathRefiner::refineStretch(const PathPoint& entry, const PathPoint& exit,
   const Pixel s = clampedPixel(s2, n);
   const Pixel e = clampedPixel(e2, n);
   if (s.x == e.x && s.y == e.y) return;
-  if (straightVisible(sphereIndex, *around, s2, e2)) {
+  // Timed as a whole (single probes are too short to time).
+  const double t0 = nowMs();
+  const bool straight = straightVisible(sphereIndex, *around, s2, e2);
+  _statistics.probeMs += nowMs() - t0;
+  if (straight) {
     ++_statistics.straightStretches;
     return;
   }

@@ -4,21 +4,72 @@
 
 namespace camctl {
 
+RayCastOcclusionMapSource::RayCastOcclusionMapSource(const CollisionScene& scene,
+                                                     const OccupancyGrid* grid)
+    : _estimator(scene, grid) {
+  if (grid && grid->cellCount() > 0 && grid->hasTriangleLists())
+    _rasterizer.emplace(scene.triangles(), *grid);
+}
+
 OcclusionMap::Pixel RayCastOcclusionMapSource::classify(const OcclusionMapView& view, int x,
                                                         int y) const {
   const Eigen::Vector3f direction = view.direction(x + 0.5f, y + 0.5f);
   const auto chord = view.chord(direction);
   if (!chord) return OcclusionMap::Outside;
   // The segment from the focus to where the ray enters the (geometry-free) sphere.
-  for (const Sphere& o : _occluders) {
-    const float t = std::clamp((o.center - view.eye).dot(direction), 0.0f, (*chord)[0]);
-    if ((view.eye + t * direction - o.center).norm() <= o.radius) return OcclusionMap::Hidden;
-  }
-  return _estimator.blocked(view.eye, view.eye + direction * (*chord)[0]) ? OcclusionMap::Hidden
+  const Eigen::Vector3f entry = view.eye + direction * (*chord)[0];
+  return occluded(view.eye, entry) || _estimator.blocked(view.eye, entry) ? OcclusionMap::Hidden
                                                                           : OcclusionMap::Visible;
 }
 
+bool RayCastOcclusionMapSource::occluded(const Eigen::Vector3f& eye,
+                                         const Eigen::Vector3f& entry) const {
+  return std::any_of(_occluders.begin(), _occluders.end(),
+                     [&](const Occluder& o) { return o.blocks(eye, entry); });
+}
+
+// Every pixel exactly: the rasterizer decides the static scene for the pixels it can, the
+// rest (segments leaving a grid that lacks geometry) are cast one by one, and the moving
+// occluders' exact shapes are tested on the pixels the scene leaves visible.
+OcclusionMap RayCastOcclusionMapSource::rasterized(const OcclusionMapView& view) {
+  OcclusionMap map(view);
+  const int n = view.size;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  _ends.resize(count);
+  _active.assign(count, 0);
+  _hits.resize(count);
+  // The sphere's outline is the circle inscribed in the map (the frustum is the tangent
+  // cone): pixel centres clearly outside it miss the sphere without a test.
+  const float half = 0.5f * static_cast<float>(n), outside = (half + 0.01f) * (half + 0.01f);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const float dx = x + 0.5f - half, dy = y + 0.5f - half;
+      if (dx * dx + dy * dy > outside) continue;
+      const Eigen::Vector3f direction = view.direction(x + 0.5f, y + 0.5f);
+      if (const auto chord = view.chord(direction)) {
+        const std::size_t i = static_cast<std::size_t>(y) * n + x;
+        _ends[i] = view.eye + direction * (*chord)[0];
+        _active[i] = 1;
+      }
+    }
+  _rasterizer->rasterize(view, _ends, _active, _hits);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      OcclusionMap::Pixel p = OcclusionMap::Outside;
+      if (_hits[i] == OcclusionMapRasterizer::Hit)
+        p = OcclusionMap::Hidden;
+      else if (_hits[i] == OcclusionMapRasterizer::Undecided)
+        p = classify(view, x, y);
+      else if (_active[i])
+        p = occluded(view.eye, _ends[i]) ? OcclusionMap::Hidden : OcclusionMap::Visible;
+      map.set(x, y, p);
+    }
+  return map;
+}
+
 OcclusionMap RayCastOcclusionMapSource::render(const OcclusionMapView& view) {
+  if (_rasterizer) return rasterized(view);
   OcclusionMap map(view);
   const int n = view.size;
   if (_blockSize <= 1) {

@@ -26,14 +26,18 @@
 // OcclusionMapRenderer in Synchronous mode (a Queued renderer would wait for the frame
 // that is calling it).
 //
-// Moving targets and occluders (ch. 3 §3.1–3.2): while occluders are set (setOccluders(),
-// their bounding spheres, updated by the application every frame) or the followed focus
+// Moving targets and occluders (ch. 3 §3.1–3.2): while occluders are set (setOccluders():
+// camctl::Occluder shapes — sphere, box, compound, mesh, e.g. from makeOccluder(node) — or
+// plain bounding spheres, updated by the application every frame) or the followed focus
 // node moves, the transition is handed over to a camctl::DynamicPlanner: the camera keeps
 // flying its path while the planner thread replans from the switch point ahead with the
 // latest focus and occluders (Fig. 7), never enters an occluder, and holds still when the
 // occluders block every route. The speed then eases in and out on the remaining path
 // (maximum speed and acceleration as before). The map source is then also called from the
-// planner thread (the default ray-cast maps are safe there).
+// planner thread (the default ray-cast maps are safe there); it gets the manipulator's
+// occluders, exact shapes, before each plan (ch. 3 §3.2 "Extended Path Smoothing"; they
+// replace any set on the source directly; a GPU source draws the occluder nodes of its
+// scene instead).
 //
 // Time is the viewer's simulation time (viewer.frame(t)), which follows the reference
 // time unless the application sets it.
@@ -49,6 +53,7 @@
 
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/DynamicPlanner.h"
+#include "camctl/planning/Occluder.h"
 #include "camctl/planning/OcclusionMapSource.h"
 #include "camctl/planning/PlannerSettings.h"
 #include "camctl/planning/Roadmap.h"
@@ -153,10 +158,12 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   void stop();
 
   // --- moving occluders (ch. 3 §3.2) --------------------------------------------------
-  // This frame's occluder bounding spheres (none: an empty list). Throws camctl::Error for
-  // non-finite spheres or negative radii.
-  void setOccluders(std::vector<camctl::Sphere> occluders);
-  const std::vector<camctl::Sphere>& getOccluders() const { return _occluders; }
+  // This frame's occluders at their current poses (none: an empty list).
+  void setOccluders(std::vector<camctl::Occluder> occluders);
+  // Spherical occluders, through camctl::Occluder::sphere. Throws camctl::Error for
+  // non-finite spheres or radii <= 0.
+  void setOccluders(const std::vector<camctl::Sphere>& occluders);
+  const std::vector<camctl::Occluder>& getOccluders() const { return _occluders; }
   // The current transition runs on the dynamic planner (see above).
   bool isReplanning() const { return _dynamicMode; }
   // The dynamic planner (null until a transition needed it).
@@ -253,7 +260,7 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   std::string _lastError;
 
   // Dynamic replanning (ch. 3 §3.1–3.2).
-  std::vector<camctl::Sphere> _occluders;
+  std::vector<camctl::Occluder> _occluders;
   std::unique_ptr<camctl::DynamicPlanner> _dynamic;  // built on demand
   bool _dynamicMode = false;
   double _dynamicSpeed = 0.0;

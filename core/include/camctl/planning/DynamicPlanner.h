@@ -10,14 +10,18 @@
 //   4. the camera switches to the new path when it reaches the switch point; the distance
 //      it travelled past the point carries over onto the new path, so buffers never add up;
 //      a path that arrives after the camera passed its switch point is dropped and replanned.
-// Occluders (§3.2): the camera never steps into the latest occluders (inflated by the camera
-// radius) even while it is still on a path planned for older positions — it holds where it
-// is and a new search starts; a search that finds no route past the occluders (a Partial
-// plan while occluders are set) reports `blocked` and keeps the camera still instead of
-// flying a partial path (Settings::holdWhenBlocked).
-// The main thread calls advance() every frame; everything else may be called from any
-// thread. GPU occlusion maps come through the OcclusionMapSource (e.g. the queued
-// osgCamCtl::OcclusionMapRenderer, executed by the draw thread before it draws).
+// Occluders (§3.2) are Bullet shapes (camctl::Occluder: sphere, box, compound, mesh) moving
+// every frame. Their bounding spheres invalidate roadmap edges and cast the shadow cones of
+// eq. 7 (DynamicOccluders); their exact shapes go to the occlusion-map source before each
+// search ("Extended Path Smoothing", Fig. 12), so the refinement sees the focus through
+// gaps that the bounding spheres would close. The camera never steps into the latest
+// occluders' bounding spheres (inflated by the camera radius) even while it is still on a path
+// planned for older positions — it holds where it is and a new search starts; a search that finds
+// no route past the occluders (a Partial plan while occluders are set) reports `blocked` and keeps
+// the camera still instead of flying a partial path (Settings::holdWhenBlocked). The main thread
+// calls advance() every frame; everything else may be called from any thread. GPU occlusion maps
+// come through the OcclusionMapSource (e.g. the queued osgCamCtl::OcclusionMapRenderer, executed by
+// the draw thread before it draws).
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -28,6 +32,7 @@
 #include <thread>
 #include <vector>
 
+#include "camctl/planning/Occluder.h"
 #include "camctl/planning/TransitionPlanner.h"
 
 namespace camctl {
@@ -85,8 +90,14 @@ class DynamicPlanner {
   void follow(std::shared_ptr<const TransitionPath> path, float travelled,
               const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
   void setTargets(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
-  // Occluder bounding spheres for the next searches (§3.2).
-  void setOccluders(std::vector<Sphere> occluders);
+  // The occluders for the next searches (§3.2), at their current poses; none: an empty
+  // std::vector<Occluder>(). Once they were set, the map source gets them before each
+  // search, from the planning thread (the only thread that calls the source while the
+  // planner lives); a planner never given occluders leaves the source's own alone.
+  void setOccluders(std::vector<Occluder> occluders);
+  // Spherical occluders: the same, through Occluder::sphere (throws camctl::Error for
+  // non-finite spheres or radii ≤ 0).
+  void setOccluders(const std::vector<Sphere>& spheres);
 
   // Main thread: moves the camera `distance` along its path (switching at the predicted
   // point) and returns where it is. Before the first path exists the camera stays put.
@@ -120,6 +131,7 @@ class DynamicPlanner {
         : _maps(maps), _stop(stop) {}
     OcclusionMap render(const OcclusionMapView& view) override;
     std::optional<OcclusionMap::Pixel> pixel(const OcclusionMapView& view, int x, int y) override;
+    void setOccluders(std::span<const Occluder> occluders) override;
     OcclusionMapSource* inner() const { return _maps; }
 
    private:
@@ -143,7 +155,9 @@ class DynamicPlanner {
   Eigen::Vector3f _camera = Eigen::Vector3f::Zero(), _end = Eigen::Vector3f::Zero(),
                   _focus = Eigen::Vector3f::Zero();
   Eigen::Vector3f _plannedEnd = Eigen::Vector3f::Zero(), _plannedFocus = Eigen::Vector3f::Zero();
-  std::vector<Sphere> _occluders;
+  std::vector<Occluder> _occluders;      // exact shapes, for the map source
+  std::vector<Sphere> _occluderSpheres;  // their bounding spheres
+  bool _occludersGiven = false;          // setOccluders() was called: the source gets them
   std::vector<PlanTiming> _timings;
   std::shared_ptr<const TransitionPath> _path;  // the camera's
   std::uint64_t _generation = 0;                // of _path

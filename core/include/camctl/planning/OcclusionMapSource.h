@@ -3,7 +3,9 @@
 // (RayCastOcclusionMapSource, core) or rendering on the GPU (osgCamCtl::OcclusionMapRenderer,
 // nodes). Both classify each pixel as OcclusionMap::{Outside, Hidden, Visible}.
 #include <optional>
+#include <span>
 
+#include "camctl/planning/Occluder.h"
 #include "camctl/planning/OcclusionMap.h"
 
 namespace camctl {
@@ -19,6 +21,11 @@ class OcclusionMapSource {
                                                    int /*y*/) {
     return std::nullopt;
   }
+  // The moving occluders' exact shapes for the next maps (ch. 3 §3.2 "Extended Path
+  // Smoothing", Fig. 12), called between searches by whoever plans (DynamicPlanner: its
+  // planning thread, before each search). The default ignores them: a GPU source draws the
+  // occluder nodes that are part of its scene.
+  virtual void setOccluders(std::span<const Occluder> /*occluders*/) {}
 };
 
 }  // namespace camctl

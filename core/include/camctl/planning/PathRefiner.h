@@ -39,8 +39,10 @@ struct RefinementStatistics {
   std::size_t straightStretches = 0;  // stretches whose straight 2D line is all visible
   std::size_t borderPoints = 0;
   std::size_t insertedPoints = 0;
-  double mapCpuMs = 0.0;     // thread CPU time rendering maps and casting single pixels
-  double searchCpuMs = 0.0;  // thread CPU time of the pixel A*
+  // Wall-clock time (steady clock) of the parts, for benchmarks.
+  double mapMs = 0.0;     // rendering maps
+  double probeMs = 0.0;   // the straight-line tests (single pixels)
+  double searchMs = 0.0;  // the pixel A*
 };
 
 class PathRefiner {
@@ -70,9 +72,13 @@ class PathRefiner {
   // The 8-connected pixel path (pixel indices y·n + x) from `from` to `to` in the map of
   // `sphere` (searched on first use; empty if `to` cannot be reached).
   const std::vector<int>& route(std::uint32_t sphere, const OcclusionMap& map, int from, int to);
-  // The octile distance of every padded pixel (width w) to the nearest visible pixel of the
-  // sphere's map, from the padded states of the current search (computed on first use).
-  const std::vector<float>& visibleDistance(std::uint32_t sphere, int w);
+  // A sphere's map as the pixel A* reads it: padded states and the heuristic's distances
+  // to the nearest visible pixel (see searchGrid()).
+  struct SearchGrid {
+    std::vector<std::uint8_t> state;
+    std::vector<double> distance;
+  };
+  SearchGrid& searchGrid(std::uint32_t sphere, const OcclusionMap& map);
 
   const Roadmap& _spheres;
   std::span<const float> _visibility;
@@ -98,14 +104,27 @@ class PathRefiner {
   // before the sphere's map is rendered.
   static constexpr std::uint8_t kUnknown = 0xFF;
   std::unordered_map<std::uint32_t, std::vector<std::uint8_t>> _probes;
-  // The A* heuristic's distance fields per sphere (see visibleDistance).
-  std::unordered_map<std::uint32_t, std::vector<float>> _visibleDistances;
-  // The pixel A*'s buffers, reused between searches.
-  std::vector<std::uint8_t> _state;
-  std::vector<double> _cost;
+  std::unordered_map<std::uint32_t, SearchGrid> _searchGrids;
+  // The pixel A*'s buffers, reused between searches (valid where stamped with the search's
+  // generation).
+  struct OpenEntry {
+    double f, g;
+    int id;
+  };
+  // Heap order: lowest f first, then highest g, then lowest id.
+  struct Later {
+    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.g != b.g) return a.g < b.g;
+      return a.id > b.id;
+    }
+  };
+  std::uint32_t _generation = 0;
+  std::vector<std::uint32_t> _reached, _closedIn;
+  std::vector<double> _cost, _estimate;
   std::vector<int> _parent;
-  std::vector<std::uint8_t> _closed;
-  std::vector<std::pair<double, int>> _open;
+  std::vector<std::int16_t> _column, _row;  // of each padded pixel
+  std::vector<OpenEntry> _open;
   RefinementStatistics _statistics;
 };
 
