@@ -1,15 +1,12 @@
 #include "osgCamCtl/FollowManipulator.h"
 
-#include <osg/FrameStamp>
 #include <osg/Math>
 #include <osg/Quat>
-#include <osg/View>
 #include <osgGA/GUIActionAdapter>
 #include <osgGA/GUIEventAdapter>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "ManipulatorView.h"
 #include "camctl/Error.h"
@@ -24,12 +21,6 @@ namespace {
 
 const osg::Vec3d kUp(0.0, 0.0, 1.0);
 
-[[noreturn]] void badSetting(const char* name, double value, const char* rule) {
-  std::ostringstream message;
-  message << "FollowManipulator: " << name << " " << value << " " << rule;
-  throw camctl::Error(message.str());
-}
-
 Eigen::Vector3f eigen(const osg::Vec3d& v) {
   return toEigen(osg::Vec3f(v));
 }
@@ -39,24 +30,24 @@ osg::Vec3d osgd(const Eigen::Vector3f& v) {
 
 }  // namespace
 
-FollowManipulator::FollowManipulator() = default;
+FollowManipulator::FollowManipulator()
+    : PlannedCameraManipulator("FollowManipulator", kDefaultMaxSpeed, kDefaultTurnRate,
+                               kDefaultCameraRadius) {}
 
 FollowManipulator::FollowManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
                                      std::shared_ptr<const camctl::CollisionScene> scene,
-                                     camctl::OcclusionMapSource* maps) {
+                                     camctl::OcclusionMapSource* maps)
+    : FollowManipulator() {
   setRoadmap(std::move(roadmap), std::move(scene), maps);
 }
 
 FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::CopyOp& copyop)
     : osg::Object(other, copyop),
       osg::Callback(other, copyop),
-      osgGA::CameraManipulator(other, copyop),
+      PlannedCameraManipulator(other, copyop),
       _distance(other._distance),
       _elevation(other._elevation),
-      _maxSpeed(other._maxSpeed),
-      _cameraRadius(other._cameraRadius),
       _jumpThreshold(other._jumpThreshold),
-      _turnRate(other._turnRate),
       _riskPrediction(other._riskPrediction),
       _riskC(other._riskC),
       _riskThreshold(other._riskThreshold),
@@ -64,10 +55,6 @@ FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::
       _scene(other._scene),
       _maps(other._maps),
       _tracked(other._tracked),
-      _node(other._node),
-      _eye(other._eye),
-      _look(other._look),
-      _side(other._side),
       _heading(other._heading) {}
 
 FollowManipulator::~FollowManipulator() = default;
@@ -102,9 +89,9 @@ void FollowManipulator::setTrackedNode(osg::Node* node) {
 camctl::DynamicPlanner& FollowManipulator::planner() {
   if (!_planner) {
     camctl::PlannerSettings planning;
-    planning.cameraRadius = _cameraRadius;
+    planning.cameraRadius = getCameraRadius();
     camctl::DynamicPlanner::Settings dynamic;
-    dynamic.maxSpeed = static_cast<float>(_maxSpeed);
+    dynamic.maxSpeed = static_cast<float>(getMaxSpeed());
     auto planner = std::make_unique<camctl::DynamicPlanner>(_roadmap, planning, _maps, dynamic);
     // The straight-move test samples a quarter of the mean free sphere radius apart.
     const camctl::Planner& coarse = planner->planner().planner();
@@ -139,29 +126,14 @@ void FollowManipulator::setElevation(double radians) {
   _elevation = radians;
 }
 
-void FollowManipulator::setMaxSpeed(double speed) {
-  if (!(std::isfinite(speed) && speed > 0.0)) badSetting("max speed", speed, "must be > 0");
-  if (speed != _maxSpeed) _planner.reset();
-  _maxSpeed = speed;
-}
-
-void FollowManipulator::setCameraRadius(float radius) {
-  if (!(std::isfinite(radius) && radius >= 0.0f))
-    badSetting("camera radius", radius, "must be >= 0");
-  if (radius != _cameraRadius) _planner.reset();
-  _cameraRadius = radius;
+void FollowManipulator::motionSettingChanged(MotionSetting setting, bool changed) {
+  if (changed && (setting == MaxSpeed || setting == CameraRadius)) _planner.reset();
 }
 
 void FollowManipulator::setJumpThreshold(double threshold) {
   if (!(std::isfinite(threshold) && threshold > 0.0))
     badSetting("jump threshold", threshold, "must be > 0");
   _jumpThreshold = threshold;
-}
-
-void FollowManipulator::setTurnRate(double radiansPerSecond) {
-  if (!(std::isfinite(radiansPerSecond) && radiansPerSecond > 0.0))
-    badSetting("turn rate", radiansPerSecond, "must be > 0 (radians per second)");
-  _turnRate = radiansPerSecond;
 }
 
 void FollowManipulator::setRiskC(float c) {
@@ -193,7 +165,7 @@ osg::Vec3d FollowManipulator::desiredEye(const osg::Vec3d& target, const osg::Ve
       const double cosine = std::max(
           0.2, std::abs(direction * osg::Vec3d(hit.normal.x(), hit.normal.y(), hit.normal.z())));
       const double length = std::max(
-          0.0, _distance * hit.fraction - static_cast<double>(_cameraRadius) / cosine - 1e-3);
+          0.0, _distance * hit.fraction - static_cast<double>(getCameraRadius()) / cosine - 1e-3);
       eye = target + back * (length / _distance);
       blocked = true;
     }
@@ -269,7 +241,7 @@ void FollowManipulator::advance(double time) {
   }
 
   const Eigen::Vector3f eye = eigen(_eye);
-  const float step = static_cast<float>(_maxSpeed * dt);
+  const float step = static_cast<float>(getMaxSpeed() * dt);
   const bool jumped = (_desired - previousDesired).length() > _jumpThreshold;
   if (_transitionRequested) {
     _transitionRequested = false;
@@ -298,39 +270,13 @@ void FollowManipulator::advance(double time) {
   turnToward(target, dt);
 }
 
-void FollowManipulator::turnToward(const osg::Vec3d& target, double dt) {
-  manipulator::turnToward(_look, _side, _eye, target, _turnRate * dt, kUp);
-}
-
-void FollowManipulator::setLook(const osg::Vec3d& direction) {
-  manipulator::setLook(_look, _side, direction, kUp);
-}
-
 // --- osgGA::CameraManipulator ----------------------------------------------------------
 
 void FollowManipulator::setByMatrix(const osg::Matrixd& matrix) {
-  _eye = matrix.getTrans();
-  setLook(osg::Vec3d(-matrix(2, 0), -matrix(2, 1), -matrix(2, 2)));
+  PlannedCameraManipulator::setByMatrix(matrix);
   const osg::Vec3d horizontal(_look.x(), _look.y(), 0.0);
   if (horizontal.length() > 1e-6) _heading = horizontal / horizontal.length();
   _mode = Direct;
-}
-
-void FollowManipulator::setByInverseMatrix(const osg::Matrixd& matrix) {
-  setByMatrix(osg::Matrixd::inverse(matrix));
-}
-
-osg::Matrixd FollowManipulator::getMatrix() const {
-  return osg::Matrixd::inverse(getInverseMatrix());
-}
-
-osg::Matrixd FollowManipulator::getInverseMatrix() const {
-  return manipulator::viewMatrix(_eye, _look, _side, kUp);
-}
-
-void FollowManipulator::home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
-  home(ea.getTime());
-  aa.requestRedraw();
 }
 
 void FollowManipulator::home(double) {
@@ -339,15 +285,10 @@ void FollowManipulator::home(double) {
   _mode = Direct;
 }
 
-void FollowManipulator::init(const osgGA::GUIEventAdapter&, osgGA::GUIActionAdapter&) {}
-
 bool FollowManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
   if (ea.getEventType() != osgGA::GUIEventAdapter::FRAME) return false;
-  double time = ea.getTime();
-  if (osg::View* view = aa.asView())
-    if (const osg::FrameStamp* stamp = view->getFrameStamp()) time = stamp->getSimulationTime();
   try {
-    advance(time);
+    advance(simulationTime(ea, aa));
     _lastError.clear();
   } catch (const camctl::Error& error) {
     _lastError = error.what();

@@ -1,9 +1,7 @@
 #include "osgCamCtl/TransitionManipulator.h"
 
 #include <osg/ComputeBoundsVisitor>
-#include <osg/FrameStamp>
 #include <osg/Quat>
-#include <osg/View>
 #include <osgGA/GUIActionAdapter>
 #include <osgGA/GUIEventAdapter>
 
@@ -30,24 +28,22 @@ std::string text(const osg::Vec3d& v) {
   return s.str();
 }
 
-[[noreturn]] void badSetting(const char* name, double value, const char* rule) {
-  std::ostringstream message;
-  message << "TransitionManipulator: " << name << " " << value << " " << rule;
-  throw camctl::Error(message.str());
-}
-
 }  // namespace
 
-TransitionManipulator::TransitionManipulator() = default;
+TransitionManipulator::TransitionManipulator()
+    : PlannedCameraManipulator("TransitionManipulator", kDefaultMaxSpeed, kDefaultTurnRate,
+                               camctl::PlannerSettings{}.cameraRadius) {}
 
 TransitionManipulator::TransitionManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
                                              camctl::OcclusionMapSource* maps)
-    : _roadmap(std::move(roadmap)) {
+    : TransitionManipulator() {
+  _roadmap = std::move(roadmap);
   setOcclusionMapSource(maps);
 }
 
 TransitionManipulator::TransitionManipulator(RoadmapNode* roadmap, camctl::OcclusionMapSource* maps)
-    : _roadmapNode(roadmap) {
+    : TransitionManipulator() {
+  _roadmapNode = roadmap;
   setOcclusionMapSource(maps);
 }
 
@@ -55,23 +51,16 @@ TransitionManipulator::TransitionManipulator(const TransitionManipulator& other,
                                              const osg::CopyOp& copyop)
     : osg::Object(other, copyop),
       osg::Callback(other, copyop),
-      osgGA::CameraManipulator(other, copyop),
-      _maxSpeed(other._maxSpeed),
+      PlannedCameraManipulator(other, copyop),
       _maxAcceleration(other._maxAcceleration),
-      _turnRate(other._turnRate),
       _planner(other._planner),
-      _up(other._up),
       _stationKey(other._stationKey),
       _highlightPath(other._highlightPath),
       _stations(other._stations),
       _roadmap(other._roadmap),
       _roadmapNode(other._roadmapNode),
       _maps(other._maps),
-      _mapsHolder(other._mapsHolder),
-      _node(other._node),
-      _eye(other._eye),
-      _look(other._look),
-      _side(other._side) {}
+      _mapsHolder(other._mapsHolder) {}
 
 TransitionManipulator::~TransitionManipulator() = default;
 
@@ -134,7 +123,7 @@ void TransitionManipulator::setOccluders(const std::vector<camctl::Sphere>& occl
 void TransitionManipulator::enterDynamic() {
   if (!_dynamic) {
     camctl::DynamicPlanner::Settings settings;
-    settings.maxSpeed = static_cast<float>(_maxSpeed);
+    settings.maxSpeed = static_cast<float>(getMaxSpeed());
     planner();  // resolves the roadmap and the map source
     _dynamic = std::make_unique<camctl::DynamicPlanner>(getRoadmap(), _planner,
                                                         getOcclusionMapSource(), settings);
@@ -153,9 +142,9 @@ void TransitionManipulator::advanceDynamic(double dt) {
   _dynamic->setTargets(toEigen(osg::Vec3f(_end)), toEigen(osg::Vec3f(getFocus())));
   const double remaining = _dynamic->remaining();
   const double brake = std::sqrt(2.0 * _maxAcceleration * remaining);
-  _dynamicSpeed = std::min({_maxSpeed, _dynamicSpeed + _maxAcceleration * dt, brake});
+  _dynamicSpeed = std::min({getMaxSpeed(), _dynamicSpeed + _maxAcceleration * dt, brake});
   // Never stall before the end: at least a crawl while anything is left.
-  const double step = std::max(_dynamicSpeed * dt, std::min(remaining, 1e-3 * _maxSpeed * dt));
+  const double step = std::max(_dynamicSpeed * dt, std::min(remaining, 1e-3 * getMaxSpeed() * dt));
   const osg::Vec3d before = _eye;
   const std::size_t holdsBefore = _dynamic->status().holds;
   _eye = osg::Vec3d(toOsg(_dynamic->advance(static_cast<float>(step))));
@@ -197,27 +186,15 @@ const camctl::TransitionPlanner& TransitionManipulator::planner() {
 
 // --- settings --------------------------------------------------------------------------
 
-void TransitionManipulator::setMaxSpeed(double speed) {
-  if (!(std::isfinite(speed) && speed > 0.0)) badSetting("max speed", speed, "must be > 0");
-  _maxSpeed = speed;
-}
-
 void TransitionManipulator::setMaxAcceleration(double acceleration) {
   if (!(std::isfinite(acceleration) && acceleration > 0.0))
     badSetting("max acceleration", acceleration, "must be > 0");
   _maxAcceleration = acceleration;
 }
 
-void TransitionManipulator::setTurnRate(double radiansPerSecond) {
-  if (!(std::isfinite(radiansPerSecond) && radiansPerSecond > 0.0))
-    badSetting("turn rate", radiansPerSecond, "must be > 0 (radians per second)");
-  _turnRate = radiansPerSecond;
-}
-
-void TransitionManipulator::setCameraRadius(float radius) {
-  if (!(std::isfinite(radius) && radius >= 0.0f))
-    badSetting("camera radius", radius, "must be >= 0");
-  _planner.cameraRadius = radius;
+void TransitionManipulator::motionSettingChanged(MotionSetting setting, bool) {
+  if (setting != CameraRadius) return;
+  _planner.cameraRadius = getCameraRadius();
   invalidatePlanner();
 }
 
@@ -305,7 +282,7 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
       {toEigen(start), toEigen(osg::Vec3f(end)), toEigen(osg::Vec3f(focus))}));
   if (plan->path.empty())
     throw camctl::Error("TransitionManipulator: the planner returned no path to " + text(end));
-  MotionProfile profile(plan->path.length(), _maxSpeed, _maxAcceleration, speed);
+  MotionProfile profile(plan->path.length(), getMaxSpeed(), _maxAcceleration, speed);
 
   _plan = std::move(plan);
   _profile = profile;
@@ -398,39 +375,13 @@ void TransitionManipulator::advance(double time) {
   if (_hasFocus) turnToward(getFocus(), dt);
 }
 
-void TransitionManipulator::turnToward(const osg::Vec3d& target, double dt) {
-  manipulator::turnToward(_look, _side, _eye, target, _turnRate * dt, _up);
-}
-
-void TransitionManipulator::setLook(const osg::Vec3d& direction) {
-  manipulator::setLook(_look, _side, direction, _up);
-}
-
 // --- osgGA::CameraManipulator ----------------------------------------------------------
 
 void TransitionManipulator::setByMatrix(const osg::Matrixd& matrix) {
-  _eye = matrix.getTrans();
-  setLook(osg::Vec3d(-matrix(2, 0), -matrix(2, 1), -matrix(2, 2)));
+  PlannedCameraManipulator::setByMatrix(matrix);
   _state = Idle;
   _hasFocus = false;
   _focusNode = nullptr;
-}
-
-void TransitionManipulator::setByInverseMatrix(const osg::Matrixd& matrix) {
-  setByMatrix(osg::Matrixd::inverse(matrix));
-}
-
-osg::Matrixd TransitionManipulator::getMatrix() const {
-  return osg::Matrixd::inverse(getInverseMatrix());
-}
-
-osg::Matrixd TransitionManipulator::getInverseMatrix() const {
-  return manipulator::viewMatrix(_eye, _look, _side, _up);
-}
-
-void TransitionManipulator::home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
-  home(ea.getTime());
-  aa.requestRedraw();
 }
 
 void TransitionManipulator::home(double) {
@@ -442,22 +393,16 @@ void TransitionManipulator::home(double) {
   _focusNode = nullptr;
 }
 
-void TransitionManipulator::init(const osgGA::GUIEventAdapter&, osgGA::GUIActionAdapter&) {}
-
 bool TransitionManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
   auto reject = [this](const std::exception& error) {
     _lastError = error.what();
     OSG_WARN << _lastError << std::endl;
   };
   switch (ea.getEventType()) {
-    case osgGA::GUIEventAdapter::FRAME: {
-      double time = ea.getTime();
-      if (osg::View* view = aa.asView())
-        if (const osg::FrameStamp* stamp = view->getFrameStamp()) time = stamp->getSimulationTime();
-      advance(time);
+    case osgGA::GUIEventAdapter::FRAME:
+      advance(simulationTime(ea, aa));
       if (isMoving()) aa.requestRedraw();
       return false;
-    }
     case osgGA::GUIEventAdapter::KEYDOWN:
       if (ea.getKey() != _stationKey || _stations.empty()) return false;
       try {

@@ -3,8 +3,16 @@
 // the value is read into a local and set through the setter. A rejected value is reported
 // with OSG_WARN and the object keeps its previous value; the value was consumed either way,
 // so the rest of the file still loads. Used by the manipulator wrappers.
+//
+// Include it first in a manipulator wrapper: osg::Object is a virtual base of the osgGA
+// manipulators, so the wrappers cast with dynamic_cast, defined before osgDB's headers (as in
+// OSG's own osgGA wrappers).
+#undef OBJECT_CAST
+#define OBJECT_CAST dynamic_cast
+
 #include <osg/Notify>
 #include <osgDB/InputStream>
+#include <osgDB/ObjectWrapper>
 #include <osgDB/OutputStream>
 
 #include <exception>
@@ -37,3 +45,11 @@ bool applyOrWarn(const char* className, Apply apply) {
     os << m.get##NAME() << std::endl;                                                              \
     return true;                                                                                   \
   }
+
+// The checked properties of osgCamCtl::PlannedCameraManipulator's motion settings (MaxSpeed,
+// TurnRate, CameraRadius; thesis ch. 3 §2.1, §2.3) for CLASS's wrapper, which adds them with
+// ADD_USER_SERIALIZER at its own places in the file (the order of existing files).
+#define CAMCTL_PLANNED_CAMERA_PROPERTIES(CLASS)    \
+  CAMCTL_CHECKED_PROPERTY(CLASS, MaxSpeed, double) \
+  CAMCTL_CHECKED_PROPERTY(CLASS, TurnRate, double) \
+  CAMCTL_CHECKED_PROPERTY(CLASS, CameraRadius, float)

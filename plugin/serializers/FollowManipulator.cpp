@@ -4,27 +4,16 @@
 // The roadmap, collision scene, occlusion-map source and tracked node are run-time
 // connections and are not written. A bad value read back is reported with OSG_WARN
 // (camctl's message) and left at its default; the rest of the object still loads.
-//
-// osg::Object is a virtual base of the osgGA manipulators: the wrapper casts with
-// dynamic_cast, defined before osgDB's headers (as in OSG's own osgGA wrappers).
-#undef OBJECT_CAST
-#define OBJECT_CAST dynamic_cast
+#include "CheckedProperty.h"  // first: the wrapper's dynamic_cast
 
 #include <osgCamCtl/FollowManipulator.h>
-#include <osgDB/InputStream>
-#include <osgDB/ObjectWrapper>
-#include <osgDB/OutputStream>
-
-#include "CheckedProperty.h"
 
 using osgCamCtl::FollowManipulator;
 
+CAMCTL_PLANNED_CAMERA_PROPERTIES(FollowManipulator)
 CAMCTL_CHECKED_PROPERTY(FollowManipulator, Distance, double)
 CAMCTL_CHECKED_PROPERTY(FollowManipulator, Elevation, double)
-CAMCTL_CHECKED_PROPERTY(FollowManipulator, MaxSpeed, double)
-CAMCTL_CHECKED_PROPERTY(FollowManipulator, CameraRadius, float)
 CAMCTL_CHECKED_PROPERTY(FollowManipulator, JumpThreshold, double)
-CAMCTL_CHECKED_PROPERTY(FollowManipulator, TurnRate, double)
 CAMCTL_CHECKED_PROPERTY(FollowManipulator, RiskC, float)
 CAMCTL_CHECKED_PROPERTY(FollowManipulator, RiskThreshold, float)
 

@@ -4,28 +4,16 @@
 // roadmap and the occlusion-map source are run-time connections and are not written.
 // A bad value read back is reported with OSG_WARN (camctl's message) and left at its
 // default; the rest of the object still loads.
-//
-// osg::Object is a virtual base of the osgGA manipulators: the wrapper casts with
-// dynamic_cast, defined before osgDB's headers (as in OSG's own osgGA wrappers).
-#undef OBJECT_CAST
-#define OBJECT_CAST dynamic_cast
+#include "CheckedProperty.h"  // first: the wrapper's dynamic_cast
 
 #include <osgCamCtl/TransitionManipulator.h>
-#include <osgDB/InputStream>
-#include <osgDB/ObjectWrapper>
-#include <osgDB/OutputStream>
 
-#include <exception>
 #include <vector>
-
-#include "CheckedProperty.h"
 
 using osgCamCtl::TransitionManipulator;
 
-CAMCTL_CHECKED_PROPERTY(TransitionManipulator, MaxSpeed, double)
+CAMCTL_PLANNED_CAMERA_PROPERTIES(TransitionManipulator)
 CAMCTL_CHECKED_PROPERTY(TransitionManipulator, MaxAcceleration, double)
-CAMCTL_CHECKED_PROPERTY(TransitionManipulator, TurnRate, double)
-CAMCTL_CHECKED_PROPERTY(TransitionManipulator, CameraRadius, float)
 CAMCTL_CHECKED_PROPERTY(TransitionManipulator, Alpha, float)
 CAMCTL_CHECKED_PROPERTY(TransitionManipulator, OcclusionMapSize, int)
 CAMCTL_CHECKED_PROPERTY(TransitionManipulator, UpAxis, osg::Vec3d)

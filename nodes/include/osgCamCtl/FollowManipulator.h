@@ -33,21 +33,20 @@
 #include <optional>
 #include <string>
 
-#include <osg/Matrixd>
 #include <osg/Node>
 #include <osg/Vec3d>
 #include <osg/observer_ptr>
-#include <osgGA/CameraManipulator>
 
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/DynamicPlanner.h"
 #include "camctl/planning/OcclusionMapSource.h"
 #include "camctl/planning/RiskPredictor.h"
 #include "camctl/planning/Roadmap.h"
+#include "osgCamCtl/PlannedCameraManipulator.h"
 
 namespace osgCamCtl {
 
-class FollowManipulator : public osgGA::CameraManipulator {
+class FollowManipulator : public PlannedCameraManipulator {
  public:
   // How the camera moved in the last frame.
   enum Mode { Direct, Planned };
@@ -85,19 +84,15 @@ class FollowManipulator : public osgGA::CameraManipulator {
   osg::Node* getTrackedNode() const { return _tracked.get(); }
 
   // --- settings (serialized) ---------------------------------------------------------
+  // Also from PlannedCameraManipulator: setMaxSpeed (> 0), setTurnRate (> 0, rad/s) and
+  // setCameraRadius (>= 0), with their getters.
   void setDistance(double distance);  // > 0
   double getDistance() const { return _distance; }
   void setElevation(double radians);  // in (-π/2, π/2)
   double getElevation() const { return _elevation; }
-  void setMaxSpeed(double speed);  // > 0
-  double getMaxSpeed() const { return _maxSpeed; }
-  void setCameraRadius(float radius);  // >= 0
-  float getCameraRadius() const { return _cameraRadius; }
   // A desired position moving more than this in one frame is a jump (> 0).
   void setJumpThreshold(double threshold);
   double getJumpThreshold() const { return _jumpThreshold; }
-  void setTurnRate(double radiansPerSecond);  // > 0
-  double getTurnRate() const { return _turnRate; }
   void setRiskPrediction(bool on) { _riskPrediction = on; }
   bool getRiskPrediction() const { return _riskPrediction; }
   void setRiskC(float c);  // >= 0
@@ -108,8 +103,6 @@ class FollowManipulator : public osgGA::CameraManipulator {
   // --- state -------------------------------------------------------------------------
   Mode getMode() const { return _mode; }
   bool isPlanning() const { return _mode == Planned; }
-  const osg::Vec3d& getEye() const { return _eye; }
-  const osg::Vec3d& getLookDirection() const { return _look; }
   // The local model of the last frame: heading (unit, horizontal), desired camera (after
   // the ray cast, before snapping into the free space), whether it was pulled in front of
   // an occluder, and the avatar's position and velocity.
@@ -134,22 +127,20 @@ class FollowManipulator : public osgGA::CameraManipulator {
   // Moves the camera to `time` (seconds; FRAME events call it with the simulation time).
   void advance(double time);
 
-  // --- osgGA::CameraManipulator ------------------------------------------------------
+  // --- osgGA::CameraManipulator (the rest: PlannedCameraManipulator) ------------------
+  // Also sets the heading to the horizontal look direction and ends a planned move.
   void setByMatrix(const osg::Matrixd& matrix) override;
-  void setByInverseMatrix(const osg::Matrixd& matrix) override;
-  osg::Matrixd getMatrix() const override;
-  osg::Matrixd getInverseMatrix() const override;
-  void setNode(osg::Node* node) override { _node = node; }
-  const osg::Node* getNode() const override { return _node.get(); }
-  osg::Node* getNode() override { return _node.get(); }
-  void home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  // Back to the local model's position at the next frame.
   void home(double currentTime) override;
-  void init(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  using PlannedCameraManipulator::home;
+  // FRAME events advance the camera to the viewer's simulation time.
   bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
   using osgGA::CameraManipulator::handle;
 
  protected:
   ~FollowManipulator() override;
+  // Max speed and camera radius: the dynamic planner is rebuilt with them.
+  void motionSettingChanged(MotionSetting setting, bool changed) override;
 
   // Starts a planned transition to the follow position of the tracked node at the next
   // frame (target switching).
@@ -160,16 +151,11 @@ class FollowManipulator : public osgGA::CameraManipulator {
   // The straight move a→b stays in line of sight and inside the free spheres.
   bool straightClear(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const;
   void enterPlanned(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
-  void turnToward(const osg::Vec3d& target, double dt);
-  void setLook(const osg::Vec3d& direction);
 
   // Settings.
   double _distance = kDefaultDistance;
   double _elevation = kDefaultElevation;
-  double _maxSpeed = kDefaultMaxSpeed;
-  float _cameraRadius = kDefaultCameraRadius;
   double _jumpThreshold = kDefaultJumpThreshold;
-  double _turnRate = kDefaultTurnRate;
   bool _riskPrediction = false;
   float _riskC = kDefaultRiskC;
   float _riskThreshold = kDefaultRiskThreshold;
@@ -182,7 +168,6 @@ class FollowManipulator : public osgGA::CameraManipulator {
   std::unique_ptr<camctl::RiskPredictor> _riskPredictor;
   float _sampleSpacing = 0.25f;  // of the straight-move test
   osg::observer_ptr<osg::Node> _tracked;
-  osg::ref_ptr<osg::Node> _node;
 
   // State.
   Mode _mode = Direct;
@@ -191,9 +176,6 @@ class FollowManipulator : public osgGA::CameraManipulator {
   double _time = 0.0;
   bool _timeValid = false;
   bool _targetValid = false;  // _target holds last frame's avatar position
-  osg::Vec3d _eye{0.0, 0.0, 0.0};
-  osg::Vec3d _look{0.0, 1.0, 0.0};
-  osg::Vec3d _side{1.0, 0.0, 0.0};
   osg::Vec3d _heading{0.0, 1.0, 0.0};
   osg::Vec3d _desired{0.0, 0.0, 0.0};
   bool _desiredOccluded = false;

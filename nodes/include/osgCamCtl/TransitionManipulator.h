@@ -45,11 +45,9 @@
 #include <string>
 #include <vector>
 
-#include <osg/Matrixd>
 #include <osg/Node>
 #include <osg/Vec3d>
 #include <osg/observer_ptr>
-#include <osgGA/CameraManipulator>
 
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/DynamicPlanner.h"
@@ -59,12 +57,13 @@
 #include "camctl/planning/Roadmap.h"
 #include "camctl/planning/TransitionPlanner.h"
 #include "osgCamCtl/MotionProfile.h"
+#include "osgCamCtl/PlannedCameraManipulator.h"
 
 namespace osgCamCtl {
 
 class RoadmapNode;
 
-class TransitionManipulator : public osgGA::CameraManipulator {
+class TransitionManipulator : public PlannedCameraManipulator {
  public:
   enum State { Idle, Moving };
 
@@ -115,17 +114,12 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   camctl::OcclusionMapSource* getOcclusionMapSource() const;
 
   // --- settings (serialized); setters throw camctl::Error naming the bad value --------
-  void setMaxSpeed(double speed);  // > 0
-  double getMaxSpeed() const { return _maxSpeed; }
+  // Also from PlannedCameraManipulator: setMaxSpeed (> 0), setTurnRate (> 0, rad/s) and
+  // setCameraRadius (>= 0, the planner's clearance from the geometry), with their getters.
   void setMaxAcceleration(double acceleration);  // > 0
   double getMaxAcceleration() const { return _maxAcceleration; }
-  // The look direction turns toward the focus at most this fast (> 0, rad/s).
-  void setTurnRate(double radiansPerSecond);
-  double getTurnRate() const { return _turnRate; }
-  // The planner's parameters (camctl::PlannerSettings): clearance from the geometry, α of
-  // ch. 3 eq. 1 (negative: automatic), refinement on/off, occlusion-map size.
-  void setCameraRadius(float radius);  // >= 0
-  float getCameraRadius() const { return _planner.cameraRadius; }
+  // The planner's parameters (camctl::PlannerSettings; its camera radius is the one above):
+  // α of ch. 3 eq. 1 (negative: automatic), refinement on/off, occlusion-map size.
   void setAlpha(float alpha);  // finite
   float getAlpha() const { return _planner.alpha; }
   void setRefine(bool refine);
@@ -182,8 +176,6 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   // Why the last event-triggered transition was rejected ("" if it was not).
   const std::string& getLastError() const { return _lastError; }
   int getStationIndex() const { return _stationIndex; }  // -1 before the first station
-  const osg::Vec3d& getEye() const { return _eye; }
-  const osg::Vec3d& getLookDirection() const { return _look; }
   // The point looked at now (the focus node's world bound centre when following one).
   osg::Vec3d getFocus() const;
   bool hasFocus() const { return _hasFocus; }
@@ -192,39 +184,32 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   // with the viewer's simulation time). Exposed for loops without an osgViewer.
   void advance(double time);
 
-  // --- osgGA::CameraManipulator ------------------------------------------------------
+  // --- osgGA::CameraManipulator (the rest: PlannedCameraManipulator) ------------------
+  // Placing the camera (setByMatrix, home: the home position) ends the transition there
+  // and drops the focus.
   void setByMatrix(const osg::Matrixd& matrix) override;
-  void setByInverseMatrix(const osg::Matrixd& matrix) override;
-  osg::Matrixd getMatrix() const override;
-  osg::Matrixd getInverseMatrix() const override;
-  void setNode(osg::Node* node) override { _node = node; }
-  const osg::Node* getNode() const override { return _node.get(); }
-  osg::Node* getNode() override { return _node.get(); }
-  void home(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
   void home(double currentTime) override;
-  void init(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  using PlannedCameraManipulator::home;
+  // FRAME events advance the camera; the station key and USER events start transitions.
   bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
   using osgGA::CameraManipulator::handle;
 
  protected:
   ~TransitionManipulator() override;
+  // The camera radius goes to the planner settings (the planners are rebuilt).
+  void motionSettingChanged(MotionSetting setting, bool changed) override;
 
  private:
   const camctl::TransitionPlanner& planner();
   void startTransition(const osg::Vec3d& end, const osg::Vec3d& focus, osg::Node* focusNode);
-  void turnToward(const osg::Vec3d& target, double dt);
-  void setLook(const osg::Vec3d& direction);
   void invalidatePlanner();
   // Hands the moving camera over to the dynamic planner (ch. 3 §3.1).
   void enterDynamic();
   void advanceDynamic(double dt);
 
   // Settings.
-  double _maxSpeed = kDefaultMaxSpeed;
   double _maxAcceleration = kDefaultMaxAcceleration;
-  double _turnRate = kDefaultTurnRate;
-  camctl::PlannerSettings _planner;
-  osg::Vec3d _up{0.0, 0.0, 1.0};
+  camctl::PlannerSettings _planner;  // cameraRadius follows getCameraRadius()
   int _stationKey = kDefaultStationKey;
   bool _highlightPath = false;
   std::vector<Station> _stations;
@@ -241,7 +226,6 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   camctl::OcclusionMapSource* _plannedMaps = nullptr;
 
   // Motion.
-  osg::ref_ptr<osg::Node> _node;
   State _state = Idle;
   std::shared_ptr<camctl::TransitionPlan> _plan;
   MotionProfile _profile;
@@ -250,9 +234,6 @@ class TransitionManipulator : public osgGA::CameraManipulator {
   double _transitionStart = 0.0;  // time the current profile started
   bool _startPending = false;     // starts at the first advance() (no time seen yet)
   double _distance = 0.0;         // travelled on the current path
-  osg::Vec3d _eye{0.0, 0.0, 0.0};
-  osg::Vec3d _look{0.0, 1.0, 0.0};  // unit
-  osg::Vec3d _side{1.0, 0.0, 0.0};  // unit, last well-defined look × up
   bool _hasFocus = false;
   osg::Vec3d _focus;
   osg::observer_ptr<osg::Node> _focusNode;
