@@ -10,6 +10,7 @@
 #include <osg/ComputeBoundsVisitor>
 #include <osgDB/ReadFile>
 
+#include "OsgViewMatrix.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/ColorBalancePass.h"
 #include "osgCamCtl/HeadlessContext.h"
@@ -136,16 +137,8 @@ ObjectLayer ObjectRenderer::render(const MarkerPose& pose, const camctl::ColorFi
   const double bottom = zNear * (k.cy - (ry + rh - 0.5)) / k.fy;
   osg::Camera* camera = _context->camera();
   camera->setProjectionMatrixAsFrustum(left, right, bottom, top, zNear, zFar);
-  // View: X_eye = F (R X_card + t), F = diag(1, −1, −1); osg::Matrixd acts on row vectors.
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.topLeftCorner<3, 3>() = pose.rotation;
-  view.topRightCorner<3, 1>() = pose.translation;
-  view.row(1) *= -1.0;
-  view.row(2) *= -1.0;
-  osg::Matrixd matrix;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) matrix(c, r) = view(r, c);
-  camera->setViewMatrix(matrix);
+  // View: X_eye = F (R X_card + t), F = diag(1, −1, −1).
+  camera->setViewMatrix(osgViewMatrix(pose.rotation, pose.translation));
 
   if (field && !field->isIdentity()) {
     _balance->setBlend(1.0f);

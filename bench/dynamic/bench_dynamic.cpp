@@ -33,7 +33,7 @@
 #include "../common/BenchScenes.h"
 #include "CommandLine.h"
 #include "DynamicScenarios.h"
-#include "camctl/geometry/Shapes.h"
+#include "HallLevels.h"
 #include "camctl/planning/RoadmapFile.h"
 
 namespace fs = std::filesystem;
@@ -151,19 +151,6 @@ struct Table {
   }
 };
 
-Level hallLevel(camctl::TriangleSoup soup) {
-  Level level;
-  level.scene = std::make_shared<const camctl::CollisionScene>(std::move(soup));
-  camctl::RoadmapSettings s;
-  s.cellSize = 0.5f;
-  s.minRadius = 0.2f;
-  s.maxRadius = 2.0f;
-  s.visibilityRays = 32;
-  level.roadmap =
-      std::make_shared<const camctl::Roadmap>(camctl::RoadmapBuilder(*level.scene, s).build());
-  return level;
-}
-
 Level sceneLevel(const std::string& path, const Options& o) {
   Level level;
   level.scene =
@@ -179,37 +166,12 @@ Level sceneLevel(const std::string& path, const Options& o) {
   return level;
 }
 
-// The divided hall of the planning tests: 24 x 12 x 4, a wall at y ≈ 7 from x = 6 to 18;
-// the platform hall adds height (6) and two corner platforms for the dash.
-camctl::TriangleSoup dividedHall(float height, bool platforms) {
-  camctl::TriangleSoup soup;
-  camctl::addBox(soup, {0, 0, 0}, {24, 12, height});
-  camctl::addBox(soup, {6, 6.8f, 0}, {18, 7.2f, height});
-  if (platforms) {
-    camctl::addBox(soup, {0, 0, 0}, {4, 4, 2});
-    camctl::addBox(soup, {20, 0, 0}, {24, 4, 3});
-  }
-  return soup;
-}
-
 void runHalls(Table& table, const Options& o) {
   const Level hall = hallLevel(dividedHall(4.0f, false));
   const std::size_t spheres = hall.roadmap->sphereCount();
   // Fig. 17: the door closes the short way round the west end 0.2–0.6 s into the flight.
-  CrossingSpec door;
-  door.start = {11, 10, 2};
-  door.end = {11, 3, 2};
-  door.focus = {11, 2, 1};
-  door.alpha = 0.0f;
+  CrossingSpec door = doorCrossing();
   door.pace = o.pace;
-  Door d;
-  d.halfExtents = {3.0f, 0.2f, 2.0f};
-  d.closed = {3, 7, 2};
-  d.open = {3, 7, -8};
-  d.closeFrom = 0.2;
-  d.closeTo = 0.6;
-  door.door = d;
-  door.occluderMargin = 0.05f;
   door.maps = o.maps;
   table.addResult("hall: door closes (Fig. 17)", runCrossing(hall, door), spheres, false);
 
@@ -241,18 +203,9 @@ void runHalls(Table& table, const Options& o) {
 
   // Fig. 16: blocks south of the wall, the camera along the south side.
   for (int t = 0; t < std::max(1, o.trials); ++t) {
-    CrossingSpec blocks;
-    blocks.start = {2, 4, 2};
-    blocks.end = {22, 4, 2};
-    blocks.focus = {12, 10, 2};
-    blocks.alpha = 0.0f;
+    CrossingSpec blocks = blockCrossing(
+        std::min(o.blocks, 8), static_cast<std::uint32_t>(o.seed + static_cast<std::uint64_t>(t)));
     blocks.pace = o.pace;
-    blocks.blocks.count = std::min(o.blocks, 8);
-    blocks.blocks.halfExtents = {0.35f, 0.35f, 0.35f};
-    blocks.blocks.speed = 0.8f;
-    blocks.blocks.region.min = {6, 0.5f, 0.5f};
-    blocks.blocks.region.max = {18, 6.3f, 3.5f};
-    blocks.blocks.seed = static_cast<std::uint32_t>(o.seed + static_cast<std::uint64_t>(t));
     blocks.maps = o.maps;
     table.addResult("hall: Bullet blocks (Fig. 16)", runCrossing(hall, blocks), spheres, false);
   }
@@ -261,8 +214,7 @@ void runHalls(Table& table, const Options& o) {
   const Level platforms = hallLevel(dividedHall(6.0f, true));
   for (bool risk : {false, true}) {
     DashSpec dash;
-    dash.route = {{2, 2, 3},     {6, 2, 1},     {17, 2, 1},  {22, 2, 4},
-                  {22, 5.5f, 4}, {22, 9.5f, 1}, {8, 9.5f, 1}};
+    dash.route = dashRoute();
     dash.riskPrediction = risk;
     dash.pace = o.pace;
     table.addResult("platform hall: dash (Fig. 18–19)", runDash(platforms, dash),

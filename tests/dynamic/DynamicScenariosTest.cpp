@@ -37,18 +37,9 @@ void print(const char* scenario, const ScenarioResult& r) {
 }  // namespace
 
 TEST(DynamicScenarios, BulletBlocksAreCrossedWithoutCollision) {
-  CrossingSpec spec;
-  spec.start = {2, 4, 2};
-  spec.end = {22, 4, 2};
-  spec.focus = {12, 10, 2};
+  // Straight (α = 0) through six blocks south of the wall.
+  CrossingSpec spec = camctl::scenarios::blockCrossing(6, 7);
   spec.speed = 4.0f;
-  spec.alpha = 0.0f;  // straight through the block field south of the wall
-  spec.blocks.count = 6;
-  spec.blocks.halfExtents = {0.35f, 0.35f, 0.35f};
-  spec.blocks.speed = 0.8f;
-  spec.blocks.region.min = {6, 0.5f, 0.5f};
-  spec.blocks.region.max = {18, 6.3f, 3.5f};
-  spec.blocks.seed = 7;
   const ScenarioResult r = camctl::scenarios::runCrossing(hall(), spec);
   print("blocks", r);
   ASSERT_TRUE(r.error.empty()) << r.error;
@@ -67,20 +58,9 @@ TEST(DynamicScenarios, BulletBlocksAreCrossedWithoutCollision) {
 TEST(DynamicScenarios, DoorClosingMidTransitionGivesTheOtherWay) {
   // North of the wall to south of it; the short way is round the west end (x < 6), where a
   // door slides up out of the floor from 0.2 s to 0.6 s after the start.
-  CrossingSpec spec;
-  spec.start = {11, 10, 2};
-  spec.end = {11, 3, 2};
-  spec.focus = {11, 2, 1};
+  CrossingSpec spec = camctl::scenarios::doorCrossing();
   spec.speed = 4.0f;
-  spec.alpha = 0.0f;
-  camctl::scenarios::Door door;
-  door.halfExtents = {3.0f, 0.2f, 2.0f};
-  door.closed = {3, 7, 2};
-  door.open = {3, 7, -8};
-  door.closeFrom = 0.2;
-  door.closeTo = 0.6;
-  spec.door = door;
-  spec.occluderMargin = 0.05f;
+  const camctl::scenarios::Door door = *spec.door;
 
   // Without the door the transition goes west.
   CrossingSpec openDoor = spec;
@@ -116,8 +96,7 @@ TEST(DynamicScenarios, FollowCameraDashingRoundCornersAndUpPlatforms) {
   // From the west platform down, east along the south side, up onto the east platform,
   // round the wall's east end and west along the north side.
   DashSpec spec;
-  spec.route = {{2, 2, 3},     {6, 2, 1},     {17, 2, 1},  {22, 2, 4},
-                {22, 5.5f, 4}, {22, 9.5f, 1}, {8, 9.5f, 1}};
+  spec.route = camctl::scenarios::dashRoute();
   spec.avatarSpeed = 5.0;
   spec.cameraSpeed = 8.0;
   const ScenarioResult r = camctl::scenarios::runDash(platformHall(), spec);

@@ -30,11 +30,8 @@ constexpr float kRadius = 0.2f;
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 
 osg::ref_ptr<FollowManipulator> makeFollow() {
-  osg::ref_ptr<FollowManipulator> m = new FollowManipulator(hall().roadmap, hall().scene);
-  m->setMaxSpeed(kMaxSpeed);
-  m->setCameraRadius(kRadius);
-  m->setDistance(3.0);
-  m->setElevation(0.3);
+  osg::ref_ptr<FollowManipulator> m =
+      follow_test::cameraInHall<FollowManipulator>(kMaxSpeed, kRadius);
   m->setJumpThreshold(0.8);
   return m;
 }

@@ -6,7 +6,6 @@
 // avatar (a small box under an osg::MatrixTransform) walked along a polyline; and the
 // per-frame checks every test makes.
 #include <osg/Geode>
-#include <osg/Geometry>
 #include <osg/Group>
 #include <osg/MatrixTransform>
 #include <osg/ShapeDrawable>
@@ -16,42 +15,38 @@
 #include <vector>
 
 #include "../planning/PlanningScenes.h"
+#include "TriangleGeode.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/SceneCollision.h"
 
 namespace follow_test {
 
-inline osg::ref_ptr<osg::Geode> geodeOf(const camctl::TriangleSoup& soup) {
-  osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
-  for (std::size_t i = 0; i < soup.triangleCount(); ++i)
-    for (const Eigen::Vector3f& p : soup.triangle(i)) vertices->push_back({p.x(), p.y(), p.z()});
-  osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
-  geometry->setVertexArray(vertices.get());
-  geometry->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, vertices->size()));
-  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  geode->addDrawable(geometry.get());
-  return geode;
-}
-
 struct Hall {
-  osg::ref_ptr<osg::Geode> node = geodeOf(camctl::test::dividedHall());
+  osg::ref_ptr<osg::Geode> node = camctl_test::geodeOf(camctl::test::dividedHall());
   osg::ref_ptr<osgCamCtl::SceneCollision> collision = new osgCamCtl::SceneCollision(*node);
   // The collision scene is owned by `collision` (kept alive by the Hall singleton).
   std::shared_ptr<const camctl::CollisionScene> scene{std::shared_ptr<void>(), &collision->scene()};
-  std::shared_ptr<const camctl::Roadmap> roadmap = [this] {
-    camctl::RoadmapSettings s;
-    s.cellSize = 0.5f;
-    s.minRadius = 0.2f;
-    s.maxRadius = 2.0f;
-    s.visibilityRays = 32;
-    return std::make_shared<const camctl::Roadmap>(camctl::RoadmapBuilder(*scene, s).build());
-  }();
+  std::shared_ptr<const camctl::Roadmap> roadmap = std::make_shared<const camctl::Roadmap>(
+      camctl::RoadmapBuilder(*scene, camctl::test::coarseSettings()).build());
 };
 
 inline Hall& hall() {
   static Hall instance;
   return instance;
+}
+
+// A camera of the follow kind (FollowManipulator, SpectatorManipulator: ch. 3 §4.2–4.3) on
+// the hall's roadmap and Bullet scene, at most `maxSpeed` fast, `radius` clear of the
+// geometry, 3 behind its target and 0.3 rad above it.
+template <typename Camera>
+osg::ref_ptr<Camera> cameraInHall(double maxSpeed, float radius) {
+  osg::ref_ptr<Camera> m = new Camera(hall().roadmap, hall().scene);
+  m->setMaxSpeed(maxSpeed);
+  m->setCameraRadius(radius);
+  m->setDistance(3.0);
+  m->setElevation(0.3);
+  return m;
 }
 
 // An avatar walking a polyline at constant speed (world position of its box centre).

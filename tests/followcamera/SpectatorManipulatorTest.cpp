@@ -27,12 +27,7 @@ constexpr double kMaxSpeed = 6.0;
 constexpr float kRadius = 0.2f;
 
 osg::ref_ptr<SpectatorManipulator> makeSpectator() {
-  osg::ref_ptr<SpectatorManipulator> m = new SpectatorManipulator(hall().roadmap, hall().scene);
-  m->setMaxSpeed(kMaxSpeed);
-  m->setCameraRadius(kRadius);
-  m->setDistance(3.0);
-  m->setElevation(0.3);
-  return m;
+  return follow_test::cameraInHall<SpectatorManipulator>(kMaxSpeed, kRadius);
 }
 
 class NoActions : public osgGA::GUIActionAdapter {

@@ -9,4 +9,4 @@ camctl_add_test(test_occluders
 # past one.
 camctl_add_test(test_occluder_nodes
   SOURCES NodeOccluderTest.cpp
-  LIBS osgCamCtl Threads::Threads)
+  LIBS osgCamCtl camctl_test_support Threads::Threads)

@@ -29,7 +29,7 @@ osg::ref_ptr<osg::MatrixTransform> crate(float h, const osg::Matrixd& matrix) {
   camctl::addBox(soup, Vector3f::Constant(-h), Vector3f::Constant(h));
   osg::ref_ptr<osg::MatrixTransform> node = new osg::MatrixTransform(matrix);
   node->setName("crate");
-  node->addChild(transition_test::geodeOf(soup).get());
+  node->addChild(camctl_test::geodeOf(soup).get());
   return node;
 }
 

@@ -22,14 +22,7 @@ namespace {
 
 struct Room {
   CollisionScene scene{test::dividedHall()};
-  std::shared_ptr<const Roadmap> roadmap = [this] {
-    RoadmapSettings s;
-    s.cellSize = 0.5f;
-    s.minRadius = 0.2f;
-    s.maxRadius = 2.0f;
-    s.visibilityRays = 32;
-    return std::make_shared<Roadmap>(RoadmapBuilder(scene, s).build());
-  }();
+  std::shared_ptr<const Roadmap> roadmap = test::hallRoadmap();
 };
 
 Room& room() {

@@ -19,16 +19,7 @@ using namespace std::chrono_literals;
 namespace {
 
 std::shared_ptr<const Roadmap> hall() {
-  static const std::shared_ptr<const Roadmap> roadmap = [] {
-    const CollisionScene scene(test::dividedHall());
-    RoadmapSettings s;
-    s.cellSize = 0.5f;
-    s.minRadius = 0.2f;
-    s.maxRadius = 2.0f;
-    s.visibilityRays = 32;
-    return std::make_shared<Roadmap>(RoadmapBuilder(scene, s).build());
-  }();
-  return roadmap;
+  return test::hallRoadmap();
 }
 
 DynamicPlanner::Settings speed(float v) {

@@ -22,10 +22,7 @@ using Eigen::Vector3f;
 namespace {
 
 RoadmapSettings hallSettings() {
-  RoadmapSettings s;
-  s.cellSize = 0.5f;
-  s.minRadius = 0.2f;
-  s.maxRadius = 2.0f;
+  RoadmapSettings s = test::coarseSettings();
   s.visibilityRays = 64;
   s.earlyOutRays = 16;
   return s;

@@ -2,8 +2,13 @@
 // Analytic scenes of the planning tests.
 #include <Eigen/Core>
 
+#include <memory>
+
+#include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/Shapes.h"
 #include "camctl/geometry/TriangleSoup.h"
+#include "camctl/planning/RoadmapBuilder.h"
+#include "camctl/planning/RoadmapSettings.h"
 
 namespace camctl::test {
 
@@ -49,6 +54,28 @@ inline TriangleSoup twoSealedRooms() {
   addBox(soup, {0, 0, 0}, {6, 6, 3});
   addBox(soup, {8, 0, 0}, {14, 6, 3});
   return soup;
+}
+
+// The coarse roadmap of the analytic scenes (ch. 3 §2.1): Δx = 0.5, sphere radii in
+// [0.2, 2], N = 32 visibility rays per sphere pair; a roadmap of the divided hall in
+// about a second.
+inline RoadmapSettings coarseSettings() {
+  RoadmapSettings s;
+  s.cellSize = 0.5f;
+  s.minRadius = 0.2f;
+  s.maxRadius = 2.0f;
+  s.visibilityRays = 32;
+  return s;
+}
+
+// The divided hall's coarse roadmap, built once per test binary (the builder is
+// deterministic: same scene and settings, same roadmap).
+inline std::shared_ptr<const Roadmap> hallRoadmap() {
+  static const std::shared_ptr<const Roadmap> roadmap = [] {
+    const CollisionScene scene(dividedHall());
+    return std::make_shared<const Roadmap>(RoadmapBuilder(scene, coarseSettings()).build());
+  }();
+  return roadmap;
 }
 
 }  // namespace camctl::test

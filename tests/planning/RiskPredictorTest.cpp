@@ -18,18 +18,7 @@ using Eigen::Vector3f;
 
 namespace {
 
-std::shared_ptr<const Roadmap> hallRoadmap() {
-  static const std::shared_ptr<const Roadmap> roadmap = [] {
-    const CollisionScene scene(test::dividedHall());
-    RoadmapSettings s;
-    s.cellSize = 0.5f;
-    s.minRadius = 0.2f;
-    s.maxRadius = 2.0f;
-    s.visibilityRays = 32;
-    return std::make_shared<Roadmap>(RoadmapBuilder(scene, s).build());
-  }();
-  return roadmap;
-}
+using test::hallRoadmap;
 
 const Vector3f kCamera(3, 10, 2);
 

@@ -22,11 +22,8 @@ using Eigen::Vector3f;
 namespace {
 
 RoadmapSettings roomSettings() {
-  RoadmapSettings s;
-  s.cellSize = 0.5f;
-  s.minRadius = 0.2f;
+  RoadmapSettings s = camctl::test::coarseSettings();
   s.maxRadius = 1.5f;
-  s.visibilityRays = 32;
   return s;
 }
 

@@ -3,15 +3,18 @@
 // plain osg::Geometry triangles, so a roadmap with a coarse Δx builds in well under a
 // second and has rooms that see each other only through the door.
 #include <osg/Geode>
-#include <osg/Geometry>
 #include <osg/Group>
 #include <osg/Vec3>
+#include <osg/Vec4>
 
 #include <memory>
 
+#include "TriangleGeode.h"
 #include "camctl/planning/RoadmapSettings.h"
 
 namespace roadmap_test {
+
+using camctl_test::geodeOf;
 
 // The 12 triangles of the box [lo, hi].
 inline void addBox(osg::Vec3Array& v, const osg::Vec3& lo, const osg::Vec3& hi) {
@@ -25,18 +28,6 @@ inline void addBox(osg::Vec3Array& v, const osg::Vec3& lo, const osg::Vec3& hi) 
     for (const int k : {f[0], f[1], f[2]}) v.push_back(c[k]);
     for (const int k : {f[0], f[2], f[3]}) v.push_back(c[k]);
   }
-}
-
-inline osg::ref_ptr<osg::Geode> geodeOf(osg::Vec3Array* vertices, const osg::Vec4& color) {
-  osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
-  geometry->setVertexArray(vertices);
-  osg::ref_ptr<osg::Vec4Array> colors = new osg::Vec4Array;
-  colors->push_back(color);
-  geometry->setColorArray(colors.get(), osg::Array::BIND_OVERALL);
-  geometry->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, vertices->size()));
-  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  geode->addDrawable(geometry.get());
-  return geode;
 }
 
 // Two rooms 12 x 8 x 4 without a ceiling (so a camera above looks into both), split at
@@ -55,7 +46,7 @@ inline osg::ref_ptr<osg::Node> twoRooms() {
   addBox(*v, {5.9f, 5, 0}, {6.1f, 8, 4});            // right of the door
   addBox(*v, {5.9f, 3, 3}, {6.1f, 5, 4});            // lintel
   addBox(*v, {9.0f, 5.5f, 0}, {11.0f, 7.5f, 1.5f});  // a crate in the right room
-  return geodeOf(v.get(), {0.8f, 0.8f, 0.8f, 1.0f});
+  return geodeOf(v.get(), osg::Vec4(0.8f, 0.8f, 0.8f, 1.0f));
 }
 inline constexpr unsigned int kTwoRoomTriangles = 9 * 12;
 
@@ -63,7 +54,7 @@ inline constexpr unsigned int kTwoRoomTriangles = 9 * 12;
 inline osg::ref_ptr<osg::Node> oneBox() {
   osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
   addBox(*v, {0, 0, 0}, {6, 6, 3});
-  return geodeOf(v.get(), {0.5f, 0.5f, 0.9f, 1.0f});
+  return geodeOf(v.get(), osg::Vec4(0.5f, 0.5f, 0.9f, 1.0f));
 }
 
 // Lines only: a bounded scene without a single triangle.
@@ -71,12 +62,7 @@ inline osg::ref_ptr<osg::Node> linesOnly() {
   osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
   v->push_back({0, 0, 0});
   v->push_back({4, 4, 4});
-  osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
-  geometry->setVertexArray(v.get());
-  geometry->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, 2));
-  osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-  geode->addDrawable(geometry.get());
-  return geode;
+  return geodeOf(v.get(), std::nullopt, GL_LINES);
 }
 
 // Coarse settings: a few hundred spheres, built in a fraction of a second.

@@ -9,6 +9,7 @@
 #include <osg/Geometry>
 #include <osg/Texture2D>
 
+#include "OsgViewMatrix.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeterministicRandom.h"
@@ -124,18 +125,8 @@ CardScene::~CardScene() = default;
 
 void CardScene::renderOne(const CameraPose& pose, const Highlight& highlight,
                           std::vector<float>& sum) {
-  // OpenCV camera (x right, y down, z forward) → OSG eye (x right, y up, −z forward);
-  // osg::Matrixd multiplies row vectors, so it holds the transpose.
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.topLeftCorner<3, 3>() = pose.rotation;
-  view.topRightCorner<3, 1>() = pose.translation;
-  view.row(1) *= -1.0;
-  view.row(2) *= -1.0;
-  osg::Matrixd matrix;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) matrix(i, j) = view(j, i);
-  }
-  _context->camera()->setViewMatrix(matrix);
+  // OpenCV camera (x right, y down, z forward) → OSG eye (x right, y up, −z forward).
+  _context->camera()->setViewMatrix(camctl::ar::osgViewMatrix(pose.rotation, pose.translation));
   _context->frame();
   const osg::Image& image = *_context->color();
 
