@@ -106,16 +106,10 @@ void TransitionManipulator::setOccluders(std::vector<camctl::Occluder> occluders
 
 void TransitionManipulator::setOccluders(const std::vector<camctl::Sphere>& occluders) {
   std::vector<camctl::Occluder> shapes;
-  shapes.reserve(occluders.size());
-  for (std::size_t i = 0; i < occluders.size(); ++i) {
-    try {
-      shapes.push_back(camctl::Occluder::sphere(occluders[i]));
-    } catch (const camctl::Error& e) {
-      throw camctl::Error(std::string("TransitionManipulator: occluder ")
-                              .append(std::to_string(i))
-                              .append(": ")
-                              .append(e.what()));
-    }
+  try {
+    shapes = camctl::sphereOccluders(occluders);
+  } catch (const camctl::Error& e) {
+    throw camctl::Error(std::string("TransitionManipulator: ").append(e.what()));
   }
   setOccluders(std::move(shapes));
 }

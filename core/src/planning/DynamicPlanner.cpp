@@ -147,10 +147,7 @@ void DynamicPlanner::setOccluders(std::vector<Occluder> occluders) {
 }
 
 void DynamicPlanner::setOccluders(const std::vector<Sphere>& spheres) {
-  std::vector<Occluder> occluders;
-  occluders.reserve(spheres.size());
-  for (const Sphere& s : spheres) occluders.push_back(Occluder::sphere(s));
-  setOccluders(std::move(occluders));
+  setOccluders(sphereOccluders(spheres));
 }
 
 bool DynamicPlanner::targetsMoved() const {

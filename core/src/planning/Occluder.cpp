@@ -281,4 +281,17 @@ std::vector<Sphere> boundingSpheres(std::span<const Occluder> occluders) {
   return spheres;
 }
 
+std::vector<Occluder> sphereOccluders(std::span<const Sphere> spheres) {
+  std::vector<Occluder> occluders;
+  occluders.reserve(spheres.size());
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    try {
+      occluders.push_back(Occluder::sphere(spheres[i]));
+    } catch (const Error& e) {
+      throw Error(std::string("occluder ").append(std::to_string(i)).append(": ").append(e.what()));
+    }
+  }
+  return occluders;
+}
+
 }  // namespace camctl

@@ -81,5 +81,8 @@ class Occluder {
 
 // The occluders' bounding spheres, in order (what DynamicOccluders takes, §3.2).
 std::vector<Sphere> boundingSpheres(std::span<const Occluder> occluders);
+// Sphere occluders for `spheres`, in order; a bad sphere throws camctl::Error naming its
+// index ("occluder i: …").
+std::vector<Occluder> sphereOccluders(std::span<const Sphere> spheres);
 
 }  // namespace camctl
