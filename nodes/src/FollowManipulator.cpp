@@ -127,7 +127,11 @@ void FollowManipulator::setElevation(double radians) {
 }
 
 void FollowManipulator::motionSettingChanged(MotionSetting setting, bool changed) {
-  if (changed && (setting == MaxSpeed || setting == CameraRadius)) _planner.reset();
+  if (!changed || !_planner) return;
+  // A new speed reaches the planner's next switch point (eq. 6) without losing its path;
+  // a new camera radius changes the free roadmap, so the planner is rebuilt.
+  if (setting == MaxSpeed) _planner->setMaxSpeed(static_cast<float>(getMaxSpeed()));
+  if (setting == CameraRadius) _planner.reset();
 }
 
 void FollowManipulator::setJumpThreshold(double threshold) {

@@ -187,6 +187,8 @@ void TransitionManipulator::setMaxAcceleration(double acceleration) {
 }
 
 void TransitionManipulator::motionSettingChanged(MotionSetting setting, bool) {
+  // The dynamic planner's switch points (eq. 6) follow the new speed; its path stays.
+  if (setting == MaxSpeed && _dynamic) _dynamic->setMaxSpeed(static_cast<float>(getMaxSpeed()));
   if (setting != CameraRadius) return;
   _planner.cameraRadius = getCameraRadius();
   invalidatePlanner();

@@ -118,6 +118,14 @@ TEST(FollowManipulator, BridgesTheRayCastJumpsWithoutCollisionsOrCameraJumps) {
             << r.maxStep << " (limit " << kMaxSpeed * kFrame << "), max desired jump "
             << r.maxDesiredJump << ", planned transitions " << m->getPlannedTransitions()
             << ", min clearance " << r.minClearance << std::endl;
+  // A new speed reaches the running planner's switch points (eq. 6) without a rebuild; a
+  // new camera radius changes the free roadmap, so the planner is rebuilt on demand.
+  const camctl::DynamicPlanner* planner = m->getPlanner();
+  m->setMaxSpeed(4.0);
+  EXPECT_EQ(m->getPlanner(), planner);
+  EXPECT_FLOAT_EQ(planner->maxSpeed(), 4.0f);
+  m->setCameraRadius(0.25f);
+  EXPECT_EQ(m->getPlanner(), nullptr);
 }
 
 TEST(FollowManipulator, StaysBehindAWalkingAvatarAndLooksAtIt) {

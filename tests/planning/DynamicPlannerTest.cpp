@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <condition_variable>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 #include "PlanningScenes.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapBuilder.h"
 
 using namespace camctl;
@@ -27,6 +30,47 @@ DynamicPlanner::Settings speed(float v) {
   s.maxSpeed = v;
   return s;
 }
+
+// Ray-cast maps of the hall behind a gate the test opens and closes: a closed gate holds
+// the planning thread inside its search, as a slow GPU would.
+class GatedMaps : public OcclusionMapSource {
+ public:
+  explicit GatedMaps(const CollisionScene& scene) : _inner(scene) {}
+  OcclusionMap render(const OcclusionMapView& view) override {
+    wait();
+    return _inner.render(view);
+  }
+  std::optional<OcclusionMap::Pixel> pixel(const OcclusionMapView& view, int x, int y) override {
+    wait();
+    return _inner.pixel(view, x, y);
+  }
+  void setOpen(bool open) {
+    {
+      std::lock_guard lock(_mutex);
+      _open = open;
+    }
+    _changed.notify_all();
+  }
+  // Whether the planning thread is waiting at the closed gate (within `timeout`).
+  bool waiting(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(_mutex);
+    return _changed.wait_for(lock, timeout, [&] { return _waiting > 0; });
+  }
+
+ private:
+  void wait() {
+    std::unique_lock lock(_mutex);
+    ++_waiting;
+    _changed.notify_all();
+    _changed.wait(lock, [&] { return _open; });
+    --_waiting;
+  }
+  RayCastOcclusionMapSource _inner;
+  std::mutex _mutex;
+  std::condition_variable _changed;
+  bool _open = true;
+  int _waiting = 0;
+};
 
 }  // namespace
 
@@ -73,6 +117,66 @@ TEST(DynamicPlanner, SwitchesSmoothlyToPathsForMovedTargets) {
   EXPECT_GE(status.switches + status.late, 1u);
   EXPECT_LT((previous - newEnd).norm(), 1e-3f);
   EXPECT_TRUE(status.error.empty()) << status.error;
+}
+
+// A search for a moved end that finishes after the camera passed its switch point is
+// dropped (Fig. 7): the camera, at the old path's end meanwhile, has not arrived — it
+// waits for the replanned path and then flies it to the new end.
+TEST(DynamicPlanner, ALateSearchForANewEndIsNotAnArrival) {
+  const CollisionScene scene(test::dividedHall());
+  GatedMaps maps(scene);
+  DynamicPlanner planner(hall(), PlannerSettings{}, &maps, speed(5));
+  planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});
+  ASSERT_TRUE(planner.waitForPlans(1, 10s));
+  maps.setOpen(false);
+  // South of the wall, past the partly visible spheres at its ends: the search needs maps.
+  const Vector3f newEnd(22, 2.5f, 2);
+  planner.setTargets(newEnd, {12, 10, 2});
+  ASSERT_TRUE(maps.waiting(10s)) << "the search for the new end asks for occlusion maps";
+  // The camera reaches the old end while the thread is still searching.
+  Vector3f previous = planner.advance(0.0f);
+  for (int frame = 0; frame < 400 && planner.remaining() > 0.0f; ++frame) {
+    const Vector3f p = planner.advance(0.5f);
+    EXPECT_LE((p - previous).norm(), 0.5f * 1.01f);
+    previous = p;
+  }
+  EXPECT_LT((previous - Vector3f(22, 4, 2)).norm(), 1e-3f);
+  EXPECT_FALSE(planner.status().arrived) << "at the old end, planned for the new one";
+  maps.setOpen(true);
+  // The late search is dropped and the next one branches off where the camera stands.
+  ASSERT_TRUE(planner.waitForPlans(3, 10s));
+  EXPECT_FALSE(planner.status().arrived);
+  for (int frame = 0; frame < 4000 && !planner.status().arrived; ++frame) {
+    const Vector3f p = planner.advance(0.05f);
+    EXPECT_LE((p - previous).norm(), 0.05f * 1.01f) << "frame " << frame;
+    previous = p;
+  }
+  const DynamicPlanner::Status status = planner.status();
+  EXPECT_TRUE(status.arrived);
+  EXPECT_LT((previous - newEnd).norm(), 1e-3f);
+  EXPECT_GE(status.late, 1u);
+  EXPECT_TRUE(status.error.empty()) << status.error;
+}
+
+TEST(DynamicPlanner, MaxSpeedChangesReachTheNextSearch) {
+  DynamicPlanner planner(hall(), PlannerSettings{}, nullptr, speed(5));
+  EXPECT_THROW(planner.setMaxSpeed(0.0f), Error);
+  EXPECT_THROW(planner.setMaxSpeed(std::numeric_limits<float>::infinity()), Error);
+  planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});
+  ASSERT_TRUE(planner.waitForPlans(1, 10s));
+  planner.advance(0.0f);
+  planner.setMaxSpeed(1e6f);  // d = t·v·α now reaches past the path's end (eq. 6)
+  EXPECT_EQ(planner.maxSpeed(), 1e6f);
+  const Vector3f newEnd(20, 10, 2.5f);
+  planner.setTargets(newEnd, {4, 10, 2});
+  ASSERT_TRUE(planner.waitForPlans(2, 10s));
+  // At 5 units/s the switch point would be a fraction of a unit ahead; now the new path
+  // branches off at the old one's end.
+  while (planner.remaining() > 0.5f) planner.advance(0.1f);
+  EXPECT_EQ(planner.status().switches, 0u);
+  for (int frame = 0; frame < 4000 && !planner.status().arrived; ++frame) planner.advance(0.1f);
+  EXPECT_EQ(planner.status().switches, 1u);
+  EXPECT_LT((planner.position() - newEnd).norm(), 1e-3f);
 }
 
 TEST(DynamicPlanner, ReplansAroundNewOccluders) {

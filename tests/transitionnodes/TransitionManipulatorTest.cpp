@@ -215,6 +215,11 @@ void flyPastBall(const std::function<osg::Vec3d(int)>& ballAt, float ball, int a
   EXPECT_GE(closest, ball + kCameraRadius - 1e-3);
   EXPECT_GT(status.plans, 1u);
   EXPECT_FALSE(status.blocked);
+  // A new speed reaches the dynamic planner's switch points; the planner (and its path) stays.
+  const camctl::DynamicPlanner* dynamic = m->getDynamicPlanner();
+  m->setMaxSpeed(3.5);
+  EXPECT_EQ(m->getDynamicPlanner(), dynamic);
+  EXPECT_FLOAT_EQ(dynamic->maxSpeed(), 3.5f);
 }
 
 }  // namespace

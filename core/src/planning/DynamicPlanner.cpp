@@ -99,6 +99,7 @@ void DynamicPlanner::follow(std::shared_ptr<const TransitionPath> path, float tr
     std::lock_guard lock(_mutex);
     _travelled = std::clamp(travelled, 0.0f, path->length());
     _camera = path->position(_travelled);
+    _pathEnd = path->position(path->length());
     _path = std::move(path);
     _end = end;
     _focus = focus;
@@ -150,6 +151,17 @@ void DynamicPlanner::setOccluders(const std::vector<Sphere>& spheres) {
   setOccluders(sphereOccluders(spheres));
 }
 
+void DynamicPlanner::setMaxSpeed(float speed) {
+  if (!std::isfinite(speed) || !(speed > 0.0f)) throw Error("dynamic planner: need max speed > 0");
+  std::lock_guard lock(_mutex);
+  _settings.maxSpeed = speed;
+}
+
+float DynamicPlanner::maxSpeed() const {
+  std::lock_guard lock(_mutex);
+  return _settings.maxSpeed;
+}
+
 bool DynamicPlanner::targetsMoved() const {
   return (_end - _plannedEnd).norm() > _settings.retargetDistance ||
          (_focus - _plannedFocus).norm() > _settings.retargetDistance;
@@ -165,6 +177,7 @@ Eigen::Vector3f DynamicPlanner::advance(float distance) {
     // Switch; what the camera travelled past the switch point carries over.
     const float overshoot = _travelled - _pending->switchAt;
     _path = std::move(_pending->path);
+    _pathEnd = _pending->end;
     _status.plan = _pending->status;
     _pending.reset();
     ++_generation;
@@ -200,8 +213,10 @@ Eigen::Vector3f DynamicPlanner::advance(float distance) {
     _held = false;
   }
   // At the end of a path planned for the current end (a moving focus or occluder updates
-  // keep the thread searching, but the camera is where it was sent).
-  _status.arrived = !_pending && (_end - _plannedEnd).norm() <= _settings.retargetDistance &&
+  // keep the thread searching, but the camera is where it was sent). The path's own end
+  // counts, not the last search's: a search for a new end that came too late and was
+  // dropped leaves the camera on the old path.
+  _status.arrived = !_pending && (_end - _pathEnd).norm() <= _settings.retargetDistance &&
                     !_status.blocked && _travelled >= _path->length();
   return _camera;
 }
@@ -279,6 +294,7 @@ void DynamicPlanner::run() {
       o.radius = std::max(0.0f, std::min(o.radius + skin, std::max(room, o.radius)));
     }
     TransitionRequest request{from, _end, _focus};
+    const Eigen::Vector3f plannedEnd = _end;
     lock.unlock();
 
     std::shared_ptr<const TransitionPath> path;
@@ -321,6 +337,7 @@ void DynamicPlanner::run() {
       _replan = true;
     } else if (!base) {  // the initial path: the camera starts on it right away
       _path = std::move(path);
+      _pathEnd = plannedEnd;
       _status.plan = status;
       ++_generation;
       _travelled = 0.0f;
@@ -328,7 +345,8 @@ void DynamicPlanner::run() {
       ++_status.late;  // the camera already passed the switch point
       _replan = true;
     } else {
-      _pending = std::make_unique<Pending>(Pending{std::move(path), generation, switchAt, status});
+      _pending = std::make_unique<Pending>(
+          Pending{std::move(path), generation, switchAt, status, plannedEnd});
     }
     _planned.notify_all();
   }

@@ -90,6 +90,10 @@ class DynamicPlanner {
   void follow(std::shared_ptr<const TransitionPath> path, float travelled,
               const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
   void setTargets(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
+  // The camera's maximum speed v of eq. 6 for the next searches' switch points (the camera's
+  // steps are what advance() is given). Throws camctl::Error unless finite and > 0.
+  void setMaxSpeed(float speed);
+  float maxSpeed() const;
   // The occluders for the next searches (§3.2), at their current poses; none: an empty
   // std::vector<Occluder>(). Once they were set, the map source gets them before each
   // search, from the planning thread (the only thread that calls the source while the
@@ -122,6 +126,7 @@ class DynamicPlanner {
     std::uint64_t basedOn = 0;  // generation of the path it branches off
     float switchAt = 0.0f;      // arc length on that path
     PlanStatus status = PlanStatus::Complete;
+    Eigen::Vector3f end = Eigen::Vector3f::Zero();  // the end it was planned for
   };
   // The user's map source, checked for a stop request before and after every map.
   class StoppableMaps : public OcclusionMapSource {
@@ -159,10 +164,11 @@ class DynamicPlanner {
   std::vector<Sphere> _occluderSpheres;  // their bounding spheres
   bool _occludersGiven = false;          // setOccluders() was called: the source gets them
   std::vector<PlanTiming> _timings;
-  std::shared_ptr<const TransitionPath> _path;  // the camera's
-  std::uint64_t _generation = 0;                // of _path
-  float _travelled = 0.0f;                      // arc length on _path
-  bool _held = false;                           // the last advance() refused its step
+  std::shared_ptr<const TransitionPath> _path;         // the camera's
+  std::uint64_t _generation = 0;                       // of _path
+  Eigen::Vector3f _pathEnd = Eigen::Vector3f::Zero();  // the end _path was planned for
+  float _travelled = 0.0f;                             // arc length on _path
+  bool _held = false;                                  // the last advance() refused its step
   std::unique_ptr<Pending> _pending;
   Status _status;
   std::thread _thread;
