@@ -2,6 +2,7 @@
 // Scene handling shared by the planning benchmarks: scene files (or folders of them) to
 // triangles, the Δx that gives a roadmap of about N spheres, roadmaps cached on disk, and
 // the largest connected free part of a roadmap.
+#include <osgDB/FileNameUtils>
 #include <osgDB/ReadFile>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "camctl/planning/Planner.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapFile.h"
+#include "osgCamCtl/BspRepair.h"
 #include "osgCamCtl/SceneCollision.h"
 
 namespace camctl::bench {
@@ -48,6 +50,7 @@ inline camctl::TriangleSoup loadSceneTriangles(const std::string& path, float sc
   if (!std::filesystem::exists(path)) throw camctl::Error("scene '" + path + "' does not exist");
   const osg::ref_ptr<osg::Node> node = osgDB::readNodeFile(path);
   if (!node) throw camctl::Error("osgDB cannot read scene '" + path + "'");
+  if (osgDB::getLowerCaseFileExtension(path) == "bsp") osgCamCtl::BspRepair::apply(*node);
   camctl::TriangleSoup soup = osgCamCtl::SceneCollision::triangles(*node);
   if (scale != 1.0f) {
     camctl::TriangleSoup scaled;

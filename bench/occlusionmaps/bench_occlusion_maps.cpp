@@ -7,6 +7,7 @@
 //
 //   bench_occlusion_maps [--scene FILE] [--cell DX] [--maps N] [--size PIXELS]
 #include <osg/Group>
+#include <osgDB/FileNameUtils>
 #include <osgDB/ReadFile>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include "camctl/Error.h"
 #include "camctl/planning/Planner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "osgCamCtl/BspRepair.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/OcclusionMapRenderer.h"
 #include "osgCamCtl/RoadmapNode.h"
@@ -62,6 +64,7 @@ int run(int argc, char** argv) {
   }
   osg::ref_ptr<osg::Node> level = osgDB::readRefNodeFile(scene);
   if (!level) throw camctl::Error("cannot read scene '" + scene + "'");
+  if (osgDB::getLowerCaseFileExtension(scene) == "bsp") osgCamCtl::BspRepair::apply(*level);
   camctl::RoadmapSettings settings;
   settings.cellSize = static_cast<float>(cell);
   settings.visibilityRays = 16;

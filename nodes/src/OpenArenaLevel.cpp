@@ -6,8 +6,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <osg/Geometry>
-#include <osg/NodeVisitor>
 #include <osgDB/Options>
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
@@ -25,6 +23,7 @@
 #include <system_error>
 
 #include "camctl/Error.h"
+#include "osgCamCtl/BspRepair.h"
 
 extern char** environ;
 
@@ -242,44 +241,6 @@ class ScopedDataPath {
   std::string _dir;
 };
 
-// OSG 3.6's Q3BSPReader tessellates each piece of a curved surface (a biquadratic patch)
-// into a (t+1) x (t+1) vertex grid, t = 8, but then adds the triangle strip of *all* rows
-// t times where it meant one strip per row: each curved triangle comes out t times, and
-// the rows are joined by triangles that cut across the surface (oa_ctf2: 576k triangles
-// instead of 68k). This turns exactly that pattern back into the t row strips.
-class PatchStripRepair : public osg::NodeVisitor {
- public:
-  PatchStripRepair() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
-  unsigned repaired = 0;
-
-  void apply(osg::Geometry& geometry) override {
-    const unsigned t = geometry.getNumPrimitiveSets();
-    const osg::Array* vertices = geometry.getVertexArray();
-    if (t < 2 || !vertices || vertices->getNumElements() != (t + 1) * (t + 1)) return;
-    const unsigned row = 2 * (t + 1);  // indices per row strip
-    auto strip = [&](unsigned i) {
-      auto* set = dynamic_cast<osg::DrawElementsUInt*>(geometry.getPrimitiveSet(i));
-      return set && set->getMode() == osg::PrimitiveSet::TRIANGLE_STRIP && set->size() == t * row
-                 ? set
-                 : nullptr;
-    };
-    osg::ref_ptr<osg::DrawElementsUInt> all = strip(0);
-    if (!all) return;
-    for (unsigned i = 1; i < t; ++i)
-      if (const osg::DrawElementsUInt* other = strip(i); !other || *other != *all) return;
-    for (unsigned r = 0; r < t; ++r)  // row r alternates grid rows r + 1 and r
-      for (unsigned p = 0; p <= t; ++p)
-        if ((*all)[(r * (t + 1) + p) * 2] != (r + 1) * (t + 1) + p ||
-            (*all)[(r * (t + 1) + p) * 2 + 1] != r * (t + 1) + p)
-          return;
-    geometry.removePrimitiveSet(0, t);
-    for (unsigned r = 0; r < t; ++r)
-      geometry.addPrimitiveSet(new osg::DrawElementsUInt(
-          osg::PrimitiveSet::TRIANGLE_STRIP, all->begin() + r * row, all->begin() + (r + 1) * row));
-    ++repaired;
-  }
-};
-
 }  // namespace
 
 fs::path OpenArenaLevel::defaultDataDir() {
@@ -449,8 +410,7 @@ osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name)
                                 : ": OSG's bsp plugin (osgdb_bsp) is not installed"));
   }
 
-  PatchStripRepair repair;
-  bsp->accept(repair);
+  BspRepair::apply(*bsp);
 
   // Units: Quake units are inches (kMetresPerUnit). OSG's Q3BSPReader already multiplies
   // every vertex by 0.0254 and negates y, which mirrors the level; scaling y by -1 undoes

@@ -22,35 +22,15 @@
 #include <string>
 #include <thread>
 
+#include "OpenArenaTestSupport.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "osgCamCtl/SceneCollision.h"
 
-namespace fs = std::filesystem;
+using namespace openarena_test;
 using osgCamCtl::OpenArenaLevel;
 
 namespace {
-
-const fs::path kPackageData = "/usr/share/games/openarena/baseoa";
-
-// A fresh folder under the system temp dir, removed with its contents at the end.
-class TempFolder {
- public:
-  TempFolder() {
-    std::string pattern = (fs::temp_directory_path() / "camctl-openarena-test-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    _path = pattern;
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::permissions(_path, fs::perms::owner_all, fs::perm_options::add, ignored);
-    fs::remove_all(_path, ignored);
-  }
-  const fs::path& path() const { return _path; }
-
- private:
-  fs::path _path;
-};
 
 // Sets an environment variable for one scope.
 class ScopedEnv {
@@ -71,14 +51,6 @@ class ScopedEnv {
   std::optional<std::string> _old;
 };
 
-// The package data is a declared dependency; without it these tests say so and skip.
-#define REQUIRE_OPENARENA_DATA()                                          \
-  do {                                                                    \
-    if (!fs::is_directory(kPackageData))                                  \
-      GTEST_SKIP() << "no OpenArena data in " << kPackageData             \
-                   << " (install openarena-data and openarena-081-maps)"; \
-  } while (false)
-
 template <typename F>
 std::string errorMessage(F&& f) {
   try {
@@ -88,45 +60,6 @@ std::string errorMessage(F&& f) {
   }
   ADD_FAILURE() << "expected camctl::Error";
   return {};
-}
-
-// What a Quake 3 .bsp says about itself, read straight from its lumps (header: "IBSP",
-// version 46, 17 (offset, length) pairs).
-struct RawBsp {
-  osg::BoundingBox vertexBounds;  // lump 10, 44-byte vertices: Quake units
-  std::size_t triangles = 0;      // lump 13, 104-byte faces: what the drawn faces make
-};
-
-RawBsp readRawBsp(const fs::path& bsp) {
-  std::ifstream in(bsp, std::ios::binary);
-  std::vector<char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto readInt = [&](std::size_t at) {
-    std::int32_t v;
-    std::memcpy(&v, data.data() + at, 4);
-    return v;
-  };
-  RawBsp raw;
-  if (data.size() < 8 + 17 * 8 || std::memcmp(data.data(), "IBSP", 4) != 0 || readInt(4) != 46)
-    return raw;
-  auto lump = [&](int i) { return std::pair(readInt(8 + 8 * i), readInt(12 + 8 * i)); };
-  const auto [vertices, verticesSize] = lump(10);
-  for (std::int32_t at = vertices; at + 44 <= vertices + verticesSize; at += 44) {
-    float p[3];
-    std::memcpy(p, data.data() + at, sizeof(p));
-    raw.vertexBounds.expandBy(p[0], p[1], p[2]);
-  }
-  // Face: ..., type at +8, vertex count at +16, mesh index count at +24, patch size at +96.
-  // Polygons are fans, meshes triangle lists, patches 3x3 pieces of 8x8x2 triangles each
-  // (the plugin's tessellation); billboards make none.
-  const auto [faces, facesSize] = lump(13);
-  for (std::int32_t at = faces; at + 104 <= faces + facesSize; at += 104) {
-    const int type = readInt(at + 8);
-    if (type == 1) raw.triangles += std::max(0, readInt(at + 16) - 2);
-    if (type == 3) raw.triangles += readInt(at + 24) / 3;
-    if (type == 2)
-      raw.triangles += ((readInt(at + 96) - 1) / 2) * ((readInt(at + 100) - 1) / 2) * 128;
-  }
-  return raw;
 }
 
 struct TextureCounter : osg::NodeVisitor {

@@ -2,7 +2,8 @@
 // Loads the models named on the command line into one group, the way osgviewer does (any
 // format an osgDB plugin reads, found through osgDB's data file path), but checks each
 // step so that a missing file, an unknown format and an unreadable file each get their
-// own message instead of osgDB's silent null.
+// own message instead of osgDB's silent null. Quake 3 levels (.bsp) are mended with
+// osgCamCtl::BspRepair, in the plugin's coordinates (y negated, unlike OpenArenaLevel::load).
 #include <string>
 #include <vector>
 

@@ -1,0 +1,143 @@
+// BspRepair on a real level (oa_dm1 from Debian's OpenArena packages), against what OSG's
+// bsp plugin returns on its own: the curved surfaces come out once, the lightmapped
+// surfaces render at Quake 3's overbright brightness (twice the plugin's, clamped) in a
+// real headless render, models lose their doubled texture binding, a second repair finds
+// nothing, and camctl-view's SceneLoader hands out the mended level.
+#include "osgCamCtl/BspRepair.h"
+
+#include <gtest/gtest.h>
+
+#include <osg/NodeVisitor>
+#include <osg/TexEnvCombine>
+#include <osg/Texture>
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+
+#include <algorithm>
+#include <vector>
+
+#include "OpenArenaTestSupport.h"
+#include "SceneLoader.h"
+#include "osgCamCtl/HeadlessContext.h"
+#include "osgCamCtl/OpenArenaLevel.h"
+#include "osgCamCtl/SceneCollision.h"
+
+using namespace openarena_test;
+using osgCamCtl::BspRepair;
+
+namespace {
+
+// The plugin's own result, textures found in the unpacked root.
+osg::ref_ptr<osg::Node> readPlain(const osgCamCtl::OpenArenaLevel::Unpacked& unpacked) {
+  auto& paths = osgDB::Registry::instance()->getDataFilePathList();
+  paths.push_front(unpacked.root.string());
+  osg::ref_ptr<osg::Node> node = osgDB::readRefNodeFile(unpacked.bsp.string());
+  paths.pop_front();
+  return node;
+}
+
+// How the geometries' texture units are set up.
+struct Units : osg::NodeVisitor {
+  Units() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+  int doubled = 0, lightmapped = 0, overbright = 0;
+  void apply(osg::Geometry& g) override {
+    const osg::StateSet* s = g.getStateSet();
+    if (!s) return;
+    const auto* first = s->getTextureAttribute(0, osg::StateAttribute::TEXTURE);
+    const auto* second =
+        dynamic_cast<const osg::Texture*>(s->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
+    if (!second) return;
+    if (second == first) ++doubled;
+    if (second->getImage(0) && second->getImage(0)->s() == 128) ++lightmapped;
+    const auto* env = dynamic_cast<const osg::TexEnvCombine*>(
+        s->getTextureAttribute(1, osg::StateAttribute::TEXENV));
+    if (env && env->getScale_RGB() == BspRepair::kOverbright &&
+        env->getCombine_RGB() == osg::TexEnvCombine::MODULATE)
+      ++overbright;
+  }
+};
+
+// The level from inside, at a spawn point (Quake units × 0.0254 m, the plugin's y negated).
+std::vector<unsigned char> render(osg::Node* level) {
+  osgCamCtl::HeadlessContext context(160, 120);
+  context.setSceneData(level);
+  context.camera()->setClearColor({0, 0, 0, 1});
+  context.camera()->setProjectionMatrixAsPerspective(70.0, 160.0 / 120.0, 0.05, 200.0);
+  context.camera()->setViewMatrixAsLookAt({-16.66, -24.79, 1.6}, {14.63, -19.1, 1.4}, {0, 0, 1});
+  context.frame();
+  const osg::Image* color = context.color();
+  return {color->data(), color->data() + color->getTotalSizeInBytes()};
+}
+
+}  // namespace
+
+// oa_minia's curved surfaces: the plugin returns 8 times their triangles plus cross-cuts.
+TEST(BspRepair, MendsTheCurvedSurfacesOnce) {
+  REQUIRE_OPENARENA_DATA();
+  TempFolder cache;
+  const osgCamCtl::OpenArenaLevel arena(cache.path(), kPackageData);
+  const auto unpacked = arena.unpack("oa_minia");
+  osg::ref_ptr<osg::Node> plain = readPlain(unpacked), mended = readPlain(unpacked);
+  ASSERT_TRUE(plain && mended);
+  const BspRepair::Report report = BspRepair::apply(*mended);
+  EXPECT_GT(report.patches, 100u);
+  const BspRepair::Report again = BspRepair::apply(*mended);
+  EXPECT_EQ(again.patches + again.lightmapped + again.models, 0u) << "idempotent";
+
+  // As many triangles as the file's faces make (less a few degenerate ones), not 8 times.
+  const std::size_t plainTriangles = osgCamCtl::SceneCollision::triangles(*plain).triangleCount();
+  const std::size_t mendedTriangles = osgCamCtl::SceneCollision::triangles(*mended).triangleCount();
+  const std::size_t fileTriangles = readRawBsp(unpacked.bsp).triangles;
+  EXPECT_GT(plainTriangles, 4 * fileTriangles);
+  EXPECT_LE(mendedTriangles, fileTriangles);
+  EXPECT_GE(mendedTriangles, fileTriangles * 95 / 100);
+
+  // camctl-view and camctl-roadmap read the mended level.
+  auto& paths = osgDB::Registry::instance()->getDataFilePathList();
+  paths.push_front(unpacked.root.string());
+  osg::ref_ptr<osg::Node> loaded = camctl::view::SceneLoader::loadOne(unpacked.bsp.string());
+  paths.pop_front();
+  EXPECT_EQ(osgCamCtl::SceneCollision::triangles(*loaded).triangleCount(), mendedTriangles);
+  const BspRepair::Report loadedAgain = BspRepair::apply(*loaded);
+  EXPECT_EQ(loadedAgain.patches + loadedAgain.lightmapped + loadedAgain.models, 0u);
+}
+
+// oa_dm1's lightmaps and models, and a real render of the level from a spawn point.
+TEST(BspRepair, LightsTheLevelLikeQuake3) {
+  REQUIRE_OPENARENA_DATA();
+  TempFolder cache;
+  const osgCamCtl::OpenArenaLevel arena(cache.path(), kPackageData);
+  const auto unpacked = arena.unpack("oa_dm1");
+  osg::ref_ptr<osg::Node> plain = readPlain(unpacked), mended = readPlain(unpacked);
+  ASSERT_TRUE(plain && mended);
+  const BspRepair::Report report = BspRepair::apply(*mended);
+  EXPECT_GT(report.lightmapped, 100u);
+  EXPECT_GT(report.models, 0u);
+
+  Units before, after;
+  plain->accept(before);
+  mended->accept(after);
+  EXPECT_EQ(before.overbright, 0);
+  EXPECT_EQ(static_cast<unsigned>(before.doubled), report.models);
+  EXPECT_EQ(after.doubled, 0);
+  EXPECT_EQ(static_cast<unsigned>(after.lightmapped), report.lightmapped);
+  EXPECT_EQ(after.overbright, after.lightmapped) << "every 128×128 lightmap is overbright";
+
+  // Rendered: where the plugin's picture is dark to mid-grey the mended one is twice as
+  // bright (the TexEnvCombine scale), nowhere is it darker, and bright pixels clamp.
+  const std::vector<unsigned char> a = render(plain.get()), b = render(mended.get());
+  ASSERT_EQ(a.size(), b.size());
+  std::vector<double> ratios;
+  int darker = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (i % 4 == 3) continue;  // alpha
+    if (b[i] + 3 < a[i]) ++darker;
+    if (a[i] >= 16 && a[i] <= 100) ratios.push_back(static_cast<double>(b[i]) / a[i]);
+  }
+  ASSERT_GT(ratios.size(), a.size() / 8) << "the view sees lit walls";
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  EXPECT_GT(median, 1.8) << ratios.size() << " pixels";
+  EXPECT_LT(median, 2.2);
+  EXPECT_LT(darker, static_cast<int>(a.size() / 100)) << "only the re-stripped patches differ";
+}
