@@ -250,33 +250,39 @@ void runScene(Table& table, const std::string& path, const Options& o) {
     return best;
   };
   const float size = level.scene->bounds().size().maxCoeff();
+  const float crossingSpeed = 2.0f * cell / 0.25f;  // about 8 cells per second
   for (int t = 0; t < o.trials; ++t) {
-    // Fig. 16: a transition through Bullet blocks moving round the middle of the way.
-    const auto [start, end] = farPair(0.4f * size);
-    CrossingSpec blocks;
-    blocks.start = start;
-    blocks.end = end;
-    blocks.focus = sphereCenter();
-    blocks.speed = 2.0f * cell / 0.25f;  // about 8 cells per second
-    blocks.cameraRadius = 0.1f * cell;
-    blocks.pace = o.pace;
-    blocks.maxSeconds = 60.0;
-    const Vector3f middle = 0.5f * (start + end);
-    const Vector3f reach = (end - start).cwiseAbs() * 0.3f + Vector3f::Constant(3.0f * cell);
-    blocks.blocks.count = o.blocks;
-    blocks.blocks.halfExtents = Vector3f::Constant(1.2f * cell);
-    blocks.blocks.speed = 0.25f * blocks.speed;
-    blocks.blocks.region.min = middle - reach;
-    blocks.blocks.region.max = middle + reach;
-    blocks.blocks.seed = static_cast<std::uint32_t>(o.seed * 7919 + static_cast<std::uint64_t>(t));
-    blocks.occluderMargin = 0.5f * cell;
-    blocks.maps = o.maps;
-    try {
-      table.addResult(name + ": Bullet blocks (Fig. 16)", runCrossing(level, blocks), spheres,
-                      false);
-    } catch (const camctl::Error& e) {
-      std::cerr << "bench_dynamic: " << name << " blocks trial " << t << " skipped: " << e.what()
-                << "\n";
+    // Fig. 16: a transition through Bullet blocks moving round the middle of the way. Where
+    // the blocks find no free place round the middle (a way along a wall), a new way is drawn.
+    for (int draw = 0; draw < 5; ++draw) {
+      const auto [start, end] = farPair(0.4f * size);
+      CrossingSpec blocks;
+      blocks.start = start;
+      blocks.end = end;
+      blocks.focus = sphereCenter();
+      blocks.speed = crossingSpeed;
+      blocks.cameraRadius = 0.1f * cell;
+      blocks.pace = o.pace;
+      blocks.maxSeconds = 60.0;
+      const Vector3f middle = 0.5f * (start + end);
+      const Vector3f reach = (end - start).cwiseAbs() * 0.3f + Vector3f::Constant(3.0f * cell);
+      blocks.blocks.count = o.blocks;
+      blocks.blocks.halfExtents = Vector3f::Constant(1.2f * cell);
+      blocks.blocks.speed = 0.25f * blocks.speed;
+      blocks.blocks.region.min = middle - reach;
+      blocks.blocks.region.max = middle + reach;
+      blocks.blocks.seed =
+          static_cast<std::uint32_t>(o.seed * 7919 + static_cast<std::uint64_t>(t));
+      blocks.occluderMargin = 0.5f * cell;
+      blocks.maps = o.maps;
+      try {
+        table.addResult(name + ": Bullet blocks (Fig. 16)", runCrossing(level, blocks), spheres,
+                        false);
+        break;
+      } catch (const camctl::Error& e) {
+        std::cerr << "bench_dynamic: " << name << " blocks trial " << t << ", way " << draw
+                  << " dropped: " << e.what() << "\n";
+      }
     }
 
     // Fig. 18–19: the avatar dashes along the shortest route between two far free points.
@@ -289,8 +295,8 @@ void runScene(Table& table, const std::string& path, const Options& o) {
     for (bool risk : {false, true}) {
       DashSpec dash;
       dash.route = points;
-      dash.avatarSpeed = 1.25 * blocks.speed;
-      dash.cameraSpeed = 2.0 * blocks.speed;
+      dash.avatarSpeed = 1.25 * crossingSpeed;
+      dash.cameraSpeed = 2.0 * crossingSpeed;
       dash.cameraRadius = 0.1f * cell;
       dash.distance = 6.0 * cell;
       dash.jumpThreshold = 2.0 * cell;
@@ -360,9 +366,9 @@ void print(const Table& table, CrossingSpec::Maps maps) {
       for (const Row& other : table.rows) {
         if (other.scenario != r.scenario || other.planner) continue;
         if (other.camera == "ray-cast camera, speed-limited")
-          hiddenOk = hiddenOk && r.total.occluded < other.total.occluded;
+          hiddenOk = hiddenOk && r.total.occludedShare() < other.total.occludedShare();
         if (other.camera == "ray-cast camera")
-          hiddenTeleport = hiddenTeleport && r.total.occluded < other.total.occluded;
+          hiddenTeleport = hiddenTeleport && r.total.occludedShare() < other.total.occludedShare();
       }
   const auto yes = [](bool ok) { return ok ? "yes" : "no"; };
   std::cout << "\n| must | met | figure |\n|---|---|---|\n"
