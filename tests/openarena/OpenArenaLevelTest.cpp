@@ -23,10 +23,12 @@
 #include <thread>
 
 #include "OpenArenaTestSupport.h"
+#include "ToolProcess.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "osgCamCtl/SceneCollision.h"
 
+using camctl_test::ToolResult;
 using namespace openarena_test;
 using osgCamCtl::OpenArenaLevel;
 
@@ -376,21 +378,9 @@ TEST(OpenArenaLevel, UnwritableCacheIsNamed) {
 #ifdef CAMCTL_OPENARENA_TOOL
 namespace {
 
-struct ToolResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-ToolResult runTool(const std::string& arguments, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout", err = scratch / "stderr";
-  const std::string command = std::string("'") + CAMCTL_OPENARENA_TOOL + "' " + arguments + " >'" +
-                              out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+// camctl-openarena with `args`, its output captured in `scratch` (ToolProcess: no shell).
+camctl_test::ToolResult runTool(const std::vector<std::string>& args, const fs::path& scratch) {
+  return camctl_test::runTool(CAMCTL_OPENARENA_TOOL, args, scratch);
 }
 
 int lineCount(const std::string& s) {
@@ -406,13 +396,13 @@ TEST(OpenArenaTool, ListsAndUnpacks) {
   ScopedEnv data("CAMCTL_OPENARENA_DIR", kPackageData.string());
   ScopedEnv cacheEnv("CAMCTL_CACHE_DIR", cache.string());
 
-  const ToolResult list = runTool("list", scratch.path());
-  EXPECT_EQ(list.exitCode, 0) << list.err;
+  const ToolResult list = runTool({"list"}, scratch.path());
+  EXPECT_EQ(list.status, 0) << list.err;
   EXPECT_NE(list.out.find("\noa_dm1\n"), std::string::npos);
   EXPECT_GE(lineCount(list.out), 50);
 
-  const ToolResult unpack = runTool("unpack oa_dm1", scratch.path());
-  ASSERT_EQ(unpack.exitCode, 0) << unpack.err;
+  const ToolResult unpack = runTool({"unpack", "oa_dm1"}, scratch.path());
+  ASSERT_EQ(unpack.status, 0) << unpack.err;
   ASSERT_EQ(lineCount(unpack.out), 1);
   const fs::path bsp = unpack.out.substr(0, unpack.out.size() - 1);
   EXPECT_EQ(bsp.filename(), "oa_dm1.bsp");
@@ -421,8 +411,8 @@ TEST(OpenArenaTool, ListsAndUnpacks) {
 
   // export (cache now warm): a self-contained .osgb in metres, textures embedded.
   const fs::path osgb = scratch.path() / "level.osgb";
-  const ToolResult exported = runTool("export oa_dm1 '" + osgb.string() + "'", scratch.path());
-  ASSERT_EQ(exported.exitCode, 0) << exported.err;
+  const ToolResult exported = runTool({"export", "oa_dm1", osgb.string()}, scratch.path());
+  ASSERT_EQ(exported.status, 0) << exported.err;
   EXPECT_TRUE(exported.out.empty());
   EXPECT_FALSE(hasTemporaries(scratch.path()));
   osg::ref_ptr<osg::Node> reread = osgDB::readRefNodeFile(osgb.string());
@@ -446,8 +436,8 @@ TEST(OpenArenaTool, ListsAndUnpacks) {
   std::ofstream(scratch.path() / "file") << "x";
   const fs::path blocked = scratch.path() / "file" / "cache";
   const ToolResult unpackBlocked =
-      runTool("unpack oa_dm1 --cache '" + blocked.string() + "'", scratch.path());
-  EXPECT_EQ(unpackBlocked.exitCode, 2);
+      runTool({"unpack", "oa_dm1", "--cache", blocked.string()}, scratch.path());
+  EXPECT_EQ(unpackBlocked.status, 2);
   EXPECT_NE(unpackBlocked.err.find(blocked.string()), std::string::npos) << unpackBlocked.err;
 }
 
@@ -455,25 +445,27 @@ TEST(OpenArenaTool, ErrorsAreOneLineAndExitTwo) {
   TempFolder scratch, empty;
   {
     ScopedEnv data("CAMCTL_OPENARENA_DIR", empty.path().string());
-    const ToolResult r = runTool("list", scratch.path());
-    EXPECT_EQ(r.exitCode, 2);
+    const ToolResult r = runTool({"list"}, scratch.path());
+    EXPECT_EQ(r.status, 2);
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(empty.path().string()), std::string::npos) << r.err;
   }
-  for (const char* arguments : {"", "frobnicate", "unpack", "export oa_dm1", "list --bogus"}) {
+  const std::vector<std::vector<std::string>> bad = {
+      {}, {"frobnicate"}, {"unpack"}, {"export", "oa_dm1"}, {"list", "--bogus"}};
+  for (const std::vector<std::string>& arguments : bad) {
     const ToolResult r = runTool(arguments, scratch.path());
-    EXPECT_EQ(r.exitCode, 2) << arguments;
-    EXPECT_EQ(lineCount(r.err), 1) << arguments << ": " << r.err;
+    EXPECT_EQ(r.status, 2) << testing::PrintToString(arguments);
+    EXPECT_EQ(lineCount(r.err), 1) << testing::PrintToString(arguments) << ": " << r.err;
   }
   if (!fs::is_directory(kPackageData)) return;
   ScopedEnv data("CAMCTL_OPENARENA_DIR", kPackageData.string());
   const fs::path cache = scratch.path() / "cache";
-  for (const std::string& arguments :
-       {"unpack no_such_map --cache '" + cache.string() + "'",
-        "export no_such_map '" + (scratch.path() / "x.osgb").string() + "' --cache '" +
-            cache.string() + "'"}) {
+  const std::vector<std::vector<std::string>> unknown = {
+      {"unpack", "no_such_map", "--cache", cache.string()},
+      {"export", "no_such_map", (scratch.path() / "x.osgb").string(), "--cache", cache.string()}};
+  for (const std::vector<std::string>& arguments : unknown) {
     const ToolResult r = runTool(arguments, scratch.path());
-    EXPECT_EQ(r.exitCode, 2) << arguments;
+    EXPECT_EQ(r.status, 2) << testing::PrintToString(arguments);
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("'no_such_map'"), std::string::npos) << r.err;
   }

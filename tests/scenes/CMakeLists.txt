@@ -1,6 +1,7 @@
 # Sample scenes (media/scenes): the committed files are exactly what camctl-make-scenes
 # writes, they load, and they hold the layout facts the planning tests rely on.
-camctl_add_test(test_scenes SOURCES SceneFilesTest.cpp SceneFactsTest.cpp LIBS osgCamCtl)
+camctl_add_test(test_scenes SOURCES SceneFilesTest.cpp SceneFactsTest.cpp
+  LIBS osgCamCtl camctl_test_support)
 # SceneLayout.h: the published numbers the builders place geometry with.
 target_include_directories(test_scenes PRIVATE ${PROJECT_SOURCE_DIR}/tools/make-scenes)
 if(TARGET camctl-make-scenes)  # absent with CAMCTL_BUILD_TOOLS=OFF: those tests skip

@@ -2,7 +2,6 @@
 // (on every run), a bad OUTDIR is one clear error line and exit status 2, and every
 // file loads as small, plain, lit triangle geometry with plausible bounds in metres.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
@@ -21,6 +21,7 @@
 
 #include "SceneLayout.h"
 #include "SceneTestSupport.h"
+#include "ToolProcess.h"
 
 namespace fs = std::filesystem;
 using scene_test::kSceneNames;
@@ -57,16 +58,9 @@ struct TempDir {
 };
 
 #ifdef CAMCTL_MAKE_SCENES
-std::string quoted(const fs::path& path) {
-  return std::string("'") + path.string() + "'";
-}
-
-// Runs camctl-make-scenes with `args` (already shell-quoted); returns the exit status.
-int runTool(const std::string& args, const fs::path& stdoutFile, const fs::path& stderrFile) {
-  const std::string command = quoted(CAMCTL_MAKE_SCENES) + " " + args + " >" + quoted(stdoutFile) +
-                              " 2>" + quoted(stderrFile);
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// camctl-make-scenes with `args`, its output in LOGS/stdout.txt and LOGS/stderr.txt.
+camctl_test::ToolResult makeScenes(const std::vector<std::string>& args, const fs::path& logs) {
+  return camctl_test::runTool(CAMCTL_MAKE_SCENES, args, logs);
 }
 #endif
 
@@ -79,8 +73,8 @@ TEST(SceneFiles, ToolReproducesCommittedScenesOnEveryRun) {
   TempDir first("first"), second("second");
   for (const TempDir* dir : {&first, &second}) {
     const fs::path out = dir->path / "scenes";
-    ASSERT_EQ(runTool(quoted(out), dir->path / "stdout", dir->path / "stderr"), 0)
-        << readFile(dir->path / "stderr");
+    const camctl_test::ToolResult made = makeScenes({out.string()}, dir->path);
+    ASSERT_EQ(made.status, 0) << made.err;
   }
   for (const char* name : kSceneNames) {
     const std::string file = std::string(name) + ".osgt";
@@ -108,15 +102,17 @@ TEST(SceneFiles, UnwritableOutDirIsOneLineAndExitStatus2) {
   const fs::path blocker = dir.path / "a-file";
   std::ofstream(blocker) << "not a directory\n";
   const fs::path outDir = blocker / "scenes";
-  EXPECT_EQ(runTool(quoted(outDir), dir.path / "stdout", dir.path / "stderr"), 2);
-  const std::string error = readFile(dir.path / "stderr");
+  const camctl_test::ToolResult blocked = makeScenes({outDir.string()}, dir.path);
+  EXPECT_EQ(blocked.status, 2);
+  const std::string& error = blocked.err;
   EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 1) << error;
   EXPECT_NE(error.find("camctl-make-scenes:"), std::string::npos) << error;
   EXPECT_NE(error.find(outDir.string()), std::string::npos) << error;
-  EXPECT_TRUE(readFile(dir.path / "stdout").empty());
+  EXPECT_TRUE(blocked.out.empty());
 
-  EXPECT_EQ(runTool("", dir.path / "stdout", dir.path / "stderr"), 2);  // no OUTDIR: usage
-  EXPECT_NE(readFile(dir.path / "stderr").find("usage"), std::string::npos);
+  const camctl_test::ToolResult usage = makeScenes({}, dir.path);  // no OUTDIR
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_NE(usage.err.find("usage"), std::string::npos) << usage.err;
 #endif
 }
 
