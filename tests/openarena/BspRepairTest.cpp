@@ -27,14 +27,35 @@ using osgCamCtl::BspRepair;
 
 namespace {
 
-// The plugin's own result, textures found in the unpacked root.
-osg::ref_ptr<osg::Node> readPlain(const osgCamCtl::OpenArenaLevel::Unpacked& unpacked) {
-  auto& paths = osgDB::Registry::instance()->getDataFilePathList();
-  paths.push_front(unpacked.root.string());
-  osg::ref_ptr<osg::Node> node = osgDB::readRefNodeFile(unpacked.bsp.string());
-  paths.pop_front();
-  return node;
-}
+// The unpacked root on osgDB's data path for one scope: the plugin finds the textures there.
+class TexturePath {
+ public:
+  explicit TexturePath(const fs::path& root) {
+    osgDB::Registry::instance()->getDataFilePathList().push_front(root.string());
+  }
+  ~TexturePath() { osgDB::Registry::instance()->getDataFilePathList().pop_front(); }
+  TexturePath(const TexturePath&) = delete;
+  TexturePath& operator=(const TexturePath&) = delete;
+};
+
+// A map read twice by the plugin alone: `plain` as it comes, `mended` after BspRepair.
+class BspRepairTest : public testing::Test {
+ protected:
+  void read(const char* name) {
+    unpacked = osgCamCtl::OpenArenaLevel(cache.path(), kPackageData).unpack(name);
+    TexturePath textures(unpacked.root);
+    plain = osgDB::readRefNodeFile(unpacked.bsp.string());
+    mended = osgDB::readRefNodeFile(unpacked.bsp.string());
+    ASSERT_TRUE(plain && mended);
+    report = BspRepair::apply(*mended);
+  }
+  static unsigned total(const BspRepair::Report& r) { return r.patches + r.lightmapped + r.models; }
+
+  TempFolder cache;
+  osgCamCtl::OpenArenaLevel::Unpacked unpacked;
+  osg::ref_ptr<osg::Node> plain, mended;
+  BspRepair::Report report;
+};
 
 // How the geometries' texture units are set up.
 struct Units : osg::NodeVisitor {
@@ -72,17 +93,11 @@ std::vector<unsigned char> render(osg::Node* level) {
 }  // namespace
 
 // oa_minia's curved surfaces: the plugin returns 8 times their triangles plus cross-cuts.
-TEST(BspRepair, MendsTheCurvedSurfacesOnce) {
+TEST_F(BspRepairTest, MendsTheCurvedSurfacesOnce) {
   REQUIRE_OPENARENA_DATA();
-  TempFolder cache;
-  const osgCamCtl::OpenArenaLevel arena(cache.path(), kPackageData);
-  const auto unpacked = arena.unpack("oa_minia");
-  osg::ref_ptr<osg::Node> plain = readPlain(unpacked), mended = readPlain(unpacked);
-  ASSERT_TRUE(plain && mended);
-  const BspRepair::Report report = BspRepair::apply(*mended);
+  ASSERT_NO_FATAL_FAILURE(read("oa_minia"));
   EXPECT_GT(report.patches, 100u);
-  const BspRepair::Report again = BspRepair::apply(*mended);
-  EXPECT_EQ(again.patches + again.lightmapped + again.models, 0u) << "idempotent";
+  EXPECT_EQ(total(BspRepair::apply(*mended)), 0u) << "idempotent";
 
   // As many triangles as the file's faces make (less a few degenerate ones), not 8 times.
   const std::size_t plainTriangles = osgCamCtl::SceneCollision::triangles(*plain).triangleCount();
@@ -93,24 +108,19 @@ TEST(BspRepair, MendsTheCurvedSurfacesOnce) {
   EXPECT_GE(mendedTriangles, fileTriangles * 95 / 100);
 
   // camctl-view and camctl-roadmap read the mended level.
-  auto& paths = osgDB::Registry::instance()->getDataFilePathList();
-  paths.push_front(unpacked.root.string());
-  osg::ref_ptr<osg::Node> loaded = camctl::view::SceneLoader::loadOne(unpacked.bsp.string());
-  paths.pop_front();
+  osg::ref_ptr<osg::Node> loaded;
+  {
+    TexturePath textures(unpacked.root);
+    loaded = camctl::view::SceneLoader::loadOne(unpacked.bsp.string());
+  }
   EXPECT_EQ(osgCamCtl::SceneCollision::triangles(*loaded).triangleCount(), mendedTriangles);
-  const BspRepair::Report loadedAgain = BspRepair::apply(*loaded);
-  EXPECT_EQ(loadedAgain.patches + loadedAgain.lightmapped + loadedAgain.models, 0u);
+  EXPECT_EQ(total(BspRepair::apply(*loaded)), 0u);
 }
 
 // oa_dm1's lightmaps and models, and a real render of the level from a spawn point.
-TEST(BspRepair, LightsTheLevelLikeQuake3) {
+TEST_F(BspRepairTest, LightsTheLevelLikeQuake3) {
   REQUIRE_OPENARENA_DATA();
-  TempFolder cache;
-  const osgCamCtl::OpenArenaLevel arena(cache.path(), kPackageData);
-  const auto unpacked = arena.unpack("oa_dm1");
-  osg::ref_ptr<osg::Node> plain = readPlain(unpacked), mended = readPlain(unpacked);
-  ASSERT_TRUE(plain && mended);
-  const BspRepair::Report report = BspRepair::apply(*mended);
+  ASSERT_NO_FATAL_FAILURE(read("oa_dm1"));
   EXPECT_GT(report.lightmapped, 100u);
   EXPECT_GT(report.models, 0u);
 
