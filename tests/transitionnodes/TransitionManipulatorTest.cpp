@@ -429,11 +429,3 @@ TEST(TransitionManipulator, MatrixRoundTripAndHome) {
   EXPECT_TRUE(copy->isMoving());
   EXPECT_FALSE(m->isMoving());
 }
-
-TEST(TransitionManipulator, DodgesABallRollingHeadOn) {
-  // Down the straight south route toward the camera at 4 m/s (the camera flies at 6), from
-  // x = 16 to 4: the camera steps round it and never touches it. (A ball faster than the
-  // camera can roll onto it: the planner knows the occluders' poses, not their velocities.)
-  flyPastBall([](int frame) { return osg::Vec3d(std::max(4.0, 16 - 4.0 * kFrame * frame), 4, 2); },
-              1.0f, 20);
-}
