@@ -1,7 +1,6 @@
 #pragma once
-// Shared by the AR media tests: temp dirs, running a CLI, reading files, card.json, and
-// libapriltag detection on an 8-bit image.
-#include <sys/wait.h>
+// Shared by the AR media tests: temp dirs, running a CLI (tests/support ToolProcess), reading
+// files, card.json, and libapriltag detection on an 8-bit image.
 #include <unistd.h>
 
 #include <array>
@@ -19,6 +18,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "ToolProcess.h"
 #include "camctl/color/JsonValue.h"
 
 namespace ar_media_test {
@@ -52,28 +52,22 @@ struct TempDir {
   }
 };
 
-inline std::string quoted(const std::string& text) {
-  return "'" + text + "'";
+// Runs `program` with `args` (no shell: ToolProcess) and collects its output; the logs go
+// to `dir` and are removed again.
+inline camctl_test::ToolResult run(const std::string& program, const std::vector<std::string>& args,
+                                   const fs::path& dir) {
+  camctl_test::ToolResult result = camctl_test::runTool(program, args, dir);
+  fs::remove(dir / "stdout.txt");
+  fs::remove(dir / "stderr.txt");
+  return result;
 }
 
-struct RunResult {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `program` with `args` (already shell-quoted) and collects its output.
-inline RunResult run(const std::string& program, const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command =
-      quoted(program) + " " + args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-  const int status = std::system(command.c_str());
-  RunResult result;
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readFile(out);
-  result.err = readFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return result;
+// An argument list built from shared parts, in order.
+template <typename... Parts>
+std::vector<std::string> arguments(const Parts&... parts) {
+  std::vector<std::string> all;
+  (all.insert(all.end(), parts.begin(), parts.end()), ...);
+  return all;
 }
 
 inline std::size_t lineCount(const std::string& text) {

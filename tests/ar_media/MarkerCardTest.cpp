@@ -54,7 +54,7 @@ TEST(MarkerCard, ToolReproducesCommittedCardOnEveryRun) {
   TempDir dir("card");
   for (const char* run_ : {"first", "second"}) {
     const fs::path out = dir.path / run_;
-    const RunResult result = run(CAMCTL_MAKE_MARKER_CARD, quoted(out.string()), dir.path);
+    const auto result = run(CAMCTL_MAKE_MARKER_CARD, {out.string()}, dir.path);
     ASSERT_EQ(result.status, 0) << result.err;
     for (const char* name : {"card.png", "card.json"}) {
       const std::string fresh = readFile(out / name);
@@ -205,26 +205,26 @@ TEST(MarkerCard, BadInputIsOneLineAndExit2WithNoFileLeft) {
   TempDir dir("card-bad");
   const fs::path out = dir.path / "out";
   struct Case {
-    std::string args, mentions;
+    std::vector<std::string> args;
+    std::string mentions;
   };
   const fs::path notADir = dir.path / "file";
   std::ofstream(notADir) << "x";
   const std::vector<Case> cases = {
-      {quoted(out.string()) + " --photo " + quoted((dir.path / "missing.png").string()),
-       "missing.png"},
-      {quoted(out.string()) + " --chart " + quoted((dir.path / "missing.cie").string()),
-       "missing.cie"},
-      {quoted((notADir / "sub").string()), "sub"},
-      {quoted(out.string()) + " --frobnicate", "--frobnicate"},
-      {"", "OUTDIR"},
+      {{out.string(), "--photo", (dir.path / "missing.png").string()}, "missing.png"},
+      {{out.string(), "--chart", (dir.path / "missing.cie").string()}, "missing.cie"},
+      {{(notADir / "sub").string()}, "sub"},
+      {{out.string(), "--frobnicate"}, "--frobnicate"},
+      {{}, "OUTDIR"},
   };
   for (const Case& c : cases) {
-    const RunResult result = run(CAMCTL_MAKE_MARKER_CARD, c.args, dir.path);
-    EXPECT_EQ(result.status, 2) << c.args;
-    EXPECT_EQ(lineCount(result.err), 1u) << c.args << ": " << result.err;
+    const auto result = run(CAMCTL_MAKE_MARKER_CARD, c.args, dir.path);
+    const std::string args = testing::PrintToString(c.args);
+    EXPECT_EQ(result.status, 2) << args;
+    EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
     EXPECT_NE(result.err.find(c.mentions), std::string::npos) << result.err;
-    EXPECT_FALSE(fs::exists(out / "card.png")) << c.args;
-    EXPECT_FALSE(fs::exists(out / "card.json")) << c.args;
+    EXPECT_FALSE(fs::exists(out / "card.png")) << args;
+    EXPECT_FALSE(fs::exists(out / "card.json")) << args;
   }
 #endif
 }

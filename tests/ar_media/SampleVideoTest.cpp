@@ -83,12 +83,11 @@ const Clip& clip() {
                        stamp(video) >= stamp(sourceDir() / "media" / "marker" / "card.png");
     if (!fresh) {
       TempDir dir("video");
-      const RunResult run_ =
-          run(CAMCTL_MAKE_SAMPLE_VIDEO,
-              "--card " + quoted(committedCardJson().string()) + " -o " + quoted(video.string()) +
-                  " --frames " + std::to_string(kFrames) + " --size " + std::to_string(kWidth) +
-                  "x" + std::to_string(kHeight) + " --seed 3",
-              dir.path);
+      const auto run_ = run(CAMCTL_MAKE_SAMPLE_VIDEO,
+                            {"--card", committedCardJson().string(), "-o", video.string(),
+                             "--frames", std::to_string(kFrames), "--size",
+                             std::to_string(kWidth) + "x" + std::to_string(kHeight), "--seed", "3"},
+                            dir.path);
       c.log = run_.err + run_.out;
       if (run_.status != 0) return c;
     }
@@ -363,35 +362,38 @@ TEST(SampleVideo, OccludedAndHighlightedSamplesAreReallyCorrupted) {
 TEST(SampleVideo, BadInputIsOneLineAndExit2WithNoFileLeft) {
   TempDir dir("video-bad");
   const fs::path out = dir.path / "out.mp4";
-  const std::string card = " --card " + quoted(committedCardJson().string());
-  const std::string small = " --frames 2 --size 64x36";
+  using Args = std::vector<std::string>;
+  const Args card = {"--card", committedCardJson().string()};
+  const Args small = {"--frames", "2", "--size", "64x36"};
+  const Args toOut = {"-o", out.string()};
   fs::create_directories(dir.path / "adir.mp4");
   std::ofstream(dir.path / "bad.json") << "{\"format\": \"camctl-marker-card\", \"version\": 1";
   struct Case {
-    std::string args, mentions;
+    Args args;
+    std::string mentions;
   };
   const std::vector<Case> cases = {
-      {"--card " + quoted((dir.path / "missing.json").string()) + " -o " + quoted(out.string()),
-       "missing.json"},
-      {"--card " + quoted((dir.path / "bad.json").string()) + " -o " + quoted(out.string()),
-       "bad.json"},
-      {card + " -o " + quoted(out.string()) + " --size 320x181", "--size"},
-      {card + " -o " + quoted(out.string()) + " --size big", "--size"},
-      {card + " -o " + quoted((dir.path / "no" / "such" / "dir.mp4").string()) + small, "dir.mp4"},
-      {card + " -o " + quoted((dir.path / "adir.mp4").string()) + small, "adir.mp4"},
-      {card + small, "-o"},
-      {card + " -o " + quoted(out.string()) + " --frobnicate", "--frobnicate"},
+      {arguments(Args{"--card", (dir.path / "missing.json").string()}, toOut), "missing.json"},
+      {arguments(Args{"--card", (dir.path / "bad.json").string()}, toOut), "bad.json"},
+      {arguments(card, toOut, Args{"--size", "320x181"}), "--size"},
+      {arguments(card, toOut, Args{"--size", "big"}), "--size"},
+      {arguments(card, Args{"-o", (dir.path / "no" / "such" / "dir.mp4").string()}, small),
+       "dir.mp4"},
+      {arguments(card, Args{"-o", (dir.path / "adir.mp4").string()}, small), "adir.mp4"},
+      {arguments(card, small), "-o"},
+      {arguments(card, toOut, Args{"--frobnicate"}), "--frobnicate"},
   };
   for (const Case& c : cases) {
-    const RunResult result = run(CAMCTL_MAKE_SAMPLE_VIDEO, c.args, dir.path);
-    EXPECT_EQ(result.status, 2) << c.args;
-    EXPECT_EQ(lineCount(result.err), 1u) << c.args << ": " << result.err;
-    EXPECT_NE(result.err.find(c.mentions), std::string::npos) << c.args << ": " << result.err;
-    EXPECT_TRUE(result.out.empty()) << c.args;
+    const auto result = run(CAMCTL_MAKE_SAMPLE_VIDEO, c.args, dir.path);
+    const std::string args = testing::PrintToString(c.args);
+    EXPECT_EQ(result.status, 2) << args;
+    EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
+    EXPECT_NE(result.err.find(c.mentions), std::string::npos) << args << ": " << result.err;
+    EXPECT_TRUE(result.out.empty()) << args;
     // Nothing but what the test made itself: no video, no sidecar, no temporaries.
     for (const auto& entry : fs::recursive_directory_iterator(dir.path)) {
       const std::string name = entry.path().filename().string();
-      EXPECT_TRUE(name == "adir.mp4" || name == "bad.json") << c.args << " left " << entry.path();
+      EXPECT_TRUE(name == "adir.mp4" || name == "bad.json") << args << " left " << entry.path();
     }
   }
 }
