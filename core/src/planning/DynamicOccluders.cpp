@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "camctl/Error.h"
+#include "camctl/geometry/ClosestPoint.h"
 
 namespace camctl {
 
@@ -23,10 +24,7 @@ Eigen::Vector3f closestOnDisc(const Eigen::Vector3f& c, const Eigen::Vector3f& n
 
 float distanceToSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
                         const Eigen::Vector3f& p) {
-  const Eigen::Vector3f ab = b - a;
-  const float len2 = ab.squaredNorm();
-  const float t = len2 > 0.0f ? std::clamp((p - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
-  return (a + t * ab - p).norm();
+  return (closestPointOnSegment(p, a, b) - p).norm();
 }
 
 // The segment from the focus to x passes through the ball: x lies in its shadow.

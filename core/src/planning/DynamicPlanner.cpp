@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "camctl/Error.h"
+#include "camctl/geometry/ClosestPoint.h"
 
 namespace camctl {
 
@@ -21,10 +22,7 @@ bool entersOccluder(const std::vector<Sphere>& occluders, float cameraRadius,
                     const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   for (const Sphere& o : occluders) {
     const float r = o.radius + cameraRadius;
-    const Eigen::Vector3f ab = b - a;
-    const float len2 = ab.squaredNorm();
-    const float t = len2 > 0.0f ? std::clamp((o.center - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
-    const float closest = (a + t * ab - o.center).norm();
+    const float closest = (closestPointOnSegment(o.center, a, b) - o.center).norm();
     if (closest > r) continue;
     // Already inside (the occluder moved onto the camera): moving away is allowed.
     if ((a - o.center).norm() <= r && (b - o.center).norm() > (a - o.center).norm()) continue;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "camctl/Error.h"
+#include "camctl/geometry/ClosestPoint.h"
 
 namespace camctl {
 
@@ -51,10 +52,7 @@ void checkPose(const char* what, const Eigen::Isometry3f& pose) {
 // counts).
 bool segmentMeetsBall(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
                       const Eigen::Vector3f& center, float radius) {
-  const Eigen::Vector3f ab = b - a;
-  const float len2 = ab.squaredNorm();
-  const float t = len2 > 0.0f ? std::clamp((center - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
-  return (a + t * ab - center).squaredNorm() <= radius * radius;
+  return (closestPointOnSegment(center, a, b) - center).squaredNorm() <= radius * radius;
 }
 
 // Slab test of a→b against the box [-h, h] (a segment starting inside counts).

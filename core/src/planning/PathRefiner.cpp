@@ -7,6 +7,8 @@
 #include <limits>
 #include <numbers>
 
+#include "camctl/geometry/ClosestPoint.h"
+
 namespace camctl {
 
 namespace {
@@ -18,15 +20,6 @@ double nowMs() {
   return std::chrono::duration<double, std::milli>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-// The point on segment [a, b] closest to p.
-Eigen::Vector3f closestOnSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-                                 const Eigen::Vector3f& p) {
-  const Eigen::Vector3f ab = b - a;
-  const float len2 = ab.squaredNorm();
-  const float t = len2 > 0.0f ? std::clamp((p - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
-  return a + t * ab;
 }
 
 // The point on segment [a, b] closest to the line through p and q.
@@ -372,8 +365,8 @@ void PathRefiner::refineStretch(const PathPoint& entry, const PathPoint& exit,
     const std::size_t border = visibleAt(k) ? k : k - 1;
     const auto [a, b] = viewSegment(pixels[border]);
     const Eigen::Vector3f& previous = known.back().position;
-    const Eigen::Vector3f towardPrevious = closestOnSegment(a, b, previous);
-    const Eigen::Vector3f towardExit = closestOnSegment(a, b, exit.position);
+    const Eigen::Vector3f towardPrevious = closestPointOnSegment(previous, a, b);
+    const Eigen::Vector3f towardExit = closestPointOnSegment(exit.position, a, b);
     const auto through = [&](const Eigen::Vector3f& q) {
       return (q - previous).norm() + (exit.position - q).norm();
     };
