@@ -292,7 +292,6 @@ void DynamicPlanner::run() {
       o.radius = std::max(0.0f, std::min(o.radius + skin, std::max(room, o.radius)));
     }
     TransitionRequest request{from, _end, _focus};
-    const Eigen::Vector3f plannedEnd = _end;
     lock.unlock();
 
     std::shared_ptr<const TransitionPath> path;
@@ -335,7 +334,7 @@ void DynamicPlanner::run() {
       _replan = true;
     } else if (!base) {  // the initial path: the camera starts on it right away
       _path = std::move(path);
-      _pathEnd = plannedEnd;
+      _pathEnd = request.end;
       _status.plan = status;
       ++_generation;
       _travelled = 0.0f;
@@ -344,7 +343,7 @@ void DynamicPlanner::run() {
       _replan = true;
     } else {
       _pending = std::make_unique<Pending>(
-          Pending{std::move(path), generation, switchAt, status, plannedEnd});
+          Pending{std::move(path), generation, switchAt, status, request.end});
     }
     _planned.notify_all();
   }
