@@ -2,7 +2,6 @@
 // Scene handling shared by the planning benchmarks: scene files (or folders of them) to
 // triangles, the Δx that gives a roadmap of about N spheres, roadmaps cached on disk, and
 // the largest connected free part of a roadmap.
-#include <osgDB/FileNameUtils>
 #include <osgDB/ReadFile>
 
 #include <algorithm>
@@ -50,7 +49,7 @@ inline camctl::TriangleSoup loadSceneTriangles(const std::string& path, float sc
   if (!std::filesystem::exists(path)) throw camctl::Error("scene '" + path + "' does not exist");
   const osg::ref_ptr<osg::Node> node = osgDB::readNodeFile(path);
   if (!node) throw camctl::Error("osgDB cannot read scene '" + path + "'");
-  if (osgDB::getLowerCaseFileExtension(path) == "bsp") osgCamCtl::BspRepair::apply(*node);
+  osgCamCtl::BspRepair::applyIfBsp(path, *node);
   camctl::TriangleSoup soup = osgCamCtl::SceneCollision::triangles(*node);
   if (scale != 1.0f) {
     camctl::TriangleSoup scaled;

@@ -7,7 +7,6 @@
 //
 //   bench_occlusion_maps [--scene FILE] [--cell DX] [--maps N] [--size PIXELS]
 #include <osg/Group>
-#include <osgDB/FileNameUtils>
 #include <osgDB/ReadFile>
 
 #include <algorithm>
@@ -64,7 +63,7 @@ int run(int argc, char** argv) {
   }
   osg::ref_ptr<osg::Node> level = osgDB::readRefNodeFile(scene);
   if (!level) throw camctl::Error("cannot read scene '" + scene + "'");
-  if (osgDB::getLowerCaseFileExtension(scene) == "bsp") osgCamCtl::BspRepair::apply(*level);
+  osgCamCtl::BspRepair::applyIfBsp(scene, *level);
   camctl::RoadmapSettings settings;
   settings.cellSize = static_cast<float>(cell);
   settings.visibilityRays = 16;

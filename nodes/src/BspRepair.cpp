@@ -4,6 +4,7 @@
 #include <osg/NodeVisitor>
 #include <osg/TexEnvCombine>
 #include <osg/Texture>
+#include <osgDB/FileNameUtils>
 
 namespace osgCamCtl {
 
@@ -94,6 +95,10 @@ BspRepair::Report BspRepair::apply(osg::Node& level) {
   LightingRepair lighting;
   level.accept(lighting);
   return {patches.repaired, lighting.lightmapped, lighting.models};
+}
+
+BspRepair::Report BspRepair::applyIfBsp(const std::string& file, osg::Node& node) {
+  return osgDB::getLowerCaseFileExtension(file) == "bsp" ? apply(node) : Report{};
 }
 
 }  // namespace osgCamCtl

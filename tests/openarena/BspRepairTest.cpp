@@ -98,6 +98,15 @@ TEST_F(BspRepairTest, MendsTheCurvedSurfacesOnce) {
   ASSERT_NO_FATAL_FAILURE(read("oa_minia"));
   EXPECT_GT(report.patches, 100u);
   EXPECT_EQ(total(BspRepair::apply(*mended)), 0u) << "idempotent";
+  // By file name: only .bsp files (any case) are mended.
+  EXPECT_EQ(total(BspRepair::applyIfBsp("level.osgb", *plain)), 0u);
+  osg::ref_ptr<osg::Node> upper;
+  {
+    TexturePath textures(unpacked.root);
+    upper = osgDB::readRefNodeFile(unpacked.bsp.string());
+  }
+  ASSERT_TRUE(upper);
+  EXPECT_EQ(BspRepair::applyIfBsp("MAPS/OA_MINIA.BSP", *upper).patches, report.patches);
 
   // As many triangles as the file's faces make (less a few degenerate ones), not 8 times.
   const std::size_t plainTriangles = osgCamCtl::SceneCollision::triangles(*plain).triangleCount();

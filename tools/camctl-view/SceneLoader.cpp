@@ -44,7 +44,7 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
     fail(file, why);
   }
   osg::ref_ptr<osg::Node> node = result.getNode();
-  if (extension == "bsp") osgCamCtl::BspRepair::apply(*node);  // curved surfaces, lighting
+  osgCamCtl::BspRepair::applyIfBsp(found, *node);  // curved surfaces, lighting
   // Some readers return an empty group for text they do not understand; an empty model
   // would only give a picture of the background and a meaningless home position.
   if (!node->getBound().valid()) fail(file, "contains nothing to draw");

@@ -13,6 +13,8 @@
 // Idempotent: a second apply() finds nothing left to mend.
 #include <osg/Node>
 
+#include <string>
+
 namespace osgCamCtl {
 
 class BspRepair {
@@ -26,6 +28,9 @@ class BspRepair {
   static constexpr float kOverbright = 2.0f;
 
   static Report apply(osg::Node& level);
+  // apply() when `file`, the file `node` was read from, is a .bsp (by its extension, any
+  // case); other models are left alone (their second texture unit is no lightmap).
+  static Report applyIfBsp(const std::string& file, osg::Node& node);
 };
 
 }  // namespace osgCamCtl
