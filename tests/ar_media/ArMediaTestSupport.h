@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "TestFiles.h"
 #include "ToolProcess.h"
 #include "camctl/color/JsonValue.h"
 
@@ -37,20 +38,7 @@ inline std::string readFile(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// A fresh, empty directory under the system temp dir; removed with the object.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("camctl-ar-media-" + tag + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
+using camctl_test::TempFolder;
 
 // Runs `program` with `args` (no shell: ToolProcess) and collects its output; the logs go
 // to `dir` and are removed again.

@@ -51,10 +51,10 @@ TEST(MarkerCard, ToolReproducesCommittedCardOnEveryRun) {
 #ifndef CAMCTL_MAKE_MARKER_CARD
   GTEST_SKIP() << "camctl-make-marker-card not built (CAMCTL_BUILD_TOOLS=OFF)";
 #else
-  TempDir dir("card");
+  TempFolder dir("ar-media-card");
   for (const char* run_ : {"first", "second"}) {
-    const fs::path out = dir.path / run_;
-    const auto result = run(CAMCTL_MAKE_MARKER_CARD, {out.string()}, dir.path);
+    const fs::path out = dir.path() / run_;
+    const auto result = run(CAMCTL_MAKE_MARKER_CARD, {out.string()}, dir.path());
     ASSERT_EQ(result.status, 0) << result.err;
     for (const char* name : {"card.png", "card.json"}) {
       const std::string fresh = readFile(out / name);
@@ -202,23 +202,23 @@ TEST(MarkerCard, BadInputIsOneLineAndExit2WithNoFileLeft) {
 #ifndef CAMCTL_MAKE_MARKER_CARD
   GTEST_SKIP() << "camctl-make-marker-card not built (CAMCTL_BUILD_TOOLS=OFF)";
 #else
-  TempDir dir("card-bad");
-  const fs::path out = dir.path / "out";
+  TempFolder dir("ar-media-card-bad");
+  const fs::path out = dir.path() / "out";
   struct Case {
     std::vector<std::string> args;
     std::string mentions;
   };
-  const fs::path notADir = dir.path / "file";
+  const fs::path notADir = dir.path() / "file";
   std::ofstream(notADir) << "x";
   const std::vector<Case> cases = {
-      {{out.string(), "--photo", (dir.path / "missing.png").string()}, "missing.png"},
-      {{out.string(), "--chart", (dir.path / "missing.cie").string()}, "missing.cie"},
+      {{out.string(), "--photo", (dir.path() / "missing.png").string()}, "missing.png"},
+      {{out.string(), "--chart", (dir.path() / "missing.cie").string()}, "missing.cie"},
       {{(notADir / "sub").string()}, "sub"},
       {{out.string(), "--frobnicate"}, "--frobnicate"},
       {{}, "OUTDIR"},
   };
   for (const Case& c : cases) {
-    const auto result = run(CAMCTL_MAKE_MARKER_CARD, c.args, dir.path);
+    const auto result = run(CAMCTL_MAKE_MARKER_CARD, c.args, dir.path());
     const std::string args = testing::PrintToString(c.args);
     EXPECT_EQ(result.status, 2) << args;
     EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;

@@ -82,12 +82,12 @@ const Clip& clip() {
                        stamp(video) >= stamp(committedCardJson()) &&
                        stamp(video) >= stamp(sourceDir() / "media" / "marker" / "card.png");
     if (!fresh) {
-      TempDir dir("video");
+      TempFolder dir("ar-media-video");
       const auto run_ = run(CAMCTL_MAKE_SAMPLE_VIDEO,
                             {"--card", committedCardJson().string(), "-o", video.string(),
                              "--frames", std::to_string(kFrames), "--size",
                              std::to_string(kWidth) + "x" + std::to_string(kHeight), "--seed", "3"},
-                            dir.path);
+                            dir.path());
       c.log = run_.err + run_.out;
       if (run_.status != 0) return c;
     }
@@ -360,38 +360,38 @@ TEST(SampleVideo, OccludedAndHighlightedSamplesAreReallyCorrupted) {
 }
 
 TEST(SampleVideo, BadInputIsOneLineAndExit2WithNoFileLeft) {
-  TempDir dir("video-bad");
-  const fs::path out = dir.path / "out.mp4";
+  TempFolder dir("ar-media-video-bad");
+  const fs::path out = dir.path() / "out.mp4";
   using Args = std::vector<std::string>;
   const Args card = {"--card", committedCardJson().string()};
   const Args small = {"--frames", "2", "--size", "64x36"};
   const Args toOut = {"-o", out.string()};
-  fs::create_directories(dir.path / "adir.mp4");
-  std::ofstream(dir.path / "bad.json") << "{\"format\": \"camctl-marker-card\", \"version\": 1";
+  fs::create_directories(dir.path() / "adir.mp4");
+  std::ofstream(dir.path() / "bad.json") << "{\"format\": \"camctl-marker-card\", \"version\": 1";
   struct Case {
     Args args;
     std::string mentions;
   };
   const std::vector<Case> cases = {
-      {arguments(Args{"--card", (dir.path / "missing.json").string()}, toOut), "missing.json"},
-      {arguments(Args{"--card", (dir.path / "bad.json").string()}, toOut), "bad.json"},
+      {arguments(Args{"--card", (dir.path() / "missing.json").string()}, toOut), "missing.json"},
+      {arguments(Args{"--card", (dir.path() / "bad.json").string()}, toOut), "bad.json"},
       {arguments(card, toOut, Args{"--size", "320x181"}), "--size"},
       {arguments(card, toOut, Args{"--size", "big"}), "--size"},
-      {arguments(card, Args{"-o", (dir.path / "no" / "such" / "dir.mp4").string()}, small),
+      {arguments(card, Args{"-o", (dir.path() / "no" / "such" / "dir.mp4").string()}, small),
        "dir.mp4"},
-      {arguments(card, Args{"-o", (dir.path / "adir.mp4").string()}, small), "adir.mp4"},
+      {arguments(card, Args{"-o", (dir.path() / "adir.mp4").string()}, small), "adir.mp4"},
       {arguments(card, small), "-o"},
       {arguments(card, toOut, Args{"--frobnicate"}), "--frobnicate"},
   };
   for (const Case& c : cases) {
-    const auto result = run(CAMCTL_MAKE_SAMPLE_VIDEO, c.args, dir.path);
+    const auto result = run(CAMCTL_MAKE_SAMPLE_VIDEO, c.args, dir.path());
     const std::string args = testing::PrintToString(c.args);
     EXPECT_EQ(result.status, 2) << args;
     EXPECT_EQ(lineCount(result.err), 1u) << args << ": " << result.err;
     EXPECT_NE(result.err.find(c.mentions), std::string::npos) << args << ": " << result.err;
     EXPECT_TRUE(result.out.empty()) << args;
     // Nothing but what the test made itself: no video, no sidecar, no temporaries.
-    for (const auto& entry : fs::recursive_directory_iterator(dir.path)) {
+    for (const auto& entry : fs::recursive_directory_iterator(dir.path())) {
       const std::string name = entry.path().filename().string();
       EXPECT_TRUE(name == "adir.mp4" || name == "bad.json") << args << " left " << entry.path();
     }

@@ -18,30 +18,15 @@
 #include <utility>
 #include <vector>
 
+#include "TestFiles.h"
+
 namespace openarena_test {
 
 namespace fs = std::filesystem;
 
 inline const fs::path kPackageData = "/usr/share/games/openarena/baseoa";
 
-// A fresh folder under the system temp dir, removed with its contents at the end.
-class TempFolder {
- public:
-  TempFolder() {
-    std::string pattern = (fs::temp_directory_path() / "camctl-openarena-test-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    _path = pattern;
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::permissions(_path, fs::perms::owner_all, fs::perm_options::add, ignored);
-    fs::remove_all(_path, ignored);
-  }
-  const fs::path& path() const { return _path; }
-
- private:
-  fs::path _path;
-};
+using camctl_test::TempFolder;
 
 // The package data is a declared dependency; without it these tests say so and skip.
 #define REQUIRE_OPENARENA_DATA()                                          \

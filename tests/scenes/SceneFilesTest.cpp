@@ -21,6 +21,7 @@
 
 #include "SceneLayout.h"
 #include "SceneTestSupport.h"
+#include "TestFiles.h"
 #include "ToolProcess.h"
 
 namespace fs = std::filesystem;
@@ -42,20 +43,7 @@ std::size_t firstDifferentLine(const std::string& a, const std::string& b) {
   return line;
 }
 
-// A fresh, empty directory under the system temp dir; removed with the object.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag)
-      : path(fs::temp_directory_path() /
-             ("camctl-scenes-" + tag + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
+using camctl_test::TempFolder;
 
 #ifdef CAMCTL_MAKE_SCENES
 // camctl-make-scenes with `args`, its output in LOGS/stdout.txt and LOGS/stderr.txt.
@@ -70,26 +58,26 @@ TEST(SceneFiles, ToolReproducesCommittedScenesOnEveryRun) {
 #ifndef CAMCTL_MAKE_SCENES
   GTEST_SKIP() << "camctl-make-scenes not built (CAMCTL_BUILD_TOOLS=OFF)";
 #else
-  TempDir first("first"), second("second");
-  for (const TempDir* dir : {&first, &second}) {
-    const fs::path out = dir->path / "scenes";
-    const camctl_test::ToolResult made = makeScenes({out.string()}, dir->path);
+  TempFolder first("scenes-first"), second("scenes-second");
+  for (const TempFolder* dir : {&first, &second}) {
+    const fs::path out = dir->path() / "scenes";
+    const camctl_test::ToolResult made = makeScenes({out.string()}, dir->path());
     ASSERT_EQ(made.status, 0) << made.err;
   }
   for (const char* name : kSceneNames) {
     const std::string file = std::string(name) + ".osgt";
-    const std::string made = readFile(first.path / "scenes" / file);
+    const std::string made = readFile(first.path() / "scenes" / file);
     const std::string committed = readFile(scene_test::committedScene(name));
     ASSERT_FALSE(made.empty()) << file;
     EXPECT_EQ(firstDifferentLine(made, committed), 0u)
         << file << " differs from media/scenes/" << file
         << " (regenerate with camctl-make-scenes media/scenes)";
-    EXPECT_EQ(firstDifferentLine(made, readFile(second.path / "scenes" / file)), 0u)
+    EXPECT_EQ(firstDifferentLine(made, readFile(second.path() / "scenes" / file)), 0u)
         << file << " differs between two runs";
   }
   // Nothing but the five scenes is left behind (no temporary files).
-  EXPECT_EQ(std::distance(fs::directory_iterator(first.path / "scenes"), fs::directory_iterator()),
-            5);
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(first.path() / "scenes"), fs::directory_iterator()), 5);
 #endif
 }
 
@@ -97,12 +85,12 @@ TEST(SceneFiles, UnwritableOutDirIsOneLineAndExitStatus2) {
 #ifndef CAMCTL_MAKE_SCENES
   GTEST_SKIP() << "camctl-make-scenes not built (CAMCTL_BUILD_TOOLS=OFF)";
 #else
-  TempDir dir("bad");
+  TempFolder dir("scenes-bad");
   // A directory below a regular file cannot be created, whoever runs the test (even root).
-  const fs::path blocker = dir.path / "a-file";
+  const fs::path blocker = dir.path() / "a-file";
   std::ofstream(blocker) << "not a directory\n";
   const fs::path outDir = blocker / "scenes";
-  const camctl_test::ToolResult blocked = makeScenes({outDir.string()}, dir.path);
+  const camctl_test::ToolResult blocked = makeScenes({outDir.string()}, dir.path());
   EXPECT_EQ(blocked.status, 2);
   const std::string& error = blocked.err;
   EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 1) << error;
@@ -110,7 +98,7 @@ TEST(SceneFiles, UnwritableOutDirIsOneLineAndExitStatus2) {
   EXPECT_NE(error.find(outDir.string()), std::string::npos) << error;
   EXPECT_TRUE(blocked.out.empty());
 
-  const camctl_test::ToolResult usage = makeScenes({}, dir.path);  // no OUTDIR
+  const camctl_test::ToolResult usage = makeScenes({}, dir.path());  // no OUTDIR
   EXPECT_EQ(usage.status, 2);
   EXPECT_NE(usage.err.find("usage"), std::string::npos) << usage.err;
 #endif

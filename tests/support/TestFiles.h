@@ -1,13 +1,40 @@
 #pragma once
-// Small file helpers of the tests: a file's text, a folder's names.
+// Small file helpers of the tests: a temporary folder, a file's text, a folder's names.
+#include <stdlib.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace camctl_test {
+
+// A fresh folder under the system temp dir (mkdtemp: unique, also across concurrent test
+// processes), removed with its contents at the end, even where a test took its permissions.
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& tag = "test") {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / ("camctl-" + tag + "-XXXXXX")).string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    _path = pattern;
+  }
+  ~TempFolder() {
+    std::error_code ignored;
+    std::filesystem::permissions(_path, std::filesystem::perms::owner_all,
+                                 std::filesystem::perm_options::add, ignored);
+    std::filesystem::remove_all(_path, ignored);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const std::filesystem::path& path() const { return _path; }
+
+ private:
+  std::filesystem::path _path;
+};
 
 inline std::string readText(const std::filesystem::path& file) {
   std::ifstream in(file);
