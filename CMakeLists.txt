@@ -32,6 +32,13 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgGA osgViewe
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(apriltag REQUIRED)  # markers (ch. 5 §5): apriltag::apriltag, apriltag::apriltag-utils
+# Well-kept libraries instead of our own code: JSON, command lines, parallel loops, pk3 zips.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+# libzip through pkg-config: Debian's libzip-config.cmake needs the zipcmp tools installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # PkgConfig::LIBZIP
 
 # Warnings for the project's own code only (third-party headers are SYSTEM).
 add_library(camctl_warnings INTERFACE)
@@ -40,6 +47,8 @@ target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_subdirectory(core)
 add_subdirectory(nodes)
 add_subdirectory(plugin)
+# What the programs share (tools, the AR app and the benchmarks).
+add_subdirectory(tools/common)
 if(CAMCTL_BUILD_TOOLS)
   add_subdirectory(tools)
   add_subdirectory(ar_app)

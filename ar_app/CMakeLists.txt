@@ -7,7 +7,7 @@ add_library(camctl_ar STATIC
   ArOptions.cpp ArPipeline.cpp ArRunner.cpp AtomicOutput.cpp CameraIntrinsics.cpp CardSampler.cpp
   MarkerCard.cpp MarkerDetector.cpp ObjectRenderer.cpp ProgressBar.cpp ToyModel.cpp)
 target_include_directories(camctl_ar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camctl_ar PUBLIC osgCamCtl camctl_cli ${OpenCV_LIBS} apriltag::apriltag
+target_link_libraries(camctl_ar PUBLIC osgCamCtl camctl_common ${OpenCV_LIBS} apriltag::apriltag
   PRIVATE camctl_warnings)
 
 add_executable(camctl-ar main.cpp)

@@ -10,6 +10,8 @@ packages=(
   libopenscenegraph-dev openscenegraph libopenscenegraph161
   # collision, maths, video, markers
   libbullet-dev libeigen3-dev libopencv-dev libapriltag-dev
+  # well-kept libraries instead of our own: JSON, command lines, parallel loops, pk3 zips
+  nlohmann-json3-dev libcli11-dev libtbb-dev libzip-dev
   # headless GL: EGL + Mesa llvmpipe, desktop GL headers
   libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libgbm1
   # tests and benchmarks

@@ -4,7 +4,7 @@
 # atomic image output is camctl-view's FrameWriter (reused, not copied).
 add_library(camctl_balance STATIC BalanceOptions.cpp Balancer.cpp Correspondences.cpp)
 target_include_directories(camctl_balance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camctl_balance PUBLIC osgCamCtl camctl_cli ${OpenCV_LIBS} PRIVATE camctl_warnings)
+target_link_libraries(camctl_balance PUBLIC osgCamCtl camctl_common ${OpenCV_LIBS} PRIVATE camctl_warnings)
 
 add_executable(camctl-balance main.cpp)
 target_link_libraries(camctl-balance PRIVATE camctl_balance camctl_view camctl_warnings)

@@ -5,7 +5,7 @@
 # Everything but main.cpp is a library so the tests check the option parsing in-process.
 add_library(camctl_roadmap_cli STATIC RoadmapOptions.cpp ProgressBar.cpp RoadmapReport.cpp)
 target_include_directories(camctl_roadmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camctl_roadmap_cli PUBLIC camctl_view camctl_cli osgCamCtl
+target_link_libraries(camctl_roadmap_cli PUBLIC camctl_view camctl_common osgCamCtl
   PRIVATE camctl_warnings)
 
 add_executable(camctl-roadmap main.cpp)

@@ -4,7 +4,7 @@
 # --stereo options share.
 add_library(camctl_stereo_args STATIC StereoArguments.cpp)
 target_include_directories(camctl_stereo_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camctl_stereo_args PUBLIC camctl_core camctl_cli PRIVATE camctl_warnings)
+target_link_libraries(camctl_stereo_args PUBLIC camctl_core camctl_common PRIVATE camctl_warnings)
 set_target_properties(camctl_stereo_args PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(camctl-stereo main.cpp)

@@ -1,7 +1,13 @@
-# The command-line conventions shared by all camctl tools (option tokenizer, strict
-# number parsing, one-line errors with exit status 2) and the media generators' output
-# files (an output folder, files renamed into place on success).
-add_library(camctl_cli STATIC CommandLine.cpp OutputFiles.cpp)
-target_include_directories(camctl_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camctl_cli PUBLIC camctl_core PRIVATE camctl_warnings)
-set_target_properties(camctl_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# camctl_common: what the programs (tools/*, ar_app, bench) share. It is the only library a
+# program links besides the kit (core, nodes, levels) and sim; no program links another
+# program's library. Headers are included by folder: #include "common/ProgressBar.h".
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+file(GLOB CAMCTL_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(camctl_common STATIC ${CAMCTL_COMMON_SOURCES})
+target_include_directories(camctl_common PUBLIC ${PROJECT_SOURCE_DIR}/tools)
+# Transitional: the old flat include ("CommandLine.h") until every user names the folder.
+target_include_directories(camctl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(camctl_common SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(camctl_common PUBLIC osgCamCtl camctl_core ${OpenCV_LIBS}
+  nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE camctl_warnings)
+set_target_properties(camctl_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
