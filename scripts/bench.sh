@@ -9,6 +9,10 @@ bin=build/bin
 cache=.cache/openarena
 bsp=$("$bin/camctl-openarena" unpack oa_dm1 --cache "$cache")
 
+# Date and machine first: the figures of bench/README.md name where they were taken.
+echo "# camctl benchmarks, $(date -u +%Y-%m-%d) on $(nproc) cores of $(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | sed "s/^ *//"), load $(cut -d" " -f1 /proc/loadavg)"
+echo
+
 echo "## camctl-view frame time, 1280x720 (bench_view)"
 OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")" \
   "$bin/bench_view" --size 1280x720 --frames 30 media/scenes/*.osgt "$bsp" 2>/dev/null

@@ -15,7 +15,7 @@ packages=(
   # headless GL: EGL + Mesa llvmpipe, desktop GL headers
   libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libgbm1
   # tests and benchmarks
-  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  googletest libgtest-dev libgmock-dev
   # the ray-throughput ceiling peer of bench_roadmap (bench only)
   libembree-dev
   # OpenCV's cv::ccm::ColorCorrectionModel (mcc module), a peer of bench_color (bench only)
