@@ -1,5 +1,5 @@
 #pragma once
-// The command line of camctl-ar (see usage()).
+// The command line of camctl-ar (CLI11; camctl-ar --help lists the options).
 #include <optional>
 #include <string>
 
@@ -34,9 +34,9 @@ struct ArOptions {
 
   static constexpr double kDefaultFov = 60.0;
 
-  // Throws camctl::Error naming the option for anything wrong or missing.
+  // Throws camctl::Error naming the option for anything wrong or missing; for --help/-h it
+  // prints the generated help and returns options with `help` set.
   static ArOptions parse(int argc, const char* const* argv);
-  static const char* usage();
 };
 
 }  // namespace camctl::ar

@@ -49,8 +49,9 @@ void applyAffine(ObjectLayer& layer, const camctl::AffineColorMap& map) {
   }
 }
 
-ArPipeline::ArPipeline(const MarkerCard& card, osg::Node* placedModel,
-                       const CameraIntrinsics& intrinsics, const ArPipelineSettings& settings)
+ArPipeline::ArPipeline(const common::MarkerCard& card, osg::Node* placedModel,
+                       const common::CameraIntrinsics& intrinsics,
+                       const ArPipelineSettings& settings)
     : _card(card),
       _intrinsics(intrinsics),
       _settings(settings),
@@ -58,7 +59,7 @@ ArPipeline::ArPipeline(const MarkerCard& card, osg::Node* placedModel,
       _sampler(card),
       _tracker(card.digitalLab(), settings.tracker) {
   std::vector<Eigen::Vector2d> positions;
-  for (const CardSample& sample : card.samples()) positions.push_back(sample.position);
+  for (const common::CardSample& sample : card.samples()) positions.push_back(sample.position);
   _tracker.setSamplePositions(positions);
   _renderer = std::make_unique<ObjectRenderer>(placedModel, intrinsics, settings.renderSize,
                                                settings.lutSize);

@@ -11,14 +11,14 @@
 #include <osg/ref_ptr>
 
 #include "ArOptions.h"
-#include "CameraIntrinsics.h"
 #include "CardSampler.h"
-#include "MarkerCard.h"
 #include "MarkerDetector.h"
 #include "ObjectRenderer.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorTracker.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
 
 namespace camctl::ar {
 
@@ -64,8 +64,8 @@ struct ArPipelineSettings {
 
 class ArPipeline {
  public:
-  ArPipeline(const MarkerCard& card, osg::Node* placedModel, const CameraIntrinsics& intrinsics,
-             const ArPipelineSettings& settings);
+  ArPipeline(const common::MarkerCard& card, osg::Node* placedModel,
+             const common::CameraIntrinsics& intrinsics, const ArPipelineSettings& settings);
   ~ArPipeline();
 
   // Processes one 8-bit BGR frame into `output` (the composited frame, or the side-by-side
@@ -87,13 +87,13 @@ class ArPipeline {
   const ObjectLayer& lastLayer() const { return _layer; }
   ObjectRenderer& renderer() { return *_renderer; }
   const CardSampler& sampler() const { return _sampler; }
-  const CameraIntrinsics& intrinsics() const { return _intrinsics; }
+  const common::CameraIntrinsics& intrinsics() const { return _intrinsics; }
 
  private:
   ObjectLayer balancedLayer(const MarkerPose& pose, BalanceMode mode);
 
-  const MarkerCard& _card;
-  CameraIntrinsics _intrinsics;
+  const common::MarkerCard& _card;
+  common::CameraIntrinsics _intrinsics;
   ArPipelineSettings _settings;
   MarkerDetector _detector;
   CardSampler _sampler;

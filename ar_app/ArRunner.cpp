@@ -12,13 +12,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "AtomicOutput.h"
 #include "BoundedQueue.h"
-#include "CameraIntrinsics.h"
-#include "MarkerCard.h"
 #include "ObjectRenderer.h"
-#include "ProgressBar.h"
 #include "camctl/Error.h"
+#include "common/AtomicOutput.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
+#include "common/ProgressBar.h"
 
 namespace camctl::ar {
 
@@ -104,16 +104,16 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   const std::string extension = lowerExtension(options.output);
   if (extension != ".mp4" && extension != ".avi")
     throw Error("cannot write output '" + options.output + "': use a .mp4 or .avi name");
-  AtomicOutput output(options.output);
-  std::unique_ptr<AtomicOutput> diagnosticsFile;
+  common::AtomicOutput output(options.output);
+  std::unique_ptr<common::AtomicOutput> diagnosticsFile;
   std::ofstream diagnostics;
   if (!options.diagnostics.empty()) {
-    diagnosticsFile = std::make_unique<AtomicOutput>(options.diagnostics);
+    diagnosticsFile = std::make_unique<common::AtomicOutput>(options.diagnostics);
     diagnostics.open(diagnosticsFile->temporary());
     if (!diagnostics) diagnosticsFile->fail("cannot open it for writing");
     diagnostics << kDiagnosticsHeader;
   }
-  const MarkerCard card = MarkerCard::load(options.card);
+  const common::MarkerCard card = common::MarkerCard::load(options.card);
 
   // The video: it must open and decode at least one frame.
   std::error_code error;
@@ -134,10 +134,11 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   if (!(fps > 0.0 && fps < 1000.0)) fps = 30.0;
   const long frameCount = static_cast<long>(capture.get(cv::CAP_PROP_FRAME_COUNT));
 
-  const CameraIntrinsics intrinsics =
-      options.intrinsics.empty() ? CameraIntrinsics::fromVerticalFov(
-                                       options.fov.value_or(ArOptions::kDefaultFov), width, height)
-                                 : CameraIntrinsics::readOpenCv(options.intrinsics, width, height);
+  const common::CameraIntrinsics intrinsics =
+      options.intrinsics.empty()
+          ? common::CameraIntrinsics::fromVerticalFov(options.fov.value_or(ArOptions::kDefaultFov),
+                                                      width, height)
+          : common::CameraIntrinsics::readOpenCv(options.intrinsics, width, height);
   osg::ref_ptr<osg::MatrixTransform> model =
       ObjectRenderer::loadModel(options.model, options.modelScale, options.modelOffset);
 
@@ -179,7 +180,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
       options.maxFrames > 0
           ? (frameCount > 0 ? std::min<long>(frameCount, options.maxFrames) : options.maxFrames)
           : frameCount;
-  ProgressBar progress(total, options.progress);
+  common::ProgressBar progress(options.progress);
   const double cpuStart = processCpuSeconds();
   const auto loopStart = Clock::now();
 
@@ -230,7 +231,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
         outliers += report.tracking.outliers;
         comebacks += report.tracking.comebacks;
         sum += report.times;
-        progress.update(summary.frames);
+        progress.count(summary.frames, total);
       }
     } catch (...) {
       encodeError = std::current_exception();
@@ -272,7 +273,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   decoder.join();
   if (encodeError) std::rethrow_exception(encodeError);
   summary.interrupted = interruptedHere;
-  progress.finish();
+  progress.clear();
   writer.release();  // writes the container's index: the file is complete only now
   summary.loopSeconds = std::chrono::duration<double>(Clock::now() - loopStart).count();
   summary.loopCpuSeconds = processCpuSeconds() - cpuStart;
@@ -283,7 +284,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   }
   if (summary.detected == 0) {
     std::string ids;
-    for (const MarkerTag& tag : card.tags())
+    for (const common::MarkerTag& tag : card.tags())
       ids += (ids.empty() ? "" : ", ") + std::to_string(tag.id);
     throw Error("video '" + options.video + "': no marker card (tag36h11 id " + ids +
                 ") found in any of its " + std::to_string(summary.frames) + " frames");

@@ -8,10 +8,10 @@
 
 namespace camctl::ar {
 
-CardSampler::CardSampler(const MarkerCard& card) : _card(card) {}
+CardSampler::CardSampler(const common::MarkerCard& card) : _card(card) {}
 
 std::vector<Eigen::Vector3d> CardSampler::sample(const cv::Mat& bgr, const MarkerPose& pose,
-                                                 const CameraIntrinsics& intrinsics) {
+                                                 const common::CameraIntrinsics& intrinsics) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw Error("card sampler: needs an 8-bit BGR frame");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const int half = _card.sampleWindow() / 2;

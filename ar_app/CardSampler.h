@@ -9,24 +9,24 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-#include "CameraIntrinsics.h"
-#include "MarkerCard.h"
 #include "MarkerDetector.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
 
 namespace camctl::ar {
 
 class CardSampler {
  public:
-  explicit CardSampler(const MarkerCard& card);
+  explicit CardSampler(const common::MarkerCard& card);
 
   // `bgr`: an 8-bit BGR frame. Lab colors, one per card sample, NaN where not observed.
   std::vector<Eigen::Vector3d> sample(const cv::Mat& bgr, const MarkerPose& pose,
-                                      const CameraIntrinsics& intrinsics);
+                                      const common::CameraIntrinsics& intrinsics);
   // The pixel positions used by the last sample() (NaN where not observed).
   const std::vector<Eigen::Vector2d>& positions() const { return _positions; }
 
  private:
-  const MarkerCard& _card;
+  const common::MarkerCard& _card;
   std::vector<Eigen::Vector2d> _positions;
 };
 

@@ -13,14 +13,15 @@
 
 namespace camctl::ar {
 
-std::optional<Eigen::Vector2d> MarkerPose::project(const CameraIntrinsics& k,
+std::optional<Eigen::Vector2d> MarkerPose::project(const common::CameraIntrinsics& k,
                                                    const Eigen::Vector3d& p) const {
   const Eigen::Vector3d c = rotation * p + translation;
   if (c.z() <= 1e-6) return std::nullopt;
-  return Eigen::Vector2d(k.fx * c.x() / c.z() + k.cx, k.fy * c.y() / c.z() + k.cy);
+  return k.project(c);
 }
 
-MarkerDetector::MarkerDetector(const MarkerCard& card, const MarkerDetectorSettings& settings)
+MarkerDetector::MarkerDetector(const common::MarkerCard& card,
+                               const MarkerDetectorSettings& settings)
     : _card(card), _settings(settings) {
   if (!(settings.decimate >= 1.0f && settings.decimate <= 8.0f))
     throw Error("marker detector: decimation must lie in [1, 8]");
@@ -108,13 +109,13 @@ std::vector<TagDetection> MarkerDetector::detect(const cv::Mat& gray) {
   return detections;
 }
 
-std::optional<MarkerPose> MarkerDetector::estimatePose(const std::vector<TagDetection>& detections,
-                                                       const CameraIntrinsics& intrinsics) const {
+std::optional<MarkerPose> MarkerDetector::estimatePose(
+    const std::vector<TagDetection>& detections, const common::CameraIntrinsics& intrinsics) const {
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;
   int tags = 0;
   for (const TagDetection& d : detections) {
-    const MarkerTag* tag = _card.findTag(d.id);
+    const common::MarkerTag* tag = _card.findTag(d.id);
     if (!tag) continue;
     ++tags;
     for (int c = 0; c < 4; ++c) {
@@ -158,7 +159,7 @@ std::optional<MarkerPose> MarkerDetector::estimatePose(const std::vector<TagDete
 }
 
 std::optional<MarkerPose> MarkerDetector::locate(const cv::Mat& gray,
-                                                 const CameraIntrinsics& intrinsics) {
+                                                 const common::CameraIntrinsics& intrinsics) {
   std::optional<MarkerPose> pose = estimatePose(detect(gray), intrinsics);
   if (!pose) _lastBox = cv::Rect();
   return pose;

@@ -11,8 +11,8 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-#include "CameraIntrinsics.h"
-#include "MarkerCard.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
 
 struct apriltag_detector;
 struct apriltag_family;
@@ -38,7 +38,8 @@ struct MarkerPose {
   int tags = 0;                    // card tags the pose was computed from
 
   // Pixel position of a card-frame point; nullopt behind the camera.
-  std::optional<Eigen::Vector2d> project(const CameraIntrinsics& k, const Eigen::Vector3d& p) const;
+  std::optional<Eigen::Vector2d> project(const common::CameraIntrinsics& k,
+                                         const Eigen::Vector3d& p) const;
 };
 
 struct MarkerDetectorSettings {
@@ -51,7 +52,8 @@ struct MarkerDetectorSettings {
 
 class MarkerDetector {
  public:
-  explicit MarkerDetector(const MarkerCard& card, const MarkerDetectorSettings& settings = {});
+  explicit MarkerDetector(const common::MarkerCard& card,
+                          const MarkerDetectorSettings& settings = {});
   ~MarkerDetector();
   MarkerDetector(const MarkerDetector&) = delete;
   MarkerDetector& operator=(const MarkerDetector&) = delete;
@@ -61,20 +63,20 @@ class MarkerDetector {
   std::vector<TagDetection> detect(const cv::Mat& gray);
   // detect() restricted to the card's tags, then the pose; nullopt when no card tag is
   // seen or the pose is implausible.
-  std::optional<MarkerPose> locate(const cv::Mat& gray, const CameraIntrinsics& intrinsics);
+  std::optional<MarkerPose> locate(const cv::Mat& gray, const common::CameraIntrinsics& intrinsics);
   // Forget the last detection (the next search covers the whole frame).
   void reset() { _lastBox = cv::Rect(); }
 
   // Pose from detections of the card's tags (all corners together, IPPE).
   std::optional<MarkerPose> estimatePose(const std::vector<TagDetection>& detections,
-                                         const CameraIntrinsics& intrinsics) const;
+                                         const common::CameraIntrinsics& intrinsics) const;
 
   bool lastSearchUsedRoi() const { return _lastUsedRoi; }
 
  private:
   std::vector<TagDetection> detectIn(const cv::Mat& gray, const cv::Rect& region);
 
-  const MarkerCard& _card;
+  const common::MarkerCard& _card;
   MarkerDetectorSettings _settings;
   apriltag_detector* _detector = nullptr;
   apriltag_family* _family = nullptr;

@@ -10,8 +10,8 @@
 #include <osg/ComputeBoundsVisitor>
 #include <osgDB/ReadFile>
 
-#include "OsgViewMatrix.h"
 #include "camctl/Error.h"
+#include "common/OsgViewMatrix.h"
 #include "osgCamCtl/ColorBalancePass.h"
 #include "osgCamCtl/HeadlessContext.h"
 
@@ -42,7 +42,7 @@ osg::ref_ptr<osg::MatrixTransform> ObjectRenderer::loadModel(const std::string& 
   return placed;
 }
 
-ObjectRenderer::ObjectRenderer(osg::Node* placedModel, const CameraIntrinsics& intrinsics,
+ObjectRenderer::ObjectRenderer(osg::Node* placedModel, const common::CameraIntrinsics& intrinsics,
                                int renderSize, int lutSize)
     : _intrinsics(intrinsics) {
   if (renderSize < 16) throw Error("render size must be at least 16 pixels");
@@ -79,7 +79,7 @@ std::string ObjectRenderer::glRenderer() {
 }
 
 ObjectLayer ObjectRenderer::render(const MarkerPose& pose, const camctl::ColorField* field) {
-  const CameraIntrinsics& k = _intrinsics;
+  const common::CameraIntrinsics& k = _intrinsics;
   // The model's box in the image: its pixel extent and depth range.
   double u0 = 1e30, v0 = 1e30, u1 = -1e30, v1 = -1e30, zMin = 1e30, zMax = -1e30;
   bool behind = false;
@@ -94,7 +94,8 @@ ObjectLayer ObjectRenderer::render(const MarkerPose& pose, const camctl::ColorFi
       behind = true;
       continue;
     }
-    const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
+    const Eigen::Vector2d pixel = k.project(c);
+    const double u = pixel.x(), v = pixel.y();
     u0 = std::min(u0, u);
     u1 = std::max(u1, u);
     v0 = std::min(v0, v);
@@ -138,7 +139,7 @@ ObjectLayer ObjectRenderer::render(const MarkerPose& pose, const camctl::ColorFi
   osg::Camera* camera = _context->camera();
   camera->setProjectionMatrixAsFrustum(left, right, bottom, top, zNear, zFar);
   // View: X_eye = F (R X_card + t), F = diag(1, −1, −1).
-  camera->setViewMatrix(osgViewMatrix(pose.rotation, pose.translation));
+  camera->setViewMatrix(common::osgViewMatrix(pose.rotation, pose.translation));
 
   if (field && !field->isIdentity()) {
     _balance->setBlend(1.0f);

@@ -18,9 +18,9 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-#include "CameraIntrinsics.h"
 #include "MarkerDetector.h"
 #include "camctl/color/ColorField.h"
+#include "common/CameraIntrinsics.h"
 
 namespace osgCamCtl {
 class ColorBalancePass;
@@ -49,8 +49,8 @@ class ObjectRenderer {
   // the CPU whenever it changes (once per frame) and looked up per pixel, instead of the
   // per-pixel field evaluation over every reference (Field mode, lutSize 0), which is what
   // dominates the render on a software rasterizer (llvmpipe).
-  ObjectRenderer(osg::Node* placedModel, const CameraIntrinsics& intrinsics, int renderSize = 512,
-                 int lutSize = 0);
+  ObjectRenderer(osg::Node* placedModel, const common::CameraIntrinsics& intrinsics,
+                 int renderSize = 512, int lutSize = 0);
   ~ObjectRenderer();
   ObjectRenderer(const ObjectRenderer&) = delete;
   ObjectRenderer& operator=(const ObjectRenderer&) = delete;
@@ -63,7 +63,7 @@ class ObjectRenderer {
   std::string glRenderer();
 
  private:
-  CameraIntrinsics _intrinsics;
+  common::CameraIntrinsics _intrinsics;
   int _width = 0, _height = 0;
   Eigen::Vector3d _boxMin, _boxMax;  // the placed model's bounding box, card frame
   std::unique_ptr<osgCamCtl::HeadlessContext> _context;

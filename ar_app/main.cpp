@@ -1,5 +1,5 @@
 // camctl-ar: marker-tracked color references and compositing of rendered objects into
-// recorded video (thesis ch. 5 §5); see ArOptions::usage().
+// recorded video (thesis ch. 5 §5); see camctl-ar --help (ArOptions.cpp).
 #include <opencv2/core/utils/logger.hpp>
 #include <osg/Notify>
 
@@ -10,7 +10,7 @@
 
 #include "ArOptions.h"
 #include "ArRunner.h"
-#include "CommandLine.h"
+#include "common/CommandLine.h"
 
 namespace {
 
@@ -39,10 +39,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   return camctl::cli::runTool("camctl-ar", [&]() -> int {
     const camctl::ar::ArOptions options = camctl::ar::ArOptions::parse(argc, argv);
-    if (options.help) {
-      std::fputs(camctl::ar::ArOptions::usage(), stdout);
-      return 0;
-    }
+    if (options.help) return 0;  // printed by the parser
     const camctl::ar::RunSummary summary = camctl::ar::runAr(options, &interrupted);
     std::cout << summary.text() << std::flush;
     return summary.interrupted ? 130 : 0;

@@ -36,15 +36,16 @@
 #include <osg/Notify>
 
 #include "ArPipeline.h"
-#include "CameraIntrinsics.h"
-#include "CommandLine.h"
-#include "MarkerCard.h"
 #include "ObjectRenderer.h"
-#include "ToyModel.h"
 #include "camctl/Error.h"
 #include "camctl/color/CameraColorModel.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
+#include "common/CameraIntrinsics.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
+#include "common/MarkerCard.h"
+#include "common/ToyModel.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::ar;
@@ -124,57 +125,57 @@ int main(int argc, char** argv) {
     const ArOptions defaults;
     double adaptive = defaults.ransacAdaptive, anchor = defaults.anchorSmoothing,
            hysteresis = defaults.outlierHysteresis;
-    camctl::cli::CommandLine line(argc, argv);
-    while (line.next()) {
-      if (line.positional()) {
-        video = line.argument();
-      } else if (line.is("--card")) {
-        cardPath = line.text();
-      } else if (line.is("--frames")) {
-        maxFrames =
-            static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 1, 100000));
-      } else if (line.is("--render-size")) {
-        renderSize =
-            static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 16, 4096));
-      } else if (line.is("--threshold")) {
-        threshold = camctl::cli::parseNumber(line.name(), line.value(), 0.5, 100.0);
-      } else if (line.is("--lut-size")) {
-        lutSize = static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 0, 129));
-      } else if (line.is("--adaptive")) {
-        adaptive = camctl::cli::parseNumber(line.name(), line.value(), 0.0, 100.0);
-      } else if (line.is("--anchor")) {
-        anchor = camctl::cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
-      } else if (line.is("--hysteresis")) {
-        hysteresis = camctl::cli::parseNumber(line.name(), line.value(), 0.0, 1.0);
-      } else if (line.is("--thesis")) {  // step 2 exactly as in the thesis
-        line.flag();
-        adaptive = anchor = hysteresis = 0.0;
-      } else if (line.is("--samples")) {
-        samplesCsv = line.text();
-      } else if (line.is("--pixel-stride")) {
-        pixelStride = static_cast<int>(camctl::cli::parseInteger(line.name(), line.value(), 1, 64));
-      } else if (line.is("-h") || line.is("--help")) {
-        line.flag();
-        std::puts(
-            "usage: bench_ar VIDEO.mp4 [--card CARD.json] [--frames N] [--render-size N]\n"
-            "       [--lut-size N] [--threshold DE] [--adaptive K] [--anchor A] [--hysteresis H]\n"
-            "       [--thesis] [--pixel-stride K] [--samples CSV]\n"
-            "  (VIDEO.mp4.truth.csv from camctl-make-sample-video; --samples writes one row per\n"
-            "  frame and observed sample: truth masks, tracker decisions, RANSAC residual and the\n"
-            "  sample's distance to its clean true color)");
-        return 0;
-      } else {
-        line.unknown();
-      }
-    }
+    CLI::App app(
+        "the AR figures of thesis ch. 5 §5 on a sample video with ground truth "
+        "(VIDEO.mp4.truth.csv from camctl-make-sample-video)",
+        "bench_ar");
+    app.add_option("VIDEO", video, "the sample video")->type_name("VIDEO.mp4");
+    app.add_option("--card", cardPath, "the marker card")->type_name("CARD.json");
+    const auto integer = [](int& value, long long min, long long max) {
+      return [&value, min, max](const std::string& option, const std::string& text) {
+        value = static_cast<int>(camctl::cli::parseInteger(option, text, min, max));
+      };
+    };
+    const auto number = [](double& value, double min, double max) {
+      return [&value, min, max](const std::string& option, const std::string& text) {
+        value = camctl::cli::parseNumber(option, text, min, max);
+      };
+    };
+    camctl::cli::addValue(app, "--frames", integer(maxFrames, 1, 100000), "at most N frames")
+        ->type_name("N");
+    camctl::cli::addValue(app, "--render-size", integer(renderSize, 16, 4096),
+                          "object render window, pixels")
+        ->type_name("N");
+    camctl::cli::addValue(app, "--lut-size", integer(lutSize, 0, 129), "rbf LUT size")
+        ->type_name("N");
+    camctl::cli::addValue(app, "--threshold", number(threshold, 0.5, 100.0),
+                          "RANSAC threshold, ΔE76")
+        ->type_name("DE");
+    camctl::cli::addValue(app, "--adaptive", number(adaptive, 0.0, 100.0), "adaptive threshold K")
+        ->type_name("K");
+    camctl::cli::addValue(app, "--anchor", number(anchor, 0.0, 1.0), "anchor smoothing A")
+        ->type_name("A");
+    camctl::cli::addValue(app, "--hysteresis", number(hysteresis, 0.0, 1.0), "outlier hysteresis H")
+        ->type_name("H");
+    bool thesis = false;
+    app.add_flag("--thesis", thesis, "step 2 exactly as in the thesis (no extensions)");
+    camctl::cli::addValue(app, "--pixel-stride", integer(pixelStride, 1, 64),
+                          "pixel stride of the color error")
+        ->type_name("K");
+    app.add_option("--samples", samplesCsv,
+                   "writes one row per frame and observed sample: truth masks, tracker "
+                   "decisions, RANSAC residual and the sample's distance to its clean true color")
+        ->type_name("CSV");
+    if (!camctl::cli::parse(app, argc, argv)) return 0;
+    if (thesis) adaptive = anchor = hysteresis = 0.0;
     if (video.empty()) throw camctl::Error("missing VIDEO.mp4 (see --help)");
     const Truth truth = readTruth(video + ".truth.csv");
-    const MarkerCard card = MarkerCard::load(cardPath);
+    const camctl::common::MarkerCard card = camctl::common::MarkerCard::load(cardPath);
     cv::VideoCapture capture(video);
     cv::Mat frame;
     if (!capture.isOpened() || !capture.read(frame))
       throw camctl::Error("video '" + video + "': cannot decode it");
-    CameraIntrinsics k;
+    camctl::common::CameraIntrinsics k;
     k.width = frame.cols;
     k.height = frame.rows;
     k.fx = truth.number(0, "fx");
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
     k.cx = truth.number(0, "cx");
     k.cy = truth.number(0, "cy");
     osg::ref_ptr<osg::MatrixTransform> model = new osg::MatrixTransform;
-    model->addChild(makeToyModel());
+    model->addChild(camctl::common::makeToyModel());
     ArPipelineSettings settings;
     settings.balance = BalanceMode::Rbf;
     settings.renderSize = renderSize;

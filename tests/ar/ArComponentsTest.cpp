@@ -15,21 +15,21 @@
 #include <osg/Geode>
 #include <osg/ShapeDrawable>
 
-#include "CameraIntrinsics.h"
 #include "CardSampler.h"
-#include "MarkerCard.h"
 #include "MarkerDetector.h"
 #include "ObjectRenderer.h"
 #include "SyntheticCardView.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
 
 namespace fs = std::filesystem;
-using camctl::ar::CameraIntrinsics;
-using camctl::ar::MarkerCard;
 using camctl::ar::MarkerDetector;
 using camctl::ar::MarkerPose;
+using camctl::common::CameraIntrinsics;
+using camctl::common::MarkerCard;
 
 namespace {
 
@@ -92,7 +92,7 @@ TEST(MarkerCard, LoadsTheRealCard) {
   EXPECT_EQ(card.sampleIndex(card.samples().back().id), int(card.samples().size()) - 1);
 }
 
-TEST(MarkerCard, BadFilesNameTheFileAndTheLine) {
+TEST(MarkerCard, BadFilesNameTheFileAndTheField) {
   TempDir dir;
   std::string good = readText(camctl_test::cardJson());
   const auto variant = [&](const std::string& from, const std::string& to) {
@@ -106,10 +106,13 @@ TEST(MarkerCard, BadFilesNameTheFileAndTheLine) {
       errorOf([&] { MarkerCard::load((dir.path() / "none.json").string()); }).find("no such file"),
       std::string::npos);
   const std::string notJson = dir.write("broken.json", "{\"format\": ").string();
-  EXPECT_NE(errorOf([&] { MarkerCard::load(notJson); }).find("broken.json"), std::string::npos);
-  std::string message = errorOf([&] { MarkerCard::load(variant("camctl-marker-card", "other")); });
+  std::string message = errorOf([&] { MarkerCard::load(notJson); });
+  EXPECT_NE(message.find("broken.json"), std::string::npos) << message;
+  EXPECT_NE(message.find("line 1"), std::string::npos) << message;
+  EXPECT_EQ(message.find("json.exception"), std::string::npos) << message;
+  message = errorOf([&] { MarkerCard::load(variant("camctl-marker-card", "other")); });
   EXPECT_NE(message.find("format"), std::string::npos) << message;
-  EXPECT_NE(message.find("line 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("at format:"), std::string::npos) << message;
   message = errorOf([&] { MarkerCard::load(variant("\"tag36h11\"", "\"tag16h5\"")); });
   EXPECT_NE(message.find("not supported"), std::string::npos) << message;
   message =
@@ -118,6 +121,9 @@ TEST(MarkerCard, BadFilesNameTheFileAndTheLine) {
   message = errorOf(
       [&] { MarkerCard::load(variant("\"size_m\": [0.210, 0.148]", "\"size_m\": [0.01, 0.01]")); });
   EXPECT_NE(message.find("outside the card"), std::string::npos) << message;
+  EXPECT_NE(message.find("at tags[0].corners_m[0]:"), std::string::npos) << message;
+  message = errorOf([&] { MarkerCard::load(variant("\"srgb\": [209.000", "\"srgb\": [\"red\"")); });
+  EXPECT_NE(message.find("at samples[0].srgb[0]:"), std::string::npos) << message;
   message = errorOf([&] {
     MarkerCard::load(dir.write("few.json", R"({"format": "camctl-marker-card", "version": 1,
     "image": "card.png", "size_m": [0.2, 0.1], "pixels_per_metre": 1000, "tag_family": "tag36h11",
@@ -129,10 +135,30 @@ TEST(MarkerCard, BadFilesNameTheFileAndTheLine) {
   EXPECT_NE(message.find("few.json"), std::string::npos) << message;
 }
 
+TEST(MarkerCard, WritesTheFileItReads) {
+  // card.json round trip: the committed file (written by camctl-make-marker-card) again,
+  // byte for byte, and the same card when read back.
+  const MarkerCard card = MarkerCard::load(camctl_test::cardJson());
+  const std::string text = card.toJson();
+  EXPECT_TRUE(text == readText(camctl_test::cardJson()));
+  TempDir dir;
+  card.save(dir.path() / "copy.json");
+  const MarkerCard copy = MarkerCard::load((dir.path() / "copy.json").string());
+  EXPECT_EQ(copy.image(), "card.png");
+  EXPECT_EQ(copy.imagePath(), (dir.path() / "card.png").string());
+  ASSERT_EQ(copy.samples().size(), card.samples().size());
+  EXPECT_EQ(copy.samples().back().position, card.samples().back().position);
+  EXPECT_EQ(copy.tags().front().corners, card.tags().front().corners);
+}
+
 TEST(CameraIntrinsics, FieldOfViewAndOpenCvFiles) {
   const CameraIntrinsics fov = CameraIntrinsics::fromVerticalFov(60.0, 1280, 720);
   EXPECT_NEAR(fov.fy, 360.0 / std::tan(30.0 * M_PI / 180.0), 1e-9);
   EXPECT_NEAR(fov.verticalFovDegrees(), 60.0, 1e-9);
+  // OpenCV's pinhole: the optical axis hits the principal point, x/z scales by fx.
+  EXPECT_EQ(fov.project(Eigen::Vector3d(0.0, 0.0, 2.0)), Eigen::Vector2d(fov.cx, fov.cy));
+  EXPECT_NEAR(fov.project(Eigen::Vector3d(0.5, -0.25, 2.0)).x(), fov.cx + 0.25 * fov.fx, 1e-9);
+  EXPECT_NEAR(fov.project(Eigen::Vector3d(0.5, -0.25, 2.0)).y(), fov.cy - 0.125 * fov.fy, 1e-9);
   EXPECT_THROW(CameraIntrinsics::fromVerticalFov(180.0, 64, 48), camctl::Error);
   TempDir dir;
   const fs::path yaml = dir.write("camera.yml", R"(%YAML:1.0
@@ -251,7 +277,7 @@ TEST(MarkerDetector, RecoversTheCardPoseAndSamplesItsColors) {
     ASSERT_EQ(tags.size(), card.tags().size());
     double cornerError = 0.0;
     for (const auto& d : tags) {
-      const camctl::ar::MarkerTag* tag = card.findTag(d.id);
+      const camctl::common::MarkerTag* tag = card.findTag(d.id);
       ASSERT_NE(tag, nullptr);
       for (int c = 0; c < 4; ++c) {
         const auto p =

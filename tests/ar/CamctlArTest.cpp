@@ -19,11 +19,11 @@
 #include <opencv2/videoio.hpp>
 #include <osgDB/WriteFile>
 
-#include "CameraIntrinsics.h"
-#include "MarkerCard.h"
 #include "SyntheticCardView.h"
 #include "ToolProcess.h"
-#include "ToyModel.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
+#include "common/ToyModel.h"
 
 namespace fs = std::filesystem;
 using camctl_test::listing;
@@ -80,7 +80,7 @@ class CamctlAr : public ::testing::Test {
     _root = name;
     fs::create_directories(out());
     fs::create_directories(logs());
-    ASSERT_TRUE(osgDB::writeNodeFile(*camctl::ar::makeToyModel(), model().string()));
+    ASSERT_TRUE(osgDB::writeNodeFile(*camctl::common::makeToyModel(), model().string()));
   }
   void TearDown() override {
     std::error_code error;
@@ -93,8 +93,9 @@ class CamctlAr : public ::testing::Test {
 
   // A video of exactly known card views (SyntheticCardView.h).
   fs::path makeVideo(const std::string& name, int frames, bool withCard = true) {
-    const camctl::ar::MarkerCard card = camctl::ar::MarkerCard::load(camctl_test::cardJson());
-    const auto k = camctl::ar::CameraIntrinsics::fromVerticalFov(kFov, kWidth, kHeight);
+    const camctl::common::MarkerCard card =
+        camctl::common::MarkerCard::load(camctl_test::cardJson());
+    const auto k = camctl::common::CameraIntrinsics::fromVerticalFov(kFov, kWidth, kHeight);
     const fs::path file = _root / name;
     cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
                            cv::Size(kWidth, kHeight));
@@ -153,7 +154,7 @@ TEST_F(CamctlAr, CompositesTheObjectOnTheMarkerAndWritesDiagnostics) {
   for (const char* name : {"detected", "references", "inliers", "outliers", "comebacks",
                            "detect_ms", "render_ms", "encode_ms"})
     EXPECT_LT(column(name), std::ptrdiff_t(header.size())) << name;
-  const camctl::ar::MarkerCard markerCard = camctl::ar::MarkerCard::load(card());
+  const camctl::common::MarkerCard markerCard = camctl::common::MarkerCard::load(card());
   for (int f = 1; f <= kFrames; ++f) {
     EXPECT_EQ(rows[f][column("detected")], "1") << f;
     // Nearly every sample is a reference (samples whose 7x7 window straddles a patch edge at this
@@ -162,7 +163,7 @@ TEST_F(CamctlAr, CompositesTheObjectOnTheMarkerAndWritesDiagnostics) {
   }
   // The object stands on the card's centre: its red box (card (−13, −10) mm, 28 mm up)
   // covers that pixel in the output and not in the input; a frame corner is unchanged.
-  const auto k = camctl::ar::CameraIntrinsics::fromVerticalFov(kFov, kWidth, kHeight);
+  const auto k = camctl::common::CameraIntrinsics::fromVerticalFov(kFov, kWidth, kHeight);
   for (int f : {0, kFrames - 1}) {
     const cv::Mat in = readFrame(video, f), composited = readFrame(output, f);
     ASSERT_FALSE(in.empty() || composited.empty());

@@ -12,9 +12,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "CameraIntrinsics.h"
-#include "MarkerCard.h"
 #include "MarkerDetector.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
 
 namespace camctl_test {
 
@@ -42,8 +42,8 @@ inline camctl::ar::MarkerPose viewPose(double distance, double tiltDegrees, doub
 
 // The card image seen through `pose`: background gray, bilinear warp of the card image
 // pre-reduced to about the frame's resolution (no aliasing).
-inline cv::Mat renderCardView(const camctl::ar::MarkerCard& card,
-                              const camctl::ar::CameraIntrinsics& k,
+inline cv::Mat renderCardView(const camctl::common::MarkerCard& card,
+                              const camctl::common::CameraIntrinsics& k,
                               const camctl::ar::MarkerPose& pose,
                               const cv::Scalar& background = cv::Scalar(90, 100, 110)) {
   cv::Mat image = cv::imread(card.imagePath(), cv::IMREAD_COLOR);

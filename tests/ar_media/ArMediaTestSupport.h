@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the AR media tests: temp dirs, running a CLI (tests/support ToolProcess), reading
-// files, card.json, and libapriltag detection on an 8-bit image.
+// files, card.json (common/MarkerCard), and libapriltag detection on an 8-bit image.
 #include <unistd.h>
 
 #include <array>
@@ -20,7 +20,7 @@
 
 #include "TestFiles.h"
 #include "ToolProcess.h"
-#include "camctl/color/JsonValue.h"
+#include "common/MarkerCard.h"
 
 namespace ar_media_test {
 
@@ -64,61 +64,21 @@ inline std::size_t lineCount(const std::string& text) {
   return lines;
 }
 
-// card.json, parsed into what the tests use.
-struct Card {
-  struct Tag {
-    int id;
-    double sizeM;
-    std::array<Eigen::Vector2d, 4> cornersM;
-  };
-  struct Sample {
-    int id;
-    Eigen::Vector2d positionM;
-    Eigen::Vector3d srgb;
-    std::string region;
-  };
-  fs::path image;
-  Eigen::Vector2d sizeM;
-  double pixelsPerMetre = 0;
-  int sampleWindow = 0;
-  std::vector<Tag> tags;
-  std::vector<Sample> samples;
+// card.json as camctl-ar reads it (common/MarkerCard.h), with the contract's pixel mapping.
+struct Card : camctl::common::MarkerCard {
+  using Tag = camctl::common::MarkerTag;
+  using Sample = camctl::common::CardSample;
 
   // Contract: card-frame metres → continuous card-image pixel coordinates (pixel i spans
   // [i, i + 1], the convention of libapriltag's corners).
   Eigen::Vector2d toPixel(const Eigen::Vector2d& m) const {
-    return {(m.x() + sizeM.x() / 2) * pixelsPerMetre, (sizeM.y() / 2 - m.y()) * pixelsPerMetre};
+    return {(m.x() + size().x() / 2) * pixelsPerMetre(),
+            (size().y() / 2 - m.y()) * pixelsPerMetre()};
   }
 };
 
-inline Eigen::Vector2d vec2(const camctl::JsonValue& v) {
-  return {v.items()[0].number(), v.items()[1].number()};
-}
-
 inline Card readCard(const fs::path& path) {
-  const camctl::JsonValue doc = camctl::JsonValue::read(path.string());
-  Card card;
-  card.image = path.parent_path() / doc.find("image")->string();
-  card.sizeM = vec2(*doc.find("size_m"));
-  card.pixelsPerMetre = doc.find("pixels_per_metre")->number();
-  card.sampleWindow = static_cast<int>(doc.find("sample_window")->number());
-  for (const camctl::JsonValue& t : doc.find("tags")->items()) {
-    Card::Tag tag;
-    tag.id = static_cast<int>(t.find("id")->number());
-    tag.sizeM = t.find("size_m")->number();
-    for (int c = 0; c < 4; ++c) tag.cornersM[c] = vec2(t.find("corners_m")->items()[c]);
-    card.tags.push_back(tag);
-  }
-  for (const camctl::JsonValue& s : doc.find("samples")->items()) {
-    Card::Sample sample;
-    sample.id = static_cast<int>(s.find("id")->number());
-    sample.positionM = vec2(*s.find("position_m"));
-    const auto rgb = s.find("srgb")->items();
-    sample.srgb = Eigen::Vector3d(rgb[0].number(), rgb[1].number(), rgb[2].number());
-    sample.region = s.find("region")->string();
-    card.samples.push_back(sample);
-  }
-  return card;
+  return {camctl::common::MarkerCard::load(path.string())};
 }
 
 struct Detection {

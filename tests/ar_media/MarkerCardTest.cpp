@@ -9,6 +9,7 @@
 #include <numeric>
 #include <set>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -27,7 +28,7 @@ const Card& committedCard() {
 }
 
 cv::Mat committedImageRgb() {
-  cv::Mat bgr = cv::imread(committedCard().image.string(), cv::IMREAD_COLOR);
+  cv::Mat bgr = cv::imread(committedCard().imagePath(), cv::IMREAD_COLOR);
   cv::Mat rgb;
   if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
   return rgb;
@@ -69,55 +70,56 @@ TEST(MarkerCard, ToolReproducesCommittedCardOnEveryRun) {
 }
 
 TEST(MarkerCard, JsonFollowsTheContract) {
-  const camctl::JsonValue doc = camctl::JsonValue::read(committedCardJson().string());
-  ASSERT_TRUE(doc.isObject());
-  EXPECT_EQ(doc.find("format")->string(), "camctl-marker-card");
-  EXPECT_EQ(doc.find("version")->number(), 1.0);
-  EXPECT_EQ(doc.find("tag_family")->string(), "tag36h11");
+  const nlohmann::json doc = nlohmann::json::parse(readFile(committedCardJson()));
+  ASSERT_TRUE(doc.is_object());
+  EXPECT_EQ(doc.at("format"), "camctl-marker-card");
+  EXPECT_EQ(doc.at("version"), 1);
+  EXPECT_EQ(doc.at("tag_family"), "tag36h11");
+  EXPECT_EQ(doc.at("image"), "card.png");
   const Card& card = committedCard();
-  EXPECT_NEAR(card.sizeM.x(), 0.210, 1e-9);  // A5 landscape
-  EXPECT_NEAR(card.sizeM.y(), 0.148, 1e-9);
-  EXPECT_EQ(card.pixelsPerMetre, 5000.0);
-  EXPECT_EQ(card.sampleWindow, 7);
+  EXPECT_NEAR(card.size().x(), 0.210, 1e-9);  // A5 landscape
+  EXPECT_NEAR(card.size().y(), 0.148, 1e-9);
+  EXPECT_EQ(card.pixelsPerMetre(), 5000.0);
+  EXPECT_EQ(card.sampleWindow(), 7);
   const cv::Mat rgb = committedImageRgb();
-  ASSERT_FALSE(rgb.empty()) << card.image;
-  EXPECT_EQ(rgb.cols, std::lround(card.sizeM.x() * card.pixelsPerMetre));
-  EXPECT_EQ(rgb.rows, std::lround(card.sizeM.y() * card.pixelsPerMetre));
-  EXPECT_LE(fs::file_size(card.image), 1u << 20) << "card.png should stay small";
-  ASSERT_EQ(card.tags.size(), 2u);
+  ASSERT_FALSE(rgb.empty()) << card.imagePath();
+  EXPECT_EQ(rgb.cols, std::lround(card.size().x() * card.pixelsPerMetre()));
+  EXPECT_EQ(rgb.rows, std::lround(card.size().y() * card.pixelsPerMetre()));
+  EXPECT_LE(fs::file_size(card.imagePath()), 1u << 20) << "card.png should stay small";
+  ASSERT_EQ(card.tags().size(), 2u);
   std::set<int> ids;
-  for (const Card::Tag& tag : card.tags) {
+  for (const Card::Tag& tag : card.tags()) {
     ids.insert(tag.id);
-    EXPECT_NEAR(tag.sizeM, 0.04, 1e-9);
+    EXPECT_NEAR(tag.size, 0.04, 1e-9);
     // A square of side size_m, corners counter-clockwise in the card frame (y up).
     for (int c = 0; c < 4; ++c) {
-      EXPECT_NEAR((tag.cornersM[(c + 1) % 4] - tag.cornersM[c]).norm(), tag.sizeM, 1e-9);
+      EXPECT_NEAR((tag.corners[(c + 1) % 4] - tag.corners[c]).norm(), tag.size, 1e-9);
     }
-    const Eigen::Vector2d a = tag.cornersM[1] - tag.cornersM[0],
-                          b = tag.cornersM[2] - tag.cornersM[1];
+    const Eigen::Vector2d a = tag.corners[1] - tag.corners[0], b = tag.corners[2] - tag.corners[1];
     EXPECT_GT(a.x() * b.y() - a.y() * b.x(), 0.0);
   }
-  EXPECT_EQ(ids.size(), card.tags.size());
-  ASSERT_GE(card.samples.size(), 100u);
-  for (std::size_t i = 0; i < card.samples.size(); ++i) {
-    EXPECT_EQ(card.samples[i].id, static_cast<int>(i));
-    EXPECT_TRUE(card.samples[i].region == "patch" || card.samples[i].region == "photo");
-    EXPECT_TRUE(card.samples[i].srgb.minCoeff() >= 0.0 && card.samples[i].srgb.maxCoeff() <= 255.0);
+  EXPECT_EQ(ids.size(), card.tags().size());
+  ASSERT_GE(card.samples().size(), 100u);
+  for (std::size_t i = 0; i < card.samples().size(); ++i) {
+    EXPECT_EQ(card.samples()[i].id, static_cast<int>(i));
+    EXPECT_TRUE(card.samples()[i].region == "patch" || card.samples()[i].region == "photo");
+    EXPECT_TRUE(card.samples()[i].srgb.minCoeff() >= 0.0 &&
+                card.samples()[i].srgb.maxCoeff() <= 255.0);
   }
 }
 
 TEST(MarkerCard, LibapriltagDetectsTheTagsAtCornersM) {
   const Card& card = committedCard();
-  cv::Mat gray = cv::imread(card.image.string(), cv::IMREAD_GRAYSCALE);
+  cv::Mat gray = cv::imread(card.imagePath(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray.empty());
   const std::vector<Detection> detections = detectTags(gray);
-  ASSERT_EQ(detections.size(), card.tags.size());
-  for (const Card::Tag& tag : card.tags) {
+  ASSERT_EQ(detections.size(), card.tags().size());
+  for (const Card::Tag& tag : card.tags()) {
     const auto found = std::find_if(detections.begin(), detections.end(),
                                     [&](const Detection& d) { return d.id == tag.id; });
     ASSERT_NE(found, detections.end()) << "tag " << tag.id;
     for (int c = 0; c < 4; ++c) {
-      const Eigen::Vector2d expected = card.toPixel(tag.cornersM[c]);
+      const Eigen::Vector2d expected = card.toPixel(tag.corners[c]);
       EXPECT_LT((found->corners[c] - expected).norm(), 1.0)
           << "tag " << tag.id << " corner " << c << ": detected (" << found->corners[c].transpose()
           << "), card.json (" << expected.transpose() << ")";
@@ -130,25 +132,25 @@ TEST(MarkerCard, SamplesAreEquidistantInsideTheCardAndAwayFromTags) {
   const cv::Mat rgb = committedImageRgb();
   ASSERT_FALSE(rgb.empty());
   std::vector<int> us, vs;
-  for (const Card::Sample& s : card.samples) {
-    const cv::Point p = pixelOf(card, s.positionM);
+  for (const Card::Sample& s : card.samples()) {
+    const cv::Point p = pixelOf(card, s.position);
     us.push_back(p.x);
     vs.push_back(p.y);
     // Inside the card with the whole window.
-    const int half = card.sampleWindow / 2;
+    const int half = card.sampleWindow() / 2;
     ASSERT_TRUE(p.x - half >= 0 && p.y - half >= 0 && p.x + half < rgb.cols &&
                 p.y + half < rgb.rows)
         << "sample " << s.id;
     // Away from every tag: more than 5 mm (the quiet zone) from its black border.
-    for (const Card::Tag& tag : card.tags) {
-      Eigen::Vector2d lo = tag.cornersM[0], hi = tag.cornersM[0];
-      for (const auto& c : tag.cornersM) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+    for (const Card::Tag& tag : card.tags()) {
+      Eigen::Vector2d lo = tag.corners[0], hi = tag.corners[0];
+      for (const auto& c : tag.corners) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
       const Eigen::Vector2d outside =
-          (lo - s.positionM).cwiseMax(s.positionM - hi).cwiseMax(Eigen::Vector2d::Zero());
+          (lo - s.position).cwiseMax(s.position - hi).cwiseMax(Eigen::Vector2d::Zero());
       EXPECT_GT(outside.norm(), 0.005) << "sample " << s.id << " near tag " << tag.id;
     }
     // The reference color is the card's 7 × 7 mean there.
-    const Eigen::Vector3d mean = blockMean(rgb, p, card.sampleWindow);
+    const Eigen::Vector3d mean = blockMean(rgb, p, card.sampleWindow());
     EXPECT_LT((mean - s.srgb).cwiseAbs().maxCoeff(), 0.001 + 1e-9) << "sample " << s.id;
   }
   // Equidistant: every position on one square grid.
@@ -168,8 +170,8 @@ TEST(MarkerCard, SamplesSitOnFlatColorAwayFromEdgesAndFeatures) {
   const cv::Mat rgb = committedImageRgb();
   ASSERT_FALSE(rgb.empty());
   std::size_t patches = 0, photos = 0;
-  for (const Card::Sample& s : card.samples) {
-    const cv::Point p = pixelOf(card, s.positionM);
+  for (const Card::Sample& s : card.samples()) {
+    const cv::Point p = pixelOf(card, s.position);
     if (s.region == "patch") {
       ++patches;
       // ≥ 2 mm of the same patch all round: a small pose error stays on the patch.

@@ -157,7 +157,7 @@ std::optional<Eigen::Vector3d> windowMean(const cv::Mat& rgb, const Eigen::Vecto
 // sample's digital reference; nullopt when the sample is not in the frame.
 std::optional<double> sampleError(const Card& card, const TruthRow& row, const cv::Mat& frame,
                                   const Card::Sample& sample, int window) {
-  const auto p = geometry(row).project(sample.positionM);
+  const auto p = geometry(row).project(sample.position);
   if (!p) return std::nullopt;
   const auto seen = windowMean(frame, *p, window);
   if (!seen) return std::nullopt;
@@ -254,14 +254,14 @@ TEST(SampleVideo, TagsAreDetectedWhereTheTruthProjectsThem) {
     const std::vector<Detection> detections = detectTags(gray);
     const FrameGeometry g = geometry(row);
     for (int id : ids(row.text(c.header, "visible_tags"))) {
-      const auto tag = std::find_if(card.tags.begin(), card.tags.end(),
+      const auto tag = std::find_if(card.tags().begin(), card.tags().end(),
                                     [&](const Card::Tag& t) { return t.id == id; });
-      ASSERT_NE(tag, card.tags.end());
+      ASSERT_NE(tag, card.tags().end());
       const auto found = std::find_if(detections.begin(), detections.end(),
                                       [&](const Detection& d) { return d.id == id; });
       ASSERT_NE(found, detections.end()) << "frame " << f << ": tag " << id << " not detected";
       for (int k = 0; k < 4; ++k) {
-        const Eigen::Vector2d expected = *g.project(tag->cornersM[k]);
+        const Eigen::Vector2d expected = *g.project(tag->corners[k]);
         // libapriltag's pixel i spans [i, i + 1]; the truth's (OpenCV) pixel centres are at i.
         const Eigen::Vector2d detected = found->corners[k] - Eigen::Vector2d(0.5, 0.5);
         EXPECT_LT((detected - expected).norm(), 1.5)
@@ -285,7 +285,7 @@ TEST(SampleVideo, CleanSamplesShowTheTruthsCameraTransfer) {
     std::vector<int> skip = ids(row.text(c.header, "occluded_samples"));
     for (int id : ids(row.text(c.header, "highlighted_samples"))) skip.push_back(id);
     std::vector<double> errors;
-    for (const Card::Sample& s : card.samples) {
+    for (const Card::Sample& s : card.samples()) {
       if (std::find(skip.begin(), skip.end(), s.id) != skip.end()) continue;
       if (s.region != "patch") continue;  // photo detail is below this clip's resolution
       if (const auto e = sampleError(card, row, c.frames[f], s, 3)) errors.push_back(*e);
@@ -327,7 +327,7 @@ TEST(SampleVideo, OccludedAndHighlightedSamplesAreReallyCorrupted) {
   const Clip& c = clip();
   ASSERT_EQ(c.rows.size(), c.frames.size()) << c.log;
   const Card card = readCard(committedCardJson());
-  auto sample = [&](int id) -> const Card::Sample& { return card.samples.at(id); };
+  auto sample = [&](int id) -> const Card::Sample& { return card.samples().at(id); };
   int occluded = 0, occludedSeen = 0, occludedFar = 0, highlighted = 0, highlightedFar = 0;
   for (std::size_t f = 0; f < c.rows.size(); ++f) {
     const TruthRow& row = c.rows[f];
@@ -335,13 +335,13 @@ TEST(SampleVideo, OccludedAndHighlightedSamplesAreReallyCorrupted) {
     const std::vector<int> touched = ids(row.text(c.header, "hand_touched_samples"));
     for (int id : ids(row.text(c.header, "occluded_samples"))) {
       EXPECT_NE(std::find(touched.begin(), touched.end(), id), touched.end()) << id;
-      const auto p = geometry(row).project(sample(id).positionM);
+      const auto p = geometry(row).project(sample(id).position);
       ASSERT_TRUE(p.has_value());
       ++occluded;
       // The hand is really in the sample's window …
-      occludedSeen += handSeenAt(row, c.frames[f], *p, card.sampleWindow);
+      occludedSeen += handSeenAt(row, c.frames[f], *p, card.sampleWindow());
       // … and the window the tracker averages (sample_window) mostly shows it, not the card.
-      if (const auto e = sampleError(card, row, c.frames[f], sample(id), card.sampleWindow)) {
+      if (const auto e = sampleError(card, row, c.frames[f], sample(id), card.sampleWindow())) {
         occludedFar += *e > 5.0;
       }
     }

@@ -3,7 +3,7 @@
 # loading, the camera's home position and the atomic PNG output are camctl-view's
 # (library camctl_view, reused, not copied); the command line is tools/common's.
 # Everything but main.cpp is a library so the tests check the option parsing in-process.
-add_library(camctl_roadmap_cli STATIC RoadmapOptions.cpp ProgressBar.cpp RoadmapReport.cpp)
+add_library(camctl_roadmap_cli STATIC RoadmapOptions.cpp RoadmapReport.cpp)
 target_include_directories(camctl_roadmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(camctl_roadmap_cli PUBLIC camctl_view camctl_common osgCamCtl
   PRIVATE camctl_warnings)

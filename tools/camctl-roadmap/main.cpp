@@ -21,12 +21,12 @@
 #include "CommandLine.h"
 #include "FrameRenderer.h"
 #include "FrameWriter.h"
-#include "ProgressBar.h"
 #include "RoadmapOptions.h"
 #include "RoadmapReport.h"
 #include "SceneLoader.h"
 #include "camctl/Error.h"
 #include "camctl/planning/RoadmapFile.h"
+#include "common/ProgressBar.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/RoadmapNode.h"
 #include "osgCamCtl/SceneCollision.h"
@@ -85,7 +85,7 @@ void checkWritable(const std::string& output) {
 int build(const RoadmapOptions& options) {
   checkWritable(options.output);
   const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
-  camctl::roadmap::ProgressBar bar;
+  camctl::common::ProgressBar bar;
   camctl::RoadmapBuilder::Progress progress;
   if (bar.enabled())
     progress = [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); };

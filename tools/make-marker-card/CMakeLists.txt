@@ -2,7 +2,7 @@
 # §5): AprilTags drawn by libapriltag, a ColorChecker patch grid and a CC0 photograph, with
 # the equidistant color sampling positions and their digital reference colors in card.json.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-add_executable(make-marker-card main.cpp MarkerCard.cpp SamplePlacement.cpp)
+add_executable(make-marker-card main.cpp CardArtwork.cpp SamplePlacement.cpp)
 set_target_properties(make-marker-card PROPERTIES OUTPUT_NAME camctl-make-marker-card)
 target_include_directories(make-marker-card SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(make-marker-card PRIVATE camctl_core camctl_common apriltag::apriltag apriltag::apriltag-utils

@@ -37,13 +37,13 @@ SamplePlacement::SamplePlacement(SamplePlacementSettings settings) : _settings(s
   }
 }
 
-std::vector<CardSample> SamplePlacement::place(const cv::Mat& rgb,
-                                               const std::vector<Region>& regions) const {
+std::vector<common::CardSample> SamplePlacement::place(const cv::Mat& rgb,
+                                                       const std::vector<Region>& regions) const {
   if (rgb.type() != CV_8UC3) throw Error("sample placement: the card image is not 8-bit RGB");
   const SamplePlacementSettings& s = _settings;
   const int reach = s.window / 2 + s.shift;
   const int step = std::max(1, s.shift / 2);
-  std::vector<CardSample> samples;
+  std::vector<common::CardSample> samples;
   for (int v = s.origin; v < rgb.rows; v += s.pitch) {
     for (int u = s.origin; u < rgb.cols; u += s.pitch) {
       const Region* region = nullptr;
@@ -62,12 +62,11 @@ std::vector<CardSample> SamplePlacement::place(const cv::Mat& rgb,
         }
       }
       if (!flat) continue;
-      CardSample sample;
+      common::CardSample sample;
       sample.id = static_cast<int>(samples.size());
-      sample.pixel = Eigen::Vector2i(u, v);
-      sample.positionM = MarkerCard::pixelCentreToCard(u, v);
-      sample.srgb = blockMean(rgb, u, v, MarkerCard::kSampleWindow);
-      sample.region = region->kind;
+      sample.position = CardArtwork::pixelCentreToCard(u, v);
+      sample.srgb = blockMean(rgb, u, v, CardArtwork::kSampleWindow);
+      sample.region = region->kind == SampleRegion::Patch ? "patch" : "photo";
       samples.push_back(sample);
     }
   }

@@ -16,9 +16,12 @@
 
 #include <opencv2/core.hpp>
 
-#include "MarkerCard.h"
+#include "CardArtwork.h"
+#include "common/MarkerCard.h"
 
 namespace camctl::card {
+
+enum class SampleRegion { Patch, Photo };
 
 struct SamplePlacementSettings {
   int pitch = 30;
@@ -38,7 +41,8 @@ class SamplePlacement {
     SampleRegion kind;
   };
   // Samples in raster order (row by row, top first), ids 0, 1, …
-  std::vector<CardSample> place(const cv::Mat& rgb, const std::vector<Region>& regions) const;
+  std::vector<common::CardSample> place(const cv::Mat& rgb,
+                                        const std::vector<Region>& regions) const;
 
  private:
   SamplePlacementSettings _settings;

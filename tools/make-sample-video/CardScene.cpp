@@ -9,10 +9,10 @@
 #include <osg/Geometry>
 #include <osg/Texture2D>
 
-#include "OsgViewMatrix.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeterministicRandom.h"
+#include "common/OsgViewMatrix.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/ImageIO.h"
 
@@ -85,8 +85,8 @@ cv::Mat tableTexture(std::uint32_t seed) {
 
 }  // namespace
 
-CardScene::CardScene(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination,
-                     int supersample, std::uint32_t seed)
+CardScene::CardScene(const common::MarkerCard& card, const common::CameraIntrinsics& intrinsics,
+                     double illumination, int supersample, std::uint32_t seed)
     : _card(card), _intrinsics(intrinsics), _illumination(illumination), _supersample(supersample) {
   const cv::Mat cardBgr = cv::imread(card.imagePath(), cv::IMREAD_COLOR);
   if (cardBgr.empty())
@@ -126,7 +126,7 @@ CardScene::~CardScene() = default;
 void CardScene::renderOne(const CameraPose& pose, const Highlight& highlight,
                           std::vector<float>& sum) {
   // OpenCV camera (x right, y down, z forward) → OSG eye (x right, y up, −z forward).
-  _context->camera()->setViewMatrix(camctl::ar::osgViewMatrix(pose.rotation, pose.translation));
+  _context->camera()->setViewMatrix(common::osgViewMatrix(pose.rotation, pose.translation));
   _context->frame();
   const osg::Image& image = *_context->color();
 

@@ -14,7 +14,7 @@
 #include <osg/ref_ptr>
 
 #include "ClipScript.h"
-#include "MarkerCard.h"
+#include "common/MarkerCard.h"
 
 namespace osgCamCtl {
 class HeadlessContext;
@@ -25,8 +25,8 @@ namespace camctl::samplevideo {
 class CardScene {
  public:
   // Throws camctl::Error for an unreadable card image or no EGL context.
-  CardScene(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination,
-            int supersample, std::uint32_t seed);
+  CardScene(const common::MarkerCard& card, const common::CameraIntrinsics& intrinsics,
+            double illumination, int supersample, std::uint32_t seed);
   ~CardScene();
   CardScene(const CardScene&) = delete;
   CardScene& operator=(const CardScene&) = delete;
@@ -38,8 +38,8 @@ class CardScene {
  private:
   void renderOne(const CameraPose& pose, const Highlight& highlight, std::vector<float>& sum);
 
-  ar::MarkerCard _card;
-  Intrinsics _intrinsics;
+  common::MarkerCard _card;
+  common::CameraIntrinsics _intrinsics;
   double _illumination;
   int _supersample;
   std::unique_ptr<osgCamCtl::HeadlessContext> _context;

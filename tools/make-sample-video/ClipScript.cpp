@@ -92,8 +92,8 @@ double ClipScript::wobble(int channel, double s) const {
   return value / total;
 }
 
-Intrinsics ClipScript::intrinsics() const {
-  Intrinsics k;
+common::CameraIntrinsics ClipScript::intrinsics() const {
+  common::CameraIntrinsics k;
   k.width = _settings.width;
   k.height = _settings.height;
   k.fx = k.fy = 0.5 * _settings.width / std::tan(0.5 * deg(_settings.horizontalFovDeg));
@@ -122,7 +122,7 @@ FramePlan ClipScript::frame(int index) const {
   // Heavy motion blur: a whip pan about the camera's vertical axis during the exposure.
   plan.heavyBlur = s >= 0.74 && s <= 0.83;
   if (plan.heavyBlur) {
-    const Intrinsics k = intrinsics();
+    const common::CameraIntrinsics k = intrinsics();
     plan.blurPx = k.fx * std::tan(deg(kBlurAngleDeg));
     for (int i = 0; i < kBlurSubframes; ++i) {
       const double angle =

@@ -24,16 +24,9 @@
 #include <Eigen/Core>
 
 #include "camctl/color/CameraColorModel.h"
+#include "common/CameraIntrinsics.h"
 
 namespace camctl::samplevideo {
-
-struct Intrinsics {
-  int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;  // OpenCV: pixel centres at integer coordinates
-  Eigen::Vector2d project(const Eigen::Vector3d& camera) const {
-    return {fx * camera.x() / camera.z() + cx, fy * camera.y() / camera.z() + cy};
-  }
-};
 
 struct CameraPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // card → camera
@@ -98,7 +91,7 @@ class ClipScript {
   explicit ClipScript(ClipSettings settings);
 
   const ClipSettings& settings() const { return _settings; }
-  Intrinsics intrinsics() const;
+  common::CameraIntrinsics intrinsics() const;
   FramePlan frame(int index) const;
 
  private:

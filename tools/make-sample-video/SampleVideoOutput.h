@@ -1,17 +1,18 @@
 #pragma once
-// The two outputs of camctl-make-sample-video, written atomically: the video (MPEG-4
-// 'mp4v' through cv::VideoWriter) and its sidecar `<video>.truth.csv`, each first under a
-// hidden temporary name in the output folder (the video's keeps its extension so that
-// OpenCV picks the container) and renamed only by commit(). Without commit() — an error,
-// an exception — both temporaries are removed: no partial output is ever left. The
-// temporaries are created by the constructor, so an unwritable output is reported before
-// anything is rendered.
+// The two outputs of camctl-make-sample-video, written atomically (common/AtomicOutput.h):
+// the video (MPEG-4 'mp4v' through cv::VideoWriter) and its sidecar `<video>.truth.csv`,
+// each first under a hidden temporary name in the output folder and renamed only by
+// commit(). Without commit() — an error, an exception — both temporaries are removed: no
+// partial output is ever left. The temporaries are created by the constructor, so an
+// unwritable output is reported before anything is rendered.
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
 
 #include <opencv2/core.hpp>
+
+#include "common/AtomicOutput.h"
 
 namespace cv {
 class VideoWriter;
@@ -33,17 +34,14 @@ class SampleVideoOutput {
   void writeFrame(const cv::Mat& bgr);
   void commit();
 
-  const std::filesystem::path& videoPath() const { return _video; }
-  const std::filesystem::path& truthPath() const { return _truthFinal; }
+  const std::filesystem::path& videoPath() const { return _video.final(); }
+  const std::filesystem::path& truthPath() const { return _truthFile.final(); }
 
  private:
-  [[noreturn]] void fail(const std::string& why);
-  void removeTemporaries() noexcept;
-
-  std::filesystem::path _video, _truthFinal, _videoTemp, _truthTemp;
+  // Declared before the streams writing into them, so that those close first.
+  common::AtomicOutput _video, _truthFile;
   std::ofstream _truth;
   std::unique_ptr<cv::VideoWriter> _writer;
-  bool _committed = false;
 };
 
 }  // namespace camctl::samplevideo

@@ -27,7 +27,8 @@ std::string idList(const std::vector<int>& ids) {
 
 }  // namespace
 
-TruthCsv::TruthCsv(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination)
+TruthCsv::TruthCsv(const common::MarkerCard& card, const common::CameraIntrinsics& intrinsics,
+                   double illumination)
     : _card(card), _intrinsics(intrinsics), _illumination(illumination) {}
 
 FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
@@ -48,7 +49,7 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
   // A tag is visible when its whole border is in the frame, at least 12 px on a side,
   // untouched by the hand, not washed out by the highlight, in a frame without heavy
   // motion blur.
-  for (const ar::MarkerTag& tag : _card.tags()) {
+  for (const common::MarkerTag& tag : _card.tags()) {
     if (plan.heavyBlur) break;
     bool visible = true;
     Eigen::Vector2d corners[4];
@@ -93,7 +94,7 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
   // Samples: occluded when the hand moves the window's true color by > kCorruptDeltaE
   // (touched when it reaches the window at all); highlighted when the highlight moves the
   // sample's true camera color by more than kCorruptDeltaE.
-  for (const ar::CardSample& sample : _card.samples()) {
+  for (const common::CardSample& sample : _card.samples()) {
     Eigen::Vector2d p;
     if (!project(sample.position, &p) || !inFrame(p, _card.sampleWindow() / 2)) continue;
     if (hand.touchesWindow(p, _card.sampleWindow())) {

@@ -18,8 +18,8 @@
 
 #include "ClipScript.h"
 #include "HandShape.h"
-#include "MarkerCard.h"
 #include "camctl/color/CameraColorModel.h"
+#include "common/MarkerCard.h"
 
 namespace camctl::samplevideo {
 
@@ -37,7 +37,8 @@ class TruthCsv {
   // not counted as visible: the highlight washes its black modules out.
   static constexpr double kTagHighlight = 0.25;
 
-  TruthCsv(const ar::MarkerCard& card, const Intrinsics& intrinsics, double illumination);
+  TruthCsv(const common::MarkerCard& card, const common::CameraIntrinsics& intrinsics,
+           double illumination);
 
   // An occluded (highlighted) sample: the hand (highlight) moves the true camera color of
   // the sample window's mean by more than this (CIE ΔE*76), half the outlier threshold
@@ -56,8 +57,8 @@ class TruthCsv {
                 double fps) const;
 
  private:
-  ar::MarkerCard _card;
-  Intrinsics _intrinsics;
+  common::MarkerCard _card;
+  common::CameraIntrinsics _intrinsics;
   double _illumination;
   CameraColorModel _model;
 };

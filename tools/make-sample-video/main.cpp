@@ -15,29 +15,17 @@
 
 #include "CardScene.h"
 #include "ClipScript.h"
-#include "CommandLine.h"
 #include "HandShape.h"
-#include "MarkerCard.h"
 #include "SampleVideoOutput.h"
 #include "TruthCsv.h"
 #include "camctl/Error.h"
 #include "camctl/color/CameraColorModel.h"
 #include "camctl/color/WhiteBalancePresets.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
+#include "common/MarkerCard.h"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: camctl-make-sample-video --card CARD.json -o OUT.mp4 [--frames N] [--size WxH]\n"
-    "         [--seed S] [--supersample K] [--presets wb_presets.json] [--camera MAKER/MODEL]\n"
-    "  writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv\n"
-    "  --frames N       frames (default 90)\n"
-    "  --size WxH       even frame size (default 1280x720)\n"
-    "  --seed S         hand-held motion and noise seed (default 1)\n"
-    "  --supersample K  K x K samples per pixel (default 2)\n"
-    "  --presets FILE   darktable white-balance presets (default "
-    "/usr/share/darktable/wb_presets.json)\n"
-    "  --camera M/MODEL the camera whose Cloudy -> Fluorescent change is filmed (default\n"
-    "                   Canon/EOS 5D Mark II)\n";
 
 struct Options {
   std::string card, out;
@@ -62,48 +50,57 @@ void parseSize(const std::string& text, Options& o) {
 int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-make-sample-video", [&]() {
     using namespace camctl::samplevideo;
-    camctl::cli::CommandLine args(argc, argv);
     Options o;
-    while (args.next()) {
-      if (args.positional()) {
-        throw camctl::Error(std::string("unexpected argument '") + std::string(args.argument()) +
-                            "' (see --help)");
-      } else if (args.is("--help") || args.is("-h")) {
-        args.flag();
-        std::cout << kUsage;
-        return 0;
-      } else if (args.is("--card")) {
-        o.card = args.text();
-      } else if (args.is("-o") || args.is("--out")) {
-        o.out = args.text();
-      } else if (args.is("--frames")) {
-        o.frames = static_cast<int>(camctl::cli::parseInteger("--frames", args.value(), 1, 100000));
-      } else if (args.is("--size")) {
-        parseSize(args.text(), o);
-      } else if (args.is("--seed")) {
-        o.seed = static_cast<std::uint32_t>(
-            camctl::cli::parseInteger("--seed", args.value(), 0, 4294967295LL));
-      } else if (args.is("--supersample")) {
-        o.supersample =
-            static_cast<int>(camctl::cli::parseInteger("--supersample", args.value(), 1, 4));
-      } else if (args.is("--presets")) {
-        o.presets = args.text();
-      } else if (args.is("--camera")) {
-        const std::string value = args.text();
-        const std::size_t slash = value.find('/');
-        if (slash == std::string::npos)
-          camctl::cli::badValue("--camera", value, "expected MAKER/MODEL");
-        o.maker = value.substr(0, slash);
-        o.model = value.substr(slash + 1);
-      } else {
-        args.unknown();
-      }
-    }
+    CLI::App app("writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv",
+                 "camctl-make-sample-video");
+    app.add_option("--card", o.card, "the marker card (card.json)")->type_name("CARD.json");
+    app.add_option("-o,--out", o.out, "output video")->type_name("OUT.mp4");
+    camctl::cli::addValue(
+        app, "--frames",
+        [&](const std::string& option, const std::string& text) {
+          o.frames = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 100000));
+        },
+        "frames (default 90)")
+        ->type_name("N");
+    camctl::cli::addValue(
+        app, "--size", [&](const std::string&, const std::string& text) { parseSize(text, o); },
+        "even frame size (default 1280x720)")
+        ->type_name("WxH");
+    camctl::cli::addValue(
+        app, "--seed",
+        [&](const std::string& option, const std::string& text) {
+          o.seed =
+              static_cast<std::uint32_t>(camctl::cli::parseInteger(option, text, 0, 4294967295LL));
+        },
+        "hand-held motion and noise seed (default 1)")
+        ->type_name("S");
+    camctl::cli::addValue(
+        app, "--supersample",
+        [&](const std::string& option, const std::string& text) {
+          o.supersample = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 4));
+        },
+        "K x K samples per pixel (default 2)")
+        ->type_name("K");
+    app.add_option("--presets", o.presets,
+                   "darktable white-balance presets (default " + o.presets + ")")
+        ->type_name("FILE");
+    camctl::cli::addValue(
+        app, "--camera",
+        [&](const std::string& option, const std::string& text) {
+          const std::size_t slash = text.find('/');
+          if (slash == std::string::npos)
+            camctl::cli::badValue(option, text, "expected MAKER/MODEL");
+          o.maker = text.substr(0, slash);
+          o.model = text.substr(slash + 1);
+        },
+        "the camera whose Cloudy -> Fluorescent change is filmed (default Canon/EOS 5D Mark II)")
+        ->type_name("MAKER/MODEL");
+    if (!camctl::cli::parse(app, argc, argv)) return 0;
     if (o.card.empty()) throw camctl::Error("no card given (--card CARD.json, see --help)");
     if (o.out.empty()) throw camctl::Error("no output given (-o OUT.mp4, see --help)");
 
     // The card as camctl-ar reads it; its image must exist before any output is made.
-    const camctl::ar::MarkerCard card = camctl::ar::MarkerCard::load(o.card);
+    const camctl::common::MarkerCard card = camctl::common::MarkerCard::load(o.card);
     std::error_code missing;
     if (!std::filesystem::is_regular_file(card.imagePath(), missing)) {
       throw camctl::Error(std::string("card '")
@@ -123,7 +120,7 @@ int main(int argc, char** argv) {
     clip.whiteBalanceStart = presets.find(o.maker, o.model, "Cloudy").relativeTo(daylight);
     clip.whiteBalanceEnd = presets.find(o.maker, o.model, "Fluorescent").relativeTo(daylight);
     const ClipScript script(clip);
-    const Intrinsics intrinsics = script.intrinsics();
+    const camctl::common::CameraIntrinsics intrinsics = script.intrinsics();
 
     CardScene scene(card, intrinsics, clip.illumination, o.supersample, o.seed);
     const camctl::CameraColorModel camera;

@@ -6,8 +6,8 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-namespace camctl::ar {
+namespace camctl::common {
 
 osg::ref_ptr<osg::Node> makeToyModel();
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

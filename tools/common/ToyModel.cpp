@@ -1,10 +1,10 @@
-#include "ToyModel.h"
+#include "common/ToyModel.h"
 
 #include <osg/Geode>
 #include <osg/Material>
 #include <osg/ShapeDrawable>
 
-namespace camctl::ar {
+namespace camctl::common {
 
 namespace {
 
@@ -41,4 +41,4 @@ osg::ref_ptr<osg::Node> makeToyModel() {
   return geode;
 }
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

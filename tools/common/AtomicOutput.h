@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace camctl::ar {
+namespace camctl::common {
 
 class AtomicOutput {
  public:
@@ -32,4 +32,4 @@ class AtomicOutput {
   bool _committed = false;
 };
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

@@ -1,11 +1,11 @@
-#include "MarkerCard.h"
+#include "CardArtwork.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
@@ -61,7 +61,7 @@ struct FamilyDeleter {
 
 // Draws tag `id` (libapriltag's own bit pattern, quiet zone included) with its image's
 // top-left corner at (x0, y0); returns the tag's outer black-border corners.
-CardTag drawTag(cv::Mat& rgb, apriltag_family_t& family, int id, int x0, int y0) {
+common::MarkerTag drawTag(cv::Mat& rgb, apriltag_family_t& family, int id, int x0, int y0) {
   image_u8_t* tag = apriltag_to_image(&family, id);
   if (tag == nullptr)
     throw Error(
@@ -75,41 +75,31 @@ CardTag drawTag(cv::Mat& rgb, apriltag_family_t& family, int id, int x0, int y0)
   }
   const int border = (family.total_width - family.width_at_border) / 2;
   image_u8_destroy(tag);
-  CardTag result;
+  common::MarkerTag result;
   result.id = id;
-  result.sizeM = family.width_at_border * kModulePx / MarkerCard::kPixelsPerMetre;
+  result.size = family.width_at_border * kModulePx / CardArtwork::kPixelsPerMetre;
   const double left = x0 + border * kModulePx, top = y0 + border * kModulePx;
   const double right = left + family.width_at_border * kModulePx;
   const double bottom = top + family.width_at_border * kModulePx;
   // libapriltag maps the ideal tag's (-1, 1), (1, 1), (1, -1), (-1, -1) (x right, y down
   // in the tag image) to det->p[0..3]: bottom-left, bottom-right, top-right, top-left.
-  result.cornersM = {
-      MarkerCard::pixelEdgeToCard(left, bottom), MarkerCard::pixelEdgeToCard(right, bottom),
-      MarkerCard::pixelEdgeToCard(right, top), MarkerCard::pixelEdgeToCard(left, top)};
-  return result;
-}
-
-std::string number(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string result = text;
-  if (result[0] == '-' && result.find_first_not_of("-0.") == std::string::npos) {
-    result.erase(0, 1);  // "0.0000", not "-0.0000"
-  }
+  result.corners = {
+      CardArtwork::pixelEdgeToCard(left, bottom), CardArtwork::pixelEdgeToCard(right, bottom),
+      CardArtwork::pixelEdgeToCard(right, top), CardArtwork::pixelEdgeToCard(left, top)};
   return result;
 }
 
 }  // namespace
 
-Eigen::Vector2d MarkerCard::pixelCentreToCard(int u, int v) {
+Eigen::Vector2d CardArtwork::pixelCentreToCard(int u, int v) {
   return pixelEdgeToCard(u + 0.5, v + 0.5);
 }
 
-Eigen::Vector2d MarkerCard::pixelEdgeToCard(double u, double v) {
+Eigen::Vector2d CardArtwork::pixelEdgeToCard(double u, double v) {
   return {u / kPixelsPerMetre - widthM() / 2.0, heightM() / 2.0 - v / kPixelsPerMetre};
 }
 
-MarkerCard MarkerCard::build(const CardSources& sources) {
+CardArtwork CardArtwork::build(const CardSources& sources, const std::string& imageName) {
   const ColorChart chart = ColorChart::read(sources.chart);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(sources.photo, ec)) {
@@ -124,7 +114,7 @@ MarkerCard MarkerCard::build(const CardSources& sources) {
     throw Error(message.str());
   }
 
-  MarkerCard card;
+  CardArtwork card;
   card._rgb = cv::Mat(kHeightPx, kWidthPx, CV_8UC3, cv::Scalar(kPaper[0], kPaper[1], kPaper[2]));
 
   // Patch grid (ColorChecker Passport) and neutral ramp on their dark surrounds.
@@ -159,50 +149,19 @@ MarkerCard MarkerCard::build(const CardSources& sources) {
 
   // AprilTags, drawn by libapriltag.
   std::unique_ptr<apriltag_family_t, FamilyDeleter> family(tag36h11_create());
-  card._tags.push_back(drawTag(card._rgb, *family, 0, kTagImageX0, kTagImageY0));
-  card._tags.push_back(drawTag(card._rgb, *family, 1, kTagImageX1, kTagImageY1));
+  std::vector<common::MarkerTag> tags;
+  tags.push_back(drawTag(card._rgb, *family, 0, kTagImageX0, kTagImageY0));
+  tags.push_back(drawTag(card._rgb, *family, 1, kTagImageX1, kTagImageY1));
 
   // Equidistant sampling positions (ch. 5 §5.4).
   std::vector<SamplePlacement::Region> regions;
   for (const PixelRect& rect : card._patchRects) regions.push_back({rect, SampleRegion::Patch});
   regions.push_back({card._photoRect, SampleRegion::Photo});
-  card._samples = SamplePlacement().place(card._rgb, regions);
-  if (card._samples.size() < 4) throw Error("marker card: fewer than 4 sampling positions");
+  std::vector<common::CardSample> samples = SamplePlacement().place(card._rgb, regions);
+  if (samples.size() < 4) throw Error("marker card: fewer than 4 sampling positions");
+  card._card = common::MarkerCard(imageName, Eigen::Vector2d(widthM(), heightM()), kPixelsPerMetre,
+                                  std::move(tags), kSampleWindow, std::move(samples));
   return card;
-}
-
-std::string MarkerCard::toJson(const std::string& imageName) const {
-  std::ostringstream out;
-  out << "{\n";
-  out << "  \"format\": \"camctl-marker-card\",\n  \"version\": 1,\n";
-  out << "  \"image\": \"" << imageName << "\",\n";
-  out << "  \"size_m\": [" << number(widthM(), 3) << ", " << number(heightM(), 3) << "],\n";
-  out << "  \"pixels_per_metre\": " << number(kPixelsPerMetre, 0) << ",\n";
-  out << "  \"tag_family\": \"tag36h11\",\n";
-  out << "  \"tags\": [\n";
-  for (std::size_t i = 0; i < _tags.size(); ++i) {
-    const CardTag& tag = _tags[i];
-    out << "    {\"id\": " << tag.id << ", \"size_m\": " << number(tag.sizeM, 4)
-        << ", \"corners_m\": [";
-    for (int c = 0; c < 4; ++c) {
-      out << (c ? ", " : "") << "[" << number(tag.cornersM[c].x(), 4) << ", "
-          << number(tag.cornersM[c].y(), 4) << "]";
-    }
-    out << "]}" << (i + 1 < _tags.size() ? "," : "") << "\n";
-  }
-  out << "  ],\n";
-  out << "  \"sample_window\": " << kSampleWindow << ",\n";
-  out << "  \"samples\": [\n";
-  for (std::size_t i = 0; i < _samples.size(); ++i) {
-    const CardSample& s = _samples[i];
-    out << "    {\"id\": " << s.id << ", \"position_m\": [" << number(s.positionM.x(), 4) << ", "
-        << number(s.positionM.y(), 4) << "], \"srgb\": [" << number(s.srgb[0], 3) << ", "
-        << number(s.srgb[1], 3) << ", " << number(s.srgb[2], 3) << "], \"region\": \""
-        << (s.region == SampleRegion::Patch ? "patch" : "photo") << "\"}"
-        << (i + 1 < _samples.size() ? "," : "") << "\n";
-  }
-  out << "  ]\n}\n";
-  return out.str();
 }
 
 }  // namespace camctl::card

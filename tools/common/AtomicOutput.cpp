@@ -1,4 +1,4 @@
-#include "AtomicOutput.h"
+#include "common/AtomicOutput.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 
 namespace fs = std::filesystem;
 
-namespace camctl::ar {
+namespace camctl::common {
 
 AtomicOutput::AtomicOutput(const std::string& path) : _final(path) {
   std::error_code error;
@@ -68,4 +68,4 @@ void AtomicOutput::discard() noexcept {
   fs::remove(_temporary, error);
 }
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

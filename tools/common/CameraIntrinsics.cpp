@@ -1,4 +1,4 @@
-#include "CameraIntrinsics.h"
+#include "common/CameraIntrinsics.h"
 
 #include <cmath>
 #include <filesystem>
@@ -8,7 +8,7 @@
 
 #include "camctl/Error.h"
 
-namespace camctl::ar {
+namespace camctl::common {
 
 CameraIntrinsics CameraIntrinsics::fromVerticalFov(double degrees, int width, int height) {
   if (!(degrees > 0.0 && degrees < 180.0))
@@ -77,4 +77,4 @@ double CameraIntrinsics::verticalFovDegrees() const {
   return 2.0 * std::atan(0.5 * height / fy) * 180.0 / std::numbers::pi;
 }
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

@@ -1,18 +1,21 @@
 #pragma once
 // The printed marker card of the AR app (thesis ch. 5 §5, Fig. 19: a known surface whose
-// colors are tracked): its AprilTags, physical size and the equidistant color sampling
-// positions with their digital reference colors (ch. 5 §5.2 step 1, §5.4), read from the
-// card.json written by camctl-make-marker-card.
+// colors are tracked, "like the cover of a book", §5.3): its AprilTags, physical size and
+// the equidistant color sampling positions with their digital reference colors (ch. 5
+// §5.2 step 1, §5.4), as card.json (format "camctl-marker-card", version 1; see
+// media/marker/README.md). camctl-make-marker-card writes it, camctl-ar and the sample
+// video generator read it.
 //
 // Card frame: the card lies in z = 0, origin at its centre, +x right, +y up, +z out of the
 // printed face toward the viewer, metres.
 #include <array>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-namespace camctl::ar {
+namespace camctl::common {
 
 struct MarkerTag {
   int id = 0;
@@ -31,13 +34,25 @@ struct CardSample {
 
 class MarkerCard {
  public:
-  // Reads and validates card.json; throws camctl::Error("card 'PATH': line N: what") for
+  MarkerCard() = default;
+  // A card as its generator describes it; `image` is the card image's name relative to
+  // the card.json it will be written to.
+  MarkerCard(std::string image, const Eigen::Vector2d& size, double pixelsPerMetre,
+             std::vector<MarkerTag> tags, int sampleWindow, std::vector<CardSample> samples);
+
+  // Reads and validates card.json; throws camctl::Error("card 'PATH': at FIELD: what") for
   // a missing or malformed file, a wrong format or version, an unknown tag family, tags or
   // samples outside the card, duplicate ids, or fewer than four samples.
   static MarkerCard load(const std::string& path);
+  // card.json text: one tag or sample per line, sizes with 3 decimals, positions 4, sRGB 3.
+  std::string toJson() const;
+  // Writes toJson() to `path` atomically (common/OutputFiles.h).
+  void save(const std::filesystem::path& path) const;
 
+  // The file it was read from (empty for a generated card).
   const std::string& path() const { return _path; }
-  // The card image (image path resolved relative to the json); may not exist.
+  // The card image as card.json names it, and resolved relative to the json (may not exist).
+  const std::string& image() const { return _image; }
   const std::string& imagePath() const { return _imagePath; }
   const Eigen::Vector2d& size() const { return _size; }  // width, height in metres
   double pixelsPerMetre() const { return _pixelsPerMetre; }
@@ -52,7 +67,7 @@ class MarkerCard {
   int sampleIndex(int id) const;
 
  private:
-  std::string _path, _imagePath, _tagFamily = "tag36h11";
+  std::string _path, _image, _imagePath, _tagFamily = "tag36h11";
   Eigen::Vector2d _size = Eigen::Vector2d::Zero();
   double _pixelsPerMetre = 0.0;
   std::vector<MarkerTag> _tags;
@@ -60,4 +75,4 @@ class MarkerCard {
   std::vector<CardSample> _samples;
 };
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

@@ -1,13 +1,14 @@
 #pragma once
-// Pinhole intrinsics of the video camera (OpenCV convention: pixel centres at integer
-// coordinates, x right, y down, z forward). The renderer builds its projection from the
-// same numbers, so the object lines up with the marker (ch. 5 §5: the rendering is
-// embedded into the video).
+// Pinhole intrinsics of a video camera (OpenCV convention: pixel centres at integer
+// coordinates, x right, y down, z forward): the camera that filmed camctl-ar's input, and
+// the simulated one of camctl-make-sample-video. camctl-ar's renderer builds its
+// projection from the same numbers, so the object lines up with the marker (ch. 5 §5: the
+// rendering is embedded into the video).
 #include <string>
 
 #include <Eigen/Core>
 
-namespace camctl::ar {
+namespace camctl::common {
 
 struct CameraIntrinsics {
   double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
@@ -21,8 +22,12 @@ struct CameraIntrinsics {
   // image size is scaled to (width, height). Throws camctl::Error naming the file.
   static CameraIntrinsics readOpenCv(const std::string& path, int width, int height);
 
+  // The pixel of a point in camera coordinates (z > 0; the caller checks).
+  Eigen::Vector2d project(const Eigen::Vector3d& camera) const {
+    return {fx * camera.x() / camera.z() + cx, fy * camera.y() / camera.z() + cy};
+  }
   Eigen::Matrix3d matrix() const;
   double verticalFovDegrees() const;
 };
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

@@ -1,11 +1,11 @@
 #pragma once
 // The OSG view matrix of an OpenCV camera pose (thesis ch. 5 §5: the object is rendered
-// with the video camera's pose of the marker card), shared by camctl-ar's ObjectRenderer
+// with the video camera's pose of the marker card), used by camctl-ar's ObjectRenderer
 // and camctl-make-sample-video's CardScene.
 #include <Eigen/Core>
 #include <osg/Matrixd>
 
-namespace camctl::ar {
+namespace camctl::common {
 
 // OpenCV camera (x right, y down, z forward) → OSG eye (x right, y up, −z forward):
 // X_eye = F (R X + t), F = diag(1, −1, −1), for the pose (R, t) that maps card (or world)
@@ -24,4 +24,4 @@ inline osg::Matrixd osgViewMatrix(const Eigen::Matrix3d& rotation,
   return matrix;
 }
 
-}  // namespace camctl::ar
+}  // namespace camctl::common

@@ -11,9 +11,8 @@
 //     image pixel per card pixel (no resampling);
 //
 // and the equidistant color sampling positions with their digital reference colors
-// (SamplePlacement.h; §5.2 step 1 and §5.4). Its description is media/marker/card.json in
-// the format of the shared contract (README.md of media/marker).
-#include <array>
+// (SamplePlacement.h; §5.2 step 1 and §5.4). CardArtwork draws the card image; its
+// description, media/marker/card.json, is the common/MarkerCard it carries.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,25 +20,9 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "common/MarkerCard.h"
+
 namespace camctl::card {
-
-struct CardTag {
-  int id = 0;
-  double sizeM = 0.0;  // outer edge of the black border
-  // Card-frame (x, y) of the outer black-border corners in libapriltag's detection order
-  // det->p[0..3]: bottom-left, bottom-right, top-right, top-left as seen on the card.
-  std::array<Eigen::Vector2d, 4> cornersM;
-};
-
-enum class SampleRegion { Patch, Photo };
-
-struct CardSample {
-  int id = 0;
-  Eigen::Vector2d positionM;  // card frame, metres
-  Eigen::Vector2i pixel;      // card image column, row
-  Eigen::Vector3d srgb;       // digital reference, 0-255
-  SampleRegion region = SampleRegion::Patch;
-};
 
 // An axis-aligned rectangle of card pixels [x, x + width) × [y, y + height).
 struct PixelRect {
@@ -54,7 +37,7 @@ struct CardSources {
   std::string photo = "/usr/lib/python3/dist-packages/skimage/data/coffee.png";
 };
 
-class MarkerCard {
+class CardArtwork {
  public:
   static constexpr int kWidthPx = 1050;
   static constexpr int kHeightPx = 740;
@@ -62,11 +45,13 @@ class MarkerCard {
   static constexpr int kSampleWindow = 7;
 
   // Renders the card; throws camctl::Error naming an unreadable or unsuitable source.
-  static MarkerCard build(const CardSources& sources);
+  // `imageName`: the card image's file name, relative to card.json.
+  static CardArtwork build(const CardSources& sources, const std::string& imageName);
 
   const cv::Mat& image() const { return _rgb; }  // CV_8UC3, R G B, top row first
-  const std::vector<CardTag>& tags() const { return _tags; }
-  const std::vector<CardSample>& samples() const { return _samples; }
+  // Tags (card-frame corners of the outer black border in libapriltag's order det->p[0..3]:
+  // bottom-left, bottom-right, top-right, top-left as seen on the card) and samples.
+  const common::MarkerCard& card() const { return _card; }
   const std::vector<PixelRect>& patchRects() const { return _patchRects; }
   const PixelRect& photoRect() const { return _photoRect; }
 
@@ -76,13 +61,9 @@ class MarkerCard {
   static Eigen::Vector2d pixelCentreToCard(int u, int v);
   static Eigen::Vector2d pixelEdgeToCard(double u, double v);
 
-  // card.json text (format "camctl-marker-card", version 1); `imageName` relative to it.
-  std::string toJson(const std::string& imageName) const;
-
  private:
   cv::Mat _rgb;
-  std::vector<CardTag> _tags;
-  std::vector<CardSample> _samples;
+  common::MarkerCard _card;
   std::vector<PixelRect> _patchRects;
   PixelRect _photoRect;
 };
