@@ -26,10 +26,8 @@ namespace {
 
 constexpr const char* kDescription =
     "camctl-ar: composite a rendered object into a video at a tracked marker card, "
-    "color-balanced\nto the video's camera (thesis ch. 5 §5).\n\n"
-    "usage: camctl-ar --video IN --card CARD.json --model MODEL -o OUT.mp4\n"
-    "                 [--model-scale S] [--model-offset x,y,z] [--intrinsics FILE | --fov DEG]\n"
-    "                 [--balance rbf|affine|none] [--side-by-side] [--diagnostics CSV]";
+    "color-balanced\nto the video's camera (thesis ch. 5 §5). Needs --video, --card, --model "
+    "and -o.";
 constexpr const char* kFooter =
     "Bad input prints one line and exits with status 2; Ctrl-C finalizes the frames written so "
     "far.";

@@ -25,10 +25,26 @@ inline CLI::Option* addValue(
       names, [option, set](const std::string& text) { set(option, text); }, description);
 }
 
+// CLI11 takes the next argument as an option's value whatever it is; a following option
+// ("--out --size 64x48") is a forgotten value instead. Values with one dash ("-5,0,0") are
+// fine, except the short options every tool has.
+inline void rejectOptionsAsValues(CLI::App& app) {
+  const CLI::Validator notAnOption(
+      [](std::string& value) {
+        const bool option = value.rfind("--", 0) == 0 || value == "-o" || value == "-h";
+        return option ? "needs a value (got the option '" + value + "')" : std::string();
+      },
+      "", "not an option");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->nonpositional() && option->get_items_expected_min() > 0) option->check(notAnOption);
+  }
+}
+
 // Parses argv into `app`'s options; false when the help was asked for (and printed).
 // Throws camctl::Error for bad command lines.
 inline bool parse(CLI::App& app, int argc, const char* const* argv) {
   app.allow_extras();  // reported below in camctl's words
+  rejectOptionsAsValues(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
