@@ -132,6 +132,9 @@ TEST_F(CamctlAr, HelpPrintsTheUsage) {
   EXPECT_NE(result.out.find("--video IN"), std::string::npos);
   EXPECT_NE(result.out.find("--balance"), std::string::npos);
   EXPECT_TRUE(result.err.empty());
+  const ToolResult shortHelp = run({"-h"});
+  EXPECT_EQ(shortHelp.status, 0);
+  EXPECT_EQ(shortHelp.out, result.out);
 }
 
 TEST_F(CamctlAr, CompositesTheObjectOnTheMarkerAndWritesDiagnostics) {
@@ -332,4 +335,7 @@ TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {
   expectOneLineError(run(bad), "cam.yml': no such file");
   expectOneLineError(run({"--video", video.string(), "-o", o}), "missing --card");
   expectOneLineError(run({"--frobnicate"}), "unknown option");
+  // A forgotten value is an error, not a value called "--card".
+  expectOneLineError(run(args("--card", card(), model().string(), o)), "--video: needs a value");
+  expectOneLineError(run({"--video", video.string(), "stray"}), "unexpected argument 'stray'");
 }
