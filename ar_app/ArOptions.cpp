@@ -1,4 +1,4 @@
-#include "ArOptions.h"
+#include "ar_app/ArOptions.h"
 
 #include <functional>
 #include <string>

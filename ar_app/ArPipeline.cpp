@@ -1,4 +1,4 @@
-#include "ArPipeline.h"
+#include "ar_app/ArPipeline.h"
 
 #include <chrono>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "ArRunner.h"
+#include "ar_app/ArRunner.h"
 
 #include <chrono>
 #include <cmath>
@@ -12,8 +12,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "BoundedQueue.h"
-#include "ObjectRenderer.h"
+#include "ar_app/BoundedQueue.h"
+#include "ar_app/ObjectRenderer.h"
 #include "camctl/Error.h"
 #include "common/AtomicOutput.h"
 #include "common/CameraIntrinsics.h"

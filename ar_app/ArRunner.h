@@ -6,8 +6,8 @@
 #include <csignal>
 #include <string>
 
-#include "ArOptions.h"
-#include "ArPipeline.h"
+#include "ar_app/ArOptions.h"
+#include "ar_app/ArPipeline.h"
 
 namespace camctl::ar {
 

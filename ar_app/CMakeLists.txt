@@ -6,7 +6,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d
 find_package(apriltag REQUIRED)
 add_library(camctl_ar STATIC
   ArOptions.cpp ArPipeline.cpp ArRunner.cpp CardSampler.cpp MarkerDetector.cpp ObjectRenderer.cpp)
-target_include_directories(camctl_ar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Included by folder (#include "ar_app/ArPipeline.h"), as tools/common's headers are.
+target_include_directories(camctl_ar PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(camctl_ar PUBLIC osgCamCtl camctl_common ${OpenCV_LIBS} apriltag::apriltag
   PRIVATE camctl_warnings)
 

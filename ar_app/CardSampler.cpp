@@ -1,4 +1,4 @@
-#include "CardSampler.h"
+#include "ar_app/CardSampler.h"
 
 #include <cmath>
 #include <limits>

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-#include "MarkerDetector.h"
+#include "ar_app/MarkerDetector.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 

@@ -1,4 +1,4 @@
-#include "ObjectRenderer.h"
+#include "ar_app/ObjectRenderer.h"
 
 #include <algorithm>
 #include <cmath>

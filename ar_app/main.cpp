@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "ArOptions.h"
-#include "ArRunner.h"
+#include "ar_app/ArOptions.h"
+#include "ar_app/ArRunner.h"
 #include "common/CommandLine.h"
 
 namespace {

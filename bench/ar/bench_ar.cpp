@@ -35,8 +35,8 @@
 #include <opencv2/videoio.hpp>
 #include <osg/Notify>
 
-#include "ArPipeline.h"
-#include "ObjectRenderer.h"
+#include "ar_app/ArPipeline.h"
+#include "ar_app/ObjectRenderer.h"
 #include "camctl/Error.h"
 #include "camctl/color/CameraColorModel.h"
 #include "camctl/color/ColorSpace.h"

@@ -15,10 +15,10 @@
 #include <osg/Geode>
 #include <osg/ShapeDrawable>
 
-#include "CardSampler.h"
-#include "MarkerDetector.h"
-#include "ObjectRenderer.h"
 #include "SyntheticCardView.h"
+#include "ar_app/CardSampler.h"
+#include "ar_app/MarkerDetector.h"
+#include "ar_app/ObjectRenderer.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"

@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "MarkerDetector.h"
+#include "ar_app/MarkerDetector.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 
