@@ -51,7 +51,8 @@ class MarkerCard {
 
   // The file it was read from (empty for a generated card).
   const std::string& path() const { return _path; }
-  // The card image as card.json names it, and resolved relative to the json (may not exist).
+  // The card image as card.json names it, and resolved relative to the json (may not
+  // exist; for a generated card, the name itself).
   const std::string& image() const { return _image; }
   const std::string& imagePath() const { return _imagePath; }
   const Eigen::Vector2d& size() const { return _size; }  // width, height in metres
