@@ -27,6 +27,7 @@ if(TARGET osgdb_serializers_osgcamctl)
 endif()
 
 camctl_add_test(test_geometry SOURCES geometry/TriangleSoupTest.cpp geometry/CollisionSceneTest.cpp
+  geometry/ParallelForTest.cpp
   LIBS camctl_core)
 camctl_add_test(test_nodes SOURCES nodes/HeadlessContextTest.cpp nodes/SceneCollisionTest.cpp
   LIBS osgCamCtl)

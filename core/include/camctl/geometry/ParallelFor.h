@@ -1,36 +1,44 @@
 #pragma once
-// Runs body(i) for i in [0, count) on `threads` workers (0: all hardware threads), in
-// chunks handed out through an atomic counter so uneven work balances itself.
+// Runs body(i) for i in [0, count) on TBB's work-stealing pool: `threads` workers at most
+// (0: TBB's default, all the cores this process may use), `chunk` indices at least per
+// task so that tiny bodies amortize the scheduling. Nested calls share the one pool
+// instead of starting threads of their own, and an exception thrown by the body cancels
+// the loop and reaches the caller. Which thread runs an index is left to the scheduler:
+// bodies write per-index results only, so the results do not depend on it.
 #include <algorithm>
-#include <atomic>
 #include <cstddef>
-#include <thread>
-#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace camctl {
 
+// The number of workers a parallelFor with `threads` uses (0: TBB's default).
 inline unsigned resolveThreadCount(unsigned threads) {
-  return threads != 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  return threads != 0 ? threads
+                      : static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
 }
 
 template <typename Body>
 void parallelFor(std::size_t count, unsigned threads, Body&& body, std::size_t chunk = 256) {
-  const unsigned workers =
-      std::min<std::size_t>(resolveThreadCount(threads), (count + chunk - 1) / chunk);
-  if (workers <= 1) {
+  if (threads == 1 || count <= chunk) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t begin; (begin = next.fetch_add(chunk)) < count;) {
-      const std::size_t end = std::min(count, begin + chunk);
-      for (std::size_t i = begin; i < end; ++i) body(i);
-    }
+  auto loop = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, std::max<std::size_t>(chunk, 1)),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) body(i);
+                      });
   };
-  std::vector<std::jthread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
+  if (threads == 0) {
+    loop();  // in the caller's arena: nested loops share its workers
+  } else {
+    tbb::task_arena arena(static_cast<int>(threads));
+    arena.execute(loop);
+  }
 }
 
 }  // namespace camctl
