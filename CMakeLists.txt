@@ -45,6 +45,8 @@ add_library(camctl_warnings INTERFACE)
 target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
+# Simulation and data sets for benches, tests and media generators (not installed).
+add_subdirectory(sim)
 add_subdirectory(nodes)
 add_subdirectory(plugin)
 # What the programs share (tools, the AR app and the benchmarks).

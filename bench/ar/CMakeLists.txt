@@ -6,7 +6,7 @@ if(NOT TARGET camctl_ar)
   return()
 endif()
 add_executable(bench_ar bench_ar.cpp)
-target_link_libraries(bench_ar PRIVATE camctl_ar camctl_warnings)
+target_link_libraries(bench_ar PRIVATE camctl_ar camctl_sim camctl_warnings)
 target_compile_definitions(bench_ar PRIVATE CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CAMCTL_BUILD_TESTS AND TARGET make-sample-video)
   # Smoke run only: a 4-frame 320x180 sample video made here, then the bench on it.

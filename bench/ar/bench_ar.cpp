@@ -42,9 +42,9 @@
 #include "ObjectRenderer.h"
 #include "ToyModel.h"
 #include "camctl/Error.h"
-#include "camctl/color/CameraColorModel.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
+#include "camctl/sim/CameraColorModel.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::ar;

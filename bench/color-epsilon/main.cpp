@@ -28,9 +28,9 @@
 #include <vector>
 
 #include "camctl/Error.h"
-#include "camctl/color/ColorCheckerDataset.h"
-#include "camctl/color/EpsilonSearch.h"
-#include "camctl/color/KernelEvaluation.h"
+#include "camctl/sim/ColorCheckerDataset.h"
+#include "camctl/sim/EpsilonSearch.h"
+#include "camctl/sim/KernelEvaluation.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 # (bench_color_pass). Plain programs, markdown out.
 add_executable(bench_color ColorBench.cpp ColorPeers.cpp)
 # osgCamCtl: ColorBalancePass::bakeLut, the LUT the pass uploads (its must-check row).
-target_link_libraries(bench_color PRIVATE camctl_core osgCamCtl camctl_warnings)
+target_link_libraries(bench_color PRIVATE camctl_sim osgCamCtl camctl_warnings)
 # OpenCV's cv::ccm::ColorCorrectionModel is in the contrib module mcc (Debian
 # libopencv-contrib-dev): the ccm rows are built only where it is installed.
 find_package(OpenCV 4 QUIET COMPONENTS core mcc)

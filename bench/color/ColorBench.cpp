@@ -42,18 +42,18 @@
 
 #include "ColorPeers.h"
 #include "camctl/color/AffineColorMap.h"
-#include "camctl/color/ColorChart.h"
-#include "camctl/color/ColorCheckerDataset.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
-#include "camctl/color/EpsilonSearch.h"
 #include "camctl/color/FixedPointLut3d.h"
-#include "camctl/color/KernelEvaluation.h"
 #include "camctl/color/SrgbPixels.h"
-#include "camctl/color/WhiteBalancePresets.h"
 #include "camctl/geometry/ParallelFor.h"
+#include "camctl/sim/ColorChart.h"
+#include "camctl/sim/ColorCheckerDataset.h"
+#include "camctl/sim/EpsilonSearch.h"
+#include "camctl/sim/KernelEvaluation.h"
+#include "camctl/sim/WhiteBalancePresets.h"
 #include "osgCamCtl/ColorBalancePass.h"
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "camctl/color/DeterministicRandom.h"
+#include "camctl/DeterministicRandom.h"
 
 namespace camctl_test {
 

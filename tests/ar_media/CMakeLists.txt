@@ -4,7 +4,7 @@
 # projects them, occlusion masks covered by the hand).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 camctl_add_test(test_ar_media SOURCES MarkerCardTest.cpp SampleVideoTest.cpp CameraColorModelCsvTest.cpp
-  LIBS camctl_core camctl_test_support apriltag::apriltag apriltag::apriltag-utils opencv_core opencv_imgproc
+  LIBS camctl_sim camctl_test_support apriltag::apriltag apriltag::apriltag-utils opencv_core opencv_imgproc
   opencv_imgcodecs opencv_videoio)
 target_include_directories(test_ar_media SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 if(TARGET make-marker-card)  # absent with CAMCTL_BUILD_TOOLS=OFF: those tests skip

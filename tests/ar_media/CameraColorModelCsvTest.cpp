@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "camctl/Error.h"
-#include "camctl/color/CameraColorModel.h"
 #include "camctl/color/ColorSpace.h"
+#include "camctl/sim/CameraColorModel.h"
 
 namespace {
 

@@ -13,9 +13,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "ArMediaTestSupport.h"
-#include "camctl/color/CameraColorModel.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
+#include "camctl/sim/CameraColorModel.h"
 
 using namespace ar_media_test;
 

@@ -2,4 +2,4 @@
 # argyll-ref / darktable files, the camera model, and the kernel/ε evaluation.
 camctl_add_test(test_colordata
   SOURCES ChartReadersTest.cpp CameraColorModelTest.cpp KernelEvaluationTest.cpp
-  LIBS camctl_core)
+  LIBS camctl_sim)

@@ -6,14 +6,14 @@
 #include <cmath>
 #include <vector>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
-#include "camctl/color/CameraColorModel.h"
-#include "camctl/color/CameraSettingsSequence.h"
-#include "camctl/color/ColorChart.h"
 #include "camctl/color/ColorSpace.h"
-#include "camctl/color/DeterministicRandom.h"
-#include "camctl/color/JpegQuantizer.h"
-#include "camctl/color/ToneCurve.h"
+#include "camctl/sim/CameraColorModel.h"
+#include "camctl/sim/CameraSettingsSequence.h"
+#include "camctl/sim/ColorChart.h"
+#include "camctl/sim/JpegQuantizer.h"
+#include "camctl/sim/ToneCurve.h"
 
 namespace camctl {
 namespace {

@@ -1,16 +1,15 @@
-// CGATS chart files (argyll-ref), Bradford D50 → D65, JSON and darktable's wb_presets.json.
+// CGATS chart files (argyll-ref), Bradford D50 → D65 and darktable's wb_presets.json.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 
 #include "camctl/Error.h"
-#include "camctl/color/CgatsTable.h"
-#include "camctl/color/ChromaticAdaptation.h"
-#include "camctl/color/ColorChart.h"
 #include "camctl/color/ColorSpace.h"
-#include "camctl/color/JsonValue.h"
-#include "camctl/color/WhiteBalancePresets.h"
+#include "camctl/sim/CgatsTable.h"
+#include "camctl/sim/ChromaticAdaptation.h"
+#include "camctl/sim/ColorChart.h"
+#include "camctl/sim/WhiteBalancePresets.h"
 
 namespace camctl {
 namespace {
@@ -109,22 +108,6 @@ TEST(ChartReaders, MalformedCgatsThrowsWithFileAndLine) {
   expectError([] { ColorChart::read("/nonexistent/chart.cie"); }, {"/nonexistent/chart.cie"});
 }
 
-TEST(ChartReaders, JsonParsesAndReportsLines) {
-  const JsonValue v =
-      JsonValue::parse("{\"a\": [1, -2.5e1, true, null],\n \"b\": \"x\\u00e9\"}", "t");
-  ASSERT_TRUE(v.isObject());
-  ASSERT_NE(v.find("a"), nullptr);
-  EXPECT_EQ(v.find("a")->items().size(), 4u);
-  EXPECT_DOUBLE_EQ(v.find("a")->items()[1].number(), -25.0);
-  EXPECT_EQ(v.find("b")->string(), "x\xc3\xa9");
-  EXPECT_EQ(v.find("b")->line(), 2u);
-  expectError([] { JsonValue::parse("{\"a\": [1, 2", "trunc.json"); },
-              {"trunc.json:1", "truncated"});
-  expectError([] { JsonValue::parse("{\n\"a\": 1.2.3}", "num.json"); }, {"num.json:2"});
-  expectError([] { JsonValue::parse("{\"a\": 01}", "zero.json"); }, {"zero.json:1"});
-  expectError([] { JsonValue::parse("[1] 2", "tail.json"); }, {"tail.json"});
-}
-
 TEST(ChartReaders, ReadsDarktablePresets) {
   const WhiteBalancePresets presets = WhiteBalancePresets::read(kPresets);
   const std::vector<std::string> makers = presets.makers();
@@ -172,6 +155,15 @@ TEST(ChartReaders, MalformedPresetsThrowWithFileAndLine) {
   noMaker.replace(noMaker.find("\"maker\""), 7, "\"make\"");
   expectError([&] { WhiteBalancePresets::parse(noMaker, "nomaker.json"); },
               {"nomaker.json:2", "maker"});
+  // A number's line, not that of the character after it, which the parser reads too.
+  std::string badTuning = good;
+  badTuning.replace(badTuning.find(", \"channels\""), 0, ", \"tuning\": 0.5\n");
+  expectError([&] { WhiteBalancePresets::parse(badTuning, "tuning.json"); },
+              {"tuning.json:4", "integer"});
+  std::string badName = good;
+  badName.replace(badName.find("\"Daylight\""), 10, "\n7");
+  expectError([&] { WhiteBalancePresets::parse(badName, "name.json"); },
+              {"name.json:5", "\"name\" must be a string, not a number"});
   expectError([] { WhiteBalancePresets::parse("{\"version\": 1}", "none.json"); },
               {"none.json:1", "wb_presets"});
 }

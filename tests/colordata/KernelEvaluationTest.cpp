@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "camctl/Error.h"
-#include "camctl/color/CameraColorModel.h"
-#include "camctl/color/CameraSettingsSequence.h"
-#include "camctl/color/ColorChart.h"
 #include "camctl/color/ColorSpace.h"
-#include "camctl/color/EpsilonSearch.h"
-#include "camctl/color/KernelEvaluation.h"
+#include "camctl/sim/CameraColorModel.h"
+#include "camctl/sim/CameraSettingsSequence.h"
+#include "camctl/sim/ColorChart.h"
+#include "camctl/sim/EpsilonSearch.h"
+#include "camctl/sim/KernelEvaluation.h"
 
 namespace camctl {
 namespace {

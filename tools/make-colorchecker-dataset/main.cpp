@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "camctl/Error.h"
-#include "camctl/color/ColorCheckerDataset.h"
+#include "camctl/sim/ColorCheckerDataset.h"
 
 namespace {
 

@@ -14,8 +14,8 @@
 
 #include "SamplePlacement.h"
 #include "camctl/Error.h"
-#include "camctl/color/ColorChart.h"
 #include "camctl/color/ColorSpace.h"
+#include "camctl/sim/ColorChart.h"
 
 namespace camctl::card {
 

@@ -5,7 +5,7 @@ add_executable(make-sample-video
   main.cpp CardScene.cpp ClipScript.cpp HandShape.cpp SampleVideoOutput.cpp TruthCsv.cpp)
 set_target_properties(make-sample-video PROPERTIES OUTPUT_NAME camctl-make-sample-video)
 # camctl_ar (ar_app): the card.json reader camctl-ar uses (MarkerCard.h).
-target_link_libraries(make-sample-video PRIVATE camctl_ar osgCamCtl camctl_common opencv_core
+target_link_libraries(make-sample-video PRIVATE camctl_ar osgCamCtl camctl_sim camctl_common opencv_core
   opencv_imgproc opencv_imgcodecs opencv_videoio camctl_warnings)
 target_include_directories(make-sample-video SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 install(TARGETS make-sample-video RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,9 +10,9 @@
 #include <osg/Texture2D>
 
 #include "OsgViewMatrix.h"
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
-#include "camctl/color/DeterministicRandom.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/ImageIO.h"
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
-#include "camctl/color/DeterministicRandom.h"
 
 namespace camctl::samplevideo {
 

@@ -23,7 +23,7 @@
 
 #include <Eigen/Core>
 
-#include "camctl/color/CameraColorModel.h"
+#include "camctl/sim/CameraColorModel.h"
 
 namespace camctl::samplevideo {
 

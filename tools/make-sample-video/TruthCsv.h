@@ -19,7 +19,7 @@
 #include "ClipScript.h"
 #include "HandShape.h"
 #include "MarkerCard.h"
-#include "camctl/color/CameraColorModel.h"
+#include "camctl/sim/CameraColorModel.h"
 
 namespace camctl::samplevideo {
 

@@ -21,8 +21,8 @@
 #include "SampleVideoOutput.h"
 #include "TruthCsv.h"
 #include "camctl/Error.h"
-#include "camctl/color/CameraColorModel.h"
-#include "camctl/color/WhiteBalancePresets.h"
+#include "camctl/sim/CameraColorModel.h"
+#include "camctl/sim/WhiteBalancePresets.h"
 
 namespace {
 

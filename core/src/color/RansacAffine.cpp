@@ -9,8 +9,8 @@
 
 #include <Eigen/SVD>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
-#include "camctl/color/DeterministicRandom.h"
 
 namespace camctl {
 

@@ -1,4 +1,4 @@
-#include "camctl/color/ColorCheckerDataset.h"
+#include "camctl/sim/ColorCheckerDataset.h"
 
 #include <algorithm>
 #include <iomanip>

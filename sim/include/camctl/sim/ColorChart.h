@@ -3,7 +3,7 @@
 // Digital ColorChecker SG, …) read from a CGATS file such as Debian argyll-ref's
 // /usr/share/color/argyll/ref/ColorChecker.cie. The published values are relative to D50
 // (ICC's PCS); camctl works in D65 Lab (ch. 5 §2), so every patch also carries its
-// Bradford-adapted D65 Lab value (camctl/color/ChromaticAdaptation.h).
+// Bradford-adapted D65 Lab value (camctl/sim/ChromaticAdaptation.h).
 #include <cstddef>
 #include <span>
 #include <string>
@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "camctl/color/CgatsTable.h"
+#include "camctl/sim/CgatsTable.h"
 
 namespace camctl {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The lossy part of baseline JPEG (ITU-T T.81), applied to an 8-bit RGB image in place, so
 // that the camera model's patch colors carry real compression error without an image codec
-// in core: JFIF RGB → YCbCr, optional 4:2:0 chroma subsampling (2×2 mean, replicated on
+// dependency: JFIF RGB → YCbCr, optional 4:2:0 chroma subsampling (2×2 mean, replicated on
 // the way back, i.e. no "fancy upsampling"), 8×8 orthonormal DCT-II per block, quantization
 // with the example tables of T.81 Annex K scaled by the IJG quality rule (quality q in
 // [1, 100]: scale = 5000 / q for q < 50, else 200 − 2q; entries (t·scale + 50) / 100

@@ -1,11 +1,11 @@
-#include "camctl/color/CameraSettingsSequence.h"
+#include "camctl/sim/CameraSettingsSequence.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
-#include "camctl/color/DeterministicRandom.h"
 
 namespace camctl {
 

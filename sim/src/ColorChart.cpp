@@ -1,7 +1,7 @@
-#include "camctl/color/ColorChart.h"
+#include "camctl/sim/ColorChart.h"
 
 #include "camctl/Error.h"
-#include "camctl/color/ChromaticAdaptation.h"
+#include "camctl/sim/ChromaticAdaptation.h"
 
 namespace camctl {
 

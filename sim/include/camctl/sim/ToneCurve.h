@@ -1,5 +1,5 @@
 #pragma once
-// The tone curve of the camera model (camctl/color/CameraColorModel.h): maps linear sensor
+// The tone curve of the camera model (camctl/sim/CameraColorModel.h): maps linear sensor
 // values in [0, 1] to encoded display values in [0, 1], in three stages, each the identity
 // at its default so that ToneCurve{} is exactly the sRGB transfer function:
 //

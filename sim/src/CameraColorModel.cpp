@@ -1,4 +1,4 @@
-#include "camctl/color/CameraColorModel.h"
+#include "camctl/sim/CameraColorModel.h"
 
 #include <algorithm>
 #include <charconv>
@@ -8,7 +8,7 @@
 
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
-#include "camctl/color/JpegQuantizer.h"
+#include "camctl/sim/JpegQuantizer.h"
 
 namespace camctl {
 

@@ -1,4 +1,4 @@
-#include "camctl/color/ToneCurve.h"
+#include "camctl/sim/ToneCurve.h"
 
 #include <algorithm>
 #include <cmath>

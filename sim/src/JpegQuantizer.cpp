@@ -1,4 +1,4 @@
-#include "camctl/color/JpegQuantizer.h"
+#include "camctl/sim/JpegQuantizer.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "camctl/color/KernelEvaluation.h"
+#include "camctl/sim/KernelEvaluation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,12 +8,12 @@
 
 #include <Eigen/QR>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorCorrespondence.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/DeltaE.h"
-#include "camctl/color/DeterministicRandom.h"
 #include "camctl/color/ReferenceClusters.h"
 
 namespace camctl {

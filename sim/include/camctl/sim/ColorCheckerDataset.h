@@ -13,11 +13,11 @@
 
 #include <Eigen/Core>
 
-#include "camctl/color/CameraColorModel.h"
-#include "camctl/color/CameraSettingsSequence.h"
-#include "camctl/color/ColorChart.h"
-#include "camctl/color/KernelEvaluation.h"
-#include "camctl/color/WhiteBalancePresets.h"
+#include "camctl/sim/CameraColorModel.h"
+#include "camctl/sim/CameraSettingsSequence.h"
+#include "camctl/sim/ColorChart.h"
+#include "camctl/sim/KernelEvaluation.h"
+#include "camctl/sim/WhiteBalancePresets.h"
 
 namespace camctl {
 

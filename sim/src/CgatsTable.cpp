@@ -1,4 +1,4 @@
-#include "camctl/color/CgatsTable.h"
+#include "camctl/sim/CgatsTable.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "camctl/color/ChromaticAdaptation.h"
+#include "camctl/sim/ChromaticAdaptation.h"
 
 #include <Eigen/LU>
 

@@ -18,7 +18,7 @@
 
 namespace camctl {
 
-class JsonValue;
+class JsonDocument;
 
 struct WhiteBalancePreset {
   std::string maker;
@@ -52,7 +52,7 @@ class WhiteBalancePresets {
                                  std::string_view name, int tuning = 0) const;
 
  private:
-  static WhiteBalancePresets fromDocument(const JsonValue& document, const std::string& sourceName);
+  static WhiteBalancePresets fromDocument(const JsonDocument& document);
 
   std::string _source;
   std::vector<WhiteBalancePreset> _presets;

@@ -1,4 +1,4 @@
-#include "camctl/color/EpsilonSearch.h"
+#include "camctl/sim/EpsilonSearch.h"
 
 #include <cmath>
 #include <limits>

@@ -19,7 +19,7 @@
 //   intensity c = Y + saturation · (c − Y), Y the Rec. 709 luminance, clipped to [0, 1]
 //             ("color intensity" of Fig. 5 e)
 //   tone      v = toneCurve(c): filmic shoulder, sRGB or power-law encoding, S-curve
-//             contrast about a pivot (camctl/color/ToneCurve.h)
+//             contrast about a pivot (camctl/sim/ToneCurve.h)
 //   bright    v += brightness, clipped to [0, 1]               (black level / brightness)
 //   8 bit     round(255 v)
 //   JPEG      JpegQuantizer(jpegQuality) on the whole chart image when jpegQuality > 0:
@@ -42,8 +42,8 @@
 
 #include <Eigen/Core>
 
-#include "camctl/color/DeterministicRandom.h"
-#include "camctl/color/ToneCurve.h"
+#include "camctl/DeterministicRandom.h"
+#include "camctl/sim/ToneCurve.h"
 
 namespace camctl {
 
