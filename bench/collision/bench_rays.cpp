@@ -25,12 +25,12 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
-#include <random>
 #include <span>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/ParallelFor.h"
@@ -82,32 +82,27 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// Uniform [0, 1) from the raw 32-bit output: std::mt19937 is specified bit for bit, the
-// standard distributions are not, so this keeps the rays identical across libraries.
-struct Random {
-  std::mt19937 engine;
-  explicit Random(std::uint32_t seed) : engine(seed) {}
-  float uniform() { return static_cast<float>(engine() >> 8) * (1.0f / 16777216.0f); }
-  float uniform(float lo, float hi) { return lo + (hi - lo) * uniform(); }
-  Eigen::Vector3f direction() {  // uniform on the unit sphere
-    const float z = uniform(-1.0f, 1.0f), phi = uniform(0.0f, 2.0f * std::numbers::pi_v<float>);
-    const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-    return {r * std::cos(phi), r * std::sin(phi), z};
-  }
-};
+// Uniform on the unit sphere, from DeterministicRandom's single-precision draws (raw
+// std::mt19937 bits, so the rays are identical across standard libraries).
+Eigen::Vector3f randomDirection(camctl::DeterministicRandom& random) {
+  const float z = random.uniformFloat(-1.0f, 1.0f);
+  const float phi = random.uniformFloat(0.0f, 2.0f * std::numbers::pi_v<float>);
+  const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+  return {r * std::cos(phi), r * std::sin(phi), z};
+}
 
 std::vector<camctl::Ray> makeRays(const camctl::CollisionScene& scene, std::size_t count,
                                   std::uint32_t seed) {
-  Random random(seed);
+  camctl::DeterministicRandom random(seed);
   const camctl::Aabb& box = scene.bounds();
   const float reach = box.diagonal();
   // Camera positions: points of the bounds from which all six axis rays hit geometry.
   std::vector<Eigen::Vector3f> origins;
   const std::size_t wanted = std::min<std::size_t>(count, 4096);
   for (std::size_t tries = 0; origins.size() < wanted && tries < 1000 * wanted; ++tries) {
-    const Eigen::Vector3f p(random.uniform(box.min.x(), box.max.x()),
-                            random.uniform(box.min.y(), box.max.y()),
-                            random.uniform(box.min.z(), box.max.z()));
+    const Eigen::Vector3f p(random.uniformFloat(box.min.x(), box.max.x()),
+                            random.uniformFloat(box.min.y(), box.max.y()),
+                            random.uniformFloat(box.min.z(), box.max.z()));
     bool enclosed = true;
     for (int axis = 0; axis < 3 && enclosed; ++axis)
       for (float sign : {-1.0f, 1.0f})
@@ -117,8 +112,10 @@ std::vector<camctl::Ray> makeRays(const camctl::CollisionScene& scene, std::size
   if (origins.empty()) throw camctl::Error("found no point inside the level's hull");
   std::vector<camctl::Ray> rays(count);
   for (camctl::Ray& ray : rays) {
-    ray.from = origins[random.engine() % origins.size()];
-    ray.to = ray.from + random.uniform(2.0f, 40.0f) * random.direction();
+    ray.from = origins[random.bits() % origins.size()];
+    // Direction first, then length: the order GCC gave the former one-line expression.
+    const Eigen::Vector3f direction = randomDirection(random);
+    ray.to = ray.from + random.uniformFloat(2.0f, 40.0f) * direction;
   }
   return rays;
 }

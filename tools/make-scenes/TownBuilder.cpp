@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "Mesh.h"
-#include "Random.h"
 #include "SceneLayout.h"
 #include "Scenes.h"
+#include "camctl/DeterministicRandom.h"
 
 namespace camctl::scenes {
 namespace {
@@ -30,15 +30,16 @@ struct TownMeshes {
 };
 
 // Heights on a 0.5 m raster; one building in seven is a tower well above its neighbours.
-float buildingHeight(Random& random) {
-  const float h =
-      random.chance(0.15f) ? random.uniform(22.0f, kTownTowerMax) : random.uniform(6.0f, 16.0f);
+float buildingHeight(DeterministicRandom& random) {
+  const float h = random.chance(0.15f) ? random.uniformFloat(22.0f, kTownTowerMax)
+                                       : random.uniformFloat(6.0f, 16.0f);
   return std::round(h * 2.0f) * 0.5f;
 }
 
 // One building: facade box from the pavement up, roof slab on top, sometimes a small
 // roof structure (stair house, water tank) that later planners must fly around.
-void addBuilding(TownMeshes& meshes, Random& random, float x0, float y0, float x1, float y1) {
+void addBuilding(TownMeshes& meshes, DeterministicRandom& random, float x0, float y0, float x1,
+                 float y1) {
   const float top = buildingHeight(random);
   Mesh& facade = meshes.facades[random.below(static_cast<int>(meshes.facades.size()))];
   addBox(facade, {x0, y0, kTownPavement}, {x1, y1, top});
@@ -46,22 +47,23 @@ void addBuilding(TownMeshes& meshes, Random& random, float x0, float y0, float x
   if (random.chance(0.3f)) {
     const float cx = 0.5f * (x0 + x1), cy = 0.5f * (y0 + y1);
     addBox(meshes.roofs, {cx - 1.0f, cy - 1.0f, top + kRoofSlab},
-           {cx + 1.0f, cy + 1.0f, top + kRoofSlab + 1.0f + random.uniform(0.0f, 1.0f)});
+           {cx + 1.0f, cy + 1.0f, top + kRoofSlab + 1.0f + random.uniformFloat(0.0f, 1.0f)});
   }
 }
 
 // A row of 2 or 3 buildings sharing party walls, filling [a0, a1] along the row and
 // [b0, b1] across it; `alongX` says which world axis the row runs along. No gaps, so
 // the alley beside the row is a closed corridor.
-void addRow(TownMeshes& meshes, Random& random, bool alongX, float a0, float a1, float b0,
-            float b1) {
+void addRow(TownMeshes& meshes, DeterministicRandom& random, bool alongX, float a0, float a1,
+            float b0, float b1) {
   const int count = 2 + random.below(2);
   const float share = (a1 - a0) / static_cast<float>(count);
   float from = a0;
   for (int k = 1; k <= count; ++k) {
     // Party walls near the equal split, moved up to 1 m either way on a 0.5 m raster.
     const float to =
-        k == count ? a1 : std::round((a0 + share * k + random.uniform(-1.0f, 1.0f)) * 2.0f) * 0.5f;
+        k == count ? a1
+                   : std::round((a0 + share * k + random.uniformFloat(-1.0f, 1.0f)) * 2.0f) * 0.5f;
     if (alongX)
       addBuilding(meshes, random, from, b0, to, b1);
     else
@@ -73,7 +75,7 @@ void addRow(TownMeshes& meshes, Random& random, bool alongX, float a0, float a1,
 }  // namespace
 
 osg::ref_ptr<osg::Group> buildTown() {
-  Random random(kTownSeed);
+  DeterministicRandom random(kTownSeed);
   TownMeshes meshes;
   // The streets are simply the top of one slab under the whole town.
   addBox(meshes.streets, {-kTownGround, -kTownGround, -0.5f}, {kTownGround, kTownGround, 0.0f});

@@ -1,16 +1,16 @@
 // Valley: a heightfield (kValleyGrid² vertices over ±kValleyHalf) of mountains with a
 // flat-bottomed valley meandering along y, a river bed carved into the valley floor and
 // a stone bridge across the river at y = kBridgeY. Heights are value noise on a lattice
-// filled by a fixed-seed Random, so the terrain is the same on every platform. Vertex
-// colours follow height, slope and the river (grass, rock, snow, sand, wet bed).
+// filled by a fixed-seed camctl::DeterministicRandom, so the terrain is the same on every platform.
+// Vertex colours follow height, slope and the river (grass, rock, snow, sand, wet bed).
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "Mesh.h"
-#include "Random.h"
 #include "SceneLayout.h"
 #include "Scenes.h"
+#include "camctl/DeterministicRandom.h"
 
 namespace camctl::scenes {
 namespace {
@@ -32,8 +32,8 @@ osg::Vec4 mix(const osg::Vec4& a, const osg::Vec4& b, float t) {
 class ValueNoise {
  public:
   explicit ValueNoise(std::uint32_t seed) : _values(kLattice * kLattice) {
-    Random random(seed);
-    for (float& v : _values) v = random.unit();
+    DeterministicRandom random(seed);
+    for (float& v : _values) v = random.uniformFloat();
   }
   // In [0, 1].
   float operator()(float x, float y) const {

@@ -1,7 +1,7 @@
 // Woodland: an 80 m square of ground with a few hundred trees around a central clearing.
 // Four tree models (two conifers, two broadleaf trees) are built once and instanced with
 // MatrixTransforms, so the file holds each model's vertices once; positions, sizes and
-// headings come from a fixed-seed Random (Random.h), spaced by rejection sampling.
+// headings come from a fixed-seed camctl::DeterministicRandom, spaced by rejection sampling.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -9,9 +9,9 @@
 #include <osg/MatrixTransform>
 
 #include "Mesh.h"
-#include "Random.h"
 #include "SceneLayout.h"
 #include "Scenes.h"
+#include "camctl/DeterministicRandom.h"
 
 namespace camctl::scenes {
 namespace {
@@ -70,14 +70,14 @@ osg::ref_ptr<osg::Group> buildWoodland() {
 
   // Rejection sampling: uniform candidates, dropped in the clearing or too close to an
   // earlier tree. The attempt limit only guards the loop; 300 trees fit easily.
-  Random random(kWoodSeed);
+  DeterministicRandom random(kWoodSeed);
   std::vector<osg::Vec2> trunks;
   const float range = kWoodHalf - kTreeMargin;
   for (int attempt = 0; attempt < 100000 && static_cast<int>(trunks.size()) < kTreeCount;
        ++attempt) {
     // Centimetre raster, whole degrees, 1% scale steps: short, exact numbers in the file.
-    const float x = std::round(random.uniform(-range, range) * 100.0f) / 100.0f;
-    const float y = std::round(random.uniform(-range, range) * 100.0f) / 100.0f;
+    const float x = std::round(random.uniformFloat(-range, range) * 100.0f) / 100.0f;
+    const float y = std::round(random.uniformFloat(-range, range) * 100.0f) / 100.0f;
     const int kind = random.below(4);
     const int heading = random.below(360);
     const float scale = static_cast<float>(75 + random.below(56)) / 100.0f;  // 0.75 .. 1.30

@@ -4,6 +4,8 @@
 // but std::uniform_real_distribution and std::normal_distribution are not. So uniform
 // doubles are built from the raw bits here, and normals by the Box–Muller transform
 // (identical wherever std::log, std::sqrt and std::cos are correctly rounded, as in glibc).
+// The one random source of the tree: RANSAC (core), the simulated camera and data sets
+// (sim), the sample scenes (tools/make-scenes) and the benchmarks' inputs.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -42,6 +44,15 @@ class DeterministicRandom {
     _hasSpare = true;
     return radius * std::cos(angle);
   }
+
+  // Single precision from one raw draw: uniform in [0, 1) from the top 24 bits, which a
+  // float holds exactly (the sample scenes of media/scenes are made from these draws).
+  float uniformFloat() { return static_cast<float>(bits() >> 8) * (1.0f / 16777216.0f); }
+  float uniformFloat(float lo, float hi) { return lo + (hi - lo) * uniformFloat(); }
+  bool chance(float probability) { return uniformFloat() < probability; }
+
+  // Integer in [0, n) from one raw draw by multiply-shift (n > 0): bias below n / 2^32.
+  int below(int n) { return static_cast<int>(static_cast<std::uint64_t>(bits()) * n >> 32); }
 
   // Uniform integer in [0, n) without modulo bias (n > 0).
   std::size_t index(std::size_t n) {
