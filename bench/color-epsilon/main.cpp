@@ -102,26 +102,6 @@ Stats stats(const std::vector<camctl::EpsilonOptimum>& optima) {
   return s;
 }
 
-// The thesis' "optimum that is non-zero" (§2.2 Test Results): the Gaussian and the inverse
-// quadric become flat for ε → 0, where Φ tends to the singular all-ones matrix and the
-// field to a smooth global (near-affine) interpolant; the adapted Shepard has a "second
-// (local) minimum when ε converges towards zero" too. Between that flat-limit basin and
-// the non-zero optimum every curve has an instability peak (near-singular Φ, oscillating
-// weights). Like the thesis, the search ignores the flat limit: it looks for the optimum
-// right of the curve's highest point. (The flat-limit minimum is reported separately.)
-camctl::EpsilonOptimum nonZeroOptimum(const std::vector<double>& grid,
-                                      const std::vector<double>& scores,
-                                      const std::function<double(double)>& score, int iterations) {
-  std::size_t peak = 0;
-  for (std::size_t i = 1; i < scores.size(); ++i) {
-    if (scores[i] > scores[peak]) peak = i;
-  }
-  if (peak + 3 > grid.size()) peak = 0;
-  const std::vector<double> subGrid(grid.begin() + static_cast<long>(peak), grid.end());
-  const std::vector<double> subScores(scores.begin() + static_cast<long>(peak), scores.end());
-  return camctl::refineEpsilon(subGrid, subScores, score, iterations);
-}
-
 std::string fixed(double value, int digits = 4) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(digits) << value;
@@ -254,10 +234,10 @@ int main(int argc, char** argv) {
             s76.push_back(s.deltaE76);
             s2000.push_back(s.deltaE2000);
           }
-          const auto o76 = nonZeroOptimum(
+          const auto o76 = camctl::refineNonZeroEpsilon(
               grid, s76, [&](double e) { return frameScore(evaluation, form, f, e).deltaE76; },
               kRefine);
-          const auto o2000 = nonZeroOptimum(
+          const auto o2000 = camctl::refineNonZeroEpsilon(
               grid, s2000, [&](double e) { return frameScore(evaluation, form, f, e).deltaE2000; },
               kRefine);
           (d < effectCount ? perFrame76 : walk76)[k].push_back(o76);
@@ -275,9 +255,9 @@ int main(int argc, char** argv) {
         const auto meanScore = [&](double e) {
           return evaluation.mean([&](std::size_t f) { return frameScore(evaluation, form, f, e); });
         };
-        const auto c76 = nonZeroOptimum(
+        const auto c76 = camctl::refineNonZeroEpsilon(
             grid, mean76, [&](double e) { return meanScore(e).deltaE76; }, kRefine);
-        const auto c2000 = nonZeroOptimum(
+        const auto c2000 = camctl::refineNonZeroEpsilon(
             grid, mean2000, [&](double e) { return meanScore(e).deltaE2000; }, kRefine);
         flatLimit2000[k].push_back(*std::min_element(mean2000.begin(), mean2000.end()));
         curve76[k].push_back(c76);

@@ -83,6 +83,16 @@ EpsilonOptimum refineEpsilon(std::span<const double> grid, std::span<const doubl
   return optimum;
 }
 
+EpsilonOptimum refineNonZeroEpsilon(std::span<const double> grid, std::span<const double> scores,
+                                    const std::function<double(double)>& score, int iterations) {
+  std::size_t peak = 0;
+  for (std::size_t i = 1; i < scores.size(); ++i) {
+    if (scores[i] > scores[peak]) peak = i;
+  }
+  if (peak + 3 > grid.size()) peak = 0;
+  return refineEpsilon(grid.subspan(peak), scores.subspan(peak), score, iterations);
+}
+
 EpsilonOptimum minimizeEpsilon(std::span<const double> grid,
                                const std::function<double(double)>& score, int iterations) {
   std::vector<double> scores;

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
@@ -92,6 +94,23 @@ TEST(EpsilonSearch, RefinesAParabolaInLogEpsilon) {
   // A monotone score has no interior optimum.
   EXPECT_FALSE(minimizeEpsilon(logGrid(0.1, 1.0, 5), [](double e) { return e; }).interior);
   EXPECT_THROW(logGrid(1.0, 0.5, 4), Error);
+}
+
+TEST(EpsilonSearch, NonZeroOptimumIgnoresTheFlatLimit) {
+  // In log ε: the flat-limit basin with the deeper minimum at −2.5, the instability peak
+  // at −1, the non-zero minimum at 1.5.
+  const auto f = [](double e) {
+    const double x = std::log(e);
+    const double s = std::sin(std::numbers::pi * (x + 1.0) / (x < -1.0 ? 3.0 : 5.0));
+    return 1.0 - (x < -1.0 ? 2.0 : 1.0) * s * s;
+  };
+  const std::vector<double> grid = logGrid(std::exp(-3.0), std::exp(3.0), 25);
+  std::vector<double> scores;
+  for (double e : grid) scores.push_back(f(e));
+  EXPECT_NEAR(std::log(minimizeEpsilon(grid, f).epsilon), -2.5, 1e-3);
+  const EpsilonOptimum optimum = refineNonZeroEpsilon(grid, scores, f);
+  EXPECT_TRUE(optimum.interior);
+  EXPECT_NEAR(std::log(optimum.epsilon), 1.5, 1e-3);
 }
 
 }  // namespace

@@ -25,6 +25,17 @@ std::vector<double> logGrid(double lo, double hi, int count);
 EpsilonOptimum refineEpsilon(std::span<const double> grid, std::span<const double> scores,
                              const std::function<double(double)>& score, int iterations = 24);
 
+// The thesis' "optimum that is non-zero" (ch. 5 §2.2 Test Results): the Gaussian and the
+// inverse quadric become flat for ε → 0, where Φ tends to the singular all-ones matrix and
+// the field to a smooth global (near-affine) interpolant; the adapted Shepard has a "second
+// (local) minimum when ε converges towards zero" too. Between that flat-limit basin and the
+// non-zero optimum every curve has an instability peak (near-singular Φ, oscillating
+// weights). Like the thesis, this ignores the flat limit: refineEpsilon() right of the
+// highest score (on the whole grid when fewer than three samples lie there).
+EpsilonOptimum refineNonZeroEpsilon(std::span<const double> grid, std::span<const double> scores,
+                                    const std::function<double(double)>& score,
+                                    int iterations = 24);
+
 // Samples `score` on `grid`, then refineEpsilon().
 EpsilonOptimum minimizeEpsilon(std::span<const double> grid,
                                const std::function<double(double)>& score, int iterations = 24);
