@@ -2,7 +2,8 @@
 # per camera effect against the affine baseline, OpenCV ccm and a root-polynomial peer,
 # solve time vs n, field vs LUT apply (bench_color); ColorBalancePass frame time
 # (bench_color_pass). Plain programs, markdown out.
-add_executable(bench_color ColorBench.cpp ColorPeers.cpp)
+add_executable(bench_color ColorBench.cpp ColorPeers.cpp BenchTiming.cpp SyntheticColors.cpp
+  HeldOutErrors.cpp SolveTimes.cpp BuildAndApply.cpp LutAccuracy.cpp FrameApply.cpp)
 # osgCamCtl: ColorBalancePass::bakeLut, the LUT the pass uploads (its must-check row).
 target_link_libraries(bench_color PRIVATE camctl_sim osgCamCtl camctl_warnings)
 # OpenCV's cv::ccm::ColorCorrectionModel is in the contrib module mcc (Debian
