@@ -9,9 +9,9 @@
 #include <osg/Geometry>
 #include <osg/Texture2D>
 
+#include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
-#include "camctl/color/DeterministicRandom.h"
 #include "common/OsgViewMatrix.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/ImageIO.h"

@@ -18,7 +18,7 @@
 
 #include "ClipScript.h"
 #include "HandShape.h"
-#include "camctl/color/CameraColorModel.h"
+#include "camctl/sim/CameraColorModel.h"
 #include "common/MarkerCard.h"
 
 namespace camctl::samplevideo {
