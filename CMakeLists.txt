@@ -46,6 +46,7 @@ target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
 add_subdirectory(nodes)
+add_subdirectory(levels)
 add_subdirectory(plugin)
 # What the programs share (tools, the AR app and the benchmarks).
 add_subdirectory(tools/common)
@@ -61,7 +62,8 @@ if(CAMCTL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Exported package: find_package(camctl) gives camctl::camctl_core and camctl::osgCamCtl.
+# Exported package: find_package(camctl) gives camctl::camctl_core, camctl::osgCamCtl and
+# camctl::camctl_levels (the latter from its own export, camctlLevelsTargets).
 install(EXPORT camctlTargets NAMESPACE camctl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/camctl)
 configure_package_config_file(cmake/camctlConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/camctlConfig.cmake

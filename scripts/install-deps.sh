@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake ninja-build pkg-config unzip gnuplot
+  build-essential cmake ninja-build pkg-config gnuplot
   # OpenSceneGraph 3.6 headers, libraries and the osgDB plugins (bsp, obj, 3ds, ac, png, ...)
   libopenscenegraph-dev openscenegraph libopenscenegraph161
   # collision, maths, video, markers

@@ -34,8 +34,8 @@
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/ParallelFor.h"
-#include "osgCamCtl/OpenArenaLevel.h"
 #include "osgCamCtl/SceneCollision.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 namespace {
 

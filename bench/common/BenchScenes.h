@@ -19,8 +19,8 @@
 #include "camctl/planning/Planner.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapFile.h"
-#include "osgCamCtl/BspRepair.h"
 #include "osgCamCtl/SceneCollision.h"
+#include "osgCamCtl/levels/BspRepair.h"
 
 namespace camctl::bench {
 

@@ -2,7 +2,7 @@
 # through its own context, and queued through a rendered frame) against the CPU ray caster
 # on the same views, with their pixel agreement.
 add_executable(bench_occlusion_maps bench_occlusion_maps.cpp)
-target_link_libraries(bench_occlusion_maps PRIVATE osgCamCtl camctl_common camctl_warnings
+target_link_libraries(bench_occlusion_maps PRIVATE osgCamCtl camctl_levels camctl_common camctl_warnings
   Threads::Threads)
 target_compile_definitions(bench_occlusion_maps PRIVATE CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CAMCTL_BUILD_TESTS)

@@ -20,10 +20,10 @@
 #include "camctl/Error.h"
 #include "camctl/planning/Planner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
-#include "osgCamCtl/BspRepair.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/OcclusionMapRenderer.h"
 #include "osgCamCtl/RoadmapNode.h"
+#include "osgCamCtl/levels/BspRepair.h"
 
 namespace {
 

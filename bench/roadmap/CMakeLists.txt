@@ -4,7 +4,7 @@
 # libembree-dev) it also traces the same visibility segments with Embree as the ceiling of
 # CPU ray throughput; without it the bench builds and skips that row.
 add_executable(bench_roadmap bench_roadmap.cpp)
-target_link_libraries(bench_roadmap PRIVATE osgCamCtl camctl_warnings)
+target_link_libraries(bench_roadmap PRIVATE osgCamCtl camctl_levels camctl_warnings)
 find_package(embree 3 QUIET)
 if(embree_FOUND)
   target_link_libraries(bench_roadmap PRIVATE embree)

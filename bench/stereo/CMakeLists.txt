@@ -14,7 +14,7 @@ if(NOT TARGET camctl_view)
   return()
 endif()
 add_executable(bench_stereo_flythrough bench_stereo_flythrough.cpp FlyThrough.cpp)
-target_link_libraries(bench_stereo_flythrough PRIVATE camctl_view camctl_warnings)
+target_link_libraries(bench_stereo_flythrough PRIVATE camctl_view camctl_levels camctl_warnings)
 target_compile_definitions(bench_stereo_flythrough PRIVATE CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CAMCTL_BUILD_TESTS)
   # Smoke run on a tiny input: a 10 x 10 x 4 room (inward faces) written here, one wall,

@@ -48,7 +48,7 @@
 #include "camctl/stereo/StereoController.h"
 #include "osgCamCtl/DepthRangePass.h"
 #include "osgCamCtl/HeadlessContext.h"
-#include "osgCamCtl/OpenArenaLevel.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 namespace fs = std::filesystem;
 using camctl::DepthRange;

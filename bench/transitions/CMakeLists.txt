@@ -2,7 +2,7 @@
 # of planned transitions against plain shortest paths, straight lines and a ray-cast jump
 # camera, over random start/end/focus triples. Plain program, markdown out.
 add_executable(bench_transitions bench_transitions.cpp)
-target_link_libraries(bench_transitions PRIVATE osgCamCtl camctl_common camctl_warnings)
+target_link_libraries(bench_transitions PRIVATE osgCamCtl camctl_levels camctl_common camctl_warnings)
 if(CAMCTL_BUILD_TESTS)
   # Smoke run only (benchmarks are not timed in CI): one small scene, a coarse roadmap.
   add_test(NAME bench_transitions_smoke

@@ -2,8 +2,8 @@
 // bsp plugin returns on its own: the curved surfaces come out once, the lightmapped
 // surfaces render at Quake 3's overbright brightness (twice the plugin's, clamped) in a
 // real headless render, models lose their doubled texture binding, a second repair finds
-// nothing, and camctl-view's SceneLoader hands out the mended level.
-#include "osgCamCtl/BspRepair.h"
+// nothing, and OpenArenaLevel::load hands out the mended level.
+#include "osgCamCtl/levels/BspRepair.h"
 
 #include <gtest/gtest.h>
 
@@ -17,10 +17,9 @@
 #include <vector>
 
 #include "OpenArenaTestSupport.h"
-#include "SceneLoader.h"
 #include "osgCamCtl/HeadlessContext.h"
-#include "osgCamCtl/OpenArenaLevel.h"
 #include "osgCamCtl/SceneCollision.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 using namespace openarena_test;
 using osgCamCtl::BspRepair;
@@ -116,12 +115,11 @@ TEST_F(BspRepairTest, MendsTheCurvedSurfacesOnce) {
   EXPECT_LE(mendedTriangles, fileTriangles);
   EXPECT_GE(mendedTriangles, fileTriangles * 95 / 100);
 
-  // camctl-view and camctl-roadmap read the mended level.
-  osg::ref_ptr<osg::Node> loaded;
-  {
-    TexturePath textures(unpacked.root);
-    loaded = camctl::view::SceneLoader::loadOne(unpacked.bsp.string());
-  }
+  // The level's own loader hands out the mended level (in metres, mirrored back: the
+  // triangles are the same ones).
+  osg::ref_ptr<osg::Node> loaded =
+      osgCamCtl::OpenArenaLevel(cache.path(), kPackageData).load("oa_minia");
+  ASSERT_TRUE(loaded);
   EXPECT_EQ(osgCamCtl::SceneCollision::triangles(*loaded).triangleCount(), mendedTriangles);
   EXPECT_EQ(total(BspRepair::apply(*loaded)), 0u);
 }

@@ -1,4 +1,4 @@
-#include "osgCamCtl/OpenArenaLevel.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -315,7 +315,7 @@ TEST(OpenArenaLevel, BrokenArchiveIsNamed) {
   const std::string message =
       errorMessage([&] { OpenArenaLevel arena(cache.path(), data.path()); });
   EXPECT_NE(message.find((data.path() / "pak0.pk3").string()), std::string::npos) << message;
-  EXPECT_NE(message.find("unzip"), std::string::npos) << message;
+  EXPECT_NE(message.find("Not a zip archive"), std::string::npos) << message;
 }
 
 // Archives that list fine but fail to unpack leave neither a cache nor staging folders.
@@ -327,7 +327,8 @@ TEST(OpenArenaLevel, FailedUnpackLeavesNothing) {
   EXPECT_EQ(arena.mapNames(), std::vector<std::string>{"tiny"});
   const std::string message = errorMessage([&] { arena.unpack("tiny"); });
   EXPECT_NE(message.find((data.path() / "pak0.pk3").string()), std::string::npos) << message;
-  EXPECT_NE(message.find("unzip exited"), std::string::npos) << message;
+  EXPECT_NE(message.find("textures/base/wall.tga"), std::string::npos) << message;
+  EXPECT_NE(message.find("CRC error"), std::string::npos) << message;
   EXPECT_TRUE(isEmptyOrMissing(cache.path())) << "partial cache left behind";
 }
 

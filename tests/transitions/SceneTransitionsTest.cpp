@@ -15,8 +15,8 @@
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/TransitionPlanner.h"
-#include "osgCamCtl/OpenArenaLevel.h"
 #include "osgCamCtl/SceneCollision.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 using namespace camctl;
 using Eigen::Vector3f;

@@ -5,7 +5,7 @@ add_library(camctl_view STATIC
   CameraPath.cpp FrameRenderer.cpp FrameStats.cpp FrameWriter.cpp SceneLoader.cpp StereoView.cpp
   TransitionShot.cpp ViewOptions.cpp)
 target_include_directories(camctl_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(camctl_view PUBLIC osgCamCtl ${OpenCV_LIBS} camctl_common camctl_stereo_args
+target_link_libraries(camctl_view PUBLIC osgCamCtl camctl_levels ${OpenCV_LIBS} camctl_common camctl_stereo_args
   PRIVATE camctl_warnings)
 
 add_executable(camctl-view main.cpp)

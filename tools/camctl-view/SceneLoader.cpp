@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "camctl/Error.h"
-#include "osgCamCtl/BspRepair.h"
+#include "osgCamCtl/levels/BspRepair.h"
 
 namespace camctl::view {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "camctl/Error.h"
-#include "osgCamCtl/OpenArenaLevel.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 namespace fs = std::filesystem;
 

@@ -11,8 +11,8 @@
 // Data folder: the constructor argument, else $CAMCTL_OPENARENA_DIR, else
 // /usr/share/games/openarena/baseoa. Cache folder: the constructor argument, else
 // $CAMCTL_CACHE_DIR, else $XDG_CACHE_HOME/camctl/openarena, else ~/.cache/camctl/openarena.
-// Every failure (no data, unknown map, unzip failing, cache not writable, unreadable .bsp)
-// throws camctl::Error naming the input.
+// Every failure (no data, unknown map, a missing or corrupt archive, cache not writable,
+// unreadable .bsp) throws camctl::Error naming the input. The archives are read with libzip.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,8 +28,8 @@ class OpenArenaLevel {
   // 56 units = 1.42 m tall): 1 unit = 0.0254 m.
   static constexpr double kMetresPerUnit = 0.0254;
 
-  // Empty paths pick the defaults above. Reads the archives' listings (runs `unzip -Z1`
-  // once per .pk3); throws camctl::Error if the data folder is missing or holds no .pk3.
+  // Empty paths pick the defaults above. Reads the archives' listings; throws camctl::Error
+  // if the data folder is missing, holds no .pk3 or one that is not a zip archive.
   explicit OpenArenaLevel(std::filesystem::path cacheDir = {}, std::filesystem::path dataDir = {});
 
   static std::filesystem::path defaultDataDir();
@@ -49,7 +49,7 @@ class OpenArenaLevel {
   };
 
   // Unpacks the map's .bsp and, once per data folder, the images of all archives (about
-  // 200 MB, a couple of seconds) into the cache; later calls reuse them. Each step unzips
+  // 200 MB, a couple of seconds) into the cache; later calls reuse them. Each step unpacks
   // into a temporary folder and renames it into place, so an interrupted run leaves no
   // half-written cache and concurrent runs are safe.
   Unpacked unpack(const std::string& name) const;
@@ -61,7 +61,7 @@ class OpenArenaLevel {
  private:
   struct Archive {
     std::filesystem::path path;
-    std::vector<std::string> imagePatterns;  // the unzip patterns with matches in it
+    bool hasImages = false;  // holds members in one of the image folders
   };
   struct MapEntry {
     std::string name;

@@ -1,10 +1,6 @@
-#include "osgCamCtl/OpenArenaLevel.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <osgDB/Options>
 #include <osgDB/ReadFile>
@@ -19,16 +15,15 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
-#include <sstream>
 #include <system_error>
 
+#include "Pk3Archive.h"
 #include "camctl/Error.h"
-#include "osgCamCtl/BspRepair.h"
-
-extern char** environ;
+#include "osgCamCtl/levels/BspRepair.h"
 
 namespace osgCamCtl {
 namespace fs = std::filesystem;
+using detail::Pk3Archive;
 namespace {
 
 // The folders of the archives that hold the images a map's surfaces name: textures/
@@ -38,116 +33,13 @@ namespace {
 constexpr std::array<const char*, 4> kImageFolders = {"textures/", "models/mapobjects/", "env/",
                                                       "gfx/"};
 
+bool isImage(const std::string& member) {
+  return std::any_of(kImageFolders.begin(), kImageFolders.end(),
+                     [&](const char* folder) { return member.starts_with(folder); });
+}
+
 std::string quoted(const fs::path& p) {
   return "'" + p.string() + "'";
-}
-
-std::string lastLine(const std::string& text) {
-  std::string s = text;
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
-  const auto nl = s.find_last_of('\n');
-  return nl == std::string::npos ? s : s.substr(nl + 1);
-}
-
-struct ProcessResult {
-  int exitCode = -1;  // -1: killed by a signal
-  std::string out;
-  std::string err;
-};
-
-// Runs `argv[0]` (looked up in PATH) with the given arguments, no shell involved, stdin
-// from /dev/null; returns its exit code and what it wrote.
-ProcessResult run(const std::vector<std::string>& args) {
-  int outPipe[2], errPipe[2];
-  if (pipe2(outPipe, O_CLOEXEC) != 0) throw camctl::Error("cannot create a pipe for " + args[0]);
-  if (pipe2(errPipe, O_CLOEXEC) != 0) {
-    close(outPipe[0]);
-    close(outPipe[1]);
-    throw camctl::Error("cannot create a pipe for " + args[0]);
-  }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, outPipe[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, errPipe[1], 2);
-
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(outPipe[1]);
-  close(errPipe[1]);
-  if (spawned != 0) {
-    close(outPipe[0]);
-    close(errPipe[0]);
-    throw camctl::Error("cannot run '" + args[0] + "': " + std::strerror(spawned) +
-                        " (install the unzip package)");
-  }
-
-  ProcessResult result;
-  std::array<pollfd, 2> fds{pollfd{outPipe[0], POLLIN, 0}, pollfd{errPipe[0], POLLIN, 0}};
-  std::array<std::string*, 2> sinks{&result.out, &result.err};
-  int open = 2;
-  char buffer[65536];
-  while (open > 0) {
-    if (poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      const ssize_t n = read(fds[i].fd, buffer, sizeof(buffer));
-      if (n > 0) {
-        sinks[i]->append(buffer, static_cast<std::size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        close(fds[i].fd);
-        fds[i].fd = -1;  // poll ignores negative descriptors
-        --open;
-      }
-    }
-  }
-  for (const pollfd& f : fds)
-    if (f.fd >= 0) close(f.fd);
-
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::vector<std::string> listArchive(const fs::path& archive) {
-  const ProcessResult r = run({"unzip", "-Z1", archive.string()});
-  if (r.exitCode != 0)
-    throw camctl::Error("cannot list the OpenArena archive " + quoted(archive) + ": unzip -Z1 " +
-                        (r.exitCode < 0 ? "was killed" : "exited " + std::to_string(r.exitCode)) +
-                        (r.err.empty() && r.out.empty() ? "" : ": " + lastLine(r.err + r.out)));
-  std::vector<std::string> names;
-  std::istringstream lines(r.out);
-  for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) names.push_back(line);
-  return names;
-}
-
-// unzip -qo ARCHIVE PATTERN... -d DESTINATION (exit 1 is "warnings, completed").
-void extract(const fs::path& archive, const std::vector<std::string>& patterns,
-             const fs::path& destination) {
-  std::vector<std::string> args{"unzip", "-qo", archive.string()};
-  args.insert(args.end(), patterns.begin(), patterns.end());
-  args.insert(args.end(), {"-d", destination.string()});
-  const ProcessResult r = run(args);
-  if (r.exitCode != 0 && r.exitCode != 1)
-    throw camctl::Error("cannot unpack " + patterns.front() + (patterns.size() > 1 ? "..." : "") +
-                        " from the OpenArena archive " + quoted(archive) + " into " +
-                        quoted(destination) + ": unzip " +
-                        (r.exitCode < 0 ? "was killed" : "exited " + std::to_string(r.exitCode)) +
-                        (r.err.empty() ? "" : ": " + lastLine(r.err)));
-}
-
-bool hasWildcard(const std::string& s) {
-  return s.find_first_of("*?[]\\") != std::string::npos;
 }
 
 std::string hex(std::uint64_t v) {
@@ -299,19 +191,13 @@ OpenArenaLevel::OpenArenaLevel(fs::path cacheDir, fs::path dataDir)
     mix(std::to_string(fs::file_size(path, error)));
     mix(std::to_string(fs::last_write_time(path, error).time_since_epoch().count()));
 
-    Archive archive{path, {}};
-    for (const std::string& member : listArchive(path)) {
-      for (const char* folder : kImageFolders) {
-        const std::string pattern = std::string(folder) + "*";
-        if (member.starts_with(folder) &&
-            std::find(archive.imagePatterns.begin(), archive.imagePatterns.end(), pattern) ==
-                archive.imagePatterns.end())
-          archive.imagePatterns.push_back(pattern);
-      }
-      // maps/NAME.bsp, directly in maps/; names with unzip wildcards are left out.
+    Archive archive{path, false};
+    for (const std::string& member : Pk3Archive(path).names()) {
+      archive.hasImages = archive.hasImages || isImage(member);
+      // maps/NAME.bsp, directly in maps/.
       const fs::path memberPath(member);
       if (member.starts_with("maps/") && memberPath.parent_path() == "maps" &&
-          memberPath.extension() == ".bsp" && !hasWildcard(member)) {
+          memberPath.extension() == ".bsp") {
         const std::string name = memberPath.stem().string();
         auto it = std::find_if(_maps.begin(), _maps.end(),
                                [&](const MapEntry& m) { return m.name == name; });
@@ -363,8 +249,7 @@ OpenArenaLevel::Unpacked OpenArenaLevel::unpack(const std::string& name) const {
     removeStaleTemporaries(_cacheDir);
     TempDir staging(_cacheDir, _sourceId);
     for (const Archive& archive : _archives)  // in search order: later files overwrite
-      if (!archive.imagePatterns.empty())
-        extract(archive.path, archive.imagePatterns, staging.path());
+      if (archive.hasImages) Pk3Archive(archive.path).extract(isImage, staging.path());
     createDirectories(staging.path() / "maps");
     // mkdtemp made it private (0700); the cache holds nothing secret.
     using fs::perms;
@@ -380,11 +265,12 @@ OpenArenaLevel::Unpacked OpenArenaLevel::unpack(const std::string& name) const {
     createDirectories(result.root / "maps");
     removeStaleTemporaries(result.root / "maps");
     TempDir staging(result.root / "maps", name);
-    extract(_archives[map.archive].path, {map.entry}, staging.path());
+    const Pk3Archive archive(_archives[map.archive].path);
+    const auto isMap = [&](const std::string& member) { return member == map.entry; };
     const fs::path unpacked = staging.path() / map.entry;
-    if (!fs::is_regular_file(unpacked, error))
+    if (archive.extract(isMap, staging.path()) == 0 || !fs::is_regular_file(unpacked, error))
       throw camctl::Error("cannot unpack " + map.entry + " from the OpenArena archive " +
-                          quoted(_archives[map.archive].path) + ": unzip wrote no file");
+                          quoted(archive.path()) + ": it holds no such file");
     if (std::rename(unpacked.c_str(), result.bsp.c_str()) != 0)
       throw camctl::Error("cannot write the OpenArena cache folder " +
                           quoted(result.bsp.parent_path()) + ": " + std::strerror(errno));

@@ -1,4 +1,4 @@
-#include "osgCamCtl/BspRepair.h"
+#include "osgCamCtl/levels/BspRepair.h"
 
 #include <osg/Geometry>
 #include <osg/NodeVisitor>
