@@ -1,4 +1,5 @@
-# libosgCamCtl: the OSG node kit (manipulators, rigs, passes, headless context).
+# libosgCamCtl: the OSG node kit (manipulators, rigs, passes, headless context). Its link
+# interface is OSG + core: no OpenCV (osg::Image <-> cv::Mat is tools/common's ImageIO).
 file(GLOB_RECURSE CAMCTL_NODES_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(osgCamCtl ${CAMCTL_NODES_SOURCES})
 add_library(camctl::osgCamCtl ALIAS osgCamCtl)
@@ -17,8 +18,6 @@ target_include_directories(osgCamCtl PUBLIC
 target_include_directories(osgCamCtl SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(osgCamCtl PUBLIC camctl_core ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL OpenGL::EGL
   PRIVATE $<BUILD_INTERFACE:camctl_warnings>)
-# ImageIO hands rendered frames to OpenCV (image/video writers, the AR app).
-target_link_libraries(osgCamCtl PUBLIC ${OpenCV_LIBS})
 set_target_properties(osgCamCtl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 install(TARGETS osgCamCtl EXPORT camctlTargets

@@ -17,7 +17,8 @@ if(CAMCTL_DPKG)
 endif()
 
 set(colornodes_sources ColorBalancePassTest.cpp ColorBalanceSerializerTest.cpp)
-set(colornodes_libs osgCamCtl ${OpenCV_LIBS} camctl_test_plugins)
+# camctl_common: ImageIO (photographs as textures).
+set(colornodes_libs osgCamCtl camctl_common ${OpenCV_LIBS} camctl_test_plugins)
 if(TARGET camctl-balance)
   list(APPEND colornodes_sources CamctlBalanceTest.cpp)
   list(APPEND colornodes_libs camctl_balance)

@@ -23,8 +23,8 @@
 #include "camctl/Error.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/DeltaE.h"
+#include "common/ImageIO.h"
 #include "osgCamCtl/HeadlessContext.h"
-#include "osgCamCtl/ImageIO.h"
 
 using osgCamCtl::ColorBalancePass;
 using osgCamCtl::HeadlessContext;

@@ -5,6 +5,6 @@ if(NOT TARGET camctl-view)
 endif()
 camctl_add_test(test_view
   SOURCES CamctlViewTest.cpp ViewOptionsTest.cpp CameraPathTest.cpp ImageIOTest.cpp
-  LIBS osgCamCtl camctl_view ${OpenCV_LIBS} camctl_test_support)
+  LIBS osgCamCtl camctl_view camctl_common ${OpenCV_LIBS} camctl_test_support)
 target_compile_definitions(test_view PRIVATE CAMCTL_VIEW="$<TARGET_FILE:camctl-view>")
 add_dependencies(test_view camctl-view)

@@ -1,4 +1,4 @@
-#include "osgCamCtl/ImageIO.h"
+#include "common/ImageIO.h"
 
 #include <gtest/gtest.h>
 

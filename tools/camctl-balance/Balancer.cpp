@@ -14,9 +14,9 @@
 
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/SrgbPixels.h"
+#include "common/ImageIO.h"
 #include "osgCamCtl/ColorBalancePass.h"
 #include "osgCamCtl/HeadlessContext.h"
-#include "osgCamCtl/ImageIO.h"
 
 namespace camctl::balance {
 

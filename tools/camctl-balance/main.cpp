@@ -25,7 +25,7 @@
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/CubeFile.h"
-#include "osgCamCtl/ImageIO.h"
+#include "common/ImageIO.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::balance;

@@ -26,7 +26,7 @@ class FrameRenderer {
   // (cull, draw and read-back; what a viewer waits for per frame).
   double render(const osg::Matrixd& view, int frame);
 
-  // The last frame, 8-bit RGBA, rows bottom-up (see osgCamCtl::ImageIO for OpenCV).
+  // The last frame, 8-bit RGBA, rows bottom-up (see common/ImageIO.h for OpenCV).
   const osg::Image& color() const { return *_context.color(); }
   std::string renderer() { return _context.renderer(); }
   osgCamCtl::HeadlessContext& context() { return _context; }

@@ -14,7 +14,7 @@
 #include <random>
 
 #include "camctl/Error.h"
-#include "osgCamCtl/ImageIO.h"
+#include "common/ImageIO.h"
 
 namespace fs = std::filesystem;
 

@@ -13,8 +13,8 @@
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeterministicRandom.h"
+#include "common/ImageIO.h"
 #include "osgCamCtl/HeadlessContext.h"
-#include "osgCamCtl/ImageIO.h"
 
 namespace camctl::samplevideo {
 

@@ -1,4 +1,4 @@
-#include "osgCamCtl/ImageIO.h"
+#include "common/ImageIO.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>

@@ -3,7 +3,8 @@
 // as glReadPixels returns them) and cv::Mat (OpenCV conventions: BGR order, rows top-down).
 // Everything that hands rendered frames to OpenCV (image/video writers, the AR compositor)
 // or uploads video frames to OSG goes through here, so the flip and the channel swap are
-// done in exactly one place.
+// done in exactly one place. It lives with the programs (camctl_common), not in the node
+// kit, so that libosgCamCtl's link interface stays OSG + core, without OpenCV.
 #include <opencv2/core/mat.hpp>
 #include <osg/Image>
 #include <osg/ref_ptr>
