@@ -5,22 +5,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "FullScreenPass.h"
 #include "camctl/Error.h"
 #include "camctl/stereo/StereoConstraintSolver.h"
-#include "osgCamCtl/ShaderSource.h"
+#include "osgCamCtl/CpuPreviousFrameStereo.h"
+#include "osgCamCtl/CpuReadbackStereo.h"
+#include "osgCamCtl/FixedStereo.h"
+#include "osgCamCtl/GpuResidentStereo.h"
+#include "osgCamCtl/StereoTechnique.h"
 
 namespace osgCamCtl {
 
 namespace {
-
-constexpr int kParameterTexels = 3;  // see shaders/stereo_update.frag
-constexpr int kParameterUnit = 7;    // texture unit of the parameter texture in the eyes
-constexpr float kGpuInfinity = 1e30f;
 
 std::string describeRange(const camctl::DepthRange& range) {
   std::ostringstream out;
@@ -61,55 +60,21 @@ bool cameraOf(const osg::Matrixd& projection, camctl::VirtualCamera& camera) {
   return camera.valid();
 }
 
-// The eye offset and frustum shift of one eye (ch. 4 eq. 9) as a change of projection:
-// view * T(∓b/2) * P * S equals view * (T(∓b/2) * P * S), so the centre view stays the
-// eye's view and the whole stereo part goes into the projection.
-osg::Matrixd eyeProjection(const osg::Matrixd& projection, const camctl::StereoParameters& stereo,
-                           double sign) {
-  osg::Matrixd shift;  // clip.x += sign * 2 s * clip.w
-  shift(3, 0) = sign * 2.0 * stereo.sensorShift;
-  return osg::Matrixd::translate(-sign * 0.5 * stereo.interaxial, 0.0, 0.0) * projection * shift;
+osg::ref_ptr<StereoTechnique> defaultTechnique(StereoRig::Computation computation) {
+  switch (computation) {
+    case StereoRig::GpuResident:
+      return new GpuResidentStereo;
+    case StereoRig::Fixed:
+      return new FixedStereo;
+    case StereoRig::CpuPreviousFrame:
+      return new CpuPreviousFrameStereo;
+    case StereoRig::CpuReadback:
+      break;
+  }
+  return new CpuReadbackStereo;
 }
 
 }  // namespace
-
-// CpuReadback: the left eye camera's initial draw callback. By the time the left eye's
-// render stage starts, the pre-pass and the reduction of the same frame have drawn and
-// their 1x1 result has been read back (glReadPixels at the end of the last reduction
-// stage): run the controller on it and patch the eyes' projections of this frame.
-class StereoRig::InFrameUpdate : public osg::Camera::DrawCallback {
- public:
-  explicit InFrameUpdate(StereoRig* rig) : _rig(rig) {}
-  void operator()(osg::RenderInfo& renderInfo) const override {
-    osg::ref_ptr<StereoRig> rig;
-    const osg::State* state = renderInfo.getState();
-    if (_rig.lock(rig)) rig->applyInFrame(state ? state->getFrameStamp() : nullptr);
-  }
-
- private:
-  osg::observer_ptr<StereoRig> _rig;
-};
-
-// CpuReadback: records the projection matrix an eye camera's render leaves will use (the
-// RefMatrix the cull visitor pushed for the camera; near/far clamping later changes it in
-// place), then culls the rig's children.
-class StereoRig::CaptureEyeProjection : public osg::NodeCallback {
- public:
-  CaptureEyeProjection(StereoRig* rig, int eye) : _rig(rig), _eye(eye) {
-    setNestedCallback(new detail::CullSubjectChildren(rig));
-  }
-  void operator()(osg::Node* node, osg::NodeVisitor* nv) override {
-    osgUtil::CullVisitor* cv = nv->asCullVisitor();
-    osg::ref_ptr<StereoRig> rig;
-    if (cv && _rig.lock(rig) && rig->_cullRecord)
-      rig->_cullRecord->projections[_eye] = cv->getProjectionMatrix();
-    traverse(node, nv);
-  }
-
- private:
-  osg::observer_ptr<StereoRig> _rig;
-  int _eye;
-};
 
 StereoRig::StereoRig() : _display(camctl::Display::pc()), _targetRange(_display.comfortRange) {
   init();
@@ -133,9 +98,9 @@ StereoRig::StereoRig(const StereoRig& other, const osg::CopyOp& copyop)
       _environmentWeight(other._environmentWeight),
       _output(other._output),
       _computation(other._computation),
-      _gpuTextured(other._gpuTextured),
-      _readBackEyes(other._readBackEyes),
-      _readBackParameters(other._readBackParameters) {
+      _readBackEyes(other._readBackEyes) {
+  // Each rig gets its own techniques (their state is per rig), with the same settings.
+  for (int i = 0; i < 4; ++i) _techniques[i] = osg::clone(other._techniques[i].get(), copyop);
   init();
   if (other._depthPass) _depthPass = new DepthRangePass(*other._depthPass, copyop);
   for (const Label& label : other._labels)
@@ -149,12 +114,6 @@ void StereoRig::init() {
   _depthPass->setDrawChildren(false);
   _eyeSign[Left] = new osg::Uniform("camctl_eyeSign", -1.0f);
   _eyeSign[Right] = new osg::Uniform("camctl_eyeSign", 1.0f);
-  _textured = new osg::Uniform("camctl_textured", 0.0f);
-  _eyeProgram = new osg::Program;
-  _eyeProgram->setName("StereoRig eye");
-  _eyeProgram->addShader(loadShader(osg::Shader::VERTEX, "stereo_eye.vert"));
-  _eyeProgram->addShader(loadShader(osg::Shader::FRAGMENT, "stereo_eye.frag"));
-
   // Composite: a nested full-screen pass in the culling camera.
   _layout = new osg::Uniform("camctl_layout", 0.0f);
   _composite = new osg::Camera;
@@ -177,28 +136,9 @@ void StereoRig::init() {
   compositeState->addUniform(new osg::Uniform("camctl_right", 1));
   compositeState->addUniform(_layout.get());
 
-  // GPU-resident controller: update (previous -> parameter), then copy back.
-  _parameterTexture = detail::floatTexture(kParameterTexels, 1, GL_RGBA32F_ARB, GL_RGBA);
-  _previousTexture = detail::floatTexture(kParameterTexels, 1, GL_RGBA32F_ARB, GL_RGBA);
-  _initialState = new osg::Image;
-  _initialState->allocateImage(kParameterTexels, 1, 1, GL_RGBA, GL_FLOAT);
-  _initialState->setInternalTextureFormat(GL_RGBA32F_ARB);
-  _previousTexture->setImage(_initialState.get());
-  _updateCamera = detail::fullScreenPassCamera(
-      _parameterTexture.get(), detail::fullScreenProgram("stereo_update.frag").get(), 0);
-  _updateCamera->setName("StereoRig controller update");
-  _updateState = _updateCamera->getOrCreateStateSet();
-  _updateState->setTextureAttributeAndModes(1, _previousTexture.get(), osg::StateAttribute::ON);
-  _updateState->addUniform(new osg::Uniform("camctl_minMax", 0));
-  _updateState->addUniform(new osg::Uniform("camctl_previous", 1));
-  _copyCamera = detail::fullScreenPassCamera(
-      _previousTexture.get(), detail::fullScreenProgram("copy_texels.frag").get(), 0);
-  _copyCamera->setName("StereoRig controller copy");
-  osg::StateSet* copyState = _copyCamera->getOrCreateStateSet();
-  copyState->setTextureAttributeAndModes(0, _parameterTexture.get(), osg::StateAttribute::ON);
-  copyState->addUniform(new osg::Uniform("camctl_input", 0));
-  copyState->addUniform(new osg::Uniform("camctl_inputSize", osg::Vec2f(kParameterTexels, 1.0f)));
-  _gpuStateDirty = true;
+  for (int computation = 0; computation < 4; ++computation)
+    if (!_techniques[computation])
+      _techniques[computation] = defaultTechnique(static_cast<Computation>(computation));
 }
 
 // --- settings ---------------------------------------------------------------------------
@@ -210,7 +150,8 @@ void StereoRig::setDisplay(const camctl::Display& display) {
                         " does not fit the new display (needs -d_v < near < far)");
   _display = display;
   _controller.reset();
-  _gpuStateDirty = true;
+  for (const auto& technique : _techniques)
+    if (technique) technique->resetState();
 }
 
 void StereoRig::setTargetRange(const camctl::DepthRange& range) {
@@ -302,48 +243,57 @@ void StereoRig::setReadBackEyes(bool readBack) {
   _eyeWidth = _eyeHeight = 0;  // rebuild the eye cameras with(out) images
 }
 
+void StereoRig::setTechnique(StereoTechnique* technique) {
+  osg::ref_ptr<StereoTechnique> chosen = technique;
+  if (!chosen) chosen = defaultTechnique(_computation);
+  _computation = chosen->computation();
+  _techniques[_computation] = chosen;
+}
+
+GpuResidentStereo& StereoRig::gpuTechnique() const {
+  return static_cast<GpuResidentStereo&>(*_techniques[GpuResident]);
+}
+
+void StereoRig::setGpuTextured(bool textured) {
+  gpuTechnique().setTextured(textured);
+}
+
+bool StereoRig::getGpuTextured() const {
+  return gpuTechnique().getTextured();
+}
+
 void StereoRig::setReadBackParameters(bool readBack) {
-  _readBackParameters = readBack;
-  if (readBack) {
-    _parameterImage = new osg::Image;
-    _parameterImage->allocateImage(kParameterTexels, 1, 1, GL_RGBA, GL_FLOAT);
-    std::fill_n(reinterpret_cast<float*>(_parameterImage->data()), 4 * kParameterTexels, 0.0f);
-    _updateCamera->attach(osg::Camera::COLOR_BUFFER, _parameterImage.get());
-  } else {
-    _parameterImage = nullptr;
-    _updateCamera->attach(osg::Camera::COLOR_BUFFER, static_cast<osg::Image*>(nullptr));
-  }
-  _updateCamera->dirtyAttachmentMap();
+  gpuTechnique().setReadBackParameters(readBack);
+}
+
+bool StereoRig::getReadBackParameters() const {
+  return gpuTechnique().getReadBackParameters();
+}
+
+osg::Texture2D* StereoRig::getParameterTexture() const {
+  return gpuTechnique().getParameterTexture();
 }
 
 void StereoRig::resetController() {
   const std::lock_guard<std::mutex> lock(_mutex);
   _controller.reset();
   _parameters = {};
-  _gpuStateDirty = true;
+  for (const auto& technique : _techniques)
+    if (technique) technique->resetState();
 }
 
 // --- results ----------------------------------------------------------------------------
 
 camctl::StereoParameters StereoRig::getParameters() const {
-  if (_builtComputation != GpuResident) {
-    const std::lock_guard<std::mutex> lock(_mutex);
-    return _parameters;
-  }
-  if (!_parameterImage) return {};
-  const auto* texel = reinterpret_cast<const float*>(_parameterImage->data());
-  if (!(texel[3] > 0.5f)) return {};
-  camctl::StereoParameters parameters{.interaxial = texel[0], .convergence = texel[1]};
-  parameters.sensorShift = texel[2];
-  parameters.imageShift = _geometry ? texel[2] * _geometry->imageWidth() : 0.0;
-  return parameters;
+  if (_builtTechnique)
+    if (const auto parameters = _builtTechnique->readParameters(*this)) return *parameters;
+  const std::lock_guard<std::mutex> lock(_mutex);
+  return _parameters;
 }
 
 camctl::DepthRange StereoRig::getPerceivedRange() const {
-  if (_builtComputation == GpuResident && _parameterImage) {
-    const auto* texel = reinterpret_cast<const float*>(_parameterImage->data()) + 4;
-    return {texel[0], texel[1]};
-  }
+  if (_builtTechnique)
+    if (const auto range = _builtTechnique->readPerceivedRange()) return *range;
   const std::lock_guard<std::mutex> lock(_mutex);
   if (_geometry && _lastSceneRange && _parameters.valid())
     return _geometry->perceivedRange(_parameters, *_lastSceneRange);
@@ -388,8 +338,7 @@ void StereoRig::updateEyeTargets(int width, int height) {
     } else {
       _eyeImages[eye] = nullptr;
     }
-    camera->setCullCallback(new CaptureEyeProjection(this, eye));
-    if (eye == Left) camera->setInitialDrawCallback(new InFrameUpdate(this));
+    camera->setCullCallback(new detail::CullSubjectChildren(this));
     osg::StateSet* state = camera->getOrCreateStateSet();
     state->addUniform(_eyeSign[eye].get());
     _eyeCameras[eye] = camera;
@@ -398,7 +347,7 @@ void StereoRig::updateEyeTargets(int width, int height) {
   compositeState->setTextureAttributeAndModes(0, _eyeTextures[Left].get(), osg::StateAttribute::ON);
   compositeState->setTextureAttributeAndModes(1, _eyeTextures[Right].get(),
                                               osg::StateAttribute::ON);
-  _builtComputation = static_cast<Computation>(-1);  // re-apply the eyes' shading state
+  _builtTechnique = nullptr;  // set the new eyes up for the technique
 }
 
 camctl::StereoController& StereoRig::controllerFor(const camctl::StereoGeometry& geometry,
@@ -457,57 +406,17 @@ void StereoRig::updateCpuParameters(const camctl::StereoGeometry& geometry,
   _parameters = controller.update(sceneValid ? *scene : camctl::DepthRange{}, timeStep);
 }
 
-void StereoRig::writeInitialGpuState() {
-  auto* texel = reinterpret_cast<float*>(_initialState->data());
-  std::fill_n(texel, 4 * kParameterTexels, 0.0f);
-  if (_initial) {
-    const auto b = static_cast<float>(_initial->interaxial);
-    const auto c = static_cast<float>(_initial->convergence);
-    texel[0] = b;
-    texel[1] = c;
-    texel[3] = 1.0f;                                   // initialized
-    texel[6] = _adaptation == Adaptive ? 1.0f : 0.0f;  // engaged
-    texel[8] = b;
-    texel[9] = c;
-    texel[10] = 1.0f;  // has tuned
-  }
-  _initialState->dirty();
-  _gpuStateDirty = false;
-}
-
-void StereoRig::setUpGpuState(const camctl::StereoGeometry& geometry,
-                              const camctl::DepthRange& target, double timeStep) {
-  if (_gpuStateDirty) writeInitialGpuState();
-  const camctl::Display& display = geometry.display();
-  _updateState->setTextureAttributeAndModes(0, _depthPass->getResultTexture(),
-                                            osg::StateAttribute::ON);
-  auto uniform = [this](const char* name, auto value) {
-    osg::Uniform* u = _updateState->getOrCreateUniform(
-        name, std::is_same_v<decltype(value), float>        ? osg::Uniform::FLOAT
-              : std::is_same_v<decltype(value), osg::Vec2f> ? osg::Uniform::FLOAT_VEC2
-                                                            : osg::Uniform::FLOAT_VEC3);
-    u->set(value);
-  };
-  uniform("camctl_display", osg::Vec3f(static_cast<float>(display.eyeSeparation),
-                                       static_cast<float>(display.viewerDistance),
-                                       static_cast<float>(display.screenWidth)));
-  uniform("camctl_imageWidth", static_cast<float>(geometry.imageWidth()));
-  uniform("camctl_focalLength", static_cast<float>(geometry.camera().focalLength));
-  uniform("camctl_targetRange",
-          osg::Vec2f(static_cast<float>(target.near), static_cast<float>(target.far)));
-  uniform("camctl_velocity",
-          std::isfinite(_velocity) ? static_cast<float>(_velocity) : kGpuInfinity);
-  uniform("camctl_timeStep", static_cast<float>(timeStep));
-  uniform("camctl_failSafe", _adaptation == FailSafe ? 1.0f : 0.0f);
-  uniform("camctl_failSafeTolerance", 1e-6f);
+StereoTechnique& StereoRig::activeTechnique() {
+  if (_computation == GpuResident && (_sceneRange || !_labels.empty()))
+    return *_techniques[CpuReadback];
+  return *_techniques[_computation];
 }
 
 void StereoRig::cull(osgUtil::CullVisitor& cv) {
   const osg::FrameStamp* stamp = cv.getFrameStamp();
-  const unsigned int frame = stamp ? stamp->getFrameNumber() : 0u;
+  const unsigned int frameNumber = stamp ? stamp->getFrameNumber() : 0u;
   const double time = stamp ? stamp->getSimulationTime() : 0.0;
-  const bool newFrame = frame != _lastFrame;
-  const double timeStep = newFrame && _haveTime ? std::max(0.0, time - _lastTime) : 0.0;
+  const bool newFrame = frameNumber != _lastFrame;
   const osg::Viewport* viewport = cv.getViewport();
   if (!viewport) return;
   const int width = std::max(1, static_cast<int>(viewport->width()));
@@ -524,182 +433,107 @@ void StereoRig::cull(osgUtil::CullVisitor& cv) {
       break;
   }
 
-  const osg::Matrixd modelView = *cv.getModelViewMatrix();
-  const osg::Matrixd projection = *cv.getProjectionMatrix();
+  StereoFrame frame{.geometry = nullptr,
+                    .target = _targetRange,
+                    .view = *cv.getModelViewMatrix(),
+                    .projection = *cv.getProjectionMatrix(),
+                    .frame = frameNumber,
+                    .timeStep = newFrame && _haveTime ? std::max(0.0, time - _lastTime) : 0.0,
+                    .newFrame = newFrame,
+                    .measure = false};
   camctl::VirtualCamera camera;
-  const bool perspective = cameraOf(projection, camera);
-  if (perspective)
+  if (cameraOf(frame.projection, camera))
     _geometry.emplace(_display, camera);
   else
     _geometry.reset();
+  frame.geometry = _geometry ? &*_geometry : nullptr;
 
-  camctl::DepthRange target = _targetRange;
   if (_track && !_track->empty()) {
     const camctl::DepthRange keyed = _track->evaluate(time);
     if (validTarget(_display, keyed))
-      target = keyed;
+      frame.target = keyed;
     else
       OSG_WARN << "StereoRig: key-framed target range " << describeRange(keyed)
                << " is not perceivable on this display; using the fixed target" << std::endl;
   }
 
-  Computation computation = _computation;
-  if (computation == GpuResident && (_sceneRange || !_labels.empty())) computation = CpuReadback;
-  if (computation != _builtComputation) {
-    for (int eye = 0; eye < 2; ++eye) {
-      osg::StateSet* state = _eyeCameras[eye]->getOrCreateStateSet();
-      if (computation == GpuResident) {
-        state->setAttributeAndModes(_eyeProgram.get(),
-                                    osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
-        state->setTextureAttribute(kParameterUnit, _parameterTexture.get(),
-                                   osg::StateAttribute::OVERRIDE);
-        state->getOrCreateUniform("camctl_stereoParameters", osg::Uniform::INT)
-            ->set(kParameterUnit);
-        state->getOrCreateUniform("camctl_stereoParametersWidth", osg::Uniform::FLOAT)
-            ->set(static_cast<float>(kParameterTexels));
-        state->getOrCreateUniform("camctl_texture0", osg::Uniform::INT)->set(0);
-        state->addUniform(_textured.get());
-      } else {
-        state->removeAttribute(_eyeProgram.get());
-        state->removeTextureAttribute(kParameterUnit, osg::StateAttribute::TEXTURE);
-      }
-    }
-    if (computation == GpuResident || _builtComputation == GpuResident) _gpuStateDirty = true;
-    _builtComputation = computation;
+  StereoTechnique& technique = activeTechnique();
+  if (&technique != _builtTechnique.get()) {
+    if (_builtTechnique) _builtTechnique->releaseEyes(*this);
+    technique.prepareEyes(*this);
+    _builtTechnique = &technique;
   }
-  _textured->set(_gpuTextured ? 1.0f : 0.0f);
 
   int order = 0;
-  const bool measure = !_sceneRange && computation != Fixed;
-  const bool cpu = computation == CpuReadback || computation == CpuPreviousFrame;
-  if (measure) {
-    _depthPass->setReadBack(cpu);
+  frame.measure = technique.measuresDepth(*this);
+  const bool readBack = technique.readsDepthBack();
+  if (frame.measure) {
+    _depthPass->setReadBack(readBack);
     for (auto& pass : _labelPasses) pass->setReadBack(true);
   }
-  // CpuReadback with a measured range: the controller runs in this frame's draw, between
-  // the reduction and the eyes (applyInFrame); the eyes are culled with the centre view.
-  const bool inFrame = perspective && measure && computation == CpuReadback;
-  std::optional<FrameRecord> record;
-  if (perspective) {
-    const camctl::StereoGeometry& geometry = *_geometry;
-    if (inFrame) {
-      record.emplace(FrameRecord{.geometry = geometry,
-                                 .target = target,
-                                 .frame = frame,
-                                 .timeStep = timeStep,
-                                 .newFrame = newFrame,
-                                 .view = modelView,
-                                 .projections = {}});
-    } else if (cpu && newFrame) {
-      // CpuPreviousFrame: the read-back of the previous frame; an explicit scene range:
-      // nothing to wait for.
-      const std::lock_guard<std::mutex> lock(_mutex);
-      updateCpuParameters(geometry, target, timeStep);
-    } else if (computation == Fixed) {
-      const std::lock_guard<std::mutex> lock(_mutex);
-      _parameters = _initial ? geometry.parameters(_initial->interaxial, _initial->convergence)
-                             : camctl::StereoParameters{};
-    }
-    if (measure) {
+  if (frame.geometry) {
+    technique.updateParameters(*this, frame);
+    if (frame.measure) {
       order = _depthPass->cullPasses(cv, *this, order);
-      if (cpu)
+      if (readBack)
         for (auto& pass : _labelPasses) order = pass->cullPasses(cv, *this, order);
     }
-    if (computation == GpuResident) {
-      setUpGpuState(geometry, target, timeStep);
-      _updateCamera->setRenderOrder(osg::Camera::PRE_RENDER, order++);
-      _updateCamera->accept(cv);
-      _copyCamera->setRenderOrder(osg::Camera::PRE_RENDER, order++);
-      _copyCamera->accept(cv);
-    }
+    order = technique.cullPasses(*this, cv, frame, order);
   }
   if (newFrame) {
-    _lastFrame = frame;
+    _lastFrame = frameNumber;
     _lastTime = time;
     _haveTime = true;
   }
 
-  // The eyes: parallel cameras at x = ∓b/2 of the view, frusta shifted by the sensor
-  // shift toward the other eye (ch. 4 eq. 9). Never a rotation: both view directions
-  // stay the culling camera's.
+  cullEyes(cv, technique, frame, order);
+  technique.eyesCulled(*this);
+  _layout->set(static_cast<float>(_output));
+  _composite->accept(cv);
+}
+
+// The eyes: parallel cameras at x = ∓b/2 of the view, frusta shifted by the sensor shift
+// toward the other eye (ch. 4 eq. 9). Never a rotation: both view directions stay the
+// culling camera's. Set here unless the technique applies them later (draw, shader).
+void StereoRig::cullEyes(osgUtil::CullVisitor& cv, StereoTechnique& technique,
+                         const StereoFrame& frame, int order) {
+  using EyeShift = StereoTechnique::EyeShift;
+  const EyeShift shift = technique.eyeShift(*this, frame);
   camctl::StereoParameters parameters;
-  if (!inFrame) {
+  if (shift == EyeShift::AtCull) {
     const std::lock_guard<std::mutex> lock(_mutex);
     parameters = _parameters;
   }
-  const bool stereo = perspective && computation != GpuResident && !inFrame && parameters.valid();
-  _cullRecord = record ? &*record : nullptr;
+  const bool stereo = frame.geometry && shift == EyeShift::AtCull && parameters.valid();
   for (int eye = 0; eye < 2; ++eye) {
     const double sign = eye == Left ? -1.0 : 1.0;
     osg::Camera& camera = *_eyeCameras[eye];
-    osg::Matrixd view = modelView;
-    osg::Matrixd projectionOfEye = projection;
+    osg::Matrixd view = frame.view;
+    osg::Matrixd projectionOfEye = frame.projection;
     if (stereo) {
-      view = modelView * osg::Matrixd::translate(-sign * 0.5 * parameters.interaxial, 0.0, 0.0);
-      osg::Matrixd shift;  // clip.x += sign * 2 s * clip.w
-      shift(3, 0) = sign * 2.0 * parameters.sensorShift;
-      projectionOfEye = projection * shift;
+      view = frame.view * osg::Matrixd::translate(-sign * 0.5 * parameters.interaxial, 0.0, 0.0);
+      osg::Matrixd shiftMatrix;  // clip.x += sign * 2 s * clip.w
+      shiftMatrix(3, 0) = sign * 2.0 * parameters.sensorShift;
+      projectionOfEye = frame.projection * shiftMatrix;
     }
     camera.setViewMatrix(view);
     camera.setProjectionMatrix(projectionOfEye);
     camera.setComputeNearFarMode(cv.getComputeNearFarMode());
     camera.setNearFarRatio(cv.getNearFarRatio());
-    // GpuResident, and CpuReadback before its draw: the cull does not know the shifted
-    // frusta; do not cull at their sides.
+    // Shifted later (draw, shader): the cull does not know the shifted frusta; do not
+    // cull at their sides.
     unsigned int culling = cv.getCullingMode();
-    if (computation == GpuResident || inFrame)
+    if (shift != EyeShift::AtCull)
       culling &= ~static_cast<unsigned int>(osg::CullSettings::VIEW_FRUSTUM_SIDES_CULLING |
                                             osg::CullSettings::SMALL_FEATURE_CULLING);
     camera.setCullingMode(culling);
     camera.setRenderOrder(osg::Camera::PRE_RENDER, order++);
     camera.accept(cv);
-    if (!inFrame) {
+    if (shift != EyeShift::InDraw) {
       const std::lock_guard<std::mutex> lock(_mutex);
       _eyeView[eye] = view;
       _eyeProjection[eye] = projectionOfEye;
     }
-  }
-  _cullRecord = nullptr;
-  if (record) {
-    const std::lock_guard<std::mutex> lock(_mutex);
-    // A frame culled but never drawn must not pile up records.
-    constexpr std::size_t kMaxPendingFrames = 4;
-    while (_records.size() >= kMaxPendingFrames) _records.pop_front();
-    _records.push_back(std::move(*record));
-  }
-  _layout->set(static_cast<float>(_output));
-  _composite->accept(cv);
-}
-
-void StereoRig::applyInFrame(const osg::FrameStamp* stamp) {
-  const std::lock_guard<std::mutex> lock(_mutex);
-  if (_records.empty()) return;  // not an in-frame frame (another mode, orthographic)
-  // The record of the frame being drawn; records of frames culled but never drawn before
-  // it are dropped (their matrices belong to the cull visitor's pool again). Without a
-  // matching frame number the oldest record is this draw's (cull and draw alternate).
-  if (stamp) {
-    const auto match = std::find_if(_records.begin(), _records.end(), [&](const FrameRecord& r) {
-      return r.frame == stamp->getFrameNumber();
-    });
-    if (match != _records.end()) _records.erase(_records.begin(), match);
-  }
-  FrameRecord record = std::move(_records.front());
-  _records.pop_front();
-  // ch. 4 Algorithm 1 on this frame's min-max (read back at the end of the reduction).
-  // An exception must not leave the draw traversal: keep the previous parameters.
-  try {
-    if (record.newFrame) updateCpuParameters(record.geometry, record.target, record.timeStep);
-  } catch (const std::exception& error) {
-    OSG_WARN << "StereoRig: controller update failed, keeping the previous parameters: "
-             << error.what() << std::endl;
-  }
-  for (int eye = 0; eye < 2; ++eye) {
-    osg::RefMatrix* projection = record.projections[eye].get();
-    if (!projection) continue;
-    if (_parameters.valid())
-      projection->set(eyeProjection(*projection, _parameters, eye == Left ? -1.0 : 1.0));
-    _eyeView[eye] = record.view;
-    _eyeProjection[eye] = *projection;
   }
 }
 

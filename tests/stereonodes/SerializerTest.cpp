@@ -9,6 +9,7 @@
 
 #include "SerializerTest.h"
 #include "StereoScene.h"
+#include "osgCamCtl/GpuResidentStereo.h"
 #include "osgCamCtl/StereoRig.h"
 
 using osgCamCtl::StereoRig;
@@ -105,6 +106,37 @@ TEST_F(Serializers, EveryComputationModeRoundTrips) {
     ASSERT_NE(back, nullptr);
     EXPECT_EQ(back->getComputation(), computation);
   }
+}
+
+// The GPU technique's parameters, as the rig's properties and as an object of its own.
+TEST_F(Serializers, GpuResidentTechniqueRoundTrips) {
+  osg::ref_ptr<osgCamCtl::GpuResidentStereo> technique = new osgCamCtl::GpuResidentStereo;
+  technique->setTextured(true);
+  technique->setReadBackParameters(true);
+  ASSERT_TRUE(osgDB::writeObjectFile(*technique, _path.string()));
+  osg::ref_ptr<osg::Object> read = osgDB::readObjectFile(_path.string());
+  auto* back = dynamic_cast<osgCamCtl::GpuResidentStereo*>(read.get());
+  ASSERT_NE(back, nullptr);
+  EXPECT_TRUE(back->getTextured());
+  EXPECT_TRUE(back->getReadBackParameters());
+  EXPECT_NE(back->getParameterTexture(), technique->getParameterTexture()) << "own GPU state";
+
+  // A rig given the technique reports and writes its parameters.
+  osg::ref_ptr<StereoRig> rig = new StereoRig;
+  rig->setTechnique(back);
+  EXPECT_EQ(rig->getComputation(), StereoRig::GpuResident);
+  EXPECT_EQ(rig->getTechnique(), back);
+  EXPECT_EQ(rig->getParameterTexture(), back->getParameterTexture());
+  ASSERT_TRUE(osgDB::writeNodeFile(*rig, _path.string()));
+  osg::ref_ptr<osg::Node> rigRead = osgDB::readNodeFile(_path.string());
+  auto* rigBack = dynamic_cast<StereoRig*>(rigRead.get());
+  ASSERT_NE(rigBack, nullptr);
+  EXPECT_EQ(rigBack->getComputation(), StereoRig::GpuResident);
+  EXPECT_TRUE(rigBack->getGpuTextured());
+  EXPECT_TRUE(rigBack->getReadBackParameters());
+  auto* techniqueBack = dynamic_cast<osgCamCtl::GpuResidentStereo*>(rigBack->getTechnique());
+  ASSERT_NE(techniqueBack, nullptr);
+  EXPECT_TRUE(techniqueBack->getTextured());
 }
 
 TEST_F(Serializers, StandaloneDepthRangePassRoundTrips) {

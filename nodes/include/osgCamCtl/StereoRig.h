@@ -11,25 +11,18 @@
 // The passes of one frame, in render order (ch. 4 §5, Fig. 12):
 //   1. depth-only pre-pass of the centre view (the culling camera's view and frustum),
 //   2. min-max reduction to 1x1 (DepthRangePass), 3. controller update, 4. the two eyes.
-//   CpuReadback (default): the 1x1 min-max is read back right after the reduction and
-//     camctl::StereoController runs in the left eye's initial draw callback, on the draw
-//     thread, before either eye draws; it writes the eye offset and frustum shift into
-//     the eyes' projection matrices of that frame (culled with the centre view, without
-//     side culling). So a frame's parameters come from that same frame's depth range:
-//     no frame of latency. Cost: the CPU waits for the pre-pass and the reduction to
-//     finish (one GPU->CPU sync per frame; the pre-pass itself is the same in all
-//     measuring modes). Works with any subgraph state (its own programs, fixed function);
-//     labels (per-node-mask ranges, Fig. 15) need a CPU mode. Nested cameras and
-//     osg::Projection nodes inside the subgraph keep their own projections (no stereo).
-//   CpuPreviousFrame: the controller runs in the cull traversal on the min-max read back
-//     in the previous frame (one frame of latency: geometry entering the view is seen
-//     one frame late); no draw-thread callback, eye matrices set on the eye cameras.
-//   GpuResident (§5): stereo_update.frag runs Algorithm 1 on the GPU from the 1x1 min-max
-//     and the previous state texture; the eyes' vertex shader (stereo_eye.vert) reads the
-//     parameters: no CPU round trip. The eyes then shade with vertex colors (and texture
-//     unit 0 when setGpuTextured(true)); the subgraph's own programs are overridden.
-//   Fixed: constant (b, c_cvg) from setInitialParameters (uncontrolled stereo).
-#include <deque>
+// Where and when the controller runs is the rig's StereoTechnique, one per Computation
+// (the osgShadow pattern: ShadowedScene + ShadowTechnique):
+//   CpuReadback (default, CpuReadbackStereo): the same frame's min-max read back, the
+//     controller in the draw before the eyes; no frame of latency, one GPU->CPU sync.
+//     Works with any subgraph state; labels (per-node-mask ranges, Fig. 15) need it.
+//   CpuPreviousFrame (CpuPreviousFrameStereo): the controller in the cull on the previous
+//     frame's min-max (one frame of latency).
+//   GpuResident (GpuResidentStereo): Algorithm 1 in a shader, the eyes' vertex shader
+//     reads the parameters; no CPU round trip; the subgraph's own programs are overridden.
+//   Fixed (FixedStereo): constant (b, c_cvg) from setInitialParameters.
+// Nested cameras and osg::Projection nodes inside the subgraph keep their own
+// projections (no stereo).
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -53,6 +46,10 @@ class CullVisitor;
 }
 
 namespace osgCamCtl {
+
+class GpuResidentStereo;
+class StereoTechnique;
+struct StereoFrame;
 
 class StereoRig : public osg::Group {
  public:
@@ -118,17 +115,24 @@ class StereoRig : public osg::Group {
   // --- rendering ---------------------------------------------------------------------------
   void setOutput(Output output) { _output = output; }
   Output getOutput() const { return _output; }
+  // The computation mode: selects the rig's technique of that kind (see above).
   void setComputation(Computation computation) { _computation = computation; }
   Computation getComputation() const { return _computation; }
-  // GpuResident: modulate the vertex color by texture unit 0.
-  void setGpuTextured(bool textured) { _gpuTextured = textured; }
-  bool getGpuTextured() const { return _gpuTextured; }
+  // The technique of the current computation mode. setTechnique replaces the rig's
+  // technique of technique->computation() and selects that mode; nullptr restores the
+  // default technique of the current mode.
+  void setTechnique(StereoTechnique* technique);
+  StereoTechnique* getTechnique() { return _techniques[_computation].get(); }
+  const StereoTechnique* getTechnique() const { return _techniques[_computation].get(); }
+  // GpuResident: modulate the vertex color by texture unit 0 (GpuResidentStereo).
+  void setGpuTextured(bool textured);
+  bool getGpuTextured() const;
   // Read both eye images back every frame (getEyeImage); Separate output's CPU side.
   void setReadBackEyes(bool readBack);
   bool getReadBackEyes() const { return _readBackEyes; }
   // GpuResident: read the parameter texture back so getParameters() reports it.
   void setReadBackParameters(bool readBack);
-  bool getReadBackParameters() const { return _readBackParameters; }
+  bool getReadBackParameters() const;
 
   // --- results -----------------------------------------------------------------------------
   // The parameters the eyes used in the last frame (CpuReadback: the last drawn frame;
@@ -148,7 +152,7 @@ class StereoRig : public osg::Group {
   osg::Image* getEyeImage(Eye eye) const { return _eyeImages[eye].get(); }
   osg::Camera* getEyeCamera(Eye eye) const { return _eyeCameras[eye].get(); }
   // GpuResident state, 3x1 RGBA32F (see shaders/stereo_update.frag).
-  osg::Texture2D* getParameterTexture() const { return _parameterTexture.get(); }
+  osg::Texture2D* getParameterTexture() const;
   // The controller of the CPU modes (nullptr before the first frame). CpuReadback updates
   // it on the draw thread: read it between frames.
   const camctl::StereoController* getController() const { return _controller.get(); }
@@ -162,30 +166,20 @@ class StereoRig : public osg::Group {
   ~StereoRig() override;
 
  private:
-  class InFrameUpdate;
-  class CaptureEyeProjection;
-  // CpuReadback: what the cull traversal of one frame hands to its draw (FIFO, so a draw
-  // thread running one frame behind the cull thread still pairs them up).
-  struct FrameRecord {
-    camctl::StereoGeometry geometry;
-    camctl::DepthRange target;
-    unsigned int frame = 0;  // frame number of the cull
-    double timeStep = 0.0;
-    bool newFrame = false;
-    osg::Matrixd view;
-    osg::ref_ptr<osg::RefMatrix> projections[2];  // the eye stages' projections, patched
-  };
+  friend class StereoTechnique;  // the controller state, for the techniques
 
   void init();
-  void applyInFrame(const osg::FrameStamp* stamp);  // draw thread, before the left eye
   void cull(osgUtil::CullVisitor& cv);
+  void cullEyes(osgUtil::CullVisitor& cv, StereoTechnique& technique, const StereoFrame& frame,
+                int order);
   void updateEyeTargets(int width, int height);
-  // Both: call with _mutex held.
+  // The technique that runs this frame: GpuResident needs the CPU for an explicit scene
+  // range or labels and falls back to CpuReadback then.
+  StereoTechnique& activeTechnique();
+  GpuResidentStereo& gpuTechnique() const;
+  // Call with _mutex held.
   void updateCpuParameters(const camctl::StereoGeometry& geometry, const camctl::DepthRange& target,
                            double timeStep);
-  void setUpGpuState(const camctl::StereoGeometry& geometry, const camctl::DepthRange& target,
-                     double timeStep);
-  void writeInitialGpuState();
   camctl::StereoController& controllerFor(const camctl::StereoGeometry& geometry,
                                           const camctl::DepthRange& target);
 
@@ -203,9 +197,9 @@ class StereoRig : public osg::Group {
   double _environmentWeight = 1.0;
   Output _output = Anaglyph;
   Computation _computation = CpuReadback;
-  bool _gpuTextured = false;
   bool _readBackEyes = false;
-  bool _readBackParameters = false;
+  // One technique per Computation, indexed by it.
+  osg::ref_ptr<StereoTechnique> _techniques[4];
 
   // state
   std::unique_ptr<camctl::StereoController> _controller;
@@ -216,13 +210,10 @@ class StereoRig : public osg::Group {
   unsigned int _lastFrame = ~0u;
   double _lastTime = 0.0;
   bool _haveTime = false;
-  bool _gpuStateDirty = true;
-  Computation _builtComputation = CpuReadback;
-  // CpuReadback's hand-over from cull to draw; _mutex also guards the controller,
-  // _parameters, _lastSceneRange and the eye matrices.
+  osg::ref_ptr<StereoTechnique> _builtTechnique;  // the one the eye cameras are set up for
+  // Guards the controller, _parameters, _lastSceneRange and the eye matrices (CpuReadback
+  // updates them on the draw thread).
   mutable std::mutex _mutex;
-  std::deque<FrameRecord> _records;
-  FrameRecord* _cullRecord = nullptr;  // being filled by the eye cameras' cull
   osg::Matrixd _eyeView[2], _eyeProjection[2];
 
   // rendering
@@ -233,16 +224,6 @@ class StereoRig : public osg::Group {
   int _eyeWidth = 0, _eyeHeight = 0;
   osg::ref_ptr<osg::Camera> _composite;
   osg::ref_ptr<osg::Uniform> _layout;
-  osg::ref_ptr<osg::Program> _eyeProgram;
-  osg::ref_ptr<osg::Uniform> _textured;
-  // GPU-resident controller
-  osg::ref_ptr<osg::Texture2D> _parameterTexture;  // new state, read by the eyes
-  osg::ref_ptr<osg::Texture2D> _previousTexture;   // previous state (copied back)
-  osg::ref_ptr<osg::Image> _initialState;          // uploaded into _previousTexture on reset
-  osg::ref_ptr<osg::Image> _parameterImage;        // read-back of _parameterTexture
-  osg::ref_ptr<osg::Camera> _updateCamera;
-  osg::ref_ptr<osg::Camera> _copyCamera;
-  osg::ref_ptr<osg::StateSet> _updateState;
 };
 
 }  // namespace osgCamCtl
