@@ -1,8 +1,10 @@
-// Uses the installed kit: collision queries on an OSG box and one headless frame.
+// Uses the installed kit: collision queries on an OSG box and one headless frame, and the
+// installed levels library (its own export): a model that is no .bsp is left alone.
 #include <osg/Geode>
 #include <osg/ShapeDrawable>
 #include <osgCamCtl/HeadlessContext.h>
 #include <osgCamCtl/SceneCollision.h>
+#include <osgCamCtl/levels/BspRepair.h>
 
 #include <cstdio>
 
@@ -21,5 +23,7 @@ int main() {
 
   std::printf("hit x=%.3f, center pixel %d %d %d\n", hit.point.x(), center[0], center[1], center[2]);
   const bool drewBox = center[0] > 0 || center[1] > 0 || center[2] > 0;
-  return hit.hit && hit.point.x() == -1.0f && drewBox ? 0 : 1;
+  const osgCamCtl::BspRepair::Report repaired = osgCamCtl::BspRepair::applyIfBsp("box.osgt", *box);
+  const bool leftAlone = repaired.patches + repaired.lightmapped + repaired.models == 0;
+  return hit.hit && hit.point.x() == -1.0f && drewBox && leftAlone ? 0 : 1;
 }
