@@ -48,6 +48,7 @@ add_subdirectory(core)
 # Simulation and data sets for benches, tests and media generators (not installed).
 add_subdirectory(sim)
 add_subdirectory(nodes)
+add_subdirectory(levels)
 add_subdirectory(plugin)
 # What the programs share (tools, the AR app and the benchmarks).
 add_subdirectory(tools/common)
@@ -63,7 +64,8 @@ if(CAMCTL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Exported package: find_package(camctl) gives camctl::camctl_core and camctl::osgCamCtl.
+# Exported package: find_package(camctl) gives camctl::camctl_core, camctl::osgCamCtl and
+# camctl::camctl_levels (the latter from its own export, camctlLevelsTargets).
 install(EXPORT camctlTargets NAMESPACE camctl:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/camctl)
 configure_package_config_file(cmake/camctlConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/camctlConfig.cmake

@@ -12,9 +12,9 @@
 #include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
+#include "common/ImageIO.h"
 #include "common/OsgViewMatrix.h"
 #include "osgCamCtl/HeadlessContext.h"
-#include "osgCamCtl/ImageIO.h"
 
 namespace camctl::samplevideo {
 
