@@ -1,7 +1,7 @@
 # Stereo (thesis ch. 4): Table 2 content scaling matrix and per-frame solve cost
 # (bench_stereo, core only), and the rendered fly-through of the town and an OpenArena map
 # with the Fig. 11 / Fig. 16 analogs and the min-max reduction cost
-# (bench_stereo_flythrough, camctl-view's stereo path).
+# (bench_stereo_flythrough, camctl-view's stereo path in tools/common).
 add_executable(bench_stereo bench_stereo.cpp)
 target_link_libraries(bench_stereo PRIVATE camctl_core camctl_warnings)
 if(CAMCTL_BUILD_TESTS)
@@ -9,12 +9,8 @@ if(CAMCTL_BUILD_TESTS)
   add_test(NAME bench_stereo_smoke COMMAND bench_stereo --runs 1 --calls 10)
 endif()
 
-if(NOT TARGET camctl_view)
-  message(STATUS "bench_stereo_flythrough skipped: it needs the tools (CAMCTL_BUILD_TOOLS=ON)")
-  return()
-endif()
 add_executable(bench_stereo_flythrough bench_stereo_flythrough.cpp FlyThrough.cpp)
-target_link_libraries(bench_stereo_flythrough PRIVATE camctl_view camctl_warnings)
+target_link_libraries(bench_stereo_flythrough PRIVATE camctl_common camctl_warnings)
 target_compile_definitions(bench_stereo_flythrough PRIVATE CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CAMCTL_BUILD_TESTS)
   # Smoke run on a tiny input: a 10 x 10 x 4 room (inward faces) written here, one wall,

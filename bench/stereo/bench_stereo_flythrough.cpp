@@ -39,22 +39,23 @@
 #include <vector>
 
 #include "FlyThrough.h"
-#include "FrameRenderer.h"
-#include "SceneLoader.h"
-#include "StereoView.h"
-#include "ViewOptions.h"
 #include "camctl/Error.h"
 #include "camctl/stereo/SolveStereo.h"
 #include "camctl/stereo/StereoController.h"
 #include "osgCamCtl/DepthRangePass.h"
 #include "osgCamCtl/HeadlessContext.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
+#include "common/FrameRenderer.h"
+#include "common/SceneLoader.h"
+#include "common/StereoView.h"
+#include "common/ViewArguments.h"
 #include "osgCamCtl/OpenArenaLevel.h"
 
 namespace fs = std::filesystem;
 using camctl::DepthRange;
 using camctl::StereoParameters;
 using camctl::view::ImageSize;
-using camctl::view::ViewOptions;
 
 namespace {
 
@@ -76,57 +77,68 @@ struct Options {
   bool previousFrame = false;  // --readback previous-frame
 };
 
-Options parse(int argc, char** argv) {
+// Returns nullopt for --help (printed).
+std::optional<Options> parse(int argc, char** argv) {
   Options o;
-  bool scenesGiven = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw camctl::Error("option '" + arg + "' needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out") {
-      o.out = value();
-    } else if (arg == "--size") {
-      o.size = ViewOptions::parseSize(arg, value());
-    } else if (arg == "--scene") {
-      if (!scenesGiven) o.scenes.clear();
-      scenesGiven = true;
-      o.scenes.push_back(value());
-    } else if (arg == "--map") {
-      o.map = value();
-    } else if (arg == "--no-map") {
-      o.map.clear();
-    } else if (arg == "--cache") {
-      o.cache = value();
-    } else if (arg == "--walls") {
-      o.walls = ViewOptions::parseFrames(arg, value());
-    } else if (arg == "--hold") {
-      o.hold = std::stod(value());
-    } else if (arg == "--velocity") {
-      o.velocity = std::stod(value());
-    } else if (arg == "--reduction-sizes") {
-      o.reductionSizes.clear();
-      std::stringstream list(value());
-      for (std::string item; std::getline(list, item, ',');)
-        o.reductionSizes.push_back(ViewOptions::parseSize(arg, item));
-    } else if (arg == "--reduction-frames") {
-      o.reductionFrames = ViewOptions::parseFrames(arg, value());
-    } else if (arg == "--readback") {
-      const std::string mode = value();
-      if (mode != "same-frame" && mode != "previous-frame")
-        throw camctl::Error("option '--readback': '" + mode +
-                            "' is not one of same-frame, previous-frame");
-      o.previousFrame = mode == "previous-frame";
-    } else if (arg == "--no-plot") {
-      o.plot = false;
-    } else {
-      throw camctl::Error("unknown option '" + arg + "' (see the comment at the top of " +
-                          "bench/stereo/bench_stereo_flythrough.cpp)");
-    }
+  std::string out, size, walls, hold, velocity, reductionSizes, reductionFrames, readback;
+  camctl::cli::CliApp app("bench_stereo_flythrough",
+                          "Stereo fly-through benchmark (thesis ch. 4 §6, Fig. 11, 14, 16); see "
+                          "the comment at the top of bench/stereo/bench_stereo_flythrough.cpp.");
+  app.get_formatter()->label("Usage", "usage");
+  camctl::cli::CliApp::addText(app, "--out", out, "output folder (needed)")->type_name("DIR");
+  CLI::Option* sizeOption = app.add_option("--size", size, "frame size (default 1280x720)")
+                                ->type_name("WxH");
+  CLI::Option* sceneOption =
+      app.add_option("--scene", o.scenes, "a scene to fly through (repeatable; default the town)")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+          ->type_name("FILE");
+  CLI::Option* mapOption =
+      app.add_option("--map", o.map, "OpenArena map (default oa_dm1)")->type_name("NAME");
+  app.add_flag("--no-map", "no OpenArena map")->excludes(mapOption);
+  app.add_option("--cache", o.cache, "OpenArena cache folder")->type_name("DIR");
+  CLI::Option* wallsOption =
+      app.add_option("--walls", walls, "walls approached (default 4)")->type_name("N");
+  CLI::Option* holdOption =
+      app.add_option("--hold", hold, "seconds at each wall (default 3)")->type_name("S");
+  CLI::Option* velocityOption =
+      app.add_option("--velocity", velocity, "controller velocity v, cm/s (default 40)")
+          ->type_name("V");
+  CLI::Option* readbackOption =
+      app.add_option("--readback", readback, "same-frame (default) or previous-frame")
+          ->type_name("same-frame|previous-frame");
+  CLI::Option* reductionSizesOption =
+      app.add_option("--reduction-sizes", reductionSizes,
+                     "min-max reduction sizes (default 1280x720,1920x1080)")
+          ->type_name("WxH,...");
+  CLI::Option* reductionFramesOption =
+      app.add_option("--reduction-frames", reductionFrames, "frames per cost (default 30)")
+          ->type_name("N");
+  CLI::Option* noPlotOption = app.add_flag("--no-plot", "no gnuplot figures");
+  app.parseArguments(argc, argv);
+  if (app.helpRequested()) {
+    std::fputs(app.help().c_str(), stdout);
+    return std::nullopt;
   }
+  if (app.count("--no-map")) o.map.clear();
+  o.out = out;
+  if (*sizeOption) o.size = camctl::cli::parseSize("--size", size);
+  if (*wallsOption) o.walls = camctl::cli::parseFrames("--walls", walls);
+  if (*holdOption) o.hold = camctl::cli::parseNumber("--hold", hold);
+  if (*velocityOption) o.velocity = camctl::cli::parseNumber("--velocity", velocity);
+  if (*reductionSizesOption) {
+    o.reductionSizes.clear();
+    std::stringstream list(reductionSizes);
+    for (std::string item; std::getline(list, item, ',');)
+      o.reductionSizes.push_back(camctl::cli::parseSize("--reduction-sizes", item));
+  }
+  if (*reductionFramesOption)
+    o.reductionFrames = camctl::cli::parseFrames("--reduction-frames", reductionFrames);
+  if (*readbackOption)
+    o.previousFrame = camctl::cli::parseChoice("--readback", readback,
+                                               {"same-frame", "previous-frame"}) == "previous-frame";
+  o.plot = !*noPlotOption;
   if (o.out.empty()) throw camctl::Error("--out DIR is needed");
-  if (!scenesGiven) o.scenes = {std::string(CAMCTL_SOURCE_DIR) + "/media/scenes/town.osgt"};
+  if (!*sceneOption) o.scenes = {std::string(CAMCTL_SOURCE_DIR) + "/media/scenes/town.osgt"};
   if (!(o.hold > 0.0 && o.velocity > 0.0)) throw camctl::Error("--hold and --velocity must be > 0");
   return o;
 }
@@ -582,7 +594,9 @@ std::string fixed2(double value) {
 int main(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
   try {
-    const Options options = parse(argc, argv);
+    const std::optional<Options> parsed = parse(argc, argv);
+    if (!parsed) return 0;
+    const Options& options = *parsed;
     fs::create_directories(options.out);
     struct Level {
       std::string name;

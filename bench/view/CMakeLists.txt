@@ -1,11 +1,7 @@
 # bench_view: frame times of camctl-view's rendering path per model (markdown table).
-# It links the tool's library (tools/camctl-view) rather than copying its code.
-if(NOT TARGET camctl_view)
-  message(STATUS "bench_view skipped: it needs the tools (CAMCTL_BUILD_TOOLS=ON)")
-  return()
-endif()
+# The rendering path is tools/common's (the one camctl-view renders with), not a copy.
 add_executable(bench_view bench_view.cpp TriangleCounter.cpp)
-target_link_libraries(bench_view PRIVATE camctl_view camctl_warnings)
+target_link_libraries(bench_view PRIVATE camctl_common camctl_warnings)
 if(CAMCTL_BUILD_TESTS)
   # Smoke run only (benchmarks are not timed in CI), on a one-quad model written here.
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/smoke-quad.obj

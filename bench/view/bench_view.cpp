@@ -5,17 +5,20 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "CameraPath.h"
-#include "FrameRenderer.h"
-#include "FrameStats.h"
-#include "SceneLoader.h"
 #include "TriangleCounter.h"
-#include "ViewOptions.h"
 #include "camctl/Error.h"
+#include "common/CameraPath.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
+#include "common/FrameRenderer.h"
+#include "common/FrameStats.h"
+#include "common/SceneLoader.h"
+#include "common/ViewArguments.h"
 
 using namespace camctl::view;
 
@@ -30,23 +33,25 @@ struct BenchOptions {
   std::vector<std::string> models;
 };
 
-BenchOptions parse(int argc, char** argv) {
+// Returns nullopt for --help (printed).
+std::optional<BenchOptions> parse(int argc, char** argv) {
   BenchOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const auto value = [&]() -> std::string_view {
-      if (i + 1 >= argc) throw camctl::Error("option '" + std::string(arg) + "' needs a value");
-      return argv[++i];
-    };
-    if (arg == "--size")
-      options.size = ViewOptions::parseSize(arg, value());
-    else if (arg == "--frames")
-      options.frames = ViewOptions::parseFrames(arg, value());
-    else if (arg.starts_with("--"))
-      throw camctl::Error("unknown option '" + std::string(arg) + "'");
-    else
-      options.models.emplace_back(arg);
+  std::string size, frames;
+  camctl::cli::CliApp app("bench_view",
+                          "Frame times of camctl-view's rendering path per model (markdown).");
+  app.get_formatter()->label("Usage", "usage");
+  app.add_option("MODEL", options.models, "the models to render");
+  CLI::Option* sizeOption =
+      app.add_option("--size", size, "frame size (default 1280x720)")->type_name("WxH");
+  CLI::Option* framesOption =
+      app.add_option("--frames", frames, "timed frames per model (default 100)")->type_name("N");
+  app.parseArguments(argc, argv);
+  if (app.helpRequested()) {
+    std::fputs(app.help().c_str(), stdout);
+    return std::nullopt;
   }
+  if (*sizeOption) options.size = camctl::cli::parseSize("--size", size);
+  if (*framesOption) options.frames = camctl::cli::parseFrames("--frames", frames);
   if (options.models.empty())
     throw camctl::Error("no model given (usage: bench_view [--size WxH] [--frames N] MODEL...)");
   return options;
@@ -56,8 +61,10 @@ BenchOptions parse(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
-  try {
-    const BenchOptions options = parse(argc, argv);
+  return camctl::cli::runTool("bench_view", [&] {
+    const std::optional<BenchOptions> parsed = parse(argc, argv);
+    if (!parsed) return 0;
+    const BenchOptions& options = *parsed;
     bool header = false;
     for (const std::string& file : options.models) {
       osg::ref_ptr<osg::Node> model = SceneLoader::loadOne(file);
@@ -83,8 +90,5 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     return 0;
-  } catch (const camctl::Error& e) {
-    std::fprintf(stderr, "bench_view: %s\n", e.what());
-    return 2;
-  }
+  });
 }

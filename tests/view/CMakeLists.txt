@@ -1,5 +1,5 @@
 # camctl-view: CLI tests that run the real binary and inspect what it writes, plus unit
-# tests of the pieces it is built from (options, camera paths, ImageIO).
+# tests of the pieces it is built from (its options; tools/common's camera paths, ImageIO).
 if(NOT TARGET camctl-view)
   return()  # CAMCTL_BUILD_TOOLS=OFF
 endif()

@@ -276,7 +276,7 @@ TEST_F(CamctlView, StatsPrintsFrameTimes) {
 TEST_F(CamctlView, HelpGoesToStdout) {
   const Result run = runView({"--help"});
   EXPECT_EQ(run.status, 0);
-  EXPECT_NE(run.out.find("usage: camctl-view MODEL..."), std::string::npos);
+  EXPECT_NE(run.out.find("usage: camctl-view"), std::string::npos);
   EXPECT_TRUE(run.err.empty());
 }
 

@@ -1,4 +1,4 @@
-#include "CameraPath.h"
+#include "common/CameraPath.h"
 
 #include <gtest/gtest.h>
 

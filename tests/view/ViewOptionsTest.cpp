@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "camctl/Error.h"
+#include "common/ViewArguments.h"
 
 using camctl::view::ViewOptions;
 
@@ -59,24 +60,24 @@ TEST(ViewOptions, RejectsMisuse) {
 }
 
 TEST(ViewOptions, StrictNumbers) {
-  EXPECT_THROW(ViewOptions::parseSize("--size", " 64x48"), camctl::Error);
-  EXPECT_THROW(ViewOptions::parseSize("--size", "+64x48"), camctl::Error);
-  EXPECT_THROW(ViewOptions::parseSize("--size", "64X48"), camctl::Error);
-  EXPECT_THROW(ViewOptions::parseSize("--size", "8193x2"), camctl::Error);
-  EXPECT_EQ(ViewOptions::parseSize("--size", "8192x1").width, 8192);
-  EXPECT_THROW(ViewOptions::parseFrames("--frames", "3 "), camctl::Error);
-  EXPECT_THROW(ViewOptions::parseFrames("--frames", "0x10"), camctl::Error);
-  EXPECT_THROW(ViewOptions::parseVector("--eye", "1,2,inf"), camctl::Error);
-  EXPECT_THROW(ViewOptions::parseVector("--eye", "1,2,3,"), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseSize("--size", " 64x48"), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseSize("--size", "+64x48"), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseSize("--size", "64X48"), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseSize("--size", "8193x2"), camctl::Error);
+  EXPECT_EQ(camctl::cli::parseSize("--size", "8192x1").width, 8192);
+  EXPECT_THROW(camctl::cli::parseFrames("--frames", "3 "), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseFrames("--frames", "0x10"), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseVector("--eye", "1,2,inf"), camctl::Error);
+  EXPECT_THROW(camctl::cli::parseVector("--eye", "1,2,3,"), camctl::Error);
   for (const char* size : {"0x0", "abc", "-64x48", "64x0", "64x", "x48", "64x48x2", "100000x100000",
                            "99999999999999999999x2", ""})
-    EXPECT_THROW(ViewOptions::parseSize("--size", size), camctl::Error) << size;
+    EXPECT_THROW(camctl::cli::parseSize("--size", size), camctl::Error) << size;
   for (const char* frames : {"0", "-3", "abc", "1.5", "2000000", ""})
-    EXPECT_THROW(ViewOptions::parseFrames("--frames", frames), camctl::Error) << frames;
+    EXPECT_THROW(camctl::cli::parseFrames("--frames", frames), camctl::Error) << frames;
   for (const char* vector : {"1,2", "1,2,3,4", "a,b,c", "1,,2", "nan,0,0", "1;2;3", ""})
-    EXPECT_THROW(ViewOptions::parseVector("--eye", vector), camctl::Error) << vector;
+    EXPECT_THROW(camctl::cli::parseVector("--eye", vector), camctl::Error) << vector;
   try {
-    ViewOptions::parseSize("--size", "abc");
+    camctl::cli::parseSize("--size", "abc");
     FAIL();
   } catch (const camctl::Error& e) {
     EXPECT_STREQ(e.what(),

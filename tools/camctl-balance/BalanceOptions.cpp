@@ -5,7 +5,7 @@
 #include <optional>
 #include <string_view>
 
-#include "CommandLine.h"
+#include "common/CommandLine.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorLut3d.h"
 

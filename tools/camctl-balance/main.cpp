@@ -17,9 +17,9 @@
 
 #include "BalanceOptions.h"
 #include "Balancer.h"
-#include "CommandLine.h"
+#include "common/CommandLine.h"
 #include "Correspondences.h"
-#include "FrameWriter.h"
+#include "common/FrameWriter.h"
 #include "camctl/Error.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"

@@ -8,7 +8,8 @@
 #include <limits>
 #include <string_view>
 
-#include "CommandLine.h"
+#include "common/CommandLine.h"
+#include "common/ViewArguments.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/RoadmapNode.h"
 
@@ -178,19 +179,19 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
       fineBoxes.emplace_back(box, cellSize);
     } else if (line.is("--focus")) {
       render();
-      options.focus = camctl::view::ViewOptions::parseVector(line.name(), line.value());
+      options.focus = camctl::cli::parseVector(line.name(), line.value());
     } else if (line.is("--size")) {
       render();
-      options.size = camctl::view::ViewOptions::parseSize(line.name(), line.value());
+      options.size = camctl::cli::parseSize(line.name(), line.value());
     } else if (line.is("--eye")) {
       render();
-      options.eye = camctl::view::ViewOptions::parseVector(line.name(), line.value());
+      options.eye = camctl::cli::parseVector(line.name(), line.value());
     } else if (line.is("--center")) {
       render();
-      options.center = camctl::view::ViewOptions::parseVector(line.name(), line.value());
+      options.center = camctl::cli::parseVector(line.name(), line.value());
     } else if (line.is("--up")) {
       render();
-      options.up = camctl::view::ViewOptions::parseVector(line.name(), line.value());
+      options.up = camctl::cli::parseVector(line.name(), line.value());
     } else if (line.is("--show")) {
       render();
       options.show = parseShow(line.name(), line.value());

@@ -8,7 +8,7 @@
 
 #include <osg/Vec3d>
 
-#include "ViewOptions.h"
+#include "common/ImageSize.h"
 #include "camctl/planning/RoadmapSettings.h"
 
 namespace camctl::roadmap {

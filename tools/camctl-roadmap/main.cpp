@@ -17,14 +17,14 @@
 #include <memory>
 #include <random>
 
-#include "CameraPath.h"
-#include "CommandLine.h"
-#include "FrameRenderer.h"
-#include "FrameWriter.h"
+#include "common/CameraPath.h"
+#include "common/CommandLine.h"
+#include "common/FrameRenderer.h"
+#include "common/FrameWriter.h"
 #include "ProgressBar.h"
 #include "RoadmapOptions.h"
 #include "RoadmapReport.h"
-#include "SceneLoader.h"
+#include "common/SceneLoader.h"
 #include "camctl/Error.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/EigenOsg.h"

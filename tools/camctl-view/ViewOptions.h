@@ -1,7 +1,6 @@
 #pragma once
-// The command line of camctl-view (and the parts of it bench_view shares): parsed into a
-// plain struct, validated completely before anything is loaded or rendered, so a bad
-// argument costs nothing and is reported as one camctl::Error naming the option.
+// The command line of camctl-view (CLI11, common/CliApp.h): parsed into a plain struct,
+// validated completely before anything is loaded or rendered, so a bad argument costs nothing and is reported as one camctl::Error naming the option.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,35 +8,10 @@
 
 #include <osg/Vec3d>
 
-#include "camctl/stereo/DepthRange.h"
-#include "camctl/stereo/Display.h"
+#include "common/ImageSize.h"
+#include "common/StereoOptions.h"
 
 namespace camctl::view {
-
-struct ImageSize {
-  int width = 1280;
-  int height = 720;
-};
-
-// --stereo and its companions (thesis ch. 4): how the two eyes are laid out in the output,
-// the viewing conditions, the perceived target range, and controlled (osgCamCtl::StereoRig
-// with its DepthRangePass-driven controller) or fixed (osg::DisplaySettings) stereo.
-struct StereoOptions {
-  // anaglyph: red = left eye, cyan = right eye. sbs / tb: frame-compatible half-width
-  // side-by-side (left eye in the left half) / half-height top-bottom (left eye on top),
-  // each eye squeezed into half of the --size frame as 3D TVs expect it. separate: two
-  // outputs of --size, the file names with "-left" / "-right" before the extension.
-  enum class Layout { Anaglyph, SideBySide, TopBottom, Separate };
-
-  Layout layout = Layout::Anaglyph;
-  camctl::Display display = camctl::Display::pc();
-  camctl::DepthRange targetRange = camctl::Display::pc().comfortRange;  // [z1, z2], cm
-  double velocity = 10.0;  // v of ch. 4 eq. 30, cm of perceived depth per second
-  bool fixed = false;      // --fixed-stereo: constant b, c_cvg from the first frame
-
-  // "out.png" -> "out-left.png"; also for patterns and videos.
-  static std::string eyeOutput(const std::string& output, bool left);
-};
 
 // --roadmap FILE --transition START END FOCUS (thesis ch. 3): the camera flies a planned
 // visibility transition, looking at the focus.
@@ -50,11 +24,6 @@ struct TransitionOptions {
 };
 
 struct ViewOptions {
-  // Each side of a frame is at most this: 8192² RGBA is 256 MiB per image, far beyond
-  // any sensible headless rendering, while still allowing 8K output.
-  static constexpr int kMaxSide = 8192;
-  static constexpr int kMaxFrames = 1000000;
-
   std::vector<std::string> models;
   ImageSize size;
   int frames = 1;
@@ -71,13 +40,8 @@ struct ViewOptions {
 
   // Throws camctl::Error("option '--size': ...") etc. for anything malformed.
   static ViewOptions parse(int argc, const char* const* argv);
-  static const char* usage();
-
-  // Shared with bench_view: strict parsers (camctl::cli, tools/common/CommandLine.h) that
-  // accept the whole text or throw.
-  static ImageSize parseSize(std::string_view option, std::string_view text);
-  static int parseFrames(std::string_view option, std::string_view text);
-  static osg::Vec3d parseVector(std::string_view option, std::string_view text);
+  // The --help text (CLI11's, from the same option definitions).
+  static std::string usage();
 };
 
 }  // namespace camctl::view

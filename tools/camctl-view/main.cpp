@@ -10,15 +10,15 @@
 #include <iostream>
 #include <memory>
 
-#include "CameraPath.h"
-#include "FrameRenderer.h"
-#include "FrameStats.h"
-#include "FrameWriter.h"
-#include "SceneLoader.h"
-#include "StereoView.h"
 #include "TransitionShot.h"
 #include "ViewOptions.h"
 #include "camctl/Error.h"
+#include "common/CameraPath.h"
+#include "common/FrameRenderer.h"
+#include "common/FrameStats.h"
+#include "common/FrameWriter.h"
+#include "common/SceneLoader.h"
+#include "common/StereoView.h"
 
 using namespace camctl::view;
 
@@ -43,6 +43,19 @@ int fail(std::string message, int status) {
   std::replace(message.begin(), message.end(), '\n', ' ');  // always exactly one line
   std::fprintf(stderr, "camctl-view: %s\n", message.c_str());
   return status;
+}
+
+// The camera the command line asks for (fixed, --path or --orbit).
+CameraPath cameraPath(const ViewOptions& options, const osg::BoundingSphere& bound,
+                      double aspect) {
+  const double fovy = FrameRenderer::kFovy;
+  if (!options.pathFile.empty())
+    return CameraPath::animation(CameraPath::readAnimationPath(options.pathFile));
+  if (options.orbit) return CameraPath::orbit(bound, fovy, aspect);
+  const LookAt defaults = CameraPath::home(bound, fovy, aspect);
+  return CameraPath::fixed({options.eye.value_or(defaults.eye),
+                            options.center.value_or(defaults.center),
+                            options.up.value_or(defaults.up)});
 }
 
 // The overview of a transition: the scene and the roadmap spheres with the path, from above.
@@ -86,8 +99,7 @@ int run(ViewOptions options) {
   if (!scene) scene = SceneLoader::load(options.models);
   FrameRenderer renderer(options.size, scene.get());
   const CameraPath path = shot ? CameraPath::animation(shot->animation())
-                               : CameraPath::fromOptions(options, scene->getBound(),
-                                                         FrameRenderer::kFovy, renderer.aspect());
+                               : cameraPath(options, scene->getBound(), renderer.aspect());
   std::unique_ptr<StereoView> stereo;
   if (options.stereo)
     stereo = std::make_unique<StereoView>(renderer, scene.get(), *options.stereo,
@@ -121,7 +133,7 @@ int main(int argc, char** argv) {
   try {
     const ViewOptions options = ViewOptions::parse(argc, argv);
     if (options.help) {
-      std::fputs(ViewOptions::usage(), stdout);
+      std::fputs(ViewOptions::usage().c_str(), stdout);
       return 0;
     }
     return run(options);

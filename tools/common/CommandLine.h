@@ -69,4 +69,4 @@ int runTool(std::string_view tool, const std::function<int()>& body);
 
 }  // namespace camctl::cli
 
-#include "CommandLine.inl"
+#include "common/CommandLine.inl"

@@ -1,4 +1,4 @@
-#include "CameraPath.h"
+#include "common/CameraPath.h"
 
 #include <osg/Quat>
 
@@ -15,7 +15,6 @@
 #include <system_error>
 #include <vector>
 
-#include "ViewOptions.h"
 #include "camctl/Error.h"
 
 namespace camctl::view {
@@ -87,15 +86,6 @@ CameraPath CameraPath::animation(osg::ref_ptr<osg::AnimationPath> animationPath)
   animationPath->setLoopMode(osg::AnimationPath::NO_LOOPING);
   path._path = animationPath;
   return path;
-}
-
-CameraPath CameraPath::fromOptions(const ViewOptions& options, const osg::BoundingSphere& bound,
-                                   double fovy, double aspect) {
-  if (!options.pathFile.empty()) return animation(readAnimationPath(options.pathFile));
-  if (options.orbit) return orbit(bound, fovy, aspect);
-  const LookAt defaults = home(bound, fovy, aspect);
-  return fixed({options.eye.value_or(defaults.eye), options.center.value_or(defaults.center),
-                options.up.value_or(defaults.up)});
 }
 
 osg::ref_ptr<osg::AnimationPath> CameraPath::readAnimationPath(const std::string& file) {

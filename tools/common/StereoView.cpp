@@ -1,4 +1,4 @@
-#include "StereoView.h"
+#include "common/StereoView.h"
 
 #include <osgUtil/SceneView>
 

@@ -1,4 +1,4 @@
-#include "SceneLoader.h"
+#include "common/SceneLoader.h"
 
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>

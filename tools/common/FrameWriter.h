@@ -15,7 +15,7 @@
 
 #include <osg/Image>
 
-#include "ViewOptions.h"
+#include "common/ImageSize.h"
 
 namespace cv {
 class VideoWriter;

@@ -1,4 +1,4 @@
-#include "FrameWriter.h"
+#include "common/FrameWriter.h"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -13,8 +13,6 @@
 
 namespace camctl::view {
 
-struct ViewOptions;
-
 struct LookAt {
   osg::Vec3d eye, center, up;
 };
@@ -33,10 +31,6 @@ class CameraPath {
   // (terrain, towns) are not seen edge-on.
   static CameraPath orbit(const osg::BoundingSphere& bound, double fovy, double aspect);
   static CameraPath animation(osg::ref_ptr<osg::AnimationPath> path);
-
-  // The camera the command line asks for (fixed, --path or --orbit).
-  static CameraPath fromOptions(const ViewOptions& options, const osg::BoundingSphere& bound,
-                                double fovy, double aspect);
 
   // Reads the text format osgviewer records ('z' key) and osg::AnimationPath::write
   // writes: one control point per line, "time x y z qx qy qz qw". Parsed here rather

@@ -1,4 +1,4 @@
-#include "StereoArguments.h"
+#include "common/StereoArguments.h"
 
 #include <array>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <system_error>
 #include <vector>
 
-#include "CommandLine.h"
+#include "common/CommandLine.h"
 #include "camctl/Error.h"
 
 namespace camctl::cli {

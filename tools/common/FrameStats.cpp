@@ -1,4 +1,4 @@
-#include "FrameStats.h"
+#include "common/FrameStats.h"
 
 #include <algorithm>
 #include <cstdio>

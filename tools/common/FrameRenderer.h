@@ -8,7 +8,7 @@
 #include <osg/Matrixd>
 #include <osg/Node>
 
-#include "ViewOptions.h"
+#include "common/ImageSize.h"
 #include "osgCamCtl/HeadlessContext.h"
 
 namespace camctl::view {

@@ -1,4 +1,4 @@
-#include "FrameRenderer.h"
+#include "common/FrameRenderer.h"
 
 #include <chrono>
 

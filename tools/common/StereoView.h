@@ -19,8 +19,8 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-#include "FrameRenderer.h"
-#include "ViewOptions.h"
+#include "common/FrameRenderer.h"
+#include "common/StereoOptions.h"
 #include "camctl/stereo/StereoGeometry.h"
 #include "camctl/stereo/StereoParameters.h"
 #include "osgCamCtl/StereoRig.h"

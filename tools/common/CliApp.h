@@ -1,0 +1,35 @@
+#pragma once
+// A CLI::App (CLI11) with the camctl command-line conventions: "--opt value" and
+// "--opt=value", "--" ends the options, a flag takes no value, a repeated option keeps its
+// last value, -h/--help is a plain flag (so a tool validates nothing else when it is
+// given and prints help() itself, exit 0), and every parse problem — unknown option,
+// missing value, extra argument — is one camctl::Error in the camctl wording, which
+// runTool() turns into one line on stderr and exit status 2. Values are taken as text and
+// converted by the strict parsers of common/CommandLine.h after parsing, so their
+// messages name the option and the value.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace camctl::cli {
+
+class CliApp : public CLI::App {
+ public:
+  CliApp(const std::string& name, const std::string& description);
+
+  // Parses argv; throws camctl::Error for anything CLI11 or the conventions reject.
+  void parseArguments(int argc, const char* const* argv);
+  bool helpRequested() const { return _help; }
+
+  // A file name or other text that must not be empty.
+  static CLI::Option* addText(CLI::App& app, const std::string& name, std::string& target,
+                              const std::string& description);
+
+  // The conventions, also for subcommands (add_subcommand copies only some settings).
+  static void applyConventions(CLI::App& app);
+
+ private:
+  bool _help = false;
+};
+
+}  // namespace camctl::cli
