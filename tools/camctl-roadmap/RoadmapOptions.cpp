@@ -8,6 +8,7 @@
 #include <limits>
 #include <string_view>
 
+#include "common/CliApp.h"
 #include "common/CommandLine.h"
 #include "common/ViewArguments.h"
 #include "camctl/Error.h"
@@ -83,169 +84,210 @@ std::string number(double v) {
   return text;
 }
 
+// The command line as given: texts, converted and checked after parsing.
+struct Definition {
+  camctl::cli::CliApp app{"camctl-roadmap",
+                          "Precomputes the visibility-aware roadmap of a scene (thesis ch. 3 "
+                          "§2.1), prints a roadmap file's Table 1 figures, renders it."};
+  CLI::App *build, *info, *render;
+  std::string scene, roadmapFile, secondScene, output, infoOutput;
+  std::string dx, rmin, rmax, rays, earlyOut, visDistance, threads, seed, rayCaster, bounds;
+  std::vector<std::string> fineBoxes;
+  std::string focus, size, eye, center, up, show, opacity;
+  bool wireframe = false;
+
+  Definition();
+  void defineBuild();
+  void defineRender();
+};
+
+Definition::Definition() {
+  app.get_formatter()->label("Usage", "usage");
+  app.footer(
+      "SCENE: anything camctl-view loads (.osgt, .osgb, .obj, .bsp, ...). Errors: one line on "
+      "stderr, exit status 2, no output file left behind. camctl-roadmap COMMAND --help lists "
+      "the same.");
+  build = app.add_subcommand("build",
+                             "precompute the roadmap of SCENE and print its Table 1 figures; a "
+                             "progress bar goes to stderr when it is a terminal");
+  info = app.add_subcommand("info", "print a roadmap file's Table 1 figures and build settings");
+  render = app.add_subcommand("render",
+                              "draw the roadmap over SCENE (the scene it was built for), colored "
+                              "by the visibility from the focus point's sphere: red hidden, "
+                              "green visible; default view: the scene's home position");
+  for (CLI::App* command : {build, info, render}) {
+    camctl::cli::CliApp::applyConventions(*command);
+    command->fallthrough();  // -h/--help
+  }
+  build->add_option("SCENE", scene, "the scene");
+  info->add_option("FILE", roadmapFile, "the roadmap file (.camroadmap)");
+  info->add_option("-o,--out", infoOutput)->group("");  // only to say it takes none
+  render->add_option("FILE", roadmapFile, "the roadmap file (.camroadmap)");
+  render->add_option("SCENE", secondScene, "the scene it was built for");
+  defineBuild();
+  defineRender();
+}
+
+void Definition::defineBuild() {
+  camctl::cli::CliApp::addText(*build, "-o,--out", output, "the roadmap file to write")
+      ->type_name("FILE.camroadmap");
+  build->add_option("--dx", dx, "grid spacing Δx (default 1)")->type_name("X");
+  build->add_option("--rmin", rmin, "smallest sphere radius (default 0)")->type_name("R");
+  build->add_option("--rmax", rmax, "largest sphere radius (default 4·Δx)")->type_name("R");
+  build->add_option("--rays", rays, "Monte Carlo rays per sphere pair (default 32)")
+      ->type_name("N");
+  build->add_option("--early-out", earlyOut,
+                    "stop after K agreeing rays (default 8, 0: off)")
+      ->type_name("K");
+  build->add_option("--vis-distance", visDistance,
+                    "pairs within this fraction of the region's diagonal (default 1)")
+      ->type_name("F");
+  build->add_option("--threads", threads, "worker threads (default 0: all cores)")
+      ->type_name("T");
+  build->add_option("--seed", seed, "random seed")->type_name("S");
+  build->add_option("--ray-caster", rayCaster, "visibility ray caster (default grid)")
+      ->type_name("grid|bullet");
+  build->add_option("--bounds", bounds, "instead of the scene's bounding box")
+      ->type_name("x0,y0,z0,x1,y1,z1");
+  build->add_option("--fine-box", fineBoxes, "a region with its own Δx (default dx/2); repeatable")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->type_name("x0,y0,z0,x1,y1,z1[,dx]");
+}
+
+void Definition::defineRender() {
+  render->add_option("--focus", focus, "the point whose visibility is shown (needed)")
+      ->type_name("x,y,z");
+  camctl::cli::CliApp::addText(*render, "-o,--out", output, "the image to write")
+      ->type_name("OUT.png");
+  render->add_option("--size", size, "image size (default 1280x720)")->type_name("WxH");
+  render->add_option("--eye", eye, "camera eye (default: the home position)")->type_name("x,y,z");
+  render->add_option("--center", center, "camera center")->type_name("x,y,z");
+  render->add_option("--up", up, "camera up")->type_name("x,y,z");
+  render->add_option("--show", show, "what to draw (default spheres,portals)")
+      ->type_name("spheres,portals,edges|all|none");
+  render->add_option("--opacity", opacity, "opacity of the translucent spheres (default 0.3)")
+      ->type_name("A");
+  render->add_flag("--wireframe", wireframe, "draw the scene as wireframe");
+}
+
+// An option left over in `command` that belongs to another command, or "-o" for info.
+void rejectMisplaced(const Definition& d, const CLI::App& command) {
+  // With fallthrough (for -h/--help) CLI11 leaves them with the top level.
+  for (const std::string& argument : d.app.remaining(true)) {
+    const std::string name = argument.substr(0, argument.find('='));
+    if (name.size() < 2 || name[0] != '-') continue;
+    for (const CLI::App* other : {d.build, d.render})
+      if (other != &command && other->get_option_no_throw(name))
+        fail(std::string("option '")
+                 .append(name)
+                 .append("' is not an option of '")
+                 .append(command.get_name())
+                 .append("' (see --help)"));
+  }
+}
+
 }  // namespace
 
-const char* RoadmapOptions::usage() {
-  return "usage: camctl-roadmap build SCENE -o FILE.camroadmap [--dx X] [--rmin R] [--rmax R]\n"
-         "                      [--rays N] [--early-out K] [--vis-distance F] [--threads T]\n"
-         "                      [--seed S] [--ray-caster grid|bullet]\n"
-         "                      [--bounds x0,y0,z0,x1,y1,z1] [--fine-box "
-         "x0,y0,z0,x1,y1,z1[,dx]]...\n"
-         "       camctl-roadmap info FILE.camroadmap\n"
-         "       camctl-roadmap render FILE.camroadmap SCENE --focus x,y,z -o OUT.png\n"
-         "                      [--size WxH] [--eye x,y,z] [--center x,y,z] [--up x,y,z]\n"
-         "                      [--show spheres,portals,edges|all] [--opacity A] [--wireframe]\n"
-         "\n"
-         "build   precomputes the visibility-aware roadmap of SCENE (thesis ch. 3 §2.1): grid\n"
-         "        spacing --dx (default 1), sphere radii clamped to [--rmin, --rmax] (default\n"
-         "        0 and 4·dx), --rays Monte Carlo rays per sphere pair (default 32, early-out\n"
-         "        after --early-out 8 agreeing rays, 0: off), pairs within --vis-distance of\n"
-         "        the region's diagonal (default 1), --fine-box regions with their own Δx\n"
-         "        (default dx/2), --bounds instead of the scene's bounding box. Prints the\n"
-         "        Table 1 figures; a progress bar goes to stderr when it is a terminal.\n"
-         "info    prints a roadmap file's Table 1 figures and build settings.\n"
-         "render  draws the roadmap over SCENE (the scene it was built for), colored by the\n"
-         "        visibility from the focus point's sphere: red hidden, green visible.\n"
-         "        Default view: the scene's home position (osgviewer's); --show default\n"
-         "        spheres,portals; --opacity of the translucent spheres (default 0.3).\n"
-         "SCENE: anything camctl-view loads (.osgt, .osgb, .obj, .bsp, ...). Errors: one line\n"
-         "on stderr, exit status 2, no output file left behind.\n";
+std::string RoadmapOptions::usage() {
+  return Definition().app.help();
 }
 
 RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
   RoadmapOptions options;
-  camctl::cli::CommandLine line(argc, argv);
-  std::vector<std::string> positionals;
+  Definition d;
+  d.app.parseOnly(argc, argv);
+  options.help = d.app.helpRequested();
+  if (options.help) return options;
+  const std::vector<CLI::App*> commands = d.app.get_subcommands();
+  if (commands.empty()) {
+    for (const std::string& argument : d.app.remaining())
+      if (!argument.starts_with("-"))
+        fail(std::string("unknown command '").append(argument).append("': use build, info or render"));
+    d.app.rejectExtras();
+    fail("no command: use build, info or render (see --help)");
+  }
+  const CLI::App& line = *commands.front();
+  const std::string command = line.get_name();
+  rejectMisplaced(d, line);
+  if (command == "info" && d.info->count("-o")) fail("info: takes no -o (it prints to stdout)");
+  // Positionals: counted, so that a missing one is named; a surplus one is left over.
+  std::size_t given = 0;
+  for (const char* name : {"SCENE", "FILE"})
+    if (const CLI::Option* positional = line.get_option_no_throw(name))
+      given += positional->count();
+  auto expect = [&](std::size_t count, const char* what) {
+    if (given < count)
+      fail(std::string(command).append(": missing ").append(what).append(" (see --help)"));
+    for (const std::string& argument : d.app.remaining(true))
+      if (argument != "--" && !argument.starts_with("-"))
+        fail(std::string(command)
+                 .append(": unexpected argument '")
+                 .append(argument)
+                 .append("' (see --help)"));
+  };
+  options.output = d.output;
   std::optional<float> dx;
   float rmin = 0.0f, rmax = 0.0f;
   std::optional<std::uint32_t> earlyOut;
   std::vector<std::pair<camctl::Aabb, std::optional<float>>> fineBoxes;
-  // Options of one command only, to report a misplaced one.
-  std::string buildOption, renderOption;
-  auto build = [&] { buildOption = std::string(line.name()); };
-  auto render = [&] { renderOption = std::string(line.name()); };
-  while (line.next()) {
-    if (line.positional()) {
-      positionals.emplace_back(line.argument());
-    } else if (line.is("--help") || line.is("-h")) {
-      options.help = line.flag();
-      return options;
-    } else if (line.is("-o") || line.is("--out")) {
-      options.output = line.text();
-    } else if (line.is("--dx")) {
-      build();
-      dx = positive(line.name(), line.value(), "Δx");
-    } else if (line.is("--rmin")) {
-      build();
-      rmin = nonNegative(line.name(), line.value(), "r_min");
-    } else if (line.is("--rmax")) {
-      build();
-      rmax = nonNegative(line.name(), line.value(), "r_max (0: 4·Δx)");
-    } else if (line.is("--rays")) {
-      build();
+  if (command == "build") {
+    const CLI::App& b = *d.build;
+    if (b.count("--dx")) dx = positive("--dx", d.dx, "Δx");
+    if (b.count("--rmin")) rmin = nonNegative("--rmin", d.rmin, "r_min");
+    if (b.count("--rmax")) rmax = nonNegative("--rmax", d.rmax, "r_max (0: 4·Δx)");
+    if (b.count("--rays"))
       options.settings.visibilityRays =
-          static_cast<std::uint32_t>(parseInteger(line.name(), line.value(), 1, 1 << 20));
-    } else if (line.is("--early-out")) {
-      build();
-      earlyOut = static_cast<std::uint32_t>(parseInteger(line.name(), line.value(), 0, 1 << 20));
-    } else if (line.is("--vis-distance")) {
-      build();
-      const std::string_view text = line.value();
-      const double v = parseNumber(line.name(), text);
+          static_cast<std::uint32_t>(parseInteger("--rays", d.rays, 1, 1 << 20));
+    if (b.count("--early-out"))
+      earlyOut = static_cast<std::uint32_t>(parseInteger("--early-out", d.earlyOut, 0, 1 << 20));
+    if (b.count("--vis-distance")) {
+      const double v = parseNumber("--vis-distance", d.visDistance);
       if (!(v > 0.0 && v <= 1.0))
-        badValue(line.name(), text, "a fraction of the scene diagonal in (0, 1]");
+        badValue("--vis-distance", d.visDistance, "a fraction of the scene diagonal in (0, 1]");
       options.settings.visibilityDistance = static_cast<float>(v);
-    } else if (line.is("--threads")) {
-      build();
-      options.settings.threads =
-          static_cast<unsigned>(parseInteger(line.name(), line.value(), 0, 4096));
-    } else if (line.is("--seed")) {
-      build();
+    }
+    if (b.count("--threads"))
+      options.settings.threads = static_cast<unsigned>(parseInteger("--threads", d.threads, 0, 4096));
+    if (b.count("--seed"))
       options.settings.seed = static_cast<std::uint64_t>(
-          parseInteger(line.name(), line.value(), 0, std::numeric_limits<long long>::max()));
-    } else if (line.is("--ray-caster")) {
-      build();
+          parseInteger("--seed", d.seed, 0, std::numeric_limits<long long>::max()));
+    if (b.count("--ray-caster"))
       options.settings.rayCaster =
-          camctl::cli::parseChoice(line.name(), line.value(), {"grid", "bullet"}) == "grid"
+          camctl::cli::parseChoice("--ray-caster", d.rayCaster, {"grid", "bullet"}) == "grid"
               ? camctl::VisibilityRayCaster::Grid
               : camctl::VisibilityRayCaster::Bullet;
-    } else if (line.is("--bounds")) {
-      build();
-      options.settings.bounds = parseBox(line.name(), line.value(), nullptr);
-    } else if (line.is("--fine-box")) {
-      build();
+    if (b.count("--bounds")) options.settings.bounds = parseBox("--bounds", d.bounds, nullptr);
+    for (const std::string& text : d.fineBoxes) {
       std::optional<float> cellSize;
-      const camctl::Aabb box = parseBox(line.name(), line.value(), &cellSize);
+      const camctl::Aabb box = parseBox("--fine-box", text, &cellSize);
       fineBoxes.emplace_back(box, cellSize);
-    } else if (line.is("--focus")) {
-      render();
-      options.focus = camctl::cli::parseVector(line.name(), line.value());
-    } else if (line.is("--size")) {
-      render();
-      options.size = camctl::cli::parseSize(line.name(), line.value());
-    } else if (line.is("--eye")) {
-      render();
-      options.eye = camctl::cli::parseVector(line.name(), line.value());
-    } else if (line.is("--center")) {
-      render();
-      options.center = camctl::cli::parseVector(line.name(), line.value());
-    } else if (line.is("--up")) {
-      render();
-      options.up = camctl::cli::parseVector(line.name(), line.value());
-    } else if (line.is("--show")) {
-      render();
-      options.show = parseShow(line.name(), line.value());
-    } else if (line.is("--opacity")) {
-      render();
-      const std::string_view text = line.value();
-      options.opacity = static_cast<float>(parseNumber(line.name(), text, 0.0, 1.0));
-    } else if (line.is("--wireframe")) {
-      render();
-      options.wireframe = line.flag();
-    } else {
-      line.unknown();
     }
+  } else if (command == "render") {
+    const CLI::App& r = *d.render;
+    if (r.count("--focus")) options.focus = camctl::cli::parseVector("--focus", d.focus);
+    if (r.count("--size")) options.size = camctl::cli::parseSize("--size", d.size);
+    if (r.count("--eye")) options.eye = camctl::cli::parseVector("--eye", d.eye);
+    if (r.count("--center")) options.center = camctl::cli::parseVector("--center", d.center);
+    if (r.count("--up")) options.up = camctl::cli::parseVector("--up", d.up);
+    if (r.count("--show")) options.show = parseShow("--show", d.show);
+    if (r.count("--opacity"))
+      options.opacity = static_cast<float>(parseNumber("--opacity", d.opacity, 0.0, 1.0));
+    options.wireframe = d.wireframe;
   }
-
-  if (positionals.empty()) fail("no command: use build, info or render (see --help)");
-  const std::string command = positionals.front();
-  positionals.erase(positionals.begin());
-  auto expect = [&](std::size_t count, const char* what) {
-    if (positionals.size() < count)
-      fail(std::string(command).append(": missing ").append(what).append(" (see --help)"));
-    if (positionals.size() > count)
-      fail(std::string(command)
-               .append(": unexpected argument '")
-               .append(positionals[count])
-               .append("' (see --help)"));
-  };
-  auto notFor = [&](const std::string& option) {
-    if (!option.empty())
-      fail(std::string("option '")
-               .append(option)
-               .append("' is not an option of '")
-               .append(command)
-               .append("' (see --help)"));
-  };
   if (command == "build") {
     options.command = Command::Build;
     expect(1, "SCENE");
-    notFor(renderOption);
-    options.scene = positionals[0];
+    options.scene = d.scene;
     if (options.output.empty()) fail("build: missing -o FILE (the roadmap file to write)");
   } else if (command == "info") {
     options.command = Command::Info;
     expect(1, "FILE");
-    notFor(buildOption);
-    notFor(renderOption);
-    if (!options.output.empty()) fail("info: takes no -o (it prints to stdout)");
-    options.roadmapFile = positionals[0];
+    options.roadmapFile = d.roadmapFile;
   } else if (command == "render") {
     options.command = Command::Render;
     expect(2, "FILE and SCENE");
-    notFor(buildOption);
-    options.roadmapFile = positionals[0];
-    options.scene = positionals[1];
+    options.roadmapFile = d.roadmapFile;
+    options.scene = d.secondScene;
     if (!options.focus) fail("render: missing --focus x,y,z (the point whose visibility is shown)");
     if (options.output.empty()) fail("render: missing -o OUT.png");
     // One image (camctl-view's FrameWriter also knows patterns and videos).
@@ -256,9 +298,9 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
       fail(std::string("cannot write output '")
                .append(options.output)
                .append("': the output must be one image (.png, .jpg, ...)"));
-  } else {
-    fail(std::string("unknown command '").append(command).append("': use build, info or render"));
   }
+
+  d.app.rejectExtras();
 
   // Build settings, checked together: r_min ≤ r_max (the default r_max is 4·Δx).
   camctl::RoadmapSettings& s = options.settings;

@@ -1,5 +1,5 @@
 #pragma once
-// The command line of camctl-roadmap (see usage()): one of three commands, parsed into a
+// The command line of camctl-roadmap (CLI11 subcommands build, info, render), parsed into a
 // plain struct and validated completely before any scene is loaded, so a bad argument
 // costs nothing and is reported as one camctl::Error naming the option.
 #include <optional>
@@ -36,7 +36,8 @@ struct RoadmapOptions {
 
   // Throws camctl::Error("option '--dx': ...") etc. for anything malformed or missing.
   static RoadmapOptions parse(int argc, const char* const* argv);
-  static const char* usage();
+  // The --help text (CLI11's, from the same definitions).
+  static std::string usage();
 };
 
 }  // namespace camctl::roadmap

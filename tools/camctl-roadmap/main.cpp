@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-roadmap", [&] {
     const RoadmapOptions options = RoadmapOptions::parse(argc, argv);
     if (options.help) {
-      std::fputs(RoadmapOptions::usage(), stdout);
+      std::fputs(RoadmapOptions::usage().c_str(), stdout);
       return 0;
     }
     switch (options.command) {

@@ -74,6 +74,15 @@ void CliApp::applyConventions(CLI::App& app) {
 }
 
 void CliApp::parseArguments(int argc, const char* const* argv) {
+  parseOnly(argc, argv);
+  if (!_help) rejectExtras();
+}
+
+void CliApp::rejectExtras() const {
+  rejectRemaining(*this);
+}
+
+void CliApp::parseOnly(int argc, const char* const* argv) {
   try {
     parse(argc, argv);
   } catch (const CLI::ArgumentMismatch& error) {
@@ -85,9 +94,7 @@ void CliApp::parseArguments(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& error) {
     throw camctl::Error(error.what());
   }
-  if (_help) return;
-  rejectOptionsAsValues(*this);
-  rejectRemaining(*this);
+  if (!_help) rejectOptionsAsValues(*this);
 }
 
 CLI::Option* CliApp::addText(CLI::App& app, const std::string& name, std::string& target,

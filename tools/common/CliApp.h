@@ -19,6 +19,10 @@ class CliApp : public CLI::App {
 
   // Parses argv; throws camctl::Error for anything CLI11 or the conventions reject.
   void parseArguments(int argc, const char* const* argv);
+  // The same in two steps, for a tool that words some leftovers itself (misplaced options,
+  // surplus arguments of a subcommand) before the rest are rejected.
+  void parseOnly(int argc, const char* const* argv);
+  void rejectExtras() const;
   bool helpRequested() const { return _help; }
 
   // A file name or other text that must not be empty.
