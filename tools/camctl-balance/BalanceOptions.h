@@ -1,6 +1,6 @@
 #pragma once
-// The command line of camctl-balance (issue 7 item 5), parsed with the shared
-// camctl::cli::CommandLine into a plain struct and validated completely before any file
+// The command line of camctl-balance (issue 7 item 5), parsed with CLI11
+// (common/CliApp.h) into a plain struct and validated completely before any file
 // is read, so a bad argument costs nothing and is reported as one camctl::Error naming
 // the option.
 #include <string>
@@ -42,7 +42,8 @@ struct BalanceOptions {
 
   // Throws camctl::Error("option '--blend': ...") etc. for anything malformed.
   static BalanceOptions parse(int argc, const char* const* argv);
-  static const char* usage();
+  // The --help text (CLI11's, from the same definitions).
+  static std::string usage();
 };
 
 }  // namespace camctl::balance

@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-balance", [&] {
     const BalanceOptions options = BalanceOptions::parse(argc, argv);
     if (options.help) {
-      std::fputs(BalanceOptions::usage(), stdout);
+      std::fputs(BalanceOptions::usage().c_str(), stdout);
       return 0;
     }
     return run(options);
