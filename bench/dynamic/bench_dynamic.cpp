@@ -23,22 +23,24 @@
 #include <osgDB/ReadFile>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
 #include "../common/BenchScenes.h"
-#include "CommandLine.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 #include "DynamicScenarios.h"
 #include "HallLevels.h"
 #include "camctl/planning/RoadmapFile.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::scenarios;
-using camctl::cli::CommandLine;
 using camctl::cli::parseChoice;
 using camctl::cli::parseInteger;
 using camctl::cli::parseNumber;
@@ -58,33 +60,45 @@ struct Options {
   CrossingSpec::Maps maps = CrossingSpec::Maps::ExactShapes;
 };
 
-Options parse(int argc, char** argv) {
-  CommandLine line(argc, argv);
+// Returns nullopt for --help (printed).
+std::optional<Options> parse(int argc, char** argv) {
   Options o;
-  while (line.next()) {
-    if (line.positional())
-      o.scenes.emplace_back(line.argument());
-    else if (line.is("--spheres"))
-      o.spheres = static_cast<std::size_t>(parseInteger("--spheres", line.value(), 10, 100000));
-    else if (line.is("--trials"))
-      o.trials = static_cast<int>(parseInteger("--trials", line.value(), 0, 10000));
-    else if (line.is("--seed"))
-      o.seed = static_cast<std::uint64_t>(parseInteger("--seed", line.value(), 0, 1LL << 62));
-    else if (line.is("--cache"))
-      o.cache = line.text();
-    else if (line.is("--pace"))
-      o.pace = parseNumber("--pace", line.value(), 0.0, 1.0);
-    else if (line.is("--blocks"))
-      o.blocks = static_cast<int>(parseInteger("--blocks", line.value(), 0, 1000));
-    else if (line.is("--no-hall"))
-      o.hall = !line.flag();
-    else if (line.is("--maps")) {
-      const std::string_view m = parseChoice("--maps", line.value(), {"exact", "spheres", "none"});
-      o.maps = m == "exact"     ? CrossingSpec::Maps::ExactShapes
-               : m == "spheres" ? CrossingSpec::Maps::BoundingSpheres
-                                : CrossingSpec::Maps::None;
-    } else
-      line.unknown();
+  std::string spheres, trials, seed, pace, blocks, maps;
+  camctl::cli::CliApp app("bench_dynamic",
+                          "The dynamic scenarios of thesis ch. 3 §4 (Fig. 16-19) with real Bullet "
+                          "worlds, as markdown tables.");
+  app.get_formatter()->label("Usage", "usage");
+  app.add_option("SCENE", o.scenes, "scenes to run (default media/scenes/arena.osgt)");
+  app.add_option("--spheres", spheres, "roadmap spheres, 10..100000 (default 2000)")
+      ->type_name("N");
+  app.add_option("--trials", trials, "trials per scenario, 0..10000 (default 3)")->type_name("N");
+  app.add_option("--seed", seed, "random seed (default 1)")->type_name("S");
+  camctl::cli::CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
+  app.add_option("--pace", pace, "seconds per simulated frame, 0..1 (default 1/30)")
+      ->type_name("S");
+  app.add_option("--blocks", blocks, "falling blocks, 0..1000 (default 8)")->type_name("N");
+  bool noHall = false;
+  app.add_flag("--no-hall", noHall, "skip the analytic halls");
+  app.add_option("--maps", maps, "occlusion maps of the occluders (default exact)")
+      ->type_name("exact|spheres|none");
+  app.parseArguments(argc, argv);
+  if (app.helpRequested()) {
+    std::fputs(app.help().c_str(), stdout);
+    return std::nullopt;
+  }
+  if (app.count("--spheres"))
+    o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
+  if (app.count("--trials")) o.trials = static_cast<int>(parseInteger("--trials", trials, 0, 10000));
+  if (app.count("--seed"))
+    o.seed = static_cast<std::uint64_t>(parseInteger("--seed", seed, 0, 1LL << 62));
+  if (app.count("--pace")) o.pace = parseNumber("--pace", pace, 0.0, 1.0);
+  if (app.count("--blocks")) o.blocks = static_cast<int>(parseInteger("--blocks", blocks, 0, 1000));
+  o.hall = !noHall;
+  if (app.count("--maps")) {
+    const std::string_view m = parseChoice("--maps", maps, {"exact", "spheres", "none"});
+    o.maps = m == "exact"     ? CrossingSpec::Maps::ExactShapes
+             : m == "spheres" ? CrossingSpec::Maps::BoundingSpheres
+                              : CrossingSpec::Maps::None;
   }
   if (o.scenes.empty() && o.trials > 0)
     o.scenes.push_back(std::string(CAMCTL_SOURCE_DIR).append("/media/scenes/arena.osgt"));
@@ -391,7 +405,9 @@ void print(const Table& table, CrossingSpec::Maps maps) {
 
 int main(int argc, char** argv) {
   return camctl::cli::runTool("bench_dynamic", [&] {
-    const Options o = parse(argc, argv);
+    const std::optional<Options> parsed = parse(argc, argv);
+    if (!parsed) return 0;
+    const Options& o = *parsed;
     Table table;
     if (o.hall) runHalls(table, o);
     for (const std::string& scene : camctl::bench::expandScenes(o.scenes))

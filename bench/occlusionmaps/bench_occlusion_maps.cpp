@@ -16,7 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "CommandLine.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 #include "camctl/Error.h"
 #include "camctl/planning/Planner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
@@ -48,19 +49,24 @@ int run(int argc, char** argv) {
   std::string scene = std::string(CAMCTL_SOURCE_DIR).append("/media/scenes/town.osgt");
   double cell = 3.0;
   long long maps = 100, size = 32;
-  camctl::cli::CommandLine line(argc, argv);
-  while (line.next()) {
-    if (line.is("--scene"))
-      scene = line.text();
-    else if (line.is("--cell"))
-      cell = camctl::cli::parseNumber("--cell", line.value(), 0.05, 100);
-    else if (line.is("--maps"))
-      maps = camctl::cli::parseInteger("--maps", line.value(), 1, 100000);
-    else if (line.is("--size"))
-      size = camctl::cli::parseInteger("--size", line.value(), 2, 1024);
-    else
-      line.unknown();
+  std::string cellText, mapsText, sizeText;
+  camctl::cli::CliApp app("bench_occlusion_maps",
+                          "Cost per occlusion map (thesis ch. 3 §2.2, §3.1): the GPU renderer "
+                          "against the CPU ray caster on the same views, with their agreement.");
+  app.get_formatter()->label("Usage", "usage");
+  camctl::cli::CliApp::addText(app, "--scene", scene, "the scene (default media/scenes/town.osgt)")
+      ->type_name("FILE");
+  app.add_option("--cell", cellText, "roadmap Δx, 0.05..100 (default 3)")->type_name("X");
+  app.add_option("--maps", mapsText, "maps per renderer, 1..100000 (default 100)")->type_name("N");
+  app.add_option("--size", sizeText, "map side in pixels, 2..1024 (default 32)")->type_name("N");
+  app.parseArguments(argc, argv);
+  if (app.helpRequested()) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
   }
+  if (app.count("--cell")) cell = camctl::cli::parseNumber("--cell", cellText, 0.05, 100);
+  if (app.count("--maps")) maps = camctl::cli::parseInteger("--maps", mapsText, 1, 100000);
+  if (app.count("--size")) size = camctl::cli::parseInteger("--size", sizeText, 2, 1024);
   osg::ref_ptr<osg::Node> level = osgDB::readRefNodeFile(scene);
   if (!level) throw camctl::Error("cannot read scene '" + scene + "'");
   osgCamCtl::BspRepair::applyIfBsp(scene, *level);

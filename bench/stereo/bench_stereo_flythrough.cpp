@@ -94,7 +94,8 @@ std::optional<Options> parse(int argc, char** argv) {
           ->type_name("FILE");
   CLI::Option* mapOption =
       app.add_option("--map", o.map, "OpenArena map (default oa_dm1)")->type_name("NAME");
-  app.add_flag("--no-map", "no OpenArena map")->excludes(mapOption);
+  bool noMap = false, noPlot = false;
+  app.add_flag("--no-map", noMap, "no OpenArena map")->excludes(mapOption);
   app.add_option("--cache", o.cache, "OpenArena cache folder")->type_name("DIR");
   CLI::Option* wallsOption =
       app.add_option("--walls", walls, "walls approached (default 4)")->type_name("N");
@@ -113,13 +114,13 @@ std::optional<Options> parse(int argc, char** argv) {
   CLI::Option* reductionFramesOption =
       app.add_option("--reduction-frames", reductionFrames, "frames per cost (default 30)")
           ->type_name("N");
-  CLI::Option* noPlotOption = app.add_flag("--no-plot", "no gnuplot figures");
+  app.add_flag("--no-plot", noPlot, "no gnuplot figures");
   app.parseArguments(argc, argv);
   if (app.helpRequested()) {
     std::fputs(app.help().c_str(), stdout);
     return std::nullopt;
   }
-  if (app.count("--no-map")) o.map.clear();
+  if (noMap) o.map.clear();
   o.out = out;
   if (*sizeOption) o.size = camctl::cli::parseSize("--size", size);
   if (*wallsOption) o.walls = camctl::cli::parseFrames("--walls", walls);
@@ -136,7 +137,7 @@ std::optional<Options> parse(int argc, char** argv) {
   if (*readbackOption)
     o.previousFrame = camctl::cli::parseChoice("--readback", readback,
                                                {"same-frame", "previous-frame"}) == "previous-frame";
-  o.plot = !*noPlotOption;
+  o.plot = !noPlot;
   if (o.out.empty()) throw camctl::Error("--out DIR is needed");
   if (!*sceneOption) o.scenes = {std::string(CAMCTL_SOURCE_DIR) + "/media/scenes/town.osgt"};
   if (!(o.hold > 0.0 && o.velocity > 0.0)) throw camctl::Error("--hold and --velocity must be > 0");

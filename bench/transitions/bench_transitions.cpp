@@ -24,12 +24,14 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "../common/BenchScenes.h"
-#include "CommandLine.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/TransitionPlanner.h"
@@ -50,30 +52,43 @@ struct Options {
   unsigned threads = 0;
 };
 
-Options parse(int argc, char** argv) {
+// Returns nullopt for --help (printed).
+std::optional<Options> parse(int argc, char** argv) {
   using namespace camctl::cli;
   Options o;
-  CommandLine line(argc, argv);
-  while (line.next()) {
-    if (line.positional())
-      o.scenes.emplace_back(line.argument());
-    else if (line.is("--spheres"))
-      o.spheres = static_cast<std::size_t>(parseInteger("--spheres", line.value(), 10, 100000));
-    else if (line.is("--dx"))
-      o.dx = static_cast<float>(parseNumber("--dx", line.value(), 1e-4, 1e6));
-    else if (line.is("--triples"))
-      o.triples = static_cast<int>(parseInteger("--triples", line.value(), 1, 100000));
-    else if (line.is("--seed"))
-      o.seed = static_cast<std::uint64_t>(parseInteger("--seed", line.value(), 0, 1LL << 62));
-    else if (line.is("--cache"))
-      o.cache = line.text();
-    else if (line.is("--map-size"))
-      o.mapSize = static_cast<int>(parseInteger("--map-size", line.value(), 4, 1024));
-    else if (line.is("--threads"))
-      o.threads = static_cast<unsigned>(parseInteger("--threads", line.value(), 0, 1024));
-    else
-      line.unknown();
+  std::string spheres, dx, triples, seed, mapSize, threads;
+  CliApp app("bench_transitions",
+             "Thesis ch. 3 Table 1 (search and post-processing rows) and the quality of planned "
+             "transitions against shortest paths, straight lines and a ray-cast jump camera.");
+  app.get_formatter()->label("Usage", "usage");
+  app.add_option("SCENE", o.scenes, "scenes to plan in (needed)");
+  app.add_option("--spheres", spheres, "roadmap spheres, 10..100000 (default 3000)")
+      ->type_name("N");
+  app.add_option("--dx", dx, "roadmap Δx instead of --spheres")->type_name("X");
+  app.add_option("--triples", triples, "start/end/focus triples, 1..100000 (default 100)")
+      ->type_name("N");
+  app.add_option("--seed", seed, "random seed (default 7)")->type_name("S");
+  CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
+  app.add_option("--map-size", mapSize, "occlusion map side, 4..1024 (default 32)")
+      ->type_name("N");
+  app.add_option("--threads", threads, "roadmap build threads (default 0: all cores)")
+      ->type_name("T");
+  app.parseArguments(argc, argv);
+  if (app.helpRequested()) {
+    std::fputs(app.help().c_str(), stdout);
+    return std::nullopt;
   }
+  if (app.count("--spheres"))
+    o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
+  if (app.count("--dx")) o.dx = static_cast<float>(parseNumber("--dx", dx, 1e-4, 1e6));
+  if (app.count("--triples"))
+    o.triples = static_cast<int>(parseInteger("--triples", triples, 1, 100000));
+  if (app.count("--seed"))
+    o.seed = static_cast<std::uint64_t>(parseInteger("--seed", seed, 0, 1LL << 62));
+  if (app.count("--map-size"))
+    o.mapSize = static_cast<int>(parseInteger("--map-size", mapSize, 4, 1024));
+  if (app.count("--threads"))
+    o.threads = static_cast<unsigned>(parseInteger("--threads", threads, 0, 1024));
   if (o.scenes.empty()) throw camctl::Error("no scene given (bench_transitions SCENE...)");
   return o;
 }
@@ -338,7 +353,9 @@ void print(const std::vector<Row>& rows) {
 int main(int argc, char** argv) {
   return camctl::cli::runTool("bench_transitions", [&] {
     osg::setNotifyLevel(osg::WARN);
-    const Options o = parse(argc, argv);
+    const std::optional<Options> parsed = parse(argc, argv);
+    if (!parsed) return 0;
+    const Options& o = *parsed;
     std::vector<Row> rows;
     for (const std::string& path : camctl::bench::expandScenes(o.scenes)) {
       std::cerr << "bench_transitions: " << path << " ...\n";

@@ -9,7 +9,7 @@
 #include <set>
 #include <vector>
 
-#include "SceneLayout.h"
+#include "common/SceneLayout.h"
 #include "SceneTestSupport.h"
 
 using Eigen::Vector3f;

@@ -19,7 +19,7 @@
 #include <osg/NodeVisitor>
 #include <osg/PrimitiveSet>
 
-#include "SceneLayout.h"
+#include "common/SceneLayout.h"
 #include "SceneTestSupport.h"
 #include "TestFiles.h"
 #include "ToolProcess.h"

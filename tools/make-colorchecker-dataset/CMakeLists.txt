@@ -3,5 +3,5 @@
 add_executable(make-colorchecker-dataset main.cpp)
 set_target_properties(make-colorchecker-dataset PROPERTIES
   OUTPUT_NAME camctl-make-colorchecker-dataset)
-target_link_libraries(make-colorchecker-dataset PRIVATE camctl_core camctl_warnings)
+target_link_libraries(make-colorchecker-dataset PRIVATE camctl_core camctl_common camctl_warnings)
 install(TARGETS make-colorchecker-dataset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

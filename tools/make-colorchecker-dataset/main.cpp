@@ -2,25 +2,19 @@
 // camctl's camera model under changing camera parameters (thesis ch. 5 §2.2). See
 // README.md in this folder for the model and the columns.
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "camctl/Error.h"
 #include "camctl/color/ColorCheckerDataset.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: camctl-make-colorchecker-dataset -o OUT.csv [--frames N] [--mode walk|effects|EFFECT]\n"
-    "         [--chart FILE.cie|.ti2] [--presets wb_presets.json] [--camera MAKER/MODEL]\n"
-    "         [--neutral PRESET] [--seed S] [--jpeg Q] [--shot-noise V] [--read-noise S]\n"
-    "  --mode walk     one smooth random walk of all parameters (default)\n"
-    "  --mode effects  the six single-effect sweeps of thesis Fig. 5, N frames each\n"
-    "  --mode EFFECT   one sweep: brightness contrast exposure gain saturation whitebalance\n";
 
 struct Options {
   std::string out;
@@ -37,57 +31,54 @@ struct Options {
   double readNoise = 2e-3;
 };
 
-double parseNumber(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw camctl::Error(flag + ": not a number: " + text);
-  return value;
-}
-
-Options parseOptions(int argc, char** argv) {
+// Returns nullopt for --help (printed).
+std::optional<Options> parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc) throw camctl::Error(flag + ": missing value (or unknown option)");
-    const std::string value = argv[++i];
-    if (flag == "-o" || flag == "--out") {
-      o.out = value;
-    } else if (flag == "--frames") {
-      const double n = parseNumber(flag, value);
-      if (!(n >= 1 && n <= 1e6 && n == static_cast<double>(static_cast<long>(n)))) {
-        throw camctl::Error("--frames: need an integer in [1, 1e6], got " + value);
-      }
-      o.frames = static_cast<std::size_t>(n);
-    } else if (flag == "--mode") {
-      o.mode = value;
-    } else if (flag == "--chart") {
-      o.chart = value;
-    } else if (flag == "--presets") {
-      o.presets = value;
-    } else if (flag == "--camera") {
-      const std::size_t slash = value.find('/');
-      if (slash == std::string::npos)
-        throw camctl::Error("--camera: expected MAKER/MODEL, got " + value);
-      o.maker = value.substr(0, slash);
-      o.model = value.substr(slash + 1);
-    } else if (flag == "--neutral") {
-      o.neutral = value;
-    } else if (flag == "--seed") {
-      o.seed = static_cast<std::uint32_t>(parseNumber(flag, value));
-    } else if (flag == "--jpeg") {
-      o.jpeg = static_cast<int>(parseNumber(flag, value));
-    } else if (flag == "--shot-noise") {
-      o.shotNoise = parseNumber(flag, value);
-    } else if (flag == "--read-noise") {
-      o.readNoise = parseNumber(flag, value);
-    } else {
-      throw camctl::Error("unknown option " + flag);
-    }
+  std::string frames, camera, seed, jpeg, shotNoise, readNoise;
+  camctl::cli::CliApp app("camctl-make-colorchecker-dataset",
+                          "Writes a CSV of color-checker frames rendered by camctl's camera model "
+                          "under changing camera parameters (thesis ch. 5 §2.2).");
+  app.get_formatter()->label("Usage", "usage");
+  camctl::cli::CliApp::addText(app, "-o,--out", o.out, "the CSV to write (needed)")
+      ->type_name("OUT.csv");
+  app.add_option("--frames", frames, "frames (per sweep with --mode effects; default 200)")
+      ->type_name("N");
+  app.add_option("--mode", o.mode,
+                 "walk: one smooth random walk of all parameters (default); effects: the six "
+                 "single-effect sweeps of thesis Fig. 5, N frames each; EFFECT: one sweep, "
+                 "brightness contrast exposure gain saturation whitebalance")
+      ->type_name("walk|effects|EFFECT");
+  app.add_option("--chart", o.chart, "the chart's reference values")->type_name("FILE.cie|.ti2");
+  app.add_option("--presets", o.presets, "darktable's white-balance presets")
+      ->type_name("wb_presets.json");
+  app.add_option("--camera", camera, "the camera of the presets (default Canon/EOS 5D Mark II)")
+      ->type_name("MAKER/MODEL");
+  app.add_option("--neutral", o.neutral, "the neutral preset (default Daylight)")
+      ->type_name("PRESET");
+  app.add_option("--seed", seed, "random seed (default 1)")->type_name("S");
+  app.add_option("--jpeg", jpeg, "JPEG quality (default 85)")->type_name("Q");
+  app.add_option("--shot-noise", shotNoise, "shot-noise variance (default 2e-4)")->type_name("V");
+  app.add_option("--read-noise", readNoise, "read-noise deviation (default 2e-3)")->type_name("S");
+  app.parseArguments(argc, argv);
+  if (app.helpRequested()) {
+    std::cout << app.help();
+    return std::nullopt;
   }
+  using camctl::cli::parseInteger;
+  using camctl::cli::parseNumber;
+  if (app.count("--frames"))
+    o.frames = static_cast<std::size_t>(parseInteger("--frames", frames, 1, 1000000));
+  if (app.count("--camera")) {
+    const std::size_t slash = camera.find('/');
+    if (slash == std::string::npos) camctl::cli::badValue("--camera", camera, "expected MAKER/MODEL");
+    o.maker = camera.substr(0, slash);
+    o.model = camera.substr(slash + 1);
+  }
+  if (app.count("--seed"))
+    o.seed = static_cast<std::uint32_t>(parseInteger("--seed", seed, 0, 0xffffffffLL));
+  if (app.count("--jpeg")) o.jpeg = static_cast<int>(parseInteger("--jpeg", jpeg, 0, 100));
+  if (app.count("--shot-noise")) o.shotNoise = parseNumber("--shot-noise", shotNoise);
+  if (app.count("--read-noise")) o.readNoise = parseNumber("--read-noise", readNoise);
   if (o.out.empty()) throw camctl::Error("no output file (-o OUT.csv)");
   return o;
 }
@@ -95,8 +86,10 @@ Options parseOptions(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    const Options o = parseOptions(argc, argv);
+  return camctl::cli::runTool("camctl-make-colorchecker-dataset", [&] {
+    const std::optional<Options> parsed = parseOptions(argc, argv);
+    if (!parsed) return 0;
+    const Options& o = *parsed;
     const camctl::WhiteBalancePresets presets = camctl::WhiteBalancePresets::read(o.presets);
     camctl::CameraSequenceSettings sequence;
     sequence.frames = o.frames;
@@ -139,8 +132,5 @@ int main(int argc, char** argv) {
               << o.maker << " " << o.model << ", " << sequence.whiteBalances.size()
               << " white balances) → " << o.out << "\n";
     return 0;
-  } catch (const std::exception& error) {
-    std::cerr << "camctl-make-colorchecker-dataset: " << error.what() << "\n";
-    return 2;
-  }
+  });
 }

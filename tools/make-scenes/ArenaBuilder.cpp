@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "Mesh.h"
-#include "SceneLayout.h"
+#include "common/SceneLayout.h"
 #include "Scenes.h"
 
 namespace camctl::scenes {

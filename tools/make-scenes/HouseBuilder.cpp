@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "Mesh.h"
-#include "SceneLayout.h"
+#include "common/SceneLayout.h"
 #include "Scenes.h"
 
 namespace camctl::scenes {

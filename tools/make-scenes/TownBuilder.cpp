@@ -7,7 +7,7 @@
 
 #include "Mesh.h"
 #include "Random.h"
-#include "SceneLayout.h"
+#include "common/SceneLayout.h"
 #include "Scenes.h"
 
 namespace camctl::scenes {

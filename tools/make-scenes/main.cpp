@@ -11,10 +11,11 @@
 #include <osgDB/ReaderWriter>
 #include <osgDB/Registry>
 
-#include "CommandLine.h"
-#include "OutputFiles.h"
 #include "Scenes.h"
 #include "camctl/Error.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
+#include "common/OutputFiles.h"
 #include "osgCamCtl/SceneCollision.h"
 
 namespace fs = std::filesystem;
@@ -51,13 +52,21 @@ std::string toOsgt(const osg::Node& node) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: camctl-make-scenes OUTDIR  (writes OUTDIR/{town,arena,house,woodland,"
-                 "valley}.osgt)\n";
-    return 2;
-  }
-  const fs::path outDir = argv[1];
   return camctl::cli::runTool("camctl-make-scenes", [&]() {
+    std::string outDirName;
+    camctl::cli::CliApp app("camctl-make-scenes",
+                            "Writes the five sample scenes of media/scenes as OSG ascii files "
+                            "OUTDIR/{town,arena,house,woodland,valley}.osgt.");
+    app.get_formatter()->label("Usage", "usage");
+    app.add_option("OUTDIR", outDirName, "the folder to write them to (created if missing)");
+    app.parseArguments(argc, argv);
+    if (app.helpRequested()) {
+      std::cout << app.help();
+      return 0;
+    }
+    if (!app.count("OUTDIR"))
+      throw camctl::Error("no OUTDIR given (usage: camctl-make-scenes OUTDIR, see --help)");
+    const fs::path outDir = outDirName;
     camctl::cli::makeOutputDirectory(outDir);
     for (const Scene& scene : kScenes) {
       const osg::ref_ptr<osg::Group> root = scene.build();

@@ -23,24 +23,13 @@
 #include <vector>
 
 #include "camctl/Error.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 #include "osgCamCtl/OpenArenaLevel.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: camctl-openarena list\n"
-    "       camctl-openarena unpack MAP [--cache DIR]\n"
-    "       camctl-openarena export MAP OUT.osgb [--cache DIR]\n"
-    "\n"
-    "  list    prints the names of the maps in the OpenArena data folder\n"
-    "  unpack  unpacks MAP and the game's images into the cache, prints the .bsp's path;\n"
-    "          its textures are found with OSG_FILE_PATH set to the folder above maps/\n"
-    "  export  writes MAP in metres (Quake units as inches) with its images embedded\n"
-    "\n"
-    "  data folder: $CAMCTL_OPENARENA_DIR or /usr/share/games/openarena/baseoa\n"
-    "  cache:       --cache DIR, $CAMCTL_CACHE_DIR or $XDG_CACHE_HOME/camctl/openarena\n";
 
 // Writes `node` to a temporary file next to `out` (same extension, so osgDB picks the same
 // writer) and renames it onto `out`: an interrupted export leaves no half-written file.
@@ -73,25 +62,46 @@ void writeAtomically(const osg::Node& node, const fs::path& out) {
   }
 }
 
-int runCommand(const std::vector<std::string>& args) {
+int runCommand(int argc, char** argv) {
   std::vector<std::string> positional;
-  fs::path cache;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--cache") {
-      if (i + 1 >= args.size()) throw camctl::Error("--cache needs a folder");
-      cache = args[++i];
-    } else if (args[i] == "-h" || args[i] == "--help") {
-      std::cout << kUsage;
-      return 0;
-    } else if (args[i].starts_with("--")) {
-      throw camctl::Error("unknown option '" + args[i] + "' (see --help)");
-    } else {
-      positional.push_back(args[i]);
-    }
+  std::string cache;
+  camctl::cli::CliApp app("camctl-openarena",
+                          "OpenArena (Quake 3) maps as camctl scenes. Data folder: "
+                          "$CAMCTL_OPENARENA_DIR or /usr/share/games/openarena/baseoa.");
+  app.get_formatter()->label("Usage", "usage");
+  app.footer("cache: --cache DIR, $CAMCTL_CACHE_DIR or $XDG_CACHE_HOME/camctl/openarena");
+  camctl::cli::CliApp::addText(app, "--cache", cache, "the cache folder (also after COMMAND)")
+      ->type_name("DIR");
+  const std::vector<std::pair<const char*, const char*>> commands = {
+      {"list", "prints the names of the maps in the OpenArena data folder"},
+      {"unpack",
+       "unpack MAP: unpacks MAP and the game's images into the cache, prints the .bsp's path; "
+       "its textures are found with OSG_FILE_PATH set to the folder above maps/"},
+      {"export", "export MAP OUT.osgb: writes MAP in metres (Quake units as inches) with its "
+                 "images embedded"}};
+  for (const auto& [name, description] : commands) {
+    CLI::App* command = app.add_subcommand(name, description);
+    camctl::cli::CliApp::applyConventions(*command);
+    command->fallthrough();  // --cache, -h/--help
+    command->add_option("ARGS", positional, "MAP, OUT");
   }
-  if (positional.empty())
+  app.parseOnly(argc, argv);
+  if (app.helpRequested()) {
+    std::cout << app.help();
+    return 0;
+  }
+  const std::vector<CLI::App*> given = app.get_subcommands();
+  if (given.empty()) {
+    for (const std::string& argument : app.remaining())
+      if (!argument.starts_with("-"))
+        throw camctl::Error("unknown command '" + argument +
+                            "': list, unpack or export (see --help)");
+    app.rejectExtras();
     throw camctl::Error("missing command: list, unpack or export (see --help)");
-  const std::string& command = positional[0];
+  }
+  app.rejectExtras();
+  const std::string command = given.front()->get_name();
+  positional.insert(positional.begin(), command);
   auto expect = [&](std::size_t count, const char* form) {
     if (positional.size() != count)
       throw camctl::Error(std::string("usage: camctl-openarena ") + form);
@@ -109,8 +119,6 @@ int runCommand(const std::vector<std::string>& args) {
     expect(3, "export MAP OUT.osgb [--cache DIR]");
     const osgCamCtl::OpenArenaLevel arena(cache);
     writeAtomically(*arena.load(positional[1]), positional[2]);
-  } else {
-    throw camctl::Error("unknown command '" + command + "': list, unpack or export (see --help)");
   }
   return 0;
 }
@@ -121,10 +129,5 @@ int main(int argc, char** argv) {
   // The bsp plugin reports every surface whose shader has no image file of the same name
   // (effects, clip brushes); keep that quiet unless asked for with OSG_NOTIFY_LEVEL.
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::FATAL);
-  try {
-    return runCommand(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const std::exception& e) {
-    std::cerr << "camctl-openarena: " << e.what() << '\n';
-    return 2;
-  }
+  return camctl::cli::runTool("camctl-openarena", [&] { return runCommand(argc, argv); });
 }

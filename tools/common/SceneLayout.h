@@ -1,7 +1,7 @@
 #pragma once
-// The published layout of the sample scenes: the builders place geometry from these
-// numbers and the scene tests (and later planning tests) aim their rays with them, so
-// the two cannot drift apart. All lengths in metres, z up.
+// The published layout of the sample scenes (media/scenes): camctl-make-scenes places
+// geometry from these numbers and the scene tests (and later planning tests) aim their
+// rays with them, so the two cannot drift apart. All lengths in metres, z up.
 #include <cmath>
 #include <cstdint>
 
