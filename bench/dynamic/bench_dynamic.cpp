@@ -33,11 +33,11 @@
 #include <sstream>
 
 #include "../common/BenchScenes.h"
-#include "common/CliApp.h"
-#include "common/CommandLine.h"
 #include "DynamicScenarios.h"
 #include "HallLevels.h"
 #include "camctl/planning/RoadmapFile.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::scenarios;
@@ -88,7 +88,8 @@ std::optional<Options> parse(int argc, char** argv) {
   }
   if (app.count("--spheres"))
     o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
-  if (app.count("--trials")) o.trials = static_cast<int>(parseInteger("--trials", trials, 0, 10000));
+  if (app.count("--trials"))
+    o.trials = static_cast<int>(parseInteger("--trials", trials, 0, 10000));
   if (app.count("--seed"))
     o.seed = static_cast<std::uint64_t>(parseInteger("--seed", seed, 0, 1LL << 62));
   if (app.count("--pace")) o.pace = parseNumber("--pace", pace, 0.0, 1.0);

@@ -16,11 +16,11 @@
 #include <thread>
 #include <vector>
 
-#include "common/CliApp.h"
-#include "common/CommandLine.h"
 #include "camctl/Error.h"
 #include "camctl/planning/Planner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 #include "osgCamCtl/BspRepair.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/OcclusionMapRenderer.h"

@@ -42,14 +42,14 @@
 #include "camctl/Error.h"
 #include "camctl/stereo/SolveStereo.h"
 #include "camctl/stereo/StereoController.h"
-#include "osgCamCtl/DepthRangePass.h"
-#include "osgCamCtl/HeadlessContext.h"
 #include "common/CliApp.h"
 #include "common/CommandLine.h"
 #include "common/FrameRenderer.h"
 #include "common/SceneLoader.h"
 #include "common/StereoView.h"
 #include "common/ViewArguments.h"
+#include "osgCamCtl/DepthRangePass.h"
+#include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/OpenArenaLevel.h"
 
 namespace fs = std::filesystem;
@@ -86,8 +86,8 @@ std::optional<Options> parse(int argc, char** argv) {
                           "the comment at the top of bench/stereo/bench_stereo_flythrough.cpp.");
   app.get_formatter()->label("Usage", "usage");
   camctl::cli::CliApp::addText(app, "--out", out, "output folder (needed)")->type_name("DIR");
-  CLI::Option* sizeOption = app.add_option("--size", size, "frame size (default 1280x720)")
-                                ->type_name("WxH");
+  CLI::Option* sizeOption =
+      app.add_option("--size", size, "frame size (default 1280x720)")->type_name("WxH");
   CLI::Option* sceneOption =
       app.add_option("--scene", o.scenes, "a scene to fly through (repeatable; default the town)")
           ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
@@ -135,8 +135,9 @@ std::optional<Options> parse(int argc, char** argv) {
   if (*reductionFramesOption)
     o.reductionFrames = camctl::cli::parseFrames("--reduction-frames", reductionFrames);
   if (*readbackOption)
-    o.previousFrame = camctl::cli::parseChoice("--readback", readback,
-                                               {"same-frame", "previous-frame"}) == "previous-frame";
+    o.previousFrame =
+        camctl::cli::parseChoice("--readback", readback, {"same-frame", "previous-frame"}) ==
+        "previous-frame";
   o.plot = !noPlot;
   if (o.out.empty()) throw camctl::Error("--out DIR is needed");
   if (!*sceneOption) o.scenes = {std::string(CAMCTL_SOURCE_DIR) + "/media/scenes/town.osgt"};

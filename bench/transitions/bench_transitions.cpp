@@ -30,11 +30,11 @@
 #include <vector>
 
 #include "../common/BenchScenes.h"
-#include "common/CliApp.h"
-#include "common/CommandLine.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/TransitionPlanner.h"
+#include "common/CliApp.h"
+#include "common/CommandLine.h"
 
 namespace fs = std::filesystem;
 using Eigen::Vector3f;
@@ -69,8 +69,7 @@ std::optional<Options> parse(int argc, char** argv) {
       ->type_name("N");
   app.add_option("--seed", seed, "random seed (default 7)")->type_name("S");
   CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
-  app.add_option("--map-size", mapSize, "occlusion map side, 4..1024 (default 32)")
-      ->type_name("N");
+  app.add_option("--map-size", mapSize, "occlusion map side, 4..1024 (default 32)")->type_name("N");
   app.add_option("--threads", threads, "roadmap build threads (default 0: all cores)")
       ->type_name("T");
   app.parseArguments(argc, argv);

@@ -9,8 +9,8 @@
 #include <set>
 #include <vector>
 
-#include "common/SceneLayout.h"
 #include "SceneTestSupport.h"
+#include "common/SceneLayout.h"
 
 using Eigen::Vector3f;
 using scene_test::blocked;

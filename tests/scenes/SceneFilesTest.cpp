@@ -19,10 +19,10 @@
 #include <osg/NodeVisitor>
 #include <osg/PrimitiveSet>
 
-#include "common/SceneLayout.h"
 #include "SceneTestSupport.h"
 #include "TestFiles.h"
 #include "ToolProcess.h"
+#include "common/SceneLayout.h"
 
 namespace fs = std::filesystem;
 using scene_test::kSceneNames;

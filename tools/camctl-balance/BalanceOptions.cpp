@@ -49,8 +49,7 @@ Definition::Definition(BalanceOptions& options) {
       "gamut (e.g. Lab targets beyond it) are clamped to 0..255. Output appears only when "
       "everything succeeded. Exit status: 0 success, 2 bad input.");
   app.add_option("SOURCE", sources, "the image to balance");
-  cli::CliApp::addText(app, "-o,--output", options.output, "the balanced image")
-      ->type_name("OUT");
+  cli::CliApp::addText(app, "-o,--output", options.output, "the balanced image")->type_name("OUT");
   defineCorrespondences(options);
   const std::string method = "method";
   app.add_option("--kernel", kernel,
@@ -79,14 +78,14 @@ void Definition::defineCorrespondences(BalanceOptions& options) {
                        "with --pairs: the image that shows the wanted colors")
       ->type_name("TARGET")
       ->group(group);
-  cli::CliApp::addText(app, "--pairs", options.pairsFile,
-                       "lines \"sx,sy,tx,ty\": a pixel of SOURCE (column, row from the top-left, "
-                       "0-based) and the pixel of TARGET that shows the same surface; each color "
-                       "is the mean of the --window neighbourhood around it (clipped at the border)")
+  cli::CliApp::addText(
+      app, "--pairs", options.pairsFile,
+      "lines \"sx,sy,tx,ty\": a pixel of SOURCE (column, row from the top-left, "
+      "0-based) and the pixel of TARGET that shows the same surface; each color "
+      "is the mean of the --window neighbourhood around it (clipped at the border)")
       ->type_name("PAIRS.csv")
       ->group(group);
-  app.add_option("--window", window,
-                 "side of that neighbourhood in pixels, odd, 1..99 (default 7)")
+  app.add_option("--window", window, "side of that neighbourhood in pixels, odd, 1..99 (default 7)")
       ->type_name("W")
       ->group(group);
   cli::CliApp::addText(app, "--colors", options.colorsFile,
@@ -163,10 +162,10 @@ BalanceOptions BalanceOptions::parse(int argc, const char* const* argv) {
     options.window = static_cast<int>(window);
   }
   const std::string kernelName =
-      app.count("--kernel") ? std::string(cli::parseChoice("--kernel", d.kernel,
-                                                            {"shepard", "gaussian", "invquadric",
-                                                             "affine"}))
-                            : "shepard";
+      app.count("--kernel")
+          ? std::string(cli::parseChoice("--kernel", d.kernel,
+                                         {"shepard", "gaussian", "invquadric", "affine"}))
+          : "shepard";
   std::optional<double> epsilon;
   if (app.count("--epsilon")) {
     const double e = cli::parseNumber("--epsilon", d.epsilon);

@@ -17,14 +17,14 @@
 
 #include "BalanceOptions.h"
 #include "Balancer.h"
-#include "common/CommandLine.h"
 #include "Correspondences.h"
-#include "common/FrameWriter.h"
 #include "camctl/Error.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/CubeFile.h"
+#include "common/CommandLine.h"
+#include "common/FrameWriter.h"
 #include "osgCamCtl/ImageIO.h"
 
 namespace fs = std::filesystem;

@@ -8,10 +8,10 @@
 #include <limits>
 #include <string_view>
 
+#include "camctl/Error.h"
 #include "common/CliApp.h"
 #include "common/CommandLine.h"
 #include "common/ViewArguments.h"
-#include "camctl/Error.h"
 #include "osgCamCtl/RoadmapNode.h"
 
 namespace camctl::roadmap {
@@ -136,14 +136,13 @@ void Definition::defineBuild() {
   build->add_option("--rmax", rmax, "largest sphere radius (default 4·Δx)")->type_name("R");
   build->add_option("--rays", rays, "Monte Carlo rays per sphere pair (default 32)")
       ->type_name("N");
-  build->add_option("--early-out", earlyOut,
-                    "stop after K agreeing rays (default 8, 0: off)")
+  build->add_option("--early-out", earlyOut, "stop after K agreeing rays (default 8, 0: off)")
       ->type_name("K");
-  build->add_option("--vis-distance", visDistance,
-                    "pairs within this fraction of the region's diagonal (default 1)")
+  build
+      ->add_option("--vis-distance", visDistance,
+                   "pairs within this fraction of the region's diagonal (default 1)")
       ->type_name("F");
-  build->add_option("--threads", threads, "worker threads (default 0: all cores)")
-      ->type_name("T");
+  build->add_option("--threads", threads, "worker threads (default 0: all cores)")->type_name("T");
   build->add_option("--seed", seed, "random seed")->type_name("S");
   build->add_option("--ray-caster", rayCaster, "visibility ray caster (default grid)")
       ->type_name("grid|bullet");
@@ -202,7 +201,9 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
   if (commands.empty()) {
     for (const std::string& argument : d.app.remaining())
       if (!argument.starts_with("-"))
-        fail(std::string("unknown command '").append(argument).append("': use build, info or render"));
+        fail(std::string("unknown command '")
+                 .append(argument)
+                 .append("': use build, info or render"));
     d.app.rejectExtras();
     fail("no command: use build, info or render (see --help)");
   }
@@ -247,7 +248,8 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
       options.settings.visibilityDistance = static_cast<float>(v);
     }
     if (b.count("--threads"))
-      options.settings.threads = static_cast<unsigned>(parseInteger("--threads", d.threads, 0, 4096));
+      options.settings.threads =
+          static_cast<unsigned>(parseInteger("--threads", d.threads, 0, 4096));
     if (b.count("--seed"))
       options.settings.seed = static_cast<std::uint64_t>(
           parseInteger("--seed", d.seed, 0, std::numeric_limits<long long>::max()));

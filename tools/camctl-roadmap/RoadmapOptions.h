@@ -8,8 +8,8 @@
 
 #include <osg/Vec3d>
 
-#include "common/ImageSize.h"
 #include "camctl/planning/RoadmapSettings.h"
+#include "common/ImageSize.h"
 
 namespace camctl::roadmap {
 

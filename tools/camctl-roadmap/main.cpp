@@ -17,16 +17,16 @@
 #include <memory>
 #include <random>
 
+#include "ProgressBar.h"
+#include "RoadmapOptions.h"
+#include "RoadmapReport.h"
+#include "camctl/Error.h"
+#include "camctl/planning/RoadmapFile.h"
 #include "common/CameraPath.h"
 #include "common/CommandLine.h"
 #include "common/FrameRenderer.h"
 #include "common/FrameWriter.h"
-#include "ProgressBar.h"
-#include "RoadmapOptions.h"
-#include "RoadmapReport.h"
 #include "common/SceneLoader.h"
-#include "camctl/Error.h"
-#include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/RoadmapNode.h"
 #include "osgCamCtl/SceneCollision.h"

@@ -42,14 +42,18 @@ struct CameraArguments {
   std::string fov, fovy, aspect, focalLength;
 
   void define(CLI::App& command) {
-    command.add_option("--fov", fov, "horizontal opening angle of each camera (eq. 3), degrees "
-                                     "in (0, 180)")
+    command
+        .add_option("--fov", fov,
+                    "horizontal opening angle of each camera (eq. 3), degrees "
+                    "in (0, 180)")
         ->type_name("DEG");
-    command.add_option("--fovy", fovy, "vertical opening angle instead (OSG's fovy), with --aspect")
+    command
+        .add_option("--fovy", fovy, "vertical opening angle instead (OSG's fovy), with --aspect")
         ->type_name("DEG");
     command.add_option("--aspect", aspect, "width / height, with --fovy")->type_name("A");
-    command.add_option("--f", focalLength,
-                       "focal length in scene units (default 1; b and c_cvg do not depend on it)")
+    command
+        .add_option("--f", focalLength,
+                    "focal length in scene units (default 1; b and c_cvg do not depend on it)")
         ->type_name("F");
   }
 
@@ -115,7 +119,7 @@ DepthRange targetOf(const CLI::App& command, const std::string& option, const st
 struct Arguments {
   std::string display = "pc", sceneRange, targetRange;  // solve, map
   CameraArguments camera;
-  std::string from, to, range;        // retarget
+  std::string from, to, range;                  // retarget
   std::string interaxial, convergence, depths;  // map
 };
 
@@ -155,10 +159,10 @@ int retarget(const CLI::App& command, const Arguments& a) {
   const Display to = camctl::cli::parseDisplay("--to", a.to);
   const DepthRange made = targetOf(command, "--range", a.range, from);
   const DepthRange seen = camctl::retarget(from, to, made);
-  std::printf("made for %.*s: %s cm\n", static_cast<int>(from.name.size()),
-              from.name.data(), range(made).c_str());
-  std::printf("seen on %.*s: %s cm\n", static_cast<int>(to.name.size()),
-              to.name.data(), range(seen).c_str());
+  std::printf("made for %.*s: %s cm\n", static_cast<int>(from.name.size()), from.name.data(),
+              range(made).c_str());
+  std::printf("seen on %.*s: %s cm\n", static_cast<int>(to.name.size()), to.name.data(),
+              range(seen).c_str());
   if (std::isinf(seen.far))
     std::printf("note: the far end diverges on %.*s (parallax >= eye separation)\n",
                 static_cast<int>(to.name.size()), to.name.data());
@@ -175,7 +179,8 @@ int map(const CLI::App& command, const Arguments& a) {
   const std::vector<double> depths = camctl::cli::parseNumberList("--depth", a.depths);
   for (double c : depths)
     if (!(c > 0.0))
-      camctl::cli::badValue("--depth", a.depths, "scene depths must be > 0 (in front of the cameras)");
+      camctl::cli::badValue("--depth", a.depths,
+                            "scene depths must be > 0 (in front of the cameras)");
   const camctl::StereoGeometry geometry(display, a.camera.camera(command));
   const camctl::StereoParameters p = geometry.parameters(interaxial, convergence);
   const bool pixels = display.pixelWidth > 0.0;
@@ -201,7 +206,6 @@ int map(const CLI::App& command, const Arguments& a) {
   return 0;
 }
 
-
 // The command line: CLI11 subcommands with the camctl conventions.
 struct Definition {
   camctl::cli::CliApp app{"camctl-stereo",
@@ -226,7 +230,8 @@ Definition::Definition() {
                              "depths [z1, z2] (eq. 22, 29), the image shift h (eq. 9) and the "
                              "resulting perceived range (eq. 11)");
   retarget = app.add_subcommand(
-      "retarget", "perceived range on display --to of content made for --from at [z1, z2] (Table 2)");
+      "retarget",
+      "perceived range on display --to of content made for --from at [z1, z2] (Table 2)");
   map = app.add_subcommand("map",
                            "per scene depth c: disparity d (eq. 10), screen parallax p (eq. 4, cm "
                            "and pixels where the display has a pixel width) and perceived depth "

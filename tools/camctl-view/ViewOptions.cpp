@@ -41,11 +41,12 @@ Definition::Definition(ViewOptions& options, TransitionOptions& path) {
   app.get_formatter()->label("Usage", "usage");
   app.footer("Output appears only when everything succeeded. Exit status: 0 success, 2 bad input.");
   app.add_option("MODEL", options.models, "the models to render (any format osgDB reads)");
-  sizeOption = app.add_option("--size", size, "frame size in pixels (default 1280x720, each side "
-                                              "1..8192)")
+  sizeOption = app.add_option("--size", size,
+                              "frame size in pixels (default 1280x720, each side "
+                              "1..8192)")
                    ->type_name("WxH");
-  framesOption = app.add_option("--frames", frames, "number of frames to render (default 1)")
-                     ->type_name("N");
+  framesOption =
+      app.add_option("--frames", frames, "number of frames to render (default 1)")->type_name("N");
   defineCamera(options, path);
   const std::string output = "output";
   CliApp::addText(app, "--out", options.output,
@@ -61,15 +62,16 @@ Definition::Definition(ViewOptions& options, TransitionOptions& path) {
 }
 
 void Definition::defineCamera(ViewOptions& options, TransitionOptions& path) {
-  const std::string camera = "camera (one of; default: osgviewer's home position, looking along "
-                             "+y at the bounding sphere, z up)";
-  eyeOption = app.add_option("--eye", eye, "fixed look-at; parts left out come from the home "
-                                           "position")
+  const std::string camera =
+      "camera (one of; default: osgviewer's home position, looking along "
+      "+y at the bounding sphere, z up)";
+  eyeOption = app.add_option("--eye", eye,
+                             "fixed look-at; parts left out come from the home "
+                             "position")
                   ->type_name("x,y,z")
                   ->group(camera);
-  centerOption = app.add_option("--center", center, "fixed look-at center")
-                     ->type_name("x,y,z")
-                     ->group(camera);
+  centerOption =
+      app.add_option("--center", center, "fixed look-at center")->type_name("x,y,z")->group(camera);
   upOption = app.add_option("--up", up, "fixed look-at up")->type_name("x,y,z")->group(camera);
   CliApp::addText(app, "--path", options.pathFile,
                   "an osg::AnimationPath text file (lines \"time x y z qx qy qz qw\"), sampled "
@@ -89,8 +91,9 @@ void Definition::defineCamera(ViewOptions& options, TransitionOptions& path) {
                                   "the roadmap of --transition (camctl-roadmap build)")
                       ->type_name("FILE")
                       ->group(camera);
-  speedOption = app.add_option("--speed", speed, "the camera's maximum speed (default: the path "
-                                                 "in about 4 s)")
+  speedOption = app.add_option("--speed", speed,
+                               "the camera's maximum speed (default: the path "
+                               "in about 4 s)")
                     ->type_name("V")
                     ->group(camera);
   radiusOption = app.add_option("--camera-radius", cameraRadius,
@@ -104,8 +107,9 @@ void Definition::defineCamera(ViewOptions& options, TransitionOptions& path) {
 }
 
 void Definition::defineStereo() {
-  const std::string group = "stereo (thesis ch. 4; off-axis eyes, perceived depth kept in the "
-                            "target range)";
+  const std::string group =
+      "stereo (thesis ch. 4; off-axis eyes, perceived depth kept in the "
+      "target range)";
   stereoOption = app.add_option("--stereo", stereo,
                                 "anaglyph: red left eye, cyan right eye; sbs / tb: half-width "
                                 "side by side (left eye left) / half-height top-bottom (left "

@@ -1,6 +1,7 @@
 #pragma once
 // The command line of camctl-view (CLI11, common/CliApp.h): parsed into a plain struct,
-// validated completely before anything is loaded or rendered, so a bad argument costs nothing and is reported as one camctl::Error naming the option.
+// validated completely before anything is loaded or rendered, so a bad argument costs nothing and
+// is reported as one camctl::Error naming the option.
 #include <optional>
 #include <string>
 #include <string_view>

@@ -46,8 +46,7 @@ int fail(std::string message, int status) {
 }
 
 // The camera the command line asks for (fixed, --path or --orbit).
-CameraPath cameraPath(const ViewOptions& options, const osg::BoundingSphere& bound,
-                      double aspect) {
+CameraPath cameraPath(const ViewOptions& options, const osg::BoundingSphere& bound, double aspect) {
   const double fovy = FrameRenderer::kFovy;
   if (!options.pathFile.empty())
     return CameraPath::animation(CameraPath::readAnimationPath(options.pathFile));

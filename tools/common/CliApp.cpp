@@ -41,8 +41,8 @@ void rejectRemaining(const CLI::App& app) {
     if (argument.size() > 1 && argument[0] == '-')
       throw camctl::Error("unknown option " + inQuotes(argument.substr(0, argument.find('='))) +
                           " (see --help)");
-  if (!rest.empty()) throw camctl::Error("unexpected argument " + inQuotes(rest.front()) +
-                                         " (see --help)");
+  if (!rest.empty())
+    throw camctl::Error("unexpected argument " + inQuotes(rest.front()) + " (see --help)");
 }
 
 // CLI11 gives an option its minimum number of values whatever they look like, so a

@@ -8,8 +8,8 @@
 #include <system_error>
 #include <vector>
 
-#include "common/CommandLine.h"
 #include "camctl/Error.h"
+#include "common/CommandLine.h"
 
 namespace camctl::cli {
 

@@ -19,10 +19,10 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-#include "common/FrameRenderer.h"
-#include "common/StereoOptions.h"
 #include "camctl/stereo/StereoGeometry.h"
 #include "camctl/stereo/StereoParameters.h"
+#include "common/FrameRenderer.h"
+#include "common/StereoOptions.h"
 #include "osgCamCtl/StereoRig.h"
 
 namespace camctl::view {

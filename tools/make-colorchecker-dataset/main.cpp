@@ -70,7 +70,8 @@ std::optional<Options> parseOptions(int argc, char** argv) {
     o.frames = static_cast<std::size_t>(parseInteger("--frames", frames, 1, 1000000));
   if (app.count("--camera")) {
     const std::size_t slash = camera.find('/');
-    if (slash == std::string::npos) camctl::cli::badValue("--camera", camera, "expected MAKER/MODEL");
+    if (slash == std::string::npos)
+      camctl::cli::badValue("--camera", camera, "expected MAKER/MODEL");
     o.maker = camera.substr(0, slash);
     o.model = camera.substr(slash + 1);
   }

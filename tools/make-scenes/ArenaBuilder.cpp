@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "Mesh.h"
-#include "common/SceneLayout.h"
 #include "Scenes.h"
+#include "common/SceneLayout.h"
 
 namespace camctl::scenes {
 namespace {

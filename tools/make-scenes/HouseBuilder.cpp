@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "Mesh.h"
-#include "common/SceneLayout.h"
 #include "Scenes.h"
+#include "common/SceneLayout.h"
 
 namespace camctl::scenes {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "Mesh.h"
 #include "Random.h"
-#include "common/SceneLayout.h"
 #include "Scenes.h"
+#include "common/SceneLayout.h"
 
 namespace camctl::scenes {
 namespace {

@@ -77,8 +77,9 @@ int runCommand(int argc, char** argv) {
       {"unpack",
        "unpack MAP: unpacks MAP and the game's images into the cache, prints the .bsp's path; "
        "its textures are found with OSG_FILE_PATH set to the folder above maps/"},
-      {"export", "export MAP OUT.osgb: writes MAP in metres (Quake units as inches) with its "
-                 "images embedded"}};
+      {"export",
+       "export MAP OUT.osgb: writes MAP in metres (Quake units as inches) with its "
+       "images embedded"}};
   for (const auto& [name, description] : commands) {
     CLI::App* command = app.add_subcommand(name, description);
     camctl::cli::CliApp::applyConventions(*command);
