@@ -6,7 +6,7 @@
 
 #include "camctl/Error.h"
 #include "common/CliApp.h"
-#include "common/CommandLine.h"
+#include "common/ValueParsers.h"
 
 namespace camctl::ar {
 
@@ -57,7 +57,7 @@ void addInputs(CLI::App& app, ArOptions& o) {
   app.add_option("--model", o.model,
                  "the object (anything osgDB reads: .osgt, .osgb, .obj, .3ds, ...)")
       ->type_name("MODEL");
-  cli::addValue(
+  cli::CliApp::addValue(
       app, "--model-scale",
       [&o](const std::string& option, const std::string& text) {
         o.modelScale = cli::parseNumber(option, text);
@@ -65,7 +65,7 @@ void addInputs(CLI::App& app, ArOptions& o) {
       },
       "model units to metres (default 1)")
       ->type_name("S");
-  cli::addValue(
+  cli::CliApp::addValue(
       app, "--model-offset",
       [&o](const std::string& option, const std::string& text) {
         const auto xyz = cli::parseNumbers<3>(option, text);
@@ -77,7 +77,7 @@ void addInputs(CLI::App& app, ArOptions& o) {
   app.add_option("--intrinsics", o.intrinsics,
                  "OpenCV YAML/XML with camera_matrix (image_width/height to rescale)")
       ->type_name("FILE");
-  cli::addValue(
+  cli::CliApp::addValue(
       app, "--fov",
       [&o](const std::string& option, const std::string& text) {
         const double fov = cli::parseNumber(option, text);
@@ -94,7 +94,7 @@ void addOutputs(CLI::App& app, ArOptions& o) {
                  "output video (.mp4 or .avi, MPEG-4); written to a temporary name and renamed "
                  "when complete")
       ->type_name("OUT");
-  cli::addValue(
+  cli::CliApp::addValue(
       app, "--balance",
       [&o](const std::string& option, const std::string& text) {
         const std::string_view mode = cli::parseChoice(option, text, {"rbf", "affine", "none"});
@@ -110,18 +110,19 @@ void addOutputs(CLI::App& app, ArOptions& o) {
   app.add_option("--diagnostics", o.diagnostics,
                  "per frame: detection, references, inliers, outliers, comebacks, stage ms")
       ->type_name("CSV");
-  cli::addValue(app, "--frames", integer(o.maxFrames, 1, 10000000), "process at most N frames")
+  cli::CliApp::addValue(app, "--frames", integer(o.maxFrames, 1, 10000000),
+                        "process at most N frames")
       ->type_name("N");
   app.add_flag_callback(
       "--no-progress", [&o] { o.progress = false; }, "no progress bar");
 }
 
 void addTuning(CLI::App& app, ArOptions& o) {
-  cli::addValue(app, "--render-size", integer(o.renderSize, 16, 4096),
-                "object render window, pixels (default 256; larger objects are rendered at "
-                "reduced resolution and scaled up)")
+  cli::CliApp::addValue(app, "--render-size", integer(o.renderSize, 16, 4096),
+                        "object render window, pixels (default 256; larger objects are rendered at "
+                        "reduced resolution and scaled up)")
       ->type_name("N");
-  cli::addValue(
+  cli::CliApp::addValue(
       app, "--lut-size",
       [&o](const std::string& option, const std::string& text) {
         o.lutSize = static_cast<int>(cli::parseInteger(option, text, 0, 129));
@@ -130,29 +131,31 @@ void addTuning(CLI::App& app, ArOptions& o) {
       "rbf: bake the field into an N³ LUT per frame and look it up per pixel (default 17); 0: "
       "evaluate the field per pixel over every reference")
       ->type_name("N");
-  cli::addValue(app, "--decimate", number(o.decimate, 1.0, 8.0),
-                "AprilTag quad decimation (default 2; 1 = full resolution)")
+  cli::CliApp::addValue(app, "--decimate", number(o.decimate, 1.0, 8.0),
+                        "AprilTag quad decimation (default 2; 1 = full resolution)")
       ->type_name("D");
-  cli::addValue(app, "--hold-frames", integer(o.holdFrames, 0, 1000),
-                "tracking loss: hold the last pose N frames, then hide (default 5)")
+  cli::CliApp::addValue(app, "--hold-frames", integer(o.holdFrames, 0, 1000),
+                        "tracking loss: hold the last pose N frames, then hide (default 5)")
       ->type_name("N");
-  cli::addValue(app, "--threads", integer(o.threads, 1, 64), "detector threads (default 2)")
+  cli::CliApp::addValue(app, "--threads", integer(o.threads, 1, 64), "detector threads (default 2)")
       ->type_name("N");
-  cli::addValue(app, "--ransac-threshold", number(o.ransacThreshold, 0.5, 100.0),
-                "outlier threshold of the affine RANSAC, ΔE76 (default 10)")
+  cli::CliApp::addValue(app, "--ransac-threshold", number(o.ransacThreshold, 0.5, 100.0),
+                        "outlier threshold of the affine RANSAC, ΔE76 (default 10)")
       ->type_name("DE");
-  cli::addValue(app, "--ransac-adaptive", number(o.ransacAdaptive, 0.0, 100.0),
-                "extension: lower the threshold to K robust standard deviations of the frame's "
-                "residuals (at least 3 ΔE; default 3; 0: the fixed threshold)")
+  cli::CliApp::addValue(
+      app, "--ransac-adaptive", number(o.ransacAdaptive, 0.0, 100.0),
+      "extension: lower the threshold to K robust standard deviations of the frame's "
+      "residuals (at least 3 ΔE; default 3; 0: the fixed threshold)")
       ->type_name("K");
-  cli::addValue(app, "--anchor-smoothing", number(o.anchorSmoothing, 0.0, 1.0),
-                "extension: also reject samples drifting from their anchor color (the color "
-                "when first trusted, carried by the RANSAC model, pulled toward the sample by A "
-                "per trusted frame; default 0.3; 0: off)")
+  cli::CliApp::addValue(
+      app, "--anchor-smoothing", number(o.anchorSmoothing, 0.0, 1.0),
+      "extension: also reject samples drifting from their anchor color (the color "
+      "when first trusted, carried by the RANSAC model, pulled toward the sample by A "
+      "per trusted frame; default 0.3; 0: off)")
       ->type_name("A");
-  cli::addValue(app, "--outlier-hysteresis", number(o.outlierHysteresis, 0.0, 1.0),
-                "extension: an outlier stays one while its residual exceeds H times the "
-                "threshold (default 0.5; 0: off)")
+  cli::CliApp::addValue(app, "--outlier-hysteresis", number(o.outlierHysteresis, 0.0, 1.0),
+                        "extension: an outlier stays one while its residual exceeds H times the "
+                        "threshold (default 0.5; 0: off)")
       ->type_name("H");
 }
 
@@ -160,12 +163,12 @@ void addTuning(CLI::App& app, ArOptions& o) {
 
 ArOptions ArOptions::parse(int argc, const char* const* argv) {
   ArOptions options;
-  CLI::App app(kDescription, "camctl-ar");
+  camctl::cli::CliApp app("camctl-ar", kDescription);
   app.footer(kFooter);
   addInputs(app, options);
   addOutputs(app, options);
   addTuning(app, options);
-  if (!cli::parse(app, argc, argv)) {
+  if (!app.parseOrPrintHelp(argc, argv)) {
     options.help = true;
     return options;
   }

@@ -10,7 +10,7 @@
 
 #include "ar_app/ArOptions.h"
 #include "ar_app/ArRunner.h"
-#include "common/CommandLine.h"
+#include "common/RunTool.h"
 
 namespace {
 

@@ -7,16 +7,16 @@
 #include "camctl/Error.h"
 #include "common/AtomicOutput.h"
 #include "common/CliApp.h"
-#include "common/CommandLine.h"
+#include "common/RunTool.h"
 #include "common/ToyModel.h"
 
 int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-make-ar-toy", [&]() -> int {
     std::string out;
-    CLI::App app("writes the AR demo object (metres, z up) for camctl-ar --model",
-                 "camctl-make-ar-toy");
+    camctl::cli::CliApp app("camctl-make-ar-toy",
+                            "writes the AR demo object (metres, z up) for camctl-ar --model");
     app.add_option("OUT", out, "output model (.osgt or .osgb)")->type_name("");
-    if (!camctl::cli::parse(app, argc, argv)) return 0;
+    if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (out.empty()) throw camctl::Error("missing OUT.osgt (see --help)");
     camctl::common::AtomicOutput output(out);
     if (!osgDB::writeNodeFile(*camctl::common::makeToyModel(), output.temporary().string()))

@@ -43,7 +43,8 @@
 #include "camctl/sim/CameraColorModel.h"
 #include "common/CameraIntrinsics.h"
 #include "common/CliApp.h"
-#include "common/CommandLine.h"
+#include "common/ValueParsers.h"
+#include "common/RunTool.h"
 #include "common/MarkerCard.h"
 #include "common/ToyModel.h"
 
@@ -125,10 +126,9 @@ int main(int argc, char** argv) {
     const ArOptions defaults;
     double adaptive = defaults.ransacAdaptive, anchor = defaults.anchorSmoothing,
            hysteresis = defaults.outlierHysteresis;
-    CLI::App app(
-        "the AR figures of thesis ch. 5 §5 on a sample video with ground truth "
-        "(VIDEO.mp4.truth.csv from camctl-make-sample-video)",
-        "bench_ar");
+    camctl::cli::CliApp app("bench_ar",
+                            "the AR figures of thesis ch. 5 §5 on a sample video with ground truth "
+                            "(VIDEO.mp4.truth.csv from camctl-make-sample-video)");
     app.add_option("VIDEO", video, "the sample video")->type_name("VIDEO.mp4");
     app.add_option("--card", cardPath, "the marker card")->type_name("CARD.json");
     const auto integer = [](int& value, long long min, long long max) {
@@ -141,32 +141,35 @@ int main(int argc, char** argv) {
         value = camctl::cli::parseNumber(option, text, min, max);
       };
     };
-    camctl::cli::addValue(app, "--frames", integer(maxFrames, 1, 100000), "at most N frames")
+    camctl::cli::CliApp::addValue(app, "--frames", integer(maxFrames, 1, 100000),
+                                  "at most N frames")
         ->type_name("N");
-    camctl::cli::addValue(app, "--render-size", integer(renderSize, 16, 4096),
-                          "object render window, pixels")
+    camctl::cli::CliApp::addValue(app, "--render-size", integer(renderSize, 16, 4096),
+                                  "object render window, pixels")
         ->type_name("N");
-    camctl::cli::addValue(app, "--lut-size", integer(lutSize, 0, 129), "rbf LUT size")
+    camctl::cli::CliApp::addValue(app, "--lut-size", integer(lutSize, 0, 129), "rbf LUT size")
         ->type_name("N");
-    camctl::cli::addValue(app, "--threshold", number(threshold, 0.5, 100.0),
-                          "RANSAC threshold, ΔE76")
+    camctl::cli::CliApp::addValue(app, "--threshold", number(threshold, 0.5, 100.0),
+                                  "RANSAC threshold, ΔE76")
         ->type_name("DE");
-    camctl::cli::addValue(app, "--adaptive", number(adaptive, 0.0, 100.0), "adaptive threshold K")
+    camctl::cli::CliApp::addValue(app, "--adaptive", number(adaptive, 0.0, 100.0),
+                                  "adaptive threshold K")
         ->type_name("K");
-    camctl::cli::addValue(app, "--anchor", number(anchor, 0.0, 1.0), "anchor smoothing A")
+    camctl::cli::CliApp::addValue(app, "--anchor", number(anchor, 0.0, 1.0), "anchor smoothing A")
         ->type_name("A");
-    camctl::cli::addValue(app, "--hysteresis", number(hysteresis, 0.0, 1.0), "outlier hysteresis H")
+    camctl::cli::CliApp::addValue(app, "--hysteresis", number(hysteresis, 0.0, 1.0),
+                                  "outlier hysteresis H")
         ->type_name("H");
     bool thesis = false;
     app.add_flag("--thesis", thesis, "step 2 exactly as in the thesis (no extensions)");
-    camctl::cli::addValue(app, "--pixel-stride", integer(pixelStride, 1, 64),
-                          "pixel stride of the color error")
+    camctl::cli::CliApp::addValue(app, "--pixel-stride", integer(pixelStride, 1, 64),
+                                  "pixel stride of the color error")
         ->type_name("K");
     app.add_option("--samples", samplesCsv,
                    "writes one row per frame and observed sample: truth masks, tracker "
                    "decisions, RANSAC residual and the sample's distance to its clean true color")
         ->type_name("CSV");
-    if (!camctl::cli::parse(app, argc, argv)) return 0;
+    if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (thesis) adaptive = anchor = hysteresis = 0.0;
     if (video.empty()) throw camctl::Error("missing VIDEO.mp4 (see --help)");
     const Truth truth = readTruth(video + ".truth.csv");

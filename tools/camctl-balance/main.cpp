@@ -17,14 +17,14 @@
 
 #include "BalanceOptions.h"
 #include "Balancer.h"
-#include "CommandLine.h"
 #include "Correspondences.h"
-#include "FrameWriter.h"
 #include "camctl/Error.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/CubeFile.h"
+#include "common/RunTool.h"
+#include "common/FrameWriter.h"
 #include "common/ImageIO.h"
 
 namespace fs = std::filesystem;
@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-balance", [&] {
     const BalanceOptions options = BalanceOptions::parse(argc, argv);
     if (options.help) {
-      std::fputs(BalanceOptions::usage(), stdout);
+      std::fputs(BalanceOptions::usage().c_str(), stdout);
       return 0;
     }
     return run(options);

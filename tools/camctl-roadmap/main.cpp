@@ -17,16 +17,16 @@
 #include <memory>
 #include <random>
 
-#include "CameraPath.h"
-#include "CommandLine.h"
-#include "FrameRenderer.h"
-#include "FrameWriter.h"
 #include "RoadmapOptions.h"
 #include "RoadmapReport.h"
-#include "SceneLoader.h"
 #include "camctl/Error.h"
 #include "camctl/planning/RoadmapFile.h"
+#include "common/CameraPath.h"
+#include "common/RunTool.h"
+#include "common/FrameRenderer.h"
+#include "common/FrameWriter.h"
 #include "common/ProgressBar.h"
+#include "common/SceneLoader.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/RoadmapNode.h"
 #include "osgCamCtl/SceneCollision.h"
@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-roadmap", [&] {
     const RoadmapOptions options = RoadmapOptions::parse(argc, argv);
     if (options.help) {
-      std::fputs(RoadmapOptions::usage(), stdout);
+      std::fputs(RoadmapOptions::usage().c_str(), stdout);
       return 0;
     }
     switch (options.command) {

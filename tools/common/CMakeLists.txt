@@ -5,9 +5,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 file(GLOB CAMCTL_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(camctl_common STATIC ${CAMCTL_COMMON_SOURCES})
 target_include_directories(camctl_common PUBLIC ${PROJECT_SOURCE_DIR}/tools)
-# Transitional: the old flat include ("CommandLine.h") until every user names the folder.
-target_include_directories(camctl_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(camctl_common SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(camctl_common PUBLIC osgCamCtl camctl_core ${OpenCV_LIBS}
+target_link_libraries(camctl_common PUBLIC osgCamCtl camctl_levels camctl_core ${OpenCV_LIBS}
   nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE camctl_warnings)
 set_target_properties(camctl_common PROPERTIES POSITION_INDEPENDENT_CODE ON)

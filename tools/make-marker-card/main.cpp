@@ -16,7 +16,7 @@
 #include "CardArtwork.h"
 #include "camctl/Error.h"
 #include "common/CliApp.h"
-#include "common/CommandLine.h"
+#include "common/RunTool.h"
 #include "common/MarkerCard.h"
 #include "common/OutputFiles.h"
 
@@ -26,8 +26,9 @@ int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-make-marker-card", [&]() {
     camctl::card::CardSources sources;
     std::string outDirText;
-    CLI::App app("writes OUTDIR/card.png and OUTDIR/card.json (the AR marker card, A5 landscape)",
-                 "camctl-make-marker-card");
+    camctl::cli::CliApp app(
+        "camctl-make-marker-card",
+        "writes OUTDIR/card.png and OUTDIR/card.json (the AR marker card, A5 landscape)");
     app.add_option("OUTDIR", outDirText, "output folder")->type_name("");
     app.add_option(
            "--chart", sources.chart,
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     app.add_option("--photo", sources.photo,
                    "the photograph, at least 600x315 px (default " + sources.photo + ")")
         ->type_name("FILE.png");
-    if (!camctl::cli::parse(app, argc, argv)) return 0;
+    if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (outDirText.empty()) throw camctl::Error("no OUTDIR given (see --help)");
     const fs::path outDir = outDirText;
 

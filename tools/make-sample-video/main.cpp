@@ -22,7 +22,8 @@
 #include "camctl/sim/CameraColorModel.h"
 #include "camctl/sim/WhiteBalancePresets.h"
 #include "common/CliApp.h"
-#include "common/CommandLine.h"
+#include "common/ValueParsers.h"
+#include "common/RunTool.h"
 #include "common/MarkerCard.h"
 
 namespace {
@@ -51,22 +52,23 @@ int main(int argc, char** argv) {
   return camctl::cli::runTool("camctl-make-sample-video", [&]() {
     using namespace camctl::samplevideo;
     Options o;
-    CLI::App app("writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv",
-                 "camctl-make-sample-video");
+    camctl::cli::CliApp app(
+        "camctl-make-sample-video",
+        "writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv");
     app.add_option("--card", o.card, "the marker card (card.json)")->type_name("CARD.json");
     app.add_option("-o,--out", o.out, "output video")->type_name("OUT.mp4");
-    camctl::cli::addValue(
+    camctl::cli::CliApp::addValue(
         app, "--frames",
         [&](const std::string& option, const std::string& text) {
           o.frames = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 100000));
         },
         "frames (default 90)")
         ->type_name("N");
-    camctl::cli::addValue(
+    camctl::cli::CliApp::addValue(
         app, "--size", [&](const std::string&, const std::string& text) { parseSize(text, o); },
         "even frame size (default 1280x720)")
         ->type_name("WxH");
-    camctl::cli::addValue(
+    camctl::cli::CliApp::addValue(
         app, "--seed",
         [&](const std::string& option, const std::string& text) {
           o.seed =
@@ -74,7 +76,7 @@ int main(int argc, char** argv) {
         },
         "hand-held motion and noise seed (default 1)")
         ->type_name("S");
-    camctl::cli::addValue(
+    camctl::cli::CliApp::addValue(
         app, "--supersample",
         [&](const std::string& option, const std::string& text) {
           o.supersample = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 4));
@@ -84,7 +86,7 @@ int main(int argc, char** argv) {
     app.add_option("--presets", o.presets,
                    "darktable white-balance presets (default " + o.presets + ")")
         ->type_name("FILE");
-    camctl::cli::addValue(
+    camctl::cli::CliApp::addValue(
         app, "--camera",
         [&](const std::string& option, const std::string& text) {
           const std::size_t slash = text.find('/');
@@ -95,7 +97,7 @@ int main(int argc, char** argv) {
         },
         "the camera whose Cloudy -> Fluorescent change is filmed (default Canon/EOS 5D Mark II)")
         ->type_name("MAKER/MODEL");
-    if (!camctl::cli::parse(app, argc, argv)) return 0;
+    if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (o.card.empty()) throw camctl::Error("no card given (--card CARD.json, see --help)");
     if (o.out.empty()) throw camctl::Error("no output given (-o OUT.mp4, see --help)");
 

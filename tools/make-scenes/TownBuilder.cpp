@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "Mesh.h"
-#include "SceneLayout.h"
 #include "Scenes.h"
 #include "camctl/DeterministicRandom.h"
+#include "common/SceneLayout.h"
 
 namespace camctl::scenes {
 namespace {

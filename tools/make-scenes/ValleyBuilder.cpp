@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "Mesh.h"
-#include "SceneLayout.h"
 #include "Scenes.h"
 #include "camctl/DeterministicRandom.h"
+#include "common/SceneLayout.h"
 
 namespace camctl::scenes {
 namespace {

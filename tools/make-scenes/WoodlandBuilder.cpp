@@ -9,9 +9,9 @@
 #include <osg/MatrixTransform>
 
 #include "Mesh.h"
-#include "SceneLayout.h"
 #include "Scenes.h"
 #include "camctl/DeterministicRandom.h"
+#include "common/SceneLayout.h"
 
 namespace camctl::scenes {
 namespace {

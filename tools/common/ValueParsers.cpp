@@ -1,4 +1,4 @@
-#include "CommandLine.h"
+#include "common/ValueParsers.h"
 
 #include <algorithm>
 #include <charconv>
@@ -19,61 +19,7 @@ std::string quoted(std::string_view text) {
   return result;
 }
 
-[[noreturn]] void failOption(std::string_view option, std::string_view what) {
-  std::string message("option ");
-  message += quoted(option);
-  message += ' ';
-  message += what;
-  throw camctl::Error(message);
-}
-
 }  // namespace
-
-bool CommandLine::next() {
-  if (++_index >= _argc) return false;
-  _argument = _argv[_index];
-  _inlineValue.reset();
-  if (!_optionsEnded && _argument == "--") {
-    _optionsEnded = true;
-    return next();
-  }
-  _positional = _optionsEnded || _argument.size() < 2 || _argument[0] != '-';
-  _name = _positional ? std::string_view() : _argument;
-  if (!_positional)
-    if (const auto equals = _argument.find('='); equals != std::string_view::npos) {
-      _name = _argument.substr(0, equals);
-      _inlineValue = _argument.substr(equals + 1);
-    }
-  return true;
-}
-
-std::string_view CommandLine::value() {
-  if (_inlineValue) return *_inlineValue;
-  // A following option is a forgotten value; values with one dash ("--eye -5,0,0") are
-  // fine, except the short options every tool has.
-  const std::string_view following = _index + 1 < _argc ? _argv[_index + 1] : "";
-  if (_index + 1 >= _argc || following.starts_with("--") || following == "-o" || following == "-h")
-    failOption(_name, "needs a value");
-  return _argv[++_index];
-}
-
-std::string CommandLine::text() {
-  const std::string_view v = value();
-  if (v.empty()) failOption(_name, "needs a non-empty value");
-  return std::string(v);
-}
-
-bool CommandLine::flag() const {
-  if (_inlineValue) failOption(_name, "takes no value");
-  return true;
-}
-
-void CommandLine::unknown() const {
-  std::string message("unknown option ");
-  message += quoted(_argument);
-  message += " (see --help)";
-  throw camctl::Error(message);
-}
 
 void badValue(std::string_view option, std::string_view text, std::string_view why) {
   std::string message("option ");
@@ -142,21 +88,6 @@ std::string_view parseChoice(std::string_view option, std::string_view text,
     expected += choice;
   }
   badValue(option, text, expected);
-}
-
-int runTool(std::string_view tool, const std::function<int()>& body) {
-  auto fail = [&](std::string message) {
-    std::replace(message.begin(), message.end(), '\n', ' ');  // always exactly one line
-    std::fprintf(stderr, "%.*s: %s\n", static_cast<int>(tool.size()), tool.data(), message.c_str());
-    return 2;
-  };
-  try {
-    return body();
-  } catch (const camctl::Error& error) {
-    return fail(error.what());
-  } catch (const std::exception& error) {
-    return fail(error.what());
-  }
 }
 
 }  // namespace camctl::cli

@@ -1,4 +1,4 @@
-#include "StereoArguments.h"
+#include "common/StereoArguments.h"
 
 #include <array>
 #include <charconv>
@@ -8,8 +8,8 @@
 #include <system_error>
 #include <vector>
 
-#include "CommandLine.h"
 #include "camctl/Error.h"
+#include "common/ValueParsers.h"
 
 namespace camctl::cli {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Template part of CommandLine.h.
+// Template part of common/ValueParsers.h.
 namespace camctl::cli {
 
 template <std::size_t N>

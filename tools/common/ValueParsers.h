@@ -1,0 +1,33 @@
+#pragma once
+// The strict value parsers of the camctl CLIs: the whole text is the value or it is an
+// error — no locale, no trailing characters, inclusive ranges — and every problem is one
+// camctl::Error naming the option ("option '--size': bad value 'x' (why)"). CLI11
+// (common/CliApp.h) splits the command line; these convert the values.
+#include <array>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace camctl::cli {
+
+// "option '--x': bad value 'y' (why)".
+[[noreturn]] void badValue(std::string_view option, std::string_view text, std::string_view why);
+
+// Strict parsers: the whole text is the number, else badValue(). Ranges are inclusive.
+long long parseInteger(std::string_view option, std::string_view text, long long min,
+                       long long max);
+double parseNumber(std::string_view option, std::string_view text);  // finite
+double parseNumber(std::string_view option, std::string_view text, double min, double max);
+// N finite numbers separated by commas ("x,y,z").
+template <std::size_t N>
+std::array<double, N> parseNumbers(std::string_view option, std::string_view text);
+// Any count ≥ 1 of comma-separated finite numbers.
+std::vector<double> parseNumberList(std::string_view option, std::string_view text);
+// One of `choices`, else badValue() listing them.
+std::string_view parseChoice(std::string_view option, std::string_view text,
+                             std::initializer_list<std::string_view> choices);
+
+}  // namespace camctl::cli
+
+#include "common/ValueParsers.inl"
