@@ -16,7 +16,7 @@
 
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
-#include "camctl/planning/Planner.h"
+#include "camctl/planning/CoarsePlanner.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/BspRepair.h"
@@ -119,7 +119,7 @@ inline std::shared_ptr<const camctl::Roadmap> cachedRoadmap(
 
 // The usable free spheres connected (through portals between usable spheres) to the most
 // others: closed solids and the void round a level get spheres too, which no camera reaches.
-inline std::vector<std::uint32_t> largestComponent(const camctl::Planner& planner) {
+inline std::vector<std::uint32_t> largestComponent(const camctl::CoarsePlanner& planner) {
   const camctl::Roadmap& free = planner.freeRoadmap();
   std::vector<int> component(free.sphereCount(), -1);
   std::vector<std::uint32_t> best;

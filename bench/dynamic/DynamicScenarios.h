@@ -393,7 +393,8 @@ inline ScenarioResult runCrossing(const Level& level, const CrossingSpec& spec) 
   DynamicPlanner planner(level.roadmap, planning,
                          s.maps == CrossingSpec::Maps::None ? nullptr : &maps, dynamic);
   // The same incremental update the planning thread makes, timed on the main thread.
-  DynamicOccluders measured(planner.planner().planner().freeRoadmap(), s.cameraRadius);
+  DynamicOccluders measured(planner.transitionPlanner().coarsePlanner().freeRoadmap(),
+                            s.cameraRadius);
 
   auto occluders = [&](double time) {
     std::vector<Occluder> o = blocks.occluders(s.occluderMargin);
@@ -419,7 +420,7 @@ inline ScenarioResult runCrossing(const Level& level, const CrossingSpec& spec) 
   };
 
   TransitionPath once;
-  if (s.baseline) once = planner.planner().plan({s.start, s.end, s.focus}).path;
+  if (s.baseline) once = planner.transitionPlanner().plan({s.start, s.end, s.focus}).path;
   planner.setOccluders(occluders(0.0));
   planner.start(s.start, s.end, s.focus);
   if (!planner.waitForPlans(1, std::chrono::seconds(60))) {
@@ -515,7 +516,7 @@ struct DashSpec {
   double avatarSpeed = 5.0;
   double cameraSpeed = 8.0;
   float cameraRadius = 0.2f;
-  double distance = 3.0, elevation = 0.3, jumpThreshold = 0.8;
+  double followDistance = 3.0, elevation = 0.3, jumpThreshold = 0.8;
   bool riskPrediction = false;
   double frame = 1.0 / 30.0;
   double settle = 1.5;  // seconds after the avatar stopped
@@ -531,7 +532,7 @@ inline ScenarioResult runDash(const Level& level, const DashSpec& spec) {
       new osgCamCtl::FollowManipulator(level.roadmap, level.scene);
   follow->setMaxSpeed(spec.cameraSpeed);
   follow->setCameraRadius(spec.cameraRadius);
-  follow->setDistance(spec.distance);
+  follow->setFollowDistance(spec.followDistance);
   follow->setElevation(spec.elevation);
   follow->setJumpThreshold(spec.jumpThreshold);
   follow->setRiskPrediction(spec.riskPrediction);
@@ -577,7 +578,7 @@ inline ScenarioResult runDash(const Level& level, const DashSpec& spec) {
   }
   result.cameras = {ours, rayCast, limited};
   result.plannedTransitions = follow->getPlannedTransitions();
-  if (const DynamicPlanner* planner = follow->getPlanner()) {
+  if (const DynamicPlanner* planner = follow->getDynamicPlanner()) {
     result.plans = planner->timings();
     const DynamicPlanner::Status status = planner->status();
     if (result.error.empty()) result.error = status.error;

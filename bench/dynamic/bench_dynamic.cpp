@@ -232,8 +232,9 @@ void runScene(Table& table, const std::string& path, const Options& o) {
   plain.alpha = 0.0f;
   plain.refine = false;
   const camctl::TransitionPlanner shortest(level.roadmap, plain, nullptr);
-  const auto& free = shortest.planner().freeRoadmap();
-  const std::vector<std::uint32_t> reachable = camctl::bench::largestComponent(shortest.planner());
+  const auto& free = shortest.coarsePlanner().freeRoadmap();
+  const std::vector<std::uint32_t> reachable =
+      camctl::bench::largestComponent(shortest.coarsePlanner());
   if (reachable.empty()) throw camctl::Error("scene '" + path + "' has no usable free sphere");
   std::mt19937_64 random(o.seed);
   std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
@@ -298,7 +299,7 @@ void runScene(Table& table, const std::string& path, const Options& o) {
       dash.avatarSpeed = 1.25 * crossingSpeed;
       dash.cameraSpeed = 2.0 * crossingSpeed;
       dash.cameraRadius = 0.1f * cell;
-      dash.distance = 6.0 * cell;
+      dash.followDistance = 6.0 * cell;
       dash.jumpThreshold = 2.0 * cell;
       dash.riskPrediction = risk;
       dash.pace = o.pace;

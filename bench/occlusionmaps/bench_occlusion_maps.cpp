@@ -18,7 +18,7 @@
 
 #include "CommandLine.h"
 #include "camctl/Error.h"
-#include "camctl/planning/Planner.h"
+#include "camctl/planning/CoarsePlanner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "osgCamCtl/BspRepair.h"
 #include "osgCamCtl/HeadlessContext.h"
@@ -68,8 +68,8 @@ int run(int argc, char** argv) {
   settings.cellSize = static_cast<float>(cell);
   settings.visibilityRays = 16;
   osg::ref_ptr<osgCamCtl::RoadmapNode> roadmap = osgCamCtl::RoadmapNode::build(*level, settings);
-  const auto& r = roadmap->roadmap();
-  const camctl::Planner planner(r, camctl::PlannerSettings{});
+  const auto& r = roadmap->getRoadmap();
+  const camctl::CoarsePlanner planner(r, camctl::PlannerSettings{});
 
   // Views of partially visible spheres from spread-out sphere centres.
   std::vector<camctl::OcclusionMapView> views;
@@ -86,9 +86,9 @@ int run(int argc, char** argv) {
   if (views.empty()) throw camctl::Error("no sphere of partial visibility in '" + scene + "'");
 
   camctl::OccupancyGrid grid =
-      camctl::OccupancyGrid::build(roadmap->collision()->triangles(),
-                                   roadmap->collision()->bounds(), settings.cellSize, 0, true);
-  camctl::RayCastOcclusionMapSource cpu(*roadmap->collision(), &grid);
+      camctl::OccupancyGrid::build(roadmap->getCollision()->triangles(),
+                                   roadmap->getCollision()->bounds(), settings.cellSize, 0, true);
+  camctl::RayCastOcclusionMapSource cpu(*roadmap->getCollision(), &grid);
   osg::ref_ptr<osgCamCtl::OcclusionMapRenderer> sync = new osgCamCtl::OcclusionMapRenderer(level);
   sync->render(views.front());  // context creation and first compile, not timed
 

@@ -206,8 +206,9 @@ Row run(const std::string& path, const Options& o) {
   // free space (closed solids and the void around sealed levels get spheres too, ch. 3
   // §2.1, which no transition can reach), uniformly over its spheres.
   std::mt19937_64 random(o.seed);
-  const auto& free = planner.planner().freeRoadmap();
-  const std::vector<std::uint32_t> reachable = camctl::bench::largestComponent(planner.planner());
+  const auto& free = planner.coarsePlanner().freeRoadmap();
+  const std::vector<std::uint32_t> reachable =
+      camctl::bench::largestComponent(planner.coarsePlanner());
   std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   auto randomPoint = [&] {

@@ -49,7 +49,7 @@ FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::
       _elevation(other._elevation),
       _jumpThreshold(other._jumpThreshold),
       _riskPrediction(other._riskPrediction),
-      _riskC(other._riskC),
+      _riskLookahead(other._riskLookahead),
       _riskThreshold(other._riskThreshold),
       _roadmap(other._roadmap),
       _scene(other._scene),
@@ -94,7 +94,7 @@ camctl::DynamicPlanner& FollowManipulator::planner() {
     dynamic.maxSpeed = static_cast<float>(getMaxSpeed());
     auto planner = std::make_unique<camctl::DynamicPlanner>(_roadmap, planning, _maps, dynamic);
     // The straight-move test samples a quarter of the mean free sphere radius apart.
-    const camctl::Planner& coarse = planner->planner().planner();
+    const camctl::CoarsePlanner& coarse = planner->transitionPlanner().coarsePlanner();
     double sum = 0.0;
     std::size_t count = 0;
     const auto spheres = coarse.freeRoadmap().spheres();
@@ -115,7 +115,7 @@ camctl::DynamicPlanner& FollowManipulator::planner() {
 
 // --- settings --------------------------------------------------------------------------
 
-void FollowManipulator::setDistance(double distance) {
+void FollowManipulator::setFollowDistance(double distance) {
   if (!(std::isfinite(distance) && distance > 0.0)) badSetting("distance", distance, "must be > 0");
   _distance = distance;
 }
@@ -140,9 +140,10 @@ void FollowManipulator::setJumpThreshold(double threshold) {
   _jumpThreshold = threshold;
 }
 
-void FollowManipulator::setRiskC(float c) {
-  if (!(std::isfinite(c) && c >= 0.0f)) badSetting("risk c", c, "must be >= 0 (seconds)");
-  _riskC = c;
+void FollowManipulator::setRiskLookahead(float seconds) {
+  if (!(std::isfinite(seconds) && seconds >= 0.0f))
+    badSetting("risk c", seconds, "must be >= 0 (seconds)");
+  _riskLookahead = seconds;
 }
 
 void FollowManipulator::setRiskThreshold(float p) {
@@ -180,7 +181,7 @@ osg::Vec3d FollowManipulator::desiredEye(const osg::Vec3d& target, const osg::Ve
 
 bool FollowManipulator::straightClear(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const {
   if (_scene->anyHit(a, b)) return false;
-  const camctl::TransitionPlanner& free = _planner->planner();
+  const camctl::TransitionPlanner& free = _planner->transitionPlanner();
   const int steps = static_cast<int>(std::ceil((b - a).norm() / _sampleSpacing));
   for (int i = 1; i <= steps; ++i)
     if (!free.inside(a + (b - a) * (static_cast<float>(i) / static_cast<float>(steps))))
@@ -205,7 +206,7 @@ void FollowManipulator::advance(double time) {
   const osg::Vec3d target = worldCenter(*node);
   if (!finite(target)) return;  // a node without bounds
   camctl::DynamicPlanner& dynamic = planner();
-  const camctl::TransitionPlanner& free = dynamic.planner();
+  const camctl::TransitionPlanner& free = dynamic.transitionPlanner();
 
   // The avatar's velocity by finite differences; the heading is its horizontal direction
   // (kept while the avatar stands still).
@@ -220,7 +221,7 @@ void FollowManipulator::advance(double time) {
   _risk.reset();
   if (_riskPrediction && _initialized && _velocity.length() > 1e-3) {
     camctl::RiskSettings settings;
-    settings.c = _riskC;
+    settings.c = _riskLookahead;
     settings.threshold = _riskThreshold;
     _risk = _riskPredictor->predict(eigen(target), eigen(_velocity), eigen(_eye), settings);
     if (_risk) {
@@ -231,7 +232,8 @@ void FollowManipulator::advance(double time) {
 
   const osg::Vec3d previousDesired = _desired;
   _desired = desiredEye(target, _heading, &_desiredOccluded);
-  const Eigen::Vector3f end = free.planner().locate(eigen(_desired), "desired camera").position;
+  const Eigen::Vector3f end =
+      free.coarsePlanner().locate(eigen(_desired), "desired camera").position;
   const Eigen::Vector3f focus = eigen(target);
 
   if (!_initialized) {

@@ -252,7 +252,7 @@ void RoadmapNode::markDirty() {
   dirtyBound();
 }
 
-std::optional<std::uint32_t> RoadmapNode::focusSphere() const {
+std::optional<std::uint32_t> RoadmapNode::getFocusSphere() const {
   if (!_focus || !_roadmap || _roadmap->sphereCount() == 0) return std::nullopt;
   const Eigen::Vector3f focus = toEigen(*_focus);
   if (const auto inside = _roadmap->sphereAt(focus)) return inside;
@@ -271,8 +271,8 @@ std::optional<std::uint32_t> RoadmapNode::focusSphere() const {
   return best;
 }
 
-std::vector<float> RoadmapNode::focusVisibility() const {
-  const std::optional<std::uint32_t> focus = focusSphere();
+std::vector<float> RoadmapNode::getFocusVisibility() const {
+  const std::optional<std::uint32_t> focus = getFocusSphere();
   if (!focus) return {};
   // ch. 3 §2.1: p(S_i, S_f) from the precomputed table (1 for S_f itself).
   std::vector<float> p(_roadmap->sphereCount());
@@ -297,7 +297,7 @@ void RoadmapNode::rebuild() {
   osg::ref_ptr<osg::Geode> visual = new osg::Geode;
   if (_roadmap && (_visualization & All)) {
     // One color per sphere; portals take the mean of their two spheres.
-    const std::vector<float> p = focusVisibility();
+    const std::vector<float> p = getFocusVisibility();
     std::vector<osg::Vec4ub> sphereColors(_roadmap->sphereCount(), toBytes(noFocusColor()));
     for (std::size_t i = 0; i < p.size(); ++i) sphereColors[i] = toBytes(visibilityColor(p[i]));
     std::vector<osg::Vec4ub> portalColors;

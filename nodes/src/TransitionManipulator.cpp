@@ -79,7 +79,7 @@ void TransitionManipulator::setRoadmapNode(RoadmapNode* node) {
 }
 
 std::shared_ptr<const camctl::Roadmap> TransitionManipulator::getRoadmap() const {
-  return _roadmapNode ? _roadmapNode->roadmap() : _roadmap;
+  return _roadmapNode ? _roadmapNode->getRoadmap() : _roadmap;
 }
 
 void TransitionManipulator::setOcclusionMapSource(camctl::OcclusionMapSource* maps) {
@@ -159,8 +159,8 @@ const camctl::TransitionPlanner& TransitionManipulator::planner() {
     throw camctl::Error(
         "TransitionManipulator: no roadmap to plan on (setRoadmap or setRoadmapNode)");
   // Without a source of its own: CPU maps on the roadmap node's collision scene.
-  if (!_maps && _roadmapNode && _roadmapNode->collision()) {
-    const std::shared_ptr<const camctl::CollisionScene>& scene = _roadmapNode->collision();
+  if (!_maps && _roadmapNode && _roadmapNode->getCollision()) {
+    const std::shared_ptr<const camctl::CollisionScene>& scene = _roadmapNode->getCollision();
     if (!_collisionMaps || _collisionScene != scene) {
       _collisionScene = scene;
       _collisionMaps = std::make_shared<camctl::RayCastOcclusionMapSource>(*scene);

@@ -129,7 +129,7 @@ class ReaderWriterCamRoadmap : public osgDB::ReaderWriter {
  private:
   static const camctl::Roadmap* roadmapOf(const osg::Node& node) {
     const auto* roadmapNode = dynamic_cast<const RoadmapNode*>(&node);
-    return roadmapNode ? roadmapNode->roadmap().get() : nullptr;
+    return roadmapNode ? roadmapNode->getRoadmap().get() : nullptr;
   }
   static std::string whyNot(const osg::Node& node) {
     return dynamic_cast<const RoadmapNode*>(&node)

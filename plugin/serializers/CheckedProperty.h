@@ -16,6 +16,7 @@
 #include <osgDB/OutputStream>
 
 #include <exception>
+#include <string>
 
 namespace osgCamCtl::serializers {
 
@@ -28,6 +29,34 @@ bool applyOrWarn(const char* className, Apply apply) {
   }
   return true;
 }
+
+// A user serializer for a renamed property: written under its new name; read under the
+// new or the old one (.osgt files written before the rename still load). The binary
+// layout (.osgb) has no names and is the same as a plain user serializer's.
+template <typename C>
+class RenamedUserSerializer : public osgDB::UserSerializer<C> {
+ public:
+  RenamedUserSerializer(const char* name, const char* oldName,
+                        typename osgDB::UserSerializer<C>::Checker checker,
+                        typename osgDB::UserSerializer<C>::Reader reader,
+                        typename osgDB::UserSerializer<C>::Writer writer)
+      : osgDB::UserSerializer<C>(name, checker, reader, writer), _oldName(oldName) {}
+
+  bool read(osgDB::InputStream& is, osg::Object& obj) override {
+    C& object = OBJECT_CAST<C&>(obj);
+    if (is.isBinary()) {
+      bool present = false;
+      is >> present;
+      if (!present) return true;
+    } else if (!is.matchString(this->_name) && !is.matchString(_oldName)) {
+      return true;
+    }
+    return (*this->_reader)(is, object);
+  }
+
+ private:
+  std::string _oldName;
+};
 
 }  // namespace osgCamCtl::serializers
 
@@ -53,3 +82,9 @@ bool applyOrWarn(const char* className, Apply apply) {
   CAMCTL_CHECKED_PROPERTY(CLASS, MaxSpeed, double) \
   CAMCTL_CHECKED_PROPERTY(CLASS, TurnRate, double) \
   CAMCTL_CHECKED_PROPERTY(CLASS, CameraRadius, float)
+
+// ADD_USER_SERIALIZER(NAME) for a property that was called OLD_NAME in earlier files.
+#define CAMCTL_ADD_RENAMED_SERIALIZER(NAME, OLD_NAME)                                    \
+  wrapper->addSerializer(new osgCamCtl::serializers::RenamedUserSerializer<MyClass>(     \
+                             #NAME, #OLD_NAME, &check##NAME, &read##NAME, &write##NAME), \
+                         osgDB::BaseSerializer::RW_USER)

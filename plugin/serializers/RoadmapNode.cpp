@@ -67,10 +67,10 @@ constexpr VisualizationBit kBits[] = {{RoadmapNode::Spheres, "Spheres"},
 
 // --- EmbeddedRoadmap: the roadmap file's bytes (only with setEmbedRoadmap(true)) ----------
 static bool checkEmbeddedRoadmap(const RoadmapNode& node) {
-  return node.embedRoadmap() && node.roadmap();
+  return node.getEmbedRoadmap() && node.getRoadmap();
 }
 static bool writeEmbeddedRoadmap(osgDB::OutputStream& os, const RoadmapNode& node) {
-  const std::vector<std::uint8_t> bytes = camctl::RoadmapFile::encode(*node.roadmap());
+  const std::vector<std::uint8_t> bytes = camctl::RoadmapFile::encode(*node.getRoadmap());
   os.writeSize(static_cast<unsigned int>(bytes.size()));
   if (os.isBinary()) {
     os.writeCharArray(reinterpret_cast<const char*>(bytes.data()),
@@ -130,10 +130,10 @@ static bool readEmbeddedRoadmap(osgDB::InputStream& is, RoadmapNode& node) {
 
 // --- FileName: the .camroadmap reference, loaded on reading -----------------------------
 static bool checkFileName(const RoadmapNode& node) {
-  return !node.fileName().empty();
+  return !node.getFileName().empty();
 }
 static bool writeFileName(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os.writeWrappedString(node.fileName());
+  os.writeWrappedString(node.getFileName());
   os << std::endl;
   return true;
 }
@@ -141,7 +141,7 @@ static bool readFileName(osgDB::InputStream& is, RoadmapNode& node) {
   std::string name;
   is.readWrappedString(name);
   if (is.getException()) return false;
-  if (node.roadmap()) {  // embedded: the reference is kept, the file is not needed
+  if (node.getRoadmap()) {  // embedded: the reference is kept, the file is not needed
     node.setFileName(name);
     return true;
   }
@@ -157,12 +157,12 @@ static bool readFileName(osgDB::InputStream& is, RoadmapNode& node) {
 
 // --- visualization settings ----------------------------------------------------------------
 static bool checkVisualization(const RoadmapNode& node) {
-  return node.visualization() != RoadmapNode::None;
+  return node.getVisualization() != RoadmapNode::None;
 }
 static bool writeVisualization(osgDB::OutputStream& os, const RoadmapNode& node) {
   std::string names;
   for (const VisualizationBit& bit : kBits)
-    if (node.visualization() & bit.bit) names.append(names.empty() ? "" : "|").append(bit.name);
+    if (node.getVisualization() & bit.bit) names.append(names.empty() ? "" : "|").append(bit.name);
   os << (names.empty() ? std::string("None") : names) << std::endl;
   return true;
 }
@@ -191,10 +191,10 @@ static bool readVisualization(osgDB::InputStream& is, RoadmapNode& node) {
 }
 
 static bool checkFocus(const RoadmapNode& node) {
-  return node.focus().has_value();
+  return node.getFocus().has_value();
 }
 static bool writeFocus(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os << *node.focus() << std::endl;
+  os << *node.getFocus() << std::endl;
   return true;
 }
 static bool readFocus(osgDB::InputStream& is, RoadmapNode& node) {
@@ -205,10 +205,10 @@ static bool readFocus(osgDB::InputStream& is, RoadmapNode& node) {
 }
 
 static bool checkSphereOpacity(const RoadmapNode& node) {
-  return node.sphereOpacity() != RoadmapNode::kDefaultSphereOpacity;
+  return node.getSphereOpacity() != RoadmapNode::kDefaultSphereOpacity;
 }
 static bool writeSphereOpacity(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os << node.sphereOpacity() << std::endl;
+  os << node.getSphereOpacity() << std::endl;
   return true;
 }
 static bool readSphereOpacity(osgDB::InputStream& is, RoadmapNode& node) {
@@ -219,10 +219,10 @@ static bool readSphereOpacity(osgDB::InputStream& is, RoadmapNode& node) {
 }
 
 static bool checkSphereStyle(const RoadmapNode& node) {
-  return node.sphereStyle() != RoadmapNode::Translucent;
+  return node.getSphereStyle() != RoadmapNode::Translucent;
 }
 static bool writeSphereStyle(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os << std::string(styleName(node.sphereStyle())) << std::endl;
+  os << std::string(styleName(node.getSphereStyle())) << std::endl;
   return true;
 }
 static bool readSphereStyle(osgDB::InputStream& is, RoadmapNode& node) {
@@ -238,12 +238,12 @@ static bool readSphereStyle(osgDB::InputStream& is, RoadmapNode& node) {
 }
 
 static bool checkHighlightedPath(const RoadmapNode& node) {
-  return !node.highlightedPath().empty();
+  return !node.getHighlightedPath().empty();
 }
 static bool writeHighlightedPath(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os.writeSize(static_cast<unsigned int>(node.highlightedPath().size()));
+  os.writeSize(static_cast<unsigned int>(node.getHighlightedPath().size()));
   os << os.BEGIN_BRACKET << std::endl;
-  for (const osg::Vec3& p : node.highlightedPath()) os << p << std::endl;
+  for (const osg::Vec3& p : node.getHighlightedPath()) os << p << std::endl;
   os << os.END_BRACKET << std::endl;
   return true;
 }
@@ -267,10 +267,10 @@ static bool readHighlightedPath(osgDB::InputStream& is, RoadmapNode& node) {
 }
 
 static bool checkPathWidth(const RoadmapNode& node) {
-  return node.pathWidth() != RoadmapNode::kDefaultPathWidth;
+  return node.getPathWidth() != RoadmapNode::kDefaultPathWidth;
 }
 static bool writePathWidth(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os << node.pathWidth() << std::endl;
+  os << node.getPathWidth() << std::endl;
   return true;
 }
 static bool readPathWidth(osgDB::InputStream& is, RoadmapNode& node) {
@@ -280,10 +280,10 @@ static bool readPathWidth(osgDB::InputStream& is, RoadmapNode& node) {
 }
 
 static bool checkPathColor(const RoadmapNode& node) {
-  return node.pathColor() != RoadmapNode::defaultPathColor();
+  return node.getPathColor() != RoadmapNode::defaultPathColor();
 }
 static bool writePathColor(osgDB::OutputStream& os, const RoadmapNode& node) {
-  os << node.pathColor() << std::endl;
+  os << node.getPathColor() << std::endl;
   return true;
 }
 static bool readPathColor(osgDB::InputStream& is, RoadmapNode& node) {

@@ -130,7 +130,7 @@ TEST(DynamicBadInput, EndLeavingTheRoadmapIsSnappedAndTheCameraStaysInside) {
   Vector3f last;
   for (int i = 0; i < 900 && !planner.status().arrived; ++i) {
     last = planner.advance(0.1f);
-    EXPECT_TRUE(planner.planner().inside(last)) << last.transpose();
+    EXPECT_TRUE(planner.transitionPlanner().inside(last)) << last.transpose();
     if (i % 4 == 0) std::this_thread::sleep_for(1ms);
   }
   const DynamicPlanner::Status status = planner.status();

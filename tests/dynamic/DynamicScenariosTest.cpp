@@ -118,7 +118,7 @@ TEST(DynamicScenarios, TargetSwitchingReachesVisibilityOfTheNewTarget) {
       new osgCamCtl::SpectatorManipulator(level.roadmap, level.scene);
   m->setMaxSpeed(6.0);
   m->setCameraRadius(0.2f);
-  m->setDistance(3.0);
+  m->setFollowDistance(3.0);
   m->setElevation(0.3);
   camctl::scenarios::RouteAvatar south({{4, 3, 1}, {12, 3, 1}}, 1.5);
   camctl::scenarios::RouteAvatar north({{14, 10, 1}, {8, 10, 1}}, 1.0);

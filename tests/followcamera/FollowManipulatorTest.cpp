@@ -104,9 +104,10 @@ TEST(FollowManipulator, BridgesTheRayCastJumpsWithoutCollisionsOrCameraJumps) {
   EXPECT_GT(r.maxDesiredJump, 2.0 * m->getJumpThreshold());
   EXPECT_GT(r.localOccluded, 0);
   EXPECT_GE(m->getPlannedTransitions(), 1u);
-  ASSERT_NE(m->getPlanner(), nullptr);
-  EXPECT_GE(m->getPlanner()->status().plans, 1u);
-  EXPECT_TRUE(m->getPlanner()->status().error.empty()) << m->getPlanner()->status().error;
+  ASSERT_NE(m->getDynamicPlanner(), nullptr);
+  EXPECT_GE(m->getDynamicPlanner()->status().plans, 1u);
+  EXPECT_TRUE(m->getDynamicPlanner()->status().error.empty())
+      << m->getDynamicPlanner()->status().error;
   // ... yet the camera never jumped and never entered the geometry.
   EXPECT_LE(r.maxStep, kMaxSpeed * kFrame * (1.0 + 1e-3));
   EXPECT_GE(r.minClearance, kRadius - 1e-3f);
@@ -120,12 +121,12 @@ TEST(FollowManipulator, BridgesTheRayCastJumpsWithoutCollisionsOrCameraJumps) {
             << ", min clearance " << r.minClearance << std::endl;
   // A new speed reaches the running planner's switch points (eq. 6) without a rebuild; a
   // new camera radius changes the free roadmap, so the planner is rebuilt on demand.
-  const camctl::DynamicPlanner* planner = m->getPlanner();
+  const camctl::DynamicPlanner* planner = m->getDynamicPlanner();
   m->setMaxSpeed(4.0);
-  EXPECT_EQ(m->getPlanner(), planner);
+  EXPECT_EQ(m->getDynamicPlanner(), planner);
   EXPECT_FLOAT_EQ(planner->maxSpeed(), 4.0f);
   m->setCameraRadius(0.25f);
-  EXPECT_EQ(m->getPlanner(), nullptr);
+  EXPECT_EQ(m->getDynamicPlanner(), nullptr);
 }
 
 TEST(FollowManipulator, StaysBehindAWalkingAvatarAndLooksAtIt) {
@@ -166,7 +167,7 @@ TEST(FollowManipulator, RiskPredictionTurnsTheHeadingTowardTheHiddenSideBeforeTh
   auto run = [](bool risk, double* minHeadingY, bool* found) {
     osg::ref_ptr<FollowManipulator> m = makeFollow();
     m->setRiskPrediction(risk);
-    m->setRiskC(2.0f);
+    m->setRiskLookahead(2.0f);
     Avatar avatar({{8, 9.5, 1.5}, {20, 9.5, 1.5}, {20, 2, 1.5}}, 5.0);
     m->setTrackedNode(avatar.node());
     *minHeadingY = 0.0;
@@ -205,8 +206,8 @@ TEST(FollowManipulator, BadInputThrows) {
   osg::ref_ptr<FollowManipulator> m = makeFollow();
   EXPECT_THROW(m->setTrackedNode(nullptr), camctl::Error);
   EXPECT_THROW(m->setRoadmap(nullptr, hall().scene), camctl::Error);
-  EXPECT_THROW(m->setDistance(kNan), camctl::Error);
-  EXPECT_THROW(m->setDistance(0.0), camctl::Error);
+  EXPECT_THROW(m->setFollowDistance(kNan), camctl::Error);
+  EXPECT_THROW(m->setFollowDistance(0.0), camctl::Error);
   EXPECT_THROW(m->setElevation(kNan), camctl::Error);
   EXPECT_THROW(m->setElevation(2.0), camctl::Error);
   EXPECT_THROW(m->setMaxSpeed(kNan), camctl::Error);
@@ -216,18 +217,18 @@ TEST(FollowManipulator, BadInputThrows) {
   EXPECT_THROW(m->setJumpThreshold(kNan), camctl::Error);
   EXPECT_THROW(m->setJumpThreshold(0.0), camctl::Error);
   EXPECT_THROW(m->setTurnRate(kNan), camctl::Error);
-  EXPECT_THROW(m->setRiskC(std::nanf("")), camctl::Error);
-  EXPECT_THROW(m->setRiskC(-1.0f), camctl::Error);
+  EXPECT_THROW(m->setRiskLookahead(std::nanf("")), camctl::Error);
+  EXPECT_THROW(m->setRiskLookahead(-1.0f), camctl::Error);
   EXPECT_THROW(m->setRiskThreshold(std::nanf("")), camctl::Error);
   EXPECT_THROW(m->setRiskThreshold(0.0f), camctl::Error);
   EXPECT_THROW(m->setRiskThreshold(1.5f), camctl::Error);
   try {
-    m->setDistance(kNan);
+    m->setFollowDistance(kNan);
   } catch (const camctl::Error& e) {
     EXPECT_NE(std::string(e.what()).find("distance"), std::string::npos) << e.what();
   }
   // Rejected values leave the settings as they were.
-  EXPECT_DOUBLE_EQ(m->getDistance(), 3.0);
+  EXPECT_DOUBLE_EQ(m->getFollowDistance(), 3.0);
   EXPECT_FLOAT_EQ(m->getCameraRadius(), kRadius);
   // A camera radius no roadmap sphere exceeds leaves no free space: the frame reports it.
   osg::ref_ptr<FollowManipulator> fat = makeFollow();
@@ -240,5 +241,5 @@ TEST(FollowManipulator, BadInputThrows) {
   EXPECT_NO_THROW(bare->advance(0.0));
   osg::ref_ptr<FollowManipulator> idle = makeFollow();
   EXPECT_NO_THROW(idle->advance(0.0));
-  EXPECT_EQ(idle->getPlanner(), nullptr);
+  EXPECT_EQ(idle->getDynamicPlanner(), nullptr);
 }

@@ -44,7 +44,7 @@ osg::ref_ptr<Camera> cameraInHall(double maxSpeed, float radius) {
   osg::ref_ptr<Camera> m = new Camera(hall().roadmap, hall().scene);
   m->setMaxSpeed(maxSpeed);
   m->setCameraRadius(radius);
-  m->setDistance(3.0);
+  m->setFollowDistance(3.0);
   m->setElevation(0.3);
   return m;
 }

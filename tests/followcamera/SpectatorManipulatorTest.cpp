@@ -89,7 +89,7 @@ TEST(SpectatorManipulator, SwitchingFliesContinuouslyToTheNewMovingTarget) {
   EXPECT_GE(firstSight, 0);
   const osg::Vec3d target = north.at(time);
   EXPECT_TRUE(follow_test::sees(m->getEye(), target));
-  EXPECT_LT((m->getEye() - target).length(), m->getDistance() + 0.5);
+  EXPECT_LT((m->getEye() - target).length(), m->getFollowDistance() + 0.5);
   EXPECT_GT(m->getEye().x(), target.x()) << "behind the westbound target";
   EXPECT_GT(m->getLookDirection() * (target - m->getEye()) / (target - m->getEye()).length(), 0.95);
   std::cout << "[ figures  ] new target in sight " << (firstSight - switchFrame)

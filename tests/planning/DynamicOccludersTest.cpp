@@ -108,7 +108,7 @@ TEST(DynamicOccluders, TransitionAvoidsTheOccluder) {
   PlannerSettings settings;
   settings.alpha = 0.0f;  // shortest: the straight line south of the wall, unless blocked
   const TransitionPlanner planner(r.roadmap, settings, nullptr);
-  DynamicOccluders occluders(planner.planner().freeRoadmap(), settings.cameraRadius);
+  DynamicOccluders occluders(planner.coarsePlanner().freeRoadmap(), settings.cameraRadius);
   const Sphere ball{{12, 4, 2}, 1.5f};
   occluders.update(std::span<const Sphere>(&ball, 1));
   TransitionRequest request{{2, 4, 2}, {22, 4, 2}, {12, 10, 2}};

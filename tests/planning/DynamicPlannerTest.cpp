@@ -86,7 +86,7 @@ TEST(DynamicPlanner, FliesTheInitialPathToTheEnd) {
     const Vector3f p = planner.advance(0.1f);
     // Arc length is tabulated per piece: steps are exact to a fraction of a percent.
     EXPECT_LE((p - previous).norm(), 0.1f * 1.01f);
-    EXPECT_TRUE(planner.planner().inside(p)) << p.transpose();
+    EXPECT_TRUE(planner.transitionPlanner().inside(p)) << p.transpose();
     previous = p;
   }
   EXPECT_TRUE(planner.status().arrived);
@@ -109,7 +109,7 @@ TEST(DynamicPlanner, SwitchesSmoothlyToPathsForMovedTargets) {
     const Vector3f p = planner.advance(0.05f);
     // No jumps: the new path starts where the old one reached the switch point.
     EXPECT_LE((p - previous).norm(), 0.05f * 1.01f) << "frame " << frame;
-    EXPECT_TRUE(planner.planner().inside(p)) << p.transpose();
+    EXPECT_TRUE(planner.transitionPlanner().inside(p)) << p.transpose();
     previous = p;
   }
   const DynamicPlanner::Status status = planner.status();

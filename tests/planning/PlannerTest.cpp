@@ -101,7 +101,7 @@ TEST(Planner, EdgeCostFollowsEquationOne) {
   Hall& h = hall();
   PlannerSettings settings;
   settings.alpha = 3.0f;
-  const Planner planner(h.roadmap, settings);
+  const CoarsePlanner planner(h.roadmap, settings);
   const std::uint32_t f = planner.focusSphere(kFocus);
   const CoarsePath path =
       planner.search(planner.locate(kStart, "start"), planner.locate(kEnd, "end"), f);
@@ -173,7 +173,7 @@ TEST(Planner, RefinementFollowsTheOcclusionMaps) {
 
 TEST(Planner, ShrinkingKeepsPortalPointsInTheirCircles) {
   Hall& h = hall();
-  const Planner planner(h.roadmap, PlannerSettings{});
+  const CoarsePlanner planner(h.roadmap, PlannerSettings{});
   const std::uint32_t f = planner.focusSphere(kFocus);
   CoarsePath path = planner.search(planner.locate(kStart, "start"),
                                    planner.locate(Vector3f(20, 10, 3), "end"), f);

@@ -30,8 +30,8 @@ const osg::ref_ptr<RoadmapNode>& twoRoomRoadmap() {
 }
 
 osg::ref_ptr<RoadmapNode> freshNode() {
-  osg::ref_ptr<RoadmapNode> node = new RoadmapNode(twoRoomRoadmap()->roadmap());
-  node->setCollision(twoRoomRoadmap()->collision());
+  osg::ref_ptr<RoadmapNode> node = new RoadmapNode(twoRoomRoadmap()->getRoadmap());
+  node->setCollision(twoRoomRoadmap()->getCollision());
   return node;
 }
 
@@ -91,30 +91,30 @@ osg::ref_ptr<osg::Image> render(osg::Node* root) {
 
 TEST(RoadmapNode, BuildsFromAnOsgScene) {
   const osg::ref_ptr<RoadmapNode>& node = twoRoomRoadmap();
-  ASSERT_TRUE(node->roadmap());
-  const camctl::Roadmap& roadmap = *node->roadmap();
+  ASSERT_TRUE(node->getRoadmap());
+  const camctl::Roadmap& roadmap = *node->getRoadmap();
   EXPECT_GT(roadmap.sphereCount(), 20u);
   EXPECT_LT(roadmap.sphereCount(), 2000u);
   EXPECT_GT(roadmap.nodeCount(), roadmap.sphereCount() / 2);
   EXPECT_EQ(roadmap.visibility().sphereCount(), roadmap.sphereCount());
-  ASSERT_TRUE(node->collision());
+  ASSERT_TRUE(node->getCollision());
   // The collision scene holds the scene's triangles (world coordinates) and the roadmap
   // is stamped with their fingerprint.
   osg::ref_ptr<osg::Node> scene = roadmap_test::twoRooms();
   const camctl::TriangleSoup triangles = osgCamCtl::SceneCollision::triangles(*scene);
-  EXPECT_EQ(node->collision()->triangles().triangleCount(), triangles.triangleCount());
+  EXPECT_EQ(node->getCollision()->triangles().triangleCount(), triangles.triangleCount());
   EXPECT_EQ(roadmap.info().sceneFingerprint, triangles.fingerprint());
   EXPECT_EQ(roadmap.info().settings, roadmap_test::coarse());
   // No sphere touches the geometry; spheres exist on both sides of the wall.
   bool left = false, right = false;
   for (const camctl::Sphere& s : roadmap.spheres()) {
-    EXPECT_FALSE(node->collision()->sphereOverlaps(s.center, s.radius));
+    EXPECT_FALSE(node->getCollision()->sphereOverlaps(s.center, s.radius));
     left |= s.center.x() < 5.9f;
     right |= s.center.x() > 6.1f;
   }
   EXPECT_TRUE(left && right);
-  EXPECT_TRUE(node->fileName().empty());
-  EXPECT_EQ(node->visualization(), RoadmapNode::None);
+  EXPECT_TRUE(node->getFileName().empty());
+  EXPECT_EQ(node->getVisualization(), RoadmapNode::None);
 }
 
 TEST(RoadmapNode, BuildReportsProgressAndRejectsBadInput) {
@@ -153,78 +153,78 @@ TEST(RoadmapNode, BuildReportsProgressAndRejectsBadInput) {
 TEST(RoadmapNode, DrawsNothingByDefault) {
   osg::ref_ptr<RoadmapNode> node = freshNode();
   node->updateVisualization();
-  EXPECT_EQ(node->sphereGeometry(), nullptr);
-  EXPECT_EQ(node->portalGeometry(), nullptr);
-  EXPECT_EQ(node->edgeGeometry(), nullptr);
-  EXPECT_EQ(node->pathGeometry(), nullptr);
+  EXPECT_EQ(node->getSphereGeometry(), nullptr);
+  EXPECT_EQ(node->getPortalGeometry(), nullptr);
+  EXPECT_EQ(node->getEdgeGeometry(), nullptr);
+  EXPECT_EQ(node->getPathGeometry(), nullptr);
   // Without children and visualization it has no extent (invisible to near/far fitting).
   EXPECT_FALSE(node->getBound().valid());
 }
 
 TEST(RoadmapNode, VisualizationGeometryCounts) {
   osg::ref_ptr<RoadmapNode> node = freshNode();
-  const camctl::Roadmap& roadmap = *node->roadmap();
+  const camctl::Roadmap& roadmap = *node->getRoadmap();
   const auto spheres = static_cast<unsigned int>(roadmap.sphereCount());
   const auto portals = static_cast<unsigned int>(roadmap.nodeCount());
   node->setVisualization(RoadmapNode::All);
   node->updateVisualization();
-  ASSERT_NE(node->sphereGeometry(), nullptr);
-  ASSERT_NE(node->portalGeometry(), nullptr);
-  ASSERT_NE(node->edgeGeometry(), nullptr);
-  EXPECT_EQ(node->pathGeometry(), nullptr);
+  ASSERT_NE(node->getSphereGeometry(), nullptr);
+  ASSERT_NE(node->getPortalGeometry(), nullptr);
+  ASSERT_NE(node->getEdgeGeometry(), nullptr);
+  EXPECT_EQ(node->getPathGeometry(), nullptr);
   // One merged icosphere mesh for all spheres.
-  EXPECT_EQ(node->sphereGeometry()->getVertexArray()->getNumElements(),
+  EXPECT_EQ(node->getSphereGeometry()->getVertexArray()->getNumElements(),
             spheres * RoadmapNode::kSphereVertices);
-  EXPECT_EQ(indexCount(node->sphereGeometry()), spheres * RoadmapNode::kSphereTriangles * 3);
-  EXPECT_EQ(node->sphereGeometry()->getNumPrimitiveSets(), 1u);
+  EXPECT_EQ(indexCount(node->getSphereGeometry()), spheres * RoadmapNode::kSphereTriangles * 3);
+  EXPECT_EQ(node->getSphereGeometry()->getNumPrimitiveSets(), 1u);
   // One line set of circles for all portals.
-  EXPECT_EQ(node->portalGeometry()->getVertexArray()->getNumElements(),
+  EXPECT_EQ(node->getPortalGeometry()->getVertexArray()->getNumElements(),
             portals * RoadmapNode::kCircleSegments);
-  EXPECT_EQ(indexCount(node->portalGeometry()), portals * RoadmapNode::kCircleSegments * 2);
+  EXPECT_EQ(indexCount(node->getPortalGeometry()), portals * RoadmapNode::kCircleSegments * 2);
   // GL_LINES over the portal centres: one vertex per graph node, two indices per edge.
-  EXPECT_EQ(node->edgeGeometry()->getVertexArray()->getNumElements(), portals);
-  EXPECT_EQ(indexCount(node->edgeGeometry()), 2 * roadmap.edgeCount());
-  EXPECT_EQ(node->edgeGeometry()->getPrimitiveSet(0)->getMode(), GLenum(GL_LINES));
+  EXPECT_EQ(node->getEdgeGeometry()->getVertexArray()->getNumElements(), portals);
+  EXPECT_EQ(indexCount(node->getEdgeGeometry()), 2 * roadmap.edgeCount());
+  EXPECT_EQ(node->getEdgeGeometry()->getPrimitiveSet(0)->getMode(), GLenum(GL_LINES));
 
   // Wireframe: three circles per sphere.
   node->setSphereStyle(RoadmapNode::Wireframe);
   node->updateVisualization();
-  EXPECT_EQ(node->sphereGeometry()->getVertexArray()->getNumElements(),
+  EXPECT_EQ(node->getSphereGeometry()->getVertexArray()->getNumElements(),
             spheres * 3 * RoadmapNode::kCircleSegments);
-  EXPECT_EQ(node->sphereGeometry()->getPrimitiveSet(0)->getMode(), GLenum(GL_LINES));
+  EXPECT_EQ(node->getSphereGeometry()->getPrimitiveSet(0)->getMode(), GLenum(GL_LINES));
 
   // Only what the mask asks for; the path as one line strip.
   node->setVisualization(RoadmapNode::Portals);
   node->setHighlightedPath({{1, 1, 1}, {3, 4, 2}, {9, 4, 2}});
   node->updateVisualization();
-  EXPECT_EQ(node->sphereGeometry(), nullptr);
-  EXPECT_NE(node->portalGeometry(), nullptr);
-  EXPECT_EQ(node->edgeGeometry(), nullptr);
-  ASSERT_NE(node->pathGeometry(), nullptr);
-  EXPECT_EQ(node->pathGeometry()->getVertexArray()->getNumElements(), 3u);
-  EXPECT_EQ(node->pathGeometry()->getPrimitiveSet(0)->getMode(), GLenum(GL_LINE_STRIP));
+  EXPECT_EQ(node->getSphereGeometry(), nullptr);
+  EXPECT_NE(node->getPortalGeometry(), nullptr);
+  EXPECT_EQ(node->getEdgeGeometry(), nullptr);
+  ASSERT_NE(node->getPathGeometry(), nullptr);
+  EXPECT_EQ(node->getPathGeometry()->getVertexArray()->getNumElements(), 3u);
+  EXPECT_EQ(node->getPathGeometry()->getPrimitiveSet(0)->getMode(), GLenum(GL_LINE_STRIP));
 }
 
 TEST(RoadmapNode, ColorsFollowTheFocusSphereVisibility) {
   osg::ref_ptr<RoadmapNode> node = freshNode();
-  const camctl::Roadmap& roadmap = *node->roadmap();
+  const camctl::Roadmap& roadmap = *node->getRoadmap();
   node->setVisualization(RoadmapNode::Spheres | RoadmapNode::Portals);
   node->setSphereOpacity(1.0f);
   // No focus: grey.
   node->updateVisualization();
-  EXPECT_FALSE(node->focusSphere().has_value());
-  EXPECT_EQ(colorsOf(node->sphereGeometry())[0], bytes(RoadmapNode::noFocusColor(), 255));
+  EXPECT_FALSE(node->getFocusSphere().has_value());
+  EXPECT_EQ(colorsOf(node->getSphereGeometry())[0], bytes(RoadmapNode::noFocusColor(), 255));
 
   node->setFocus(roadmap_test::leftRoom());
   node->updateVisualization();
-  const std::optional<std::uint32_t> focus = node->focusSphere();
+  const std::optional<std::uint32_t> focus = node->getFocusSphere();
   ASSERT_TRUE(focus.has_value());
   EXPECT_TRUE(roadmap.spheres()[*focus].contains(osgCamCtl::toEigen(roadmap_test::leftRoom())));
-  const std::vector<float> p = node->focusVisibility();
+  const std::vector<float> p = node->getFocusVisibility();
   ASSERT_EQ(p.size(), roadmap.sphereCount());
   EXPECT_EQ(p[*focus], 1.0f);
   // Per sphere, its kSphereVertices vertices carry visibilityColor(p(S, S_f)).
-  const osg::Vec4ubArray& colors = colorsOf(node->sphereGeometry());
+  const osg::Vec4ubArray& colors = colorsOf(node->getSphereGeometry());
   int hidden = 0, visible = 0;
   for (std::uint32_t i = 0; i < roadmap.sphereCount(); ++i) {
     EXPECT_EQ(p[i], i == *focus ? 1.0f : roadmap.visibility().probability(i, *focus));
@@ -237,7 +237,7 @@ TEST(RoadmapNode, ColorsFollowTheFocusSphereVisibility) {
   EXPECT_GT(hidden, 0);   // the corners of the right room are behind the wall
   EXPECT_GT(visible, 1);  // the left room sees itself
   // Portals: the mean of their two spheres.
-  const osg::Vec4ubArray& portalColors = colorsOf(node->portalGeometry());
+  const osg::Vec4ubArray& portalColors = colorsOf(node->getPortalGeometry());
   const camctl::Portal& portal = roadmap.portals()[0];
   EXPECT_EQ(
       portalColors[0],
@@ -251,32 +251,32 @@ TEST(RoadmapNode, ColorsFollowTheFocusSphereVisibility) {
 
   // A focus outside every sphere takes the nearest one.
   node->setFocus({3.0f, 4.0f, -5.0f});
-  ASSERT_TRUE(node->focusSphere().has_value());
+  ASSERT_TRUE(node->getFocusSphere().has_value());
   node->clearFocus();
-  EXPECT_FALSE(node->focusSphere().has_value());
-  EXPECT_TRUE(node->focusVisibility().empty());
+  EXPECT_FALSE(node->getFocusSphere().has_value());
+  EXPECT_TRUE(node->getFocusVisibility().empty());
 }
 
 TEST(RoadmapNode, RebuildsLazilyAndOnlyWhenChanged) {
   osg::ref_ptr<RoadmapNode> node = freshNode();
   node->setVisualization(RoadmapNode::Spheres);
   node->updateVisualization();
-  osg::ref_ptr<osg::Geometry> first = node->sphereGeometry();
+  osg::ref_ptr<osg::Geometry> first = node->getSphereGeometry();
   node->updateVisualization();  // nothing changed
-  EXPECT_EQ(node->sphereGeometry(), first.get());
+  EXPECT_EQ(node->getSphereGeometry(), first.get());
   node->setFocus(roadmap_test::rightRoom());  // marks dirty; a traversal rebuilds
-  EXPECT_EQ(node->sphereGeometry(), first.get());
+  EXPECT_EQ(node->getSphereGeometry(), first.get());
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->addChild(node);
   EXPECT_GT(root->getNumChildrenRequiringUpdateTraversal(), 0u);
   osg::ref_ptr<osg::Image> image = render(root.get());
-  EXPECT_NE(node->sphereGeometry(), first.get());
+  EXPECT_NE(node->getSphereGeometry(), first.get());
   // The sphere opacity lands in the vertex alpha.
   node->setSphereOpacity(0.5f);
   node->updateVisualization();
-  EXPECT_EQ(colorsOf(node->sphereGeometry())[0].a(), 128);
+  EXPECT_EQ(colorsOf(node->getSphereGeometry())[0].a(), 128);
   node->setSphereOpacity(7.0f);
-  EXPECT_EQ(node->sphereOpacity(), 1.0f);
+  EXPECT_EQ(node->getSphereOpacity(), 1.0f);
   EXPECT_THROW(node->setPathWidth(0.0f), camctl::Error);
 }
 
@@ -285,7 +285,7 @@ TEST(RoadmapNode, BoundCoversTheRoadmapWhileShown) {
   node->setVisualization(RoadmapNode::Edges);
   const osg::BoundingSphere bound = node->getBound();
   ASSERT_TRUE(bound.valid());
-  const camctl::Aabb box = node->roadmap()->bounds();
+  const camctl::Aabb box = node->getRoadmap()->bounds();
   for (const Eigen::Vector3f& corner : {box.min, box.max})
     EXPECT_LE((osgCamCtl::toOsg(corner) - bound.center()).length(), bound.radius() * 1.0001f);
   node->setVisualization(RoadmapNode::None);
@@ -310,12 +310,12 @@ TEST(RoadmapNode, CopySharesTheRoadmapAndSettings) {
   node->setFileName("rooms.camroadmap");
   osg::ref_ptr<RoadmapNode> copy =
       static_cast<RoadmapNode*>(node->clone(osg::CopyOp::SHALLOW_COPY));
-  EXPECT_EQ(copy->roadmap(), node->roadmap());
-  EXPECT_EQ(copy->collision(), node->collision());
-  EXPECT_EQ(copy->visualization(), node->visualization());
-  EXPECT_EQ(copy->focus(), node->focus());
-  EXPECT_EQ(copy->sphereStyle(), RoadmapNode::Wireframe);
-  EXPECT_EQ(copy->fileName(), "rooms.camroadmap");
+  EXPECT_EQ(copy->getRoadmap(), node->getRoadmap());
+  EXPECT_EQ(copy->getCollision(), node->getCollision());
+  EXPECT_EQ(copy->getVisualization(), node->getVisualization());
+  EXPECT_EQ(copy->getFocus(), node->getFocus());
+  EXPECT_EQ(copy->getSphereStyle(), RoadmapNode::Wireframe);
+  EXPECT_EQ(copy->getFileName(), "rooms.camroadmap");
   EXPECT_STREQ(copy->className(), "RoadmapNode");
   EXPECT_STREQ(copy->libraryName(), "osgCamCtl");
 }

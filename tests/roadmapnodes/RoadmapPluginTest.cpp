@@ -36,7 +36,7 @@ const std::shared_ptr<const camctl::Roadmap>& roomRoadmap() {
     osg::ref_ptr<osg::Node> scene = roadmap_test::twoRooms();
     camctl::RoadmapSettings settings = roadmap_test::coarse();
     settings.cellSize = 0.8f;
-    return RoadmapNode::build(*scene, settings)->roadmap();
+    return RoadmapNode::build(*scene, settings)->getRoadmap();
   }();
   return roadmap;
 }
@@ -83,12 +83,12 @@ TEST_F(RoadmapPlugin, ReadNodeFileAndWriteNodeFileRoundTrip) {
   osg::ref_ptr<osg::Node> read = osgDB::readRefNodeFile(file.string());
   auto* back = dynamic_cast<RoadmapNode*>(read.get());
   ASSERT_NE(back, nullptr);
-  ASSERT_TRUE(back->roadmap());
-  EXPECT_EQ(*back->roadmap(), *roomRoadmap());
-  EXPECT_EQ(back->roadmap()->nodeCount(), roomRoadmap()->nodeCount());
-  EXPECT_EQ(fs::path(back->fileName()), file);
-  EXPECT_EQ(back->visualization(), RoadmapNode::None);
-  EXPECT_FALSE(back->collision());
+  ASSERT_TRUE(back->getRoadmap());
+  EXPECT_EQ(*back->getRoadmap(), *roomRoadmap());
+  EXPECT_EQ(back->getRoadmap()->nodeCount(), roomRoadmap()->nodeCount());
+  EXPECT_EQ(fs::path(back->getFileName()), file);
+  EXPECT_EQ(back->getVisualization(), RoadmapNode::None);
+  EXPECT_FALSE(back->getCollision());
 }
 
 TEST_F(RoadmapPlugin, StreamsRoundTrip) {
@@ -101,7 +101,7 @@ TEST_F(RoadmapPlugin, StreamsRoundTrip) {
   ASSERT_TRUE(result.validNode()) << result.message();
   auto* back = dynamic_cast<RoadmapNode*>(result.getNode());
   ASSERT_NE(back, nullptr);
-  EXPECT_EQ(*back->roadmap(), *roomRoadmap());
+  EXPECT_EQ(*back->getRoadmap(), *roomRoadmap());
 
   std::istringstream garbage("definitely not a roadmap");
   result = rw->readNode(garbage);
@@ -206,19 +206,19 @@ TEST_F(RoadmapPlugin, OsgtSceneKeepsFileReferenceAndSettings) {
     ASSERT_TRUE(group && group->getNumChildren() == 2);
     auto* back = dynamic_cast<RoadmapNode*>(group->getChild(1));
     ASSERT_NE(back, nullptr) << "no osgCamCtl::RoadmapNode read back (plugin not found?)";
-    EXPECT_EQ(back->fileName(), "rooms.camroadmap");
-    ASSERT_TRUE(back->roadmap());
-    EXPECT_EQ(*back->roadmap(), *roomRoadmap());
-    EXPECT_EQ(back->visualization(), unsigned(RoadmapNode::Spheres | RoadmapNode::Edges));
-    ASSERT_TRUE(back->focus().has_value());
-    EXPECT_EQ(*back->focus(), osg::Vec3(3.0f, 4.0f, 2.0f));
-    EXPECT_FLOAT_EQ(back->sphereOpacity(), 0.5f);
-    EXPECT_EQ(back->sphereStyle(), RoadmapNode::Wireframe);
-    ASSERT_EQ(back->highlightedPath().size(), 3u);
-    EXPECT_EQ(back->highlightedPath()[1], osg::Vec3(6.0f, 4.0f, 1.5f));
-    EXPECT_FLOAT_EQ(back->pathWidth(), 6.0f);
-    EXPECT_EQ(back->pathColor(), osg::Vec4(1.0f, 0.0f, 1.0f, 1.0f));
-    EXPECT_FALSE(back->embedRoadmap());
+    EXPECT_EQ(back->getFileName(), "rooms.camroadmap");
+    ASSERT_TRUE(back->getRoadmap());
+    EXPECT_EQ(*back->getRoadmap(), *roomRoadmap());
+    EXPECT_EQ(back->getVisualization(), unsigned(RoadmapNode::Spheres | RoadmapNode::Edges));
+    ASSERT_TRUE(back->getFocus().has_value());
+    EXPECT_EQ(*back->getFocus(), osg::Vec3(3.0f, 4.0f, 2.0f));
+    EXPECT_FLOAT_EQ(back->getSphereOpacity(), 0.5f);
+    EXPECT_EQ(back->getSphereStyle(), RoadmapNode::Wireframe);
+    ASSERT_EQ(back->getHighlightedPath().size(), 3u);
+    EXPECT_EQ(back->getHighlightedPath()[1], osg::Vec3(6.0f, 4.0f, 1.5f));
+    EXPECT_FLOAT_EQ(back->getPathWidth(), 6.0f);
+    EXPECT_EQ(back->getPathColor(), osg::Vec4(1.0f, 0.0f, 1.0f, 1.0f));
+    EXPECT_FALSE(back->getEmbedRoadmap());
     EXPECT_EQ(back->getNumChildren(), 1u);
   }
 }
@@ -243,8 +243,8 @@ TEST_F(RoadmapPlugin, DefaultsAreNotWrittenAndMissingFilesOnlyWarn) {
   osg::setNotifyLevel(level);
   auto* back = dynamic_cast<RoadmapNode*>(read.get());
   ASSERT_NE(back, nullptr);
-  EXPECT_EQ(back->fileName(), "gone.camroadmap");
-  EXPECT_FALSE(back->roadmap());
+  EXPECT_EQ(back->getFileName(), "gone.camroadmap");
+  EXPECT_FALSE(back->getRoadmap());
 }
 
 TEST_F(RoadmapPlugin, EmbeddedRoadmapRoundTripsWithoutTheFile) {
@@ -260,11 +260,11 @@ TEST_F(RoadmapPlugin, EmbeddedRoadmapRoundTripsWithoutTheFile) {
     osg::ref_ptr<osg::Node> read = osgDB::readRefNodeFile(sceneFile.string());
     auto* back = dynamic_cast<RoadmapNode*>(read.get());
     ASSERT_NE(back, nullptr);
-    ASSERT_TRUE(back->roadmap());
-    EXPECT_EQ(*back->roadmap(), *roomRoadmap());
-    EXPECT_TRUE(back->embedRoadmap());
-    EXPECT_EQ(back->fileName(), "not-there.camroadmap");
-    EXPECT_EQ(back->visualization(), unsigned(RoadmapNode::Portals));
+    ASSERT_TRUE(back->getRoadmap());
+    EXPECT_EQ(*back->getRoadmap(), *roomRoadmap());
+    EXPECT_TRUE(back->getEmbedRoadmap());
+    EXPECT_EQ(back->getFileName(), "not-there.camroadmap");
+    EXPECT_EQ(back->getVisualization(), unsigned(RoadmapNode::Portals));
   }
 
   // A corrupted embedded roadmap: the scene loads, the node has no roadmap.
@@ -281,5 +281,5 @@ TEST_F(RoadmapPlugin, EmbeddedRoadmapRoundTripsWithoutTheFile) {
   osg::setNotifyLevel(level);
   auto* back = dynamic_cast<RoadmapNode*>(read.get());
   ASSERT_NE(back, nullptr);
-  EXPECT_FALSE(back->roadmap());
+  EXPECT_FALSE(back->getRoadmap());
 }

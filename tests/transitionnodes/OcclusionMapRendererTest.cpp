@@ -17,7 +17,7 @@
 
 #include "TransitionScenes.h"
 #include "camctl/Error.h"
-#include "camctl/planning/Planner.h"
+#include "camctl/planning/CoarsePlanner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/TransitionPlanner.h"
 #include "osgCamCtl/HeadlessContext.h"
@@ -59,7 +59,7 @@ Agreement compare(const OcclusionMap& a, const OcclusionMap& b) {
 std::vector<OcclusionMapView> partialViews(const std::shared_ptr<const camctl::Roadmap>& roadmap,
                                            const std::vector<Eigen::Vector3f>& foci, int size,
                                            std::size_t perFocus) {
-  const camctl::Planner planner(roadmap, camctl::PlannerSettings{});
+  const camctl::CoarsePlanner planner(roadmap, camctl::PlannerSettings{});
   std::vector<OcclusionMapView> views;
   for (const Eigen::Vector3f& focus : foci) {
     const std::vector<float> row = planner.visibilityRow(planner.focusSphere(focus));
@@ -77,7 +77,7 @@ std::vector<OcclusionMapView> partialViews(const std::shared_ptr<const camctl::R
 // In the hall: foci north of the wall, in the south-west corner and in the north-east.
 std::vector<OcclusionMapView> partialViews(int size, std::size_t perFocus) {
   return partialViews(
-      hall().roadmap->roadmap(),
+      hall().roadmap->getRoadmap(),
       {Eigen::Vector3f(12, 10, 2), Eigen::Vector3f(3, 2, 1.5f), Eigen::Vector3f(20, 9, 3)}, size,
       perFocus);
 }
@@ -112,7 +112,7 @@ const OcclusionMapView& someView() {
 
 TEST(OcclusionMapRenderer, GpuMapsAgreeWithRayCasting) {
   osg::ref_ptr<OcclusionMapRenderer> gpu = new OcclusionMapRenderer(hall().node.get());
-  camctl::RayCastOcclusionMapSource cpu(*hall().roadmap->collision());
+  camctl::RayCastOcclusionMapSource cpu(*hall().roadmap->getCollision());
   const std::vector<OcclusionMapView> views = partialViews(48, 4);
   ASSERT_GE(views.size(), 9u);
   int hidden = 0, visible = 0;
@@ -141,14 +141,14 @@ TEST(OcclusionMapRenderer, GpuMapsAgreeWithRayCastingInTheTown) {
   settings.cellSize = 4.0f;
   settings.visibilityRays = 16;
   osg::ref_ptr<osgCamCtl::RoadmapNode> roadmap = osgCamCtl::RoadmapNode::build(*town, settings);
-  const auto spheres = roadmap->roadmap()->spheres();
+  const auto spheres = roadmap->getRoadmap()->spheres();
   ASSERT_GT(spheres.size(), 20u);
   std::vector<Eigen::Vector3f> foci;
   for (std::size_t k = 0; k < 4; ++k) foci.push_back(spheres[k * spheres.size() / 4].center);
-  const std::vector<OcclusionMapView> views = partialViews(roadmap->roadmap(), foci, 48, 3);
+  const std::vector<OcclusionMapView> views = partialViews(roadmap->getRoadmap(), foci, 48, 3);
   ASSERT_GE(views.size(), 6u);
   osg::ref_ptr<OcclusionMapRenderer> gpu = new OcclusionMapRenderer(town.get());
-  camctl::RayCastOcclusionMapSource cpu(*roadmap->collision());
+  camctl::RayCastOcclusionMapSource cpu(*roadmap->getCollision());
   int hidden = 0, visible = 0;
   const double worst = expectAgreement(*gpu, cpu, views, hidden, visible);
   EXPECT_GT(hidden, 100);
@@ -248,8 +248,8 @@ TEST(OcclusionMapRenderer, QueuedRequestsAreRenderedByTheDrawingThread) {
     try {
       for (const OcclusionMapView& view : views) maps.push_back(queued->render(view));
       // The planner's refinement with GPU maps, run from this planning thread.
-      const camctl::TransitionPlanner planner(hall().roadmap->roadmap(), camctl::PlannerSettings{},
-                                              queued.get());
+      const camctl::TransitionPlanner planner(hall().roadmap->getRoadmap(),
+                                              camctl::PlannerSettings{}, queued.get());
       plan = planner.plan({{2, 4, 2}, {21, 2, 2}, {12, 10, 2}});
     } catch (const std::exception& e) {
       error = e.what();
@@ -272,7 +272,7 @@ TEST(OcclusionMapRenderer, QueuedRequestsAreRenderedByTheDrawingThread) {
 
   // The same maps as the synchronous renderer and ≥ 95 % like the CPU ray caster.
   osg::ref_ptr<OcclusionMapRenderer> sync = new OcclusionMapRenderer(hall().node.get());
-  camctl::RayCastOcclusionMapSource cpu(*hall().roadmap->collision());
+  camctl::RayCastOcclusionMapSource cpu(*hall().roadmap->getCollision());
   for (std::size_t i = 0; i < views.size(); ++i) {
     EXPECT_EQ(maps[i].pixels(), sync->render(views[i]).pixels()) << "view " << i;
     EXPECT_GE(compare(maps[i], cpu.render(views[i])).inside, 0.95) << "view " << i;

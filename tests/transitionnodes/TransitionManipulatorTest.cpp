@@ -102,8 +102,8 @@ TEST(TransitionManipulator, FliesThePlannedPathInsideTheFreeRoadmapKeepingTheFoc
   EXPECT_TRUE(m->getPlan()->warnings.empty());
   EXPECT_GT(m->getPlan()->path.length(), 19.0f);
 
-  const camctl::TransitionPlanner freeSpace(hall().roadmap->roadmap(), m->getPlannerSettings());
-  const camctl::CollisionScene& collision = *hall().roadmap->collision();
+  const camctl::TransitionPlanner freeSpace(hall().roadmap->getRoadmap(), m->getPlannerSettings());
+  const camctl::CollisionScene& collision = *hall().roadmap->getCollision();
   int frames = 0;
   double previousProgress = 0.0;
   while (m->isMoving() && frames < 3000) {
@@ -127,6 +127,7 @@ TEST(TransitionManipulator, FliesThePlannedPathInsideTheFreeRoadmapKeepingTheFoc
   EXPECT_GT(frames, static_cast<int>(19.0 / 6.0 * 30.0));
   EXPECT_LT((m->getEye() - kEnd).length(), 1e-4);
   EXPECT_EQ(m->getProgress(), 1.0);
+  EXPECT_NEAR(m->getDistanceTravelled(), m->getPlan()->path.length(), 1e-3);
   EXPECT_EQ(m->getSpeed(), 0.0);
   EXPECT_TRUE(flight.inView(kSouthFocus));
 }
@@ -181,7 +182,7 @@ void flyPastBall(const std::function<osg::Vec3d(int)>& ballAt, float ball, int a
   m->setOccluders(occludersAt(0));
   m->transitionTo(kEnd, kSouthFocus);
   ASSERT_TRUE(m->isMoving()) << m->getLastError();
-  const camctl::TransitionPlanner freeSpace(hall().roadmap->roadmap(), m->getPlannerSettings());
+  const camctl::TransitionPlanner freeSpace(hall().roadmap->getRoadmap(), m->getPlannerSettings());
   int frames = 0;
   osg::Vec3d previous = m->getEye();
   double closest = std::numeric_limits<double>::infinity();
@@ -263,7 +264,7 @@ TEST(TransitionManipulator, GpuOcclusionMapsDriveTheRefinement) {
   osg::ref_ptr<osgCamCtl::OcclusionMapRenderer> gpu =
       new osgCamCtl::OcclusionMapRenderer(hall().node.get());
   osg::ref_ptr<TransitionManipulator> m =
-      new TransitionManipulator(hall().roadmap->roadmap(), gpu.get());
+      new TransitionManipulator(hall().roadmap->getRoadmap(), gpu.get());
   m->setMaxSpeed(8.0);
   m->setMaxAcceleration(8.0);
   Flight flight(m.get());

@@ -80,7 +80,7 @@ void expectGuarantees(const TransitionPlanner& planner, const CollisionScene& sc
 }
 
 // Random free points of the roadmap (inside usable spheres).
-std::vector<Vector3f> randomPoints(const Planner& planner, int count, unsigned seed) {
+std::vector<Vector3f> randomPoints(const CoarsePlanner& planner, int count, unsigned seed) {
   std::mt19937 random(seed);
   const Roadmap& free = planner.freeRoadmap();
   std::uniform_int_distribution<std::uint32_t> pick(
@@ -149,7 +149,7 @@ TEST(TownTransitions, RandomTransitionsKeepTheGuarantees) {
   PlannerSettings settings;
   settings.cameraRadius = 0.2f;
   const TransitionPlanner planner(w.roadmap, settings, w.maps.get());
-  const auto points = randomPoints(planner.planner(), 30, 11);
+  const auto points = randomPoints(planner.coarsePlanner(), 30, 11);
   for (int i = 0; i + 2 < 30; i += 3) {
     const TransitionPlan plan = planner.plan({points[i], points[i + 1], points[i + 2]});
     expectGuarantees(planner, *w.scene, plan, settings.cameraRadius);
@@ -173,7 +173,7 @@ TEST(OpenArenaTransitions, RandomTransitionsKeepTheGuarantees) {
   PlannerSettings planning;
   planning.cameraRadius = 0.15f;
   const TransitionPlanner planner(w.roadmap, planning, w.maps.get());
-  const auto points = randomPoints(planner.planner(), 30, 5);
+  const auto points = randomPoints(planner.coarsePlanner(), 30, 5);
   int complete = 0;
   for (int i = 0; i + 2 < 30; i += 3) {
     const TransitionPlan plan = planner.plan({points[i], points[i + 1], points[i + 2]});

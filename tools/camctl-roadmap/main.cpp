@@ -102,7 +102,7 @@ int build(const RoadmapOptions& options) {
   bar.finish();
   node->saveRoadmap(options.output);  // temporary file + rename
   std::cout << "roadmap of '" << options.scene << "' written to '" << options.output << "'\n";
-  camctl::roadmap::RoadmapReport::printTable1(std::cout, *node->roadmap());
+  camctl::roadmap::RoadmapReport::printTable1(std::cout, *node->getRoadmap());
   return 0;
 }
 
@@ -157,10 +157,10 @@ int render(const RoadmapOptions& options) {
   writer.write(0, renderer.color());
   writer.commit();
 
-  const std::vector<float> p = node->focusVisibility();
+  const std::vector<float> p = node->getFocusVisibility();
   const auto visible = std::count_if(p.begin(), p.end(), [](float v) { return v >= 0.5f; });
   std::cout << "wrote '" << options.output << "' (" << options.size.width << "x"
-            << options.size.height << "): focus sphere " << node->focusSphere().value_or(0)
+            << options.size.height << "): focus sphere " << node->getFocusSphere().value_or(0)
             << " of " << roadmap->sphereCount() << ", " << visible
             << " spheres visible from it (p >= 0.5)\n";
   return 0;

@@ -196,7 +196,8 @@ Eigen::Vector3f DynamicPlanner::advance(float distance) {
     next = _path->position(_travelled);
   }
   if (!_occluderSpheres.empty() &&
-      entersOccluder(_occluderSpheres, _planner.planner().settings().cameraRadius, _camera, next)) {
+      entersOccluder(_occluderSpheres, _planner.coarsePlanner().settings().cameraRadius, _camera,
+                     next)) {
     // §3.2: never fly into an occluder that moved onto a path planned for older positions:
     // hold and replan from where the camera stands. A pending path branching off further
     // ahead cannot be reached any more.
@@ -245,8 +246,8 @@ bool DynamicPlanner::waitForPlans(std::size_t plans, std::chrono::milliseconds t
 }
 
 void DynamicPlanner::run() {
-  DynamicOccluders occluders(_planner.planner().freeRoadmap(),
-                             _planner.planner().settings().cameraRadius);
+  DynamicOccluders occluders(_planner.coarsePlanner().freeRoadmap(),
+                             _planner.coarsePlanner().settings().cameraRadius);
   double lastSeconds = 0.0;
   std::unique_lock lock(_mutex);
   while (true) {
@@ -273,7 +274,7 @@ void DynamicPlanner::run() {
     // camera is held at the boundary, the search from there finds the same tangent path,
     // and the camera stalls in front of the ball. Where the camera already stands inside
     // the skin (the ball moved), the skin shrinks so that the search can start there.
-    const float cameraRadius = _planner.planner().settings().cameraRadius;
+    const float cameraRadius = _planner.coarsePlanner().settings().cameraRadius;
     std::vector<Sphere> currentOccluders = _occluderSpheres;
     // The exact shapes for the occlusion maps (§3.2 "Extended Path Smoothing", Fig. 12).
     const std::vector<Occluder> shapes = _occluders;

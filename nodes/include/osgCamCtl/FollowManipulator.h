@@ -51,13 +51,13 @@ class FollowManipulator : public PlannedCameraManipulator {
   // How the camera moved in the last frame.
   enum Mode { Direct, Planned };
 
-  static constexpr double kDefaultDistance = 4.0;                // scene units
+  static constexpr double kDefaultFollowDistance = 4.0;          // scene units
   static constexpr double kDefaultElevation = 0.35;              // rad above the horizontal
   static constexpr double kDefaultMaxSpeed = 8.0;                // scene units / s
   static constexpr float kDefaultCameraRadius = 0.2f;            // clearance, scene units
   static constexpr double kDefaultJumpThreshold = 1.0;           // scene units per frame
   static constexpr double kDefaultTurnRate = 6.283185307179586;  // rad / s
-  static constexpr float kDefaultRiskC = 1.0f;                   // s (d_max = c·|v| + r_max)
+  static constexpr float kDefaultRiskLookahead = 1.0f;           // s (d_max = c·|v| + r_max)
   static constexpr float kDefaultRiskThreshold = 0.5f;           // p_p
 
   FollowManipulator();  // without roadmap and scene (e.g. read from a file): does nothing
@@ -86,8 +86,8 @@ class FollowManipulator : public PlannedCameraManipulator {
   // --- settings (serialized) ---------------------------------------------------------
   // Also from PlannedCameraManipulator: setMaxSpeed (> 0), setTurnRate (> 0, rad/s) and
   // setCameraRadius (>= 0), with their getters.
-  void setDistance(double distance);  // > 0
-  double getDistance() const { return _distance; }
+  void setFollowDistance(double distance);  // > 0
+  double getFollowDistance() const { return _distance; }
   void setElevation(double radians);  // in (-π/2, π/2)
   double getElevation() const { return _elevation; }
   // A desired position moving more than this in one frame is a jump (> 0).
@@ -95,8 +95,10 @@ class FollowManipulator : public PlannedCameraManipulator {
   double getJumpThreshold() const { return _jumpThreshold; }
   void setRiskPrediction(bool on) { _riskPrediction = on; }
   bool getRiskPrediction() const { return _riskPrediction; }
-  void setRiskC(float c);  // >= 0
-  float getRiskC() const { return _riskC; }
+  // c of the risk search's reach d_max = c·|v| + r_max (ch. 3 §3.4): how many seconds of the
+  // avatar's motion the search looks ahead (>= 0).
+  void setRiskLookahead(float seconds);
+  float getRiskLookahead() const { return _riskLookahead; }
   void setRiskThreshold(float p);  // p_p in (0, 1]
   float getRiskThreshold() const { return _riskThreshold; }
 
@@ -115,7 +117,7 @@ class FollowManipulator : public PlannedCameraManipulator {
   const std::optional<camctl::RiskPrediction>& getRisk() const { return _risk; }
   std::size_t getPlannedTransitions() const { return _plannedTransitions; }
   // The dynamic planner (null before the first frame with a roadmap).
-  const camctl::DynamicPlanner* getPlanner() const { return _planner.get(); }
+  const camctl::DynamicPlanner* getDynamicPlanner() const { return _planner.get(); }
   // Why the last FRAME event could not move the camera ("" if it could).
   const std::string& getLastError() const { return _lastError; }
 
@@ -153,11 +155,11 @@ class FollowManipulator : public PlannedCameraManipulator {
   void enterPlanned(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
 
   // Settings.
-  double _distance = kDefaultDistance;
+  double _distance = kDefaultFollowDistance;
   double _elevation = kDefaultElevation;
   double _jumpThreshold = kDefaultJumpThreshold;
   bool _riskPrediction = false;
-  float _riskC = kDefaultRiskC;
+  float _riskLookahead = kDefaultRiskLookahead;
   float _riskThreshold = kDefaultRiskThreshold;
 
   // Connections.

@@ -2,7 +2,7 @@
 // RoadmapNode: the visibility-aware roadmap of a level (thesis ch. 3 §2.1, Fig. 2) as an
 // OSG node, so that it travels with the scene graph: built from a subgraph, read from a
 // .camroadmap file through the osgdb_camroadmap plugin, or referenced from .osgt/.osgb
-// scenes through its serializer. The run-time planner reads roadmap() (and collision(),
+// scenes through its serializer. The run-time planner reads getRoadmap() (and getCollision(),
 // the Bullet scene it was built from, for CPU occlusion maps).
 //
 //   osg::ref_ptr<osgCamCtl::RoadmapNode> roadmap =
@@ -70,15 +70,15 @@ class RoadmapNode : public osg::Group {
                                          camctl::RoadmapBuilder::Progress progress = {});
 
   // --- the roadmap -----------------------------------------------------------------------
-  const std::shared_ptr<const camctl::Roadmap>& roadmap() const { return _roadmap; }
+  const std::shared_ptr<const camctl::Roadmap>& getRoadmap() const { return _roadmap; }
   void setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap);
   // The .camroadmap file the roadmap was read from or saved to ("" if none). Scenes
   // written with the serializer keep this reference (the roadmap itself is not written
-  // unless embedRoadmap() is set).
-  const std::string& fileName() const { return _fileName; }
+  // unless getEmbedRoadmap() is set).
+  const std::string& getFileName() const { return _fileName; }
   void setFileName(const std::string& fileName) { _fileName = fileName; }
   // The collision scene the roadmap was built from (null if read from a file).
-  const std::shared_ptr<const camctl::CollisionScene>& collision() const { return _collision; }
+  const std::shared_ptr<const camctl::CollisionScene>& getCollision() const { return _collision; }
   void setCollision(std::shared_ptr<const camctl::CollisionScene> collision) {
     _collision = std::move(collision);
   }
@@ -92,36 +92,36 @@ class RoadmapNode : public osg::Group {
   // Serializer option: write the roadmap's bytes into .osgt/.osgb scenes (instead of only
   // the file reference).
   void setEmbedRoadmap(bool embed) { _embedRoadmap = embed; }
-  bool embedRoadmap() const { return _embedRoadmap; }
+  bool getEmbedRoadmap() const { return _embedRoadmap; }
 
   // --- visualization settings ------------------------------------------------------------
   void setVisualization(unsigned int mask);  // Visualization bits
-  unsigned int visualization() const { return _visualization; }
+  unsigned int getVisualization() const { return _visualization; }
   // The point whose visibility colors the roadmap (e.g. the avatar the camera follows).
   void setFocus(const osg::Vec3& focus);
   void clearFocus();
-  const std::optional<osg::Vec3>& focus() const { return _focus; }
+  const std::optional<osg::Vec3>& getFocus() const { return _focus; }
   // Alpha of the spheres in [0, 1] (Translucent style; wireframe circles are opaque).
   void setSphereOpacity(float opacity);  // clamped to [0, 1]; NaN leaves it unchanged
-  float sphereOpacity() const { return _sphereOpacity; }
+  float getSphereOpacity() const { return _sphereOpacity; }
   // Translucent: lit, alpha-blended low-poly meshes. Wireframe: three great circles each.
   void setSphereStyle(SphereStyle style);
-  SphereStyle sphereStyle() const { return _sphereStyle; }
+  SphereStyle getSphereStyle() const { return _sphereStyle; }
   // A polyline drawn on top of everything (no depth test), e.g. the planned path.
   void setHighlightedPath(std::vector<osg::Vec3> path);
   void clearHighlightedPath() { setHighlightedPath({}); }
-  const std::vector<osg::Vec3>& highlightedPath() const { return _path; }
+  const std::vector<osg::Vec3>& getHighlightedPath() const { return _path; }
   void setPathWidth(float pixels);  // > 0
-  float pathWidth() const { return _pathWidth; }
+  float getPathWidth() const { return _pathWidth; }
   void setPathColor(const osg::Vec4& color);
-  const osg::Vec4& pathColor() const { return _pathColor; }
+  const osg::Vec4& getPathColor() const { return _pathColor; }
 
   // --- what the visualization shows ------------------------------------------------------
   // S_f: the sphere containing the focus (deepest), else the one whose surface is
   // nearest to it; nothing without a focus or a roadmap.
-  std::optional<std::uint32_t> focusSphere() const;
+  std::optional<std::uint32_t> getFocusSphere() const;
   // p(S_i, S_f) for every sphere i (ch. 3 §2.1; 1 for S_f); empty without a focus sphere.
-  std::vector<float> focusVisibility() const;
+  std::vector<float> getFocusVisibility() const;
   // The color of visibility p: red (0) → yellow (0.5) → green (1), alpha 1.
   static osg::Vec4 visibilityColor(float p);
   static osg::Vec4 noFocusColor() { return {0.6f, 0.6f, 0.6f, 1.0f}; }
@@ -129,10 +129,10 @@ class RoadmapNode : public osg::Group {
   // Builds the drawables now if a setting or the roadmap changed (traversals do it too).
   void updateVisualization();
   // The internal drawables (after updateVisualization(); null when not shown).
-  osg::Geometry* sphereGeometry() const { return _spheres.get(); }
-  osg::Geometry* portalGeometry() const { return _portals.get(); }
-  osg::Geometry* edgeGeometry() const { return _edges.get(); }
-  osg::Geometry* pathGeometry() const { return _pathGeometry.get(); }
+  osg::Geometry* getSphereGeometry() const { return _spheres.get(); }
+  osg::Geometry* getPortalGeometry() const { return _portals.get(); }
+  osg::Geometry* getEdgeGeometry() const { return _edges.get(); }
+  osg::Geometry* getPathGeometry() const { return _pathGeometry.get(); }
   // Sphere mesh resolution of the Translucent style (an icosphere subdivided once) and
   // segments of each portal / wireframe circle.
   static constexpr int kSphereVertices = 42;

@@ -169,7 +169,7 @@ class TransitionManipulator : public PlannedCameraManipulator {
   // Travelled share of the current (or last) path's length, in [0, 1].
   double getProgress() const;
   double getSpeed() const;     // along the path now
-  double getDistance() const;  // travelled on the current path
+  double getDistanceTravelled() const { return _distance; }  // on the current path
   const MotionProfile& getProfile() const { return _profile; }
   // The current (or last) plan: status, warnings, path; null before the first transition.
   const camctl::TransitionPlan* getPlan() const { return _plan.get(); }

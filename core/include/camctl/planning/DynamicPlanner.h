@@ -118,7 +118,7 @@ class DynamicPlanner {
   // Blocks until `plans` searches have finished or the timeout passed; true if they have.
   bool waitForPlans(std::size_t plans, std::chrono::milliseconds timeout) const;
 
-  const TransitionPlanner& planner() const { return _planner; }
+  const TransitionPlanner& transitionPlanner() const { return _planner; }
 
  private:
   struct Pending {

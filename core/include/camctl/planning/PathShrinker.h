@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "camctl/planning/CoarsePlanner.h"
 #include "camctl/planning/PathPoint.h"
-#include "camctl/planning/Planner.h"
 
 namespace camctl {
 
@@ -17,7 +17,7 @@ class PathShrinker {
  public:
   // Works in the planner's free roadmap with its margin and merge distance.
   // With occluders, dropped portals must also leave the straightened segment clear of them.
-  explicit PathShrinker(const Planner& planner, const DynamicOccluders* occluders = nullptr)
+  explicit PathShrinker(const CoarsePlanner& planner, const DynamicOccluders* occluders = nullptr)
       : _planner(planner), _occluders(occluders) {}
 
   // One pass over the portal points of `path` (other points stay); returns the largest move.
@@ -35,7 +35,7 @@ class PathShrinker {
   Eigen::Vector3f target(const PathPoint& point, const Eigen::Vector3f& previous,
                          const Eigen::Vector3f& next) const;
 
-  const Planner& _planner;
+  const CoarsePlanner& _planner;
   const DynamicOccluders* _occluders;
 };
 

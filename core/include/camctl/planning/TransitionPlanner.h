@@ -1,6 +1,6 @@
 #pragma once
 // Visibility transition planning (thesis ch. 3 §2.2–2.3, Fig. 3): the coarse A* path on
-// the roadmap (Planner), occlusion-map refinement in spheres of partial visibility
+// the roadmap (CoarsePlanner), occlusion-map refinement in spheres of partial visibility
 // (PathRefiner), path shrinking with refinement re-run after each iteration
 // (PathShrinker), and Hermite smoothing (PathSmoother).
 //
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "camctl/planning/CoarsePlanner.h"
 #include "camctl/planning/OcclusionMapSource.h"
 #include "camctl/planning/PathRefiner.h"
-#include "camctl/planning/Planner.h"
 #include "camctl/planning/TransitionPath.h"
 
 namespace camctl {
@@ -23,7 +23,7 @@ struct TransitionRequest {
   Eigen::Vector3f start = Eigen::Vector3f::Zero();
   Eigen::Vector3f end = Eigen::Vector3f::Zero();
   Eigen::Vector3f focus = Eigen::Vector3f::Zero();
-  // Moving occluders (§3.2), built on planner().freeRoadmap() with the camera radius;
+  // Moving occluders (§3.2), built on coarsePlanner().freeRoadmap() with the camera radius;
   // null: none. Occlusion maps see them only if the map source does (e.g.
   // RayCastOcclusionMapSource::setOccluders, or the occluder nodes in a GPU source's scene).
   const DynamicOccluders* occluders = nullptr;
@@ -53,12 +53,12 @@ class TransitionPlanner {
 
   TransitionPlan plan(const TransitionRequest& request) const;
 
-  const Planner& planner() const { return _planner; }
+  const CoarsePlanner& coarsePlanner() const { return _planner; }
   // Whether the camera may be at p (inside a usable free sphere, clear of the occluders).
   bool inside(const Eigen::Vector3f& p, const DynamicOccluders* occluders = nullptr) const;
 
  private:
-  Planner _planner;
+  CoarsePlanner _planner;
   OcclusionMapSource* _maps;
   float _smoothingStep = 0.0f;  // sampleSpacing × the mean free sphere radius
 };

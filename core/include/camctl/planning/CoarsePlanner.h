@@ -42,10 +42,10 @@ struct LocatedPoint {
   bool snapped = false;
 };
 
-class Planner {
+class CoarsePlanner {
  public:
   // Throws camctl::Error for bad settings or an empty roadmap.
-  Planner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings settings);
+  CoarsePlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings settings);
 
   const Roadmap& roadmap() const { return *_roadmap; }
   // The spheres the camera may travel in (shrunk by the camera radius).

@@ -1,4 +1,4 @@
-#include "camctl/planning/Planner.h"
+#include "camctl/planning/CoarsePlanner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +43,7 @@ std::vector<std::uint32_t> CoarsePath::spheres() const {
   return result;
 }
 
-Planner::Planner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings settings)
+CoarsePlanner::CoarsePlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings settings)
     : _roadmap(std::move(roadmap)), _settings(settings) {
   if (!_roadmap || _roadmap->sphereCount() == 0) throw Error("planner: the roadmap is empty");
   _settings.validate();
@@ -69,7 +69,7 @@ Planner::Planner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings setting
   }
 }
 
-LocatedPoint Planner::locate(const Eigen::Vector3f& p, const char* what) const {
+LocatedPoint CoarsePlanner::locate(const Eigen::Vector3f& p, const char* what) const {
   requireFinite(p, what);
   LocatedPoint located{p, p, kNone, false};
   const Roadmap& free = freeRoadmap();
@@ -98,7 +98,7 @@ LocatedPoint Planner::locate(const Eigen::Vector3f& p, const char* what) const {
   return located;
 }
 
-std::uint32_t Planner::focusSphere(const Eigen::Vector3f& focus) const {
+std::uint32_t CoarsePlanner::focusSphere(const Eigen::Vector3f& focus) const {
   requireFinite(focus, "focus");
   if (const auto s = _roadmap->sphereAt(focus)) return *s;
   std::uint32_t best = 0;
@@ -111,22 +111,22 @@ std::uint32_t Planner::focusSphere(const Eigen::Vector3f& focus) const {
   return best;
 }
 
-std::vector<float> Planner::visibilityRow(std::uint32_t focusSphere) const {
+std::vector<float> CoarsePlanner::visibilityRow(std::uint32_t focusSphere) const {
   if (_roadmap->visibility().sphereCount() == 0)
     return std::vector<float>(_roadmap->sphereCount(), 0.0f);
   return _roadmap->visibility().row(focusSphere);
 }
 
-CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
-                           std::uint32_t focusSphere, const DynamicOccluders* occluders,
-                           const Eigen::Vector3f& focus) const {
+CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& end,
+                                 std::uint32_t focusSphere, const DynamicOccluders* occluders,
+                                 const Eigen::Vector3f& focus) const {
   const std::vector<float> u = visibilityRow(focusSphere);
   return search(start, end, u, occluders, focus);
 }
 
-CoarsePath Planner::search(const LocatedPoint& start, const LocatedPoint& end,
-                           std::span<const float> u, const DynamicOccluders* occluders,
-                           const Eigen::Vector3f& focus) const {
+CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& end,
+                                 std::span<const float> u, const DynamicOccluders* occluders,
+                                 const Eigen::Vector3f& focus) const {
   const Roadmap& free = freeRoadmap();
   if (u.size() != free.sphereCount())
     throw Error(std::string("planner: the visibility row has ")
