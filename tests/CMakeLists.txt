@@ -31,8 +31,10 @@ camctl_add_test(test_geometry SOURCES geometry/TriangleSoupTest.cpp geometry/Col
 camctl_add_test(test_nodes SOURCES nodes/HeadlessContextTest.cpp nodes/SceneCollisionTest.cpp
   LIBS osgCamCtl)
 
-# Each part's tests live in a subfolder with its own CMakeLists.txt (scenes, view, ...).
+# Each part's tests live in a subfolder with its own CMakeLists.txt (scenes, view, ...);
+# support/ is added from the top level (the benchmarks use it too).
 file(GLOB CAMCTL_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(REMOVE_ITEM CAMCTL_TEST_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/support)
 foreach(dir ${CAMCTL_TEST_DIRS})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

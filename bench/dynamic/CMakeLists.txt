@@ -2,7 +2,7 @@
 # worlds: focus-hidden share, collisions, replanning latency, follow-camera cost and the
 # incremental occluder update. Plain program, markdown out.
 add_executable(bench_dynamic bench_dynamic.cpp)
-target_link_libraries(bench_dynamic PRIVATE osgCamCtl camctl_common camctl_warnings)
+target_link_libraries(bench_dynamic PRIVATE osgCamCtl camctl_common camctl_scenarios camctl_warnings)
 target_compile_definitions(bench_dynamic PRIVATE CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CAMCTL_BUILD_TESTS)
   # Smoke run only (benchmarks are not timed in CI): the analytic halls, no pacing.

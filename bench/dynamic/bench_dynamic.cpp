@@ -32,9 +32,12 @@
 
 #include "../common/BenchScenes.h"
 #include "CommandLine.h"
-#include "DynamicScenarios.h"
-#include "HallLevels.h"
 #include "camctl/planning/RoadmapFile.h"
+#include "scenarios/CrossingScenario.h"
+#include "scenarios/DashScenario.h"
+#include "scenarios/HallScenarios.h"
+#include "scenarios/Halls.h"
+#include "scenarios/Latency.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::scenarios;

@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "DynamicScenes.h"
+#include "camctl/planning/DynamicPlanner.h"
+#include "camctl/planning/Occluder.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 
 using camctl::DynamicPlanner;

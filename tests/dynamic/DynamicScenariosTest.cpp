@@ -13,7 +13,12 @@
 #include <iostream>
 
 #include "DynamicScenes.h"
+#include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/SpectatorManipulator.h"
+#include "scenarios/CrossingScenario.h"
+#include "scenarios/DashScenario.h"
+#include "scenarios/HallScenarios.h"
+#include "scenarios/RouteAvatar.h"
 
 using camctl::scenarios::CameraRecord;
 using camctl::scenarios::CrossingSpec;

@@ -1,9 +1,9 @@
 #pragma once
 // The scenes of the dynamic scenario tests, each built once per test binary: the divided
-// hall and the platform hall of bench_dynamic (bench/dynamic/HallLevels.h), as Bullet
-// collision scenes with coarse roadmaps (Δx = 0.5).
-#include "../../bench/dynamic/DynamicScenarios.h"
-#include "../../bench/dynamic/HallLevels.h"
+// hall and the platform hall of bench_dynamic (scenarios/Halls.h), as Bullet collision
+// scenes with coarse roadmaps (Δx = 0.5).
+#include "scenarios/Halls.h"
+#include "scenarios/Level.h"
 
 namespace dynamic_test {
 
