@@ -302,7 +302,7 @@ TEST(TransitionManipulator, StationKeyAndUserEventsTriggerTransitions) {
   EXPECT_TRUE(m->isMoving());
   EXPECT_EQ(m->getStationIndex(), 0);
   // The plan is shown on the roadmap node, from the start to the station.
-  const std::vector<osg::Vec3>& shown = hall().roadmap->highlightedPath();
+  const std::vector<osg::Vec3>& shown = hall().roadmap->getHighlightedPath();
   ASSERT_GE(shown.size(), 2u);
   EXPECT_LT((osg::Vec3d(shown.front()) - kStart).length(), 1e-4);
   EXPECT_LT((osg::Vec3d(shown.back()) - kEnd).length(), 1e-4);
