@@ -13,7 +13,12 @@
 #include <iostream>
 
 #include "DynamicScenes.h"
+#include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/SpectatorManipulator.h"
+#include "scenarios/CrossingScenario.h"
+#include "scenarios/DashScenario.h"
+#include "scenarios/HallScenarios.h"
+#include "scenarios/RouteAvatar.h"
 
 using camctl::scenarios::CameraRecord;
 using camctl::scenarios::CrossingSpec;
@@ -118,7 +123,7 @@ TEST(DynamicScenarios, TargetSwitchingReachesVisibilityOfTheNewTarget) {
       new osgCamCtl::SpectatorManipulator(level.roadmap, level.scene);
   m->setMaxSpeed(6.0);
   m->setCameraRadius(0.2f);
-  m->setDistance(3.0);
+  m->setFollowDistance(3.0);
   m->setElevation(0.3);
   camctl::scenarios::RouteAvatar south({{4, 3, 1}, {12, 3, 1}}, 1.5);
   camctl::scenarios::RouteAvatar north({{14, 10, 1}, {8, 10, 1}}, 1.0);
