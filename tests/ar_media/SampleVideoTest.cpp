@@ -382,7 +382,7 @@ TEST(SampleVideo, BadInputIsOneLineAndExit2WithNoFileLeft) {
       {arguments(card, Args{"-o", (dir.path() / "adir.mp4").string()}, small), "adir.mp4"},
       {arguments(card, small), "-o"},
       {arguments(card, toOut, Args{"--frobnicate"}), "--frobnicate"},
-      {arguments(Args{"--card"}, toOut, small), "--card: needs a value"},
+      {arguments(Args{"--card"}, toOut, small), "option '--card' needs a value"},
   };
   for (const Case& c : cases) {
     const auto result = run(CAMCTL_MAKE_SAMPLE_VIDEO, c.args, dir.path());
