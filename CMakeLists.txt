@@ -52,6 +52,7 @@ add_subdirectory(levels)
 add_subdirectory(plugin)
 # What the programs share (tools, the AR app and the benchmarks).
 add_subdirectory(tools/common)
+add_subdirectory(ar)  # the AR pipeline library (camctl-ar, bench_ar, tests)
 if(CAMCTL_BUILD_TOOLS)
   add_subdirectory(tools)
   add_subdirectory(ar_app)

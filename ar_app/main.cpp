@@ -1,5 +1,5 @@
 // camctl-ar: marker-tracked color references and compositing of rendered objects into
-// recorded video (thesis ch. 5 §5); see camctl-ar --help (ArOptions.cpp).
+// recorded video (thesis ch. 5 §5); see camctl-ar --help (ArCommandLine.cpp).
 #include <opencv2/core/utils/logger.hpp>
 #include <osg/Notify>
 
@@ -7,9 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 
-#include "ar_app/ArOptions.h"
-#include "ar_app/ArRunner.h"
+#include "ar_app/ArCommandLine.h"
+#include "camctl/ar/ArRunner.h"
 #include "common/RunTool.h"
 
 namespace {
@@ -38,9 +39,9 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   return camctl::cli::runTool("camctl-ar", [&]() -> int {
-    const camctl::ar::ArOptions options = camctl::ar::ArOptions::parse(argc, argv);
-    if (options.help) return 0;  // printed by the parser
-    const camctl::ar::RunSummary summary = camctl::ar::runAr(options, &interrupted);
+    const std::optional<camctl::ar::ArOptions> options = camctl::ar::parseCommandLine(argc, argv);
+    if (!options) return 0;  // the help, printed by the parser
+    const camctl::ar::RunSummary summary = camctl::ar::runAr(*options, &interrupted);
     std::cout << summary.text() << std::flush;
     return summary.interrupted ? 130 : 0;
   });

@@ -35,18 +35,18 @@
 #include <opencv2/videoio.hpp>
 #include <osg/Notify>
 
-#include "ar_app/ArPipeline.h"
-#include "ar_app/ObjectRenderer.h"
 #include "camctl/Error.h"
+#include "camctl/ar/ArPipeline.h"
+#include "camctl/ar/ObjectRenderer.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/sim/CameraColorModel.h"
 #include "common/CameraIntrinsics.h"
 #include "common/CliApp.h"
-#include "common/ValueParsers.h"
-#include "common/RunTool.h"
 #include "common/MarkerCard.h"
+#include "common/RunTool.h"
 #include "common/ToyModel.h"
+#include "common/ValueParsers.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::ar;

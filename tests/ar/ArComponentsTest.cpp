@@ -16,10 +16,10 @@
 #include <osg/ShapeDrawable>
 
 #include "SyntheticCardView.h"
-#include "ar_app/CardSampler.h"
-#include "ar_app/MarkerDetector.h"
-#include "ar_app/ObjectRenderer.h"
 #include "camctl/Error.h"
+#include "camctl/ar/CardSampler.h"
+#include "camctl/ar/MarkerDetector.h"
+#include "camctl/ar/ObjectRenderer.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "common/CameraIntrinsics.h"

@@ -336,6 +336,7 @@ TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {
   expectOneLineError(run({"--video", video.string(), "-o", o}), "missing --card");
   expectOneLineError(run({"--frobnicate"}), "unknown option");
   // A forgotten value is an error, not a value called "--card".
-  expectOneLineError(run(args("--card", card(), model().string(), o)), "option '--video' needs a value");
+  expectOneLineError(run(args("--card", card(), model().string(), o)),
+                     "option '--video' needs a value");
   expectOneLineError(run({"--video", video.string(), "stray"}), "unexpected argument 'stray'");
 }

@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "ar_app/MarkerDetector.h"
+#include "camctl/ar/MarkerDetector.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 

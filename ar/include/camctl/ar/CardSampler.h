@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-#include "ar_app/MarkerDetector.h"
+#include "camctl/ar/MarkerDetector.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 

@@ -1,4 +1,4 @@
-#include "ar_app/ArPipeline.h"
+#include "camctl/ar/ArPipeline.h"
 
 #include <chrono>
 #include <vector>

@@ -1,5 +1,6 @@
 #pragma once
-// The command line of camctl-ar (CLI11; camctl-ar --help lists the options).
+// The settings of one camctl-ar run (thesis ch. 5 §5): inputs, outputs, balancing and
+// tracking parameters; ar_app/ArCommandLine fills them from the command line.
 #include <optional>
 #include <string>
 
@@ -30,13 +31,8 @@ struct ArOptions {
   double anchorSmoothing = 0.3;
   double outlierHysteresis = 0.5;
   bool progress = true;  // progress bar (only on a terminal)
-  bool help = false;
 
   static constexpr double kDefaultFov = 60.0;
-
-  // Throws camctl::Error naming the option for anything wrong or missing; for --help/-h it
-  // prints the generated help and returns options with `help` set.
-  static ArOptions parse(int argc, const char* const* argv);
 };
 
 }  // namespace camctl::ar

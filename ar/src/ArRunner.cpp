@@ -1,4 +1,4 @@
-#include "ar_app/ArRunner.h"
+#include "camctl/ar/ArRunner.h"
 
 #include <chrono>
 #include <cmath>
@@ -12,9 +12,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "ar_app/BoundedQueue.h"
-#include "ar_app/ObjectRenderer.h"
 #include "camctl/Error.h"
+#include "camctl/ar/BoundedQueue.h"
+#include "camctl/ar/ObjectRenderer.h"
 #include "common/AtomicOutput.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"

@@ -1,4 +1,4 @@
-#include "ar_app/ObjectRenderer.h"
+#include "camctl/ar/ObjectRenderer.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "ar_app/MarkerDetector.h"
+#include "camctl/ar/MarkerDetector.h"
 
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>

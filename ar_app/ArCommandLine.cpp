@@ -1,4 +1,4 @@
-#include "ar_app/ArOptions.h"
+#include "ar_app/ArCommandLine.h"
 
 #include <functional>
 #include <string>
@@ -9,18 +9,6 @@
 #include "common/ValueParsers.h"
 
 namespace camctl::ar {
-
-const char* balanceName(BalanceMode mode) {
-  switch (mode) {
-    case BalanceMode::Rbf:
-      return "rbf";
-    case BalanceMode::Affine:
-      return "affine";
-    case BalanceMode::None:
-      return "none";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -161,17 +149,14 @@ void addTuning(CLI::App& app, ArOptions& o) {
 
 }  // namespace
 
-ArOptions ArOptions::parse(int argc, const char* const* argv) {
+std::optional<ArOptions> parseCommandLine(int argc, const char* const* argv) {
   ArOptions options;
   camctl::cli::CliApp app("camctl-ar", kDescription);
   app.footer(kFooter);
   addInputs(app, options);
   addOutputs(app, options);
   addTuning(app, options);
-  if (!app.parseOrPrintHelp(argc, argv)) {
-    options.help = true;
-    return options;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   if (options.video.empty()) throw Error("missing --video IN (see --help)");
   if (options.card.empty()) throw Error("missing --card CARD.json (see --help)");
   if (options.model.empty()) throw Error("missing --model MODEL (see --help)");

@@ -6,8 +6,8 @@
 #include <csignal>
 #include <string>
 
-#include "ar_app/ArOptions.h"
-#include "ar_app/ArPipeline.h"
+#include "camctl/ar/ArOptions.h"
+#include "camctl/ar/ArPipeline.h"
 
 namespace camctl::ar {
 

@@ -1,4 +1,4 @@
-#include "ar_app/CardSampler.h"
+#include "camctl/ar/CardSampler.h"
 
 #include <cmath>
 #include <limits>

@@ -10,10 +10,10 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-#include "ar_app/ArOptions.h"
-#include "ar_app/CardSampler.h"
-#include "ar_app/MarkerDetector.h"
-#include "ar_app/ObjectRenderer.h"
+#include "camctl/ar/ArOptions.h"
+#include "camctl/ar/CardSampler.h"
+#include "camctl/ar/MarkerDetector.h"
+#include "camctl/ar/ObjectRenderer.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorTracker.h"

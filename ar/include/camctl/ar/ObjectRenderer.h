@@ -18,7 +18,7 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-#include "ar_app/MarkerDetector.h"
+#include "camctl/ar/MarkerDetector.h"
 #include "camctl/color/ColorField.h"
 #include "common/CameraIntrinsics.h"
 
