@@ -24,6 +24,7 @@ include(GNUInstallDirs)
 # Installed tools and plugins find the installed libraries relative to themselves.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}:$ORIGIN/..")
 include(CMakePackageConfigHelpers)
+include(cmake/CamctlLibrary.cmake)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

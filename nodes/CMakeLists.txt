@@ -1,8 +1,7 @@
 # libosgCamCtl: the OSG node kit (manipulators, rigs, passes, headless context). Its link
 # interface is OSG + core: no OpenCV (osg::Image <-> cv::Mat is tools/common's ImageIO).
 file(GLOB_RECURSE CAMCTL_NODES_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(osgCamCtl ${CAMCTL_NODES_SOURCES})
-add_library(camctl::osgCamCtl ALIAS osgCamCtl)
+camctl_add_library(osgCamCtl EXPORT camctlTargets HEADERS osgCamCtl SOURCES ${CAMCTL_NODES_SOURCES})
 # GLSL files of shaders/ embedded as string literals (osgCamCtl/ShaderSource.h).
 file(GLOB_RECURSE CAMCTL_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
   ${PROJECT_SOURCE_DIR}/shaders/*.frag ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
@@ -12,16 +11,5 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp
           -P ${PROJECT_SOURCE_DIR}/shaders/EmbedShaders.cmake
   DEPENDS ${CAMCTL_SHADER_FILES} ${PROJECT_SOURCE_DIR}/shaders/EmbedShaders.cmake VERBATIM)
 target_sources(osgCamCtl PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
-target_include_directories(osgCamCtl PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(osgCamCtl SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
-target_link_libraries(osgCamCtl PUBLIC camctl_core ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL OpenGL::EGL
-  PRIVATE $<BUILD_INTERFACE:camctl_warnings>)
-set_target_properties(osgCamCtl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-
-install(TARGETS osgCamCtl EXPORT camctlTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/osgCamCtl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+target_link_libraries(osgCamCtl PUBLIC camctl_core ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL OpenGL::EGL)

@@ -5,26 +5,22 @@
 # ${PROJECT_BINARY_DIR}/lib on OSG_LIBRARY_PATH, or push it onto osgDB's library path) and
 # installed into the OSG plugin folder of the install prefix.
 set(CAMCTL_OSG_PLUGIN_DIR osgPlugins-${OPENSCENEGRAPH_VERSION})
+# An osgDB plugin module linking the node kit: built into the plugin folder of the build
+# tree and installed into the install prefix's.
+function(camctl_add_osgdb_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  target_link_libraries(${name} PRIVATE osgCamCtl camctl_warnings)
+  set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/${CAMCTL_OSG_PLUGIN_DIR})
+  install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/${CAMCTL_OSG_PLUGIN_DIR})
+endfunction()
+
 file(GLOB CAMCTL_SERIALIZER_SOURCES CONFIGURE_DEPENDS serializers/*.cpp)
-add_library(osgdb_serializers_osgcamctl MODULE ${CAMCTL_SERIALIZER_SOURCES})
-target_link_libraries(osgdb_serializers_osgcamctl PRIVATE osgCamCtl camctl_warnings)
-set_target_properties(osgdb_serializers_osgcamctl PROPERTIES
-  PREFIX ""
-  OUTPUT_NAME osgdb_serializers_osgcamctl
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/${CAMCTL_OSG_PLUGIN_DIR})
-install(TARGETS osgdb_serializers_osgcamctl
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/${CAMCTL_OSG_PLUGIN_DIR})
+camctl_add_osgdb_plugin(osgdb_serializers_osgcamctl ${CAMCTL_SERIALIZER_SOURCES})
 # Where tests find the plugin in the build tree (the folder above osgPlugins-<version>).
 set(CAMCTL_OSG_LIBRARY_DIR ${PROJECT_BINARY_DIR}/lib CACHE INTERNAL "osgDB library path of the build tree")
 
 # osgdb_camroadmap: the ReaderWriter of roadmap files, so osgDB::readNodeFile("x.camroadmap")
 # gives an osgCamCtl::RoadmapNode and writeNodeFile writes one (osgDB derives the module
 # name from the extension). Same plugin folder as the serializers.
-add_library(osgdb_camroadmap MODULE camroadmap/ReaderWriterCamRoadmap.cpp)
-target_link_libraries(osgdb_camroadmap PRIVATE osgCamCtl camctl_warnings)
-set_target_properties(osgdb_camroadmap PROPERTIES
-  PREFIX ""
-  OUTPUT_NAME osgdb_camroadmap
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/${CAMCTL_OSG_PLUGIN_DIR})
-install(TARGETS osgdb_camroadmap
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/${CAMCTL_OSG_PLUGIN_DIR})
+camctl_add_osgdb_plugin(osgdb_camroadmap camroadmap/ReaderWriterCamRoadmap.cpp)

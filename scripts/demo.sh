@@ -3,10 +3,7 @@
 # an OpenArena level into out/, and writes the benchmark tables to out/bench.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-jobs=$(nproc)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$jobs"
+scripts/build.sh
 
 bin=build/bin
 out=out

@@ -2,8 +2,5 @@
 # Installs the dependencies, builds camctl and runs the whole test suite (what CI runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-jobs=$(nproc)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+scripts/build.sh
+ctest --test-dir build --output-on-failure -j"$(nproc)"

@@ -71,7 +71,6 @@ std::optional<Options> parse(int argc, char** argv) {
   camctl::cli::CliApp app("bench_dynamic",
                           "The dynamic scenarios of thesis ch. 3 §4 (Fig. 16-19) with real Bullet "
                           "worlds, as markdown tables.");
-  app.get_formatter()->label("Usage", "usage");
   app.add_option("SCENE", o.scenes, "scenes to run (default media/scenes/arena.osgt)");
   app.add_option("--spheres", spheres, "roadmap spheres, 10..100000 (default 2000)")
       ->type_name("N");
@@ -85,11 +84,7 @@ std::optional<Options> parse(int argc, char** argv) {
   app.add_flag("--no-hall", noHall, "skip the analytic halls");
   app.add_option("--maps", maps, "occlusion maps of the occluders (default exact)")
       ->type_name("exact|spheres|none");
-  app.parseArguments(argc, argv);
-  if (app.helpRequested()) {
-    std::fputs(app.help().c_str(), stdout);
-    return std::nullopt;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   if (app.count("--spheres"))
     o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
   if (app.count("--trials"))

@@ -54,17 +54,12 @@ int run(int argc, char** argv) {
   camctl::cli::CliApp app("bench_occlusion_maps",
                           "Cost per occlusion map (thesis ch. 3 §2.2, §3.1): the GPU renderer "
                           "against the CPU ray caster on the same views, with their agreement.");
-  app.get_formatter()->label("Usage", "usage");
   camctl::cli::CliApp::addText(app, "--scene", scene, "the scene (default media/scenes/town.osgt)")
       ->type_name("FILE");
   app.add_option("--cell", cellText, "roadmap Δx, 0.05..100 (default 3)")->type_name("X");
   app.add_option("--maps", mapsText, "maps per renderer, 1..100000 (default 100)")->type_name("N");
   app.add_option("--size", sizeText, "map side in pixels, 2..1024 (default 32)")->type_name("N");
-  app.parseArguments(argc, argv);
-  if (app.helpRequested()) {
-    std::fputs(app.help().c_str(), stdout);
-    return 0;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return 0;
   if (app.count("--cell")) cell = camctl::cli::parseNumber("--cell", cellText, 0.05, 100);
   if (app.count("--maps")) maps = camctl::cli::parseInteger("--maps", mapsText, 1, 100000);
   if (app.count("--size")) size = camctl::cli::parseInteger("--size", sizeText, 2, 1024);

@@ -84,7 +84,6 @@ std::optional<Options> parse(int argc, char** argv) {
   camctl::cli::CliApp app("bench_stereo_flythrough",
                           "Stereo fly-through benchmark (thesis ch. 4 §6, Fig. 11, 14, 16); see "
                           "the comment at the top of bench/stereo/bench_stereo_flythrough.cpp.");
-  app.get_formatter()->label("Usage", "usage");
   camctl::cli::CliApp::addText(app, "--out", out, "output folder (needed)")->type_name("DIR");
   CLI::Option* sizeOption =
       app.add_option("--size", size, "frame size (default 1280x720)")->type_name("WxH");
@@ -115,11 +114,7 @@ std::optional<Options> parse(int argc, char** argv) {
       app.add_option("--reduction-frames", reductionFrames, "frames per cost (default 30)")
           ->type_name("N");
   app.add_flag("--no-plot", noPlot, "no gnuplot figures");
-  app.parseArguments(argc, argv);
-  if (app.helpRequested()) {
-    std::fputs(app.help().c_str(), stdout);
-    return std::nullopt;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   if (noMap) o.map.clear();
   o.out = out;
   if (*sizeOption) o.size = camctl::cli::parseSize("--size", size);

@@ -61,7 +61,6 @@ std::optional<Options> parse(int argc, char** argv) {
   CliApp app("bench_transitions",
              "Thesis ch. 3 Table 1 (search and post-processing rows) and the quality of planned "
              "transitions against shortest paths, straight lines and a ray-cast jump camera.");
-  app.get_formatter()->label("Usage", "usage");
   app.add_option("SCENE", o.scenes, "scenes to plan in (needed)");
   app.add_option("--spheres", spheres, "roadmap spheres, 10..100000 (default 3000)")
       ->type_name("N");
@@ -73,11 +72,7 @@ std::optional<Options> parse(int argc, char** argv) {
   app.add_option("--map-size", mapSize, "occlusion map side, 4..1024 (default 32)")->type_name("N");
   app.add_option("--threads", threads, "roadmap build threads (default 0: all cores)")
       ->type_name("T");
-  app.parseArguments(argc, argv);
-  if (app.helpRequested()) {
-    std::fputs(app.help().c_str(), stdout);
-    return std::nullopt;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   if (app.count("--spheres"))
     o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
   if (app.count("--dx")) o.dx = static_cast<float>(parseNumber("--dx", dx, 1e-4, 1e6));

@@ -39,17 +39,12 @@ std::optional<BenchOptions> parse(int argc, char** argv) {
   std::string size, frames;
   camctl::cli::CliApp app("bench_view",
                           "Frame times of camctl-view's rendering path per model (markdown).");
-  app.get_formatter()->label("Usage", "usage");
   app.add_option("MODEL", options.models, "the models to render");
   CLI::Option* sizeOption =
       app.add_option("--size", size, "frame size (default 1280x720)")->type_name("WxH");
   CLI::Option* framesOption =
       app.add_option("--frames", frames, "timed frames per model (default 100)")->type_name("N");
-  app.parseArguments(argc, argv);
-  if (app.helpRequested()) {
-    std::fputs(app.help().c_str(), stdout);
-    return std::nullopt;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   if (*sizeOption) options.size = camctl::cli::parseSize("--size", size);
   if (*framesOption) options.frames = camctl::cli::parseFrames("--frames", frames);
   if (options.models.empty())

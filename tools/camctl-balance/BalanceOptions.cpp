@@ -42,7 +42,6 @@ struct Definition {
 };
 
 Definition::Definition(BalanceOptions& options) {
-  app.get_formatter()->label("Usage", "usage");
   app.footer(
       "In the CSV files a header line, '#' comments and blank lines are skipped. A line repeated "
       "exactly, or a source given two different targets, is an error. Results outside the sRGB "

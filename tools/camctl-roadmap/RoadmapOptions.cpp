@@ -102,7 +102,6 @@ struct Definition {
 };
 
 Definition::Definition() {
-  app.get_formatter()->label("Usage", "usage");
   app.footer(
       "SCENE: anything camctl-view loads (.osgt, .osgb, .obj, .bsp, ...). Errors: one line on "
       "stderr, exit status 2, no output file left behind. camctl-roadmap COMMAND --help lists "

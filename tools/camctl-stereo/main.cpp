@@ -219,7 +219,6 @@ struct Definition {
 };
 
 Definition::Definition() {
-  app.get_formatter()->label("Usage", "usage");
   app.footer(
       "D: tv, pc, 3ds (Table 2 presets, with their target ranges) or w_s,d_v,d_e in cm (screen "
       "width, viewer distance, eye separation; w_s,d_v uses d_e = 6.5). z1, z2: perceived depth "

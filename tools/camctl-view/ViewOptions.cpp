@@ -38,7 +38,6 @@ struct Definition {
 };
 
 Definition::Definition(ViewOptions& options, TransitionOptions& path) {
-  app.get_formatter()->label("Usage", "usage");
   app.footer("Output appears only when everything succeeded. Exit status: 0 success, 2 bad input.");
   app.add_option("MODEL", options.models, "the models to render (any format osgDB reads)");
   sizeOption = app.add_option("--size", size,

@@ -64,6 +64,7 @@ void rejectOptionsAsValues(const CLI::App& app) {
 CliApp::CliApp(const std::string& name, const std::string& description)
     : CLI::App(description, name) {
   applyConventions(*this);
+  get_formatter()->label("Usage", "usage");  // "usage: tool ...", as the camctl tools print it
   add_flag("-h,--help", _help, "print this help and exit");
 }
 

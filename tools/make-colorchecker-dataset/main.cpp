@@ -39,7 +39,6 @@ std::optional<Options> parseOptions(int argc, char** argv) {
   camctl::cli::CliApp app("camctl-make-colorchecker-dataset",
                           "Writes a CSV of color-checker frames rendered by camctl's camera model "
                           "under changing camera parameters (thesis ch. 5 §2.2).");
-  app.get_formatter()->label("Usage", "usage");
   camctl::cli::CliApp::addText(app, "-o,--out", o.out, "the CSV to write (needed)")
       ->type_name("OUT.csv");
   app.add_option("--frames", frames, "frames (per sweep with --mode effects; default 200)")
@@ -60,11 +59,7 @@ std::optional<Options> parseOptions(int argc, char** argv) {
   app.add_option("--jpeg", jpeg, "JPEG quality (default 85)")->type_name("Q");
   app.add_option("--shot-noise", shotNoise, "shot-noise variance (default 2e-4)")->type_name("V");
   app.add_option("--read-noise", readNoise, "read-noise deviation (default 2e-3)")->type_name("S");
-  app.parseArguments(argc, argv);
-  if (app.helpRequested()) {
-    std::cout << app.help();
-    return std::nullopt;
-  }
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   using camctl::cli::parseInteger;
   using camctl::cli::parseNumber;
   if (app.count("--frames"))

@@ -57,13 +57,8 @@ int main(int argc, char** argv) {
     camctl::cli::CliApp app("camctl-make-scenes",
                             "Writes the five sample scenes of media/scenes as OSG ascii files "
                             "OUTDIR/{town,arena,house,woodland,valley}.osgt.");
-    app.get_formatter()->label("Usage", "usage");
     app.add_option("OUTDIR", outDirName, "the folder to write them to (created if missing)");
-    app.parseArguments(argc, argv);
-    if (app.helpRequested()) {
-      std::cout << app.help();
-      return 0;
-    }
+    if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (!app.count("OUTDIR"))
       throw camctl::Error("no OUTDIR given (usage: camctl-make-scenes OUTDIR, see --help)");
     const fs::path outDir = outDirName;

@@ -68,7 +68,6 @@ int runCommand(int argc, char** argv) {
   camctl::cli::CliApp app("camctl-openarena",
                           "OpenArena (Quake 3) maps as camctl scenes. Data folder: "
                           "$CAMCTL_OPENARENA_DIR or /usr/share/games/openarena/baseoa.");
-  app.get_formatter()->label("Usage", "usage");
   app.footer("cache: --cache DIR, $CAMCTL_CACHE_DIR or $XDG_CACHE_HOME/camctl/openarena");
   camctl::cli::CliApp::addText(app, "--cache", cache, "the cache folder (also after COMMAND)")
       ->type_name("DIR");
