@@ -26,18 +26,36 @@ if(TARGET osgdb_serializers_osgcamctl)
     CAMCTL_OSG_LIBRARY_DIR="${CAMCTL_OSG_LIBRARY_DIR}")
 endif()
 
-camctl_add_test(test_geometry SOURCES geometry/TriangleSoupTest.cpp geometry/CollisionSceneTest.cpp
-  geometry/ParallelForTest.cpp
-  LIBS camctl_core)
-camctl_add_test(test_nodes SOURCES nodes/HeadlessContextTest.cpp nodes/SceneCollisionTest.cpp
-  LIBS osgCamCtl)
-
-# Each part's tests live in a subfolder with its own CMakeLists.txt (scenes, view, ...);
-# support/ is added from the top level (the benchmarks use it too).
-file(GLOB CAMCTL_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(REMOVE_ITEM CAMCTL_TEST_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/support)
-foreach(dir ${CAMCTL_TEST_DIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
+# Real photographs: the CC0 images of Debian's python3-skimage (skimage/data/*.png), found
+# here at configure time for the color tests (nodes/color, plugin, tools/camctl-balance);
+# tests that need them are skipped when the package is absent.
+set(CAMCTL_SKIMAGE_DATA_DIR "")
+find_program(CAMCTL_DPKG dpkg)
+if(CAMCTL_DPKG)
+  execute_process(COMMAND ${CAMCTL_DPKG} -L python3-skimage OUTPUT_VARIABLE skimage_files
+                  ERROR_QUIET RESULT_VARIABLE skimage_result)
+  if(skimage_result EQUAL 0)
+    string(REGEX MATCH "[^\n]*/skimage/data/astronaut\\.png" skimage_astronaut "${skimage_files}")
+    if(skimage_astronaut)
+      get_filename_component(CAMCTL_SKIMAGE_DATA_DIR ${skimage_astronaut} DIRECTORY)
+    endif()
   endif()
+endif()
+
+# The suites mirror the source tree: tests/<folder> tests <folder> (tests/core/planning
+# tests core/include/camctl/planning, tests/tools/camctl-view the program tools/camctl-view),
+# one executable per folder, test_<folder with underscores>. support/ is added from the top
+# level (the benchmarks use it too); consumer/ tests the installed package.
+set(CAMCTL_TEST_DIRS
+  core/geometry core/planning core/stereo core/color
+  sim
+  nodes nodes/planning nodes/stereo nodes/color
+  levels
+  plugin
+  tools/common tools/camctl-view tools/camctl-roadmap tools/camctl-balance tools/camctl-stereo
+  tools/make-scenes tools/make-marker-card tools/make-sample-video
+  ar ar_app
+  consumer)
+foreach(dir ${CAMCTL_TEST_DIRS})
+  add_subdirectory(${dir})
 endforeach()

@@ -1,7 +1,7 @@
 #pragma once
 // Hand-made geometry of the node tests as an OSG geode: a vertex array drawn as one
 // primitive set of one osg::Geometry (three vertices per triangle), with one overall color
-// where given; and a camctl::TriangleSoup (the analytic scenes of tests/planning) as such
+// where given; and a camctl::TriangleSoup (the analytic scenes of tests/core/planning) as such
 // a geode.
 #include <osg/Array>
 #include <osg/Geode>

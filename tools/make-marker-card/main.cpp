@@ -3,7 +3,7 @@
 // common/MarkerCard.h).
 // The output is a pure function of the code and its two real-data inputs (argyll-ref's
 // ColorChecker Passport values, scikit-image's CC0 coffee.png): byte-identical on every
-// run, which tests/ar_media checks against media/marker. Exit status 2 on bad input.
+// run, which tests/tools/make-marker-card checks against media/marker. Exit status 2 on bad input.
 #include <filesystem>
 #include <iostream>
 #include <string>

@@ -1,6 +1,6 @@
 // camctl-make-scenes OUTDIR: writes the five sample scenes (town, arena, house, woodland,
 // valley) as OSG ascii files OUTDIR/<name>.osgt. The output is a pure function of the
-// code: byte-identical on every run, which tests/scenes checks against media/scenes.
+// code: byte-identical on every run, which tests/tools/make-scenes checks against media/scenes.
 // Exit status: 0 on success, 2 on bad usage or an unwritable OUTDIR.
 #include <filesystem>
 #include <iostream>

@@ -1,6 +1,6 @@
 #pragma once
 // The scenario set-ups in the analytic halls (scenarios/Halls.h) that bench_dynamic and
-// the scenario tests in tests/dynamic both run (thesis ch. 3 §4, Fig. 16–19).
+// the scenario tests in tests/nodes/planning both run (thesis ch. 3 §4, Fig. 16–19).
 #include <cstdint>
 #include <vector>
 

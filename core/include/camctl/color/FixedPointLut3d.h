@@ -11,7 +11,7 @@
 // tetrahedron choice, ffmpeg lut3d's default) in integer arithmetic — two pairwise
 // multiply-adds per pixel on SSE2 — rounds to the nearest level and saturates to [0, 255]:
 // within 1/255 per channel of ColorLut3d::applyToSrgb on the same levels, rounded
-// (tests/color/FixedPointLut3dTest.cpp). Nodes beyond what 16 bits hold at T ≥ 4
+// (tests/core/color/FixedPointLut3dTest.cpp). Nodes beyond what 16 bits hold at T ≥ 4
 // (|value| > 8, far outside any balanced color) make the table fall back to interpolating
 // the float nodes per pixel, with the same tables and rounding.
 //

@@ -1,0 +1,342 @@
+// Runs the real camctl-ar binary: end to end on a video of exactly known card views and on
+// the simulated sample video of camctl-make-sample-video (with its ground truth), the
+// side-by-side output, Ctrl-C, and every bad input of the issue (missing or corrupt video,
+// a video with no marker, a bad card.json, an unreadable model, an unwritable output):
+// exit status 2, one line on stderr naming the input, nothing left in the output folder.
+#include <signal.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <osgDB/WriteFile>
+
+#include "../ar/SyntheticCardView.h"
+#include "ToolProcess.h"
+#include "common/CameraIntrinsics.h"
+#include "common/MarkerCard.h"
+#include "common/ToyModel.h"
+
+namespace fs = std::filesystem;
+using camctl_test::listing;
+using camctl_test::ToolResult;
+using Process = camctl_test::ToolProcess;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240, kFrames = 12;
+constexpr double kFov = 50.0;
+
+// The AR runs take longer than ToolProcess's default allows on a busy machine.
+constexpr std::chrono::seconds kToolTimeout{240};
+
+int frameCount(const fs::path& video) {
+  cv::VideoCapture capture(video.string());
+  int count = 0;
+  for (cv::Mat frame; capture.read(frame);) ++count;
+  return count;
+}
+
+cv::Mat readFrame(const fs::path& video, int index) {
+  cv::VideoCapture capture(video.string());
+  cv::Mat frame;
+  for (int i = 0; i <= index; ++i)
+    if (!capture.read(frame)) return {};
+  return frame;
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+// The card seen from a slowly moving camera whose exposure drifts (a global gain).
+camctl::ar::MarkerPose clipPose(int frame) {
+  return camctl_test::viewPose(0.32 + 0.004 * frame, 12.0 + frame, 3.0 * frame,
+                               Eigen::Vector2d(0.002 * frame, 0.0));
+}
+
+class CamctlAr : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char name[] = "/tmp/camctl_ar_cli_XXXXXX";
+    ASSERT_NE(mkdtemp(name), nullptr);
+    _root = name;
+    fs::create_directories(out());
+    fs::create_directories(logs());
+    ASSERT_TRUE(osgDB::writeNodeFile(*camctl::common::makeToyModel(), model().string()));
+  }
+  void TearDown() override {
+    std::error_code error;
+    fs::remove_all(_root, error);
+  }
+  fs::path out() const { return _root / "out"; }
+  fs::path logs() const { return _root / "logs"; }
+  fs::path model() const { return _root / "toy.osgt"; }
+  std::string card() const { return camctl_test::cardJson(); }
+
+  // A video of exactly known card views (SyntheticCardView.h).
+  fs::path makeVideo(const std::string& name, int frames, bool withCard = true) {
+    const camctl::common::MarkerCard card =
+        camctl::common::MarkerCard::load(camctl_test::cardJson());
+    const auto k = camctl::common::CameraIntrinsics::fromVerticalFov(kFov, kWidth, kHeight);
+    const fs::path file = _root / name;
+    cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
+                           cv::Size(kWidth, kHeight));
+    for (int f = 0; f < frames; ++f) {
+      cv::Mat frame = withCard ? camctl_test::renderCardView(card, k, clipPose(f))
+                               : cv::Mat(kHeight, kWidth, CV_8UC3, cv::Scalar(80, 90, 100));
+      frame.convertTo(frame, -1, 1.0 - 0.01 * f, 0.0);  // exposure drift
+      writer.write(frame);
+    }
+    return file;
+  }
+
+  ToolResult run(const std::vector<std::string>& args) {
+    return Process(CAMCTL_AR, args, logs()).wait(kToolTimeout);
+  }
+
+  void expectOneLineError(const ToolResult& result, const std::string& mentions) {
+    EXPECT_EQ(result.status, 2) << result.err;
+    const auto lines = result.errLines();
+    ASSERT_EQ(lines.size(), 1u) << result.err;
+    EXPECT_EQ(lines[0].rfind("camctl-ar: ", 0), 0u) << lines[0];
+    EXPECT_NE(lines[0].find(mentions), std::string::npos) << lines[0];
+    EXPECT_TRUE(listing(out()).empty()) << "left behind: " << listing(out()).size();
+  }
+
+  fs::path _root;
+};
+
+}  // namespace
+
+TEST_F(CamctlAr, HelpPrintsTheUsage) {
+  const ToolResult result = run({"--help"});
+  EXPECT_EQ(result.status, 0);
+  EXPECT_NE(result.out.find("--video IN"), std::string::npos);
+  EXPECT_NE(result.out.find("--balance"), std::string::npos);
+  EXPECT_TRUE(result.err.empty());
+  const ToolResult shortHelp = run({"-h"});
+  EXPECT_EQ(shortHelp.status, 0);
+  EXPECT_EQ(shortHelp.out, result.out);
+}
+
+TEST_F(CamctlAr, CompositesTheObjectOnTheMarkerAndWritesDiagnostics) {
+  const fs::path video = makeVideo("clip.mp4", kFrames);
+  const fs::path output = out() / "ar.mp4", csv = out() / "ar.csv";
+  const ToolResult result = run({"--video", video.string(), "--card", card(), "--model",
+                                 model().string(), "--fov", std::to_string(kFov), "-o",
+                                 output.string(), "--diagnostics", csv.string(), "--no-progress"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(listing(out()), (std::vector<std::string>{"ar.csv", "ar.mp4"}));
+  EXPECT_NE(result.out.find("detected in 12/12 frames"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("fps end to end"), std::string::npos);
+  EXPECT_EQ(frameCount(output), kFrames);
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), std::size_t(kFrames + 1));
+  const std::vector<std::string>& header = rows[0];
+  const auto column = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), name) - header.begin();
+  };
+  for (const char* name : {"detected", "references", "inliers", "outliers", "comebacks",
+                           "detect_ms", "render_ms", "encode_ms"})
+    EXPECT_LT(column(name), std::ptrdiff_t(header.size())) << name;
+  const camctl::common::MarkerCard markerCard = camctl::common::MarkerCard::load(card());
+  for (int f = 1; f <= kFrames; ++f) {
+    EXPECT_EQ(rows[f][column("detected")], "1") << f;
+    // Nearly every sample is a reference (samples whose 7x7 window straddles a patch edge at this
+    // small size may be rejected).
+    EXPECT_GE(std::stoul(rows[f][column("references")]), 0.8 * markerCard.samples().size()) << f;
+  }
+  // The object stands on the card's centre: its red box (card (−13, −10) mm, 28 mm up)
+  // covers that pixel in the output and not in the input; a frame corner is unchanged.
+  const auto k = camctl::common::CameraIntrinsics::fromVerticalFov(kFov, kWidth, kHeight);
+  for (int f : {0, kFrames - 1}) {
+    const cv::Mat in = readFrame(video, f), composited = readFrame(output, f);
+    ASSERT_FALSE(in.empty() || composited.empty());
+    const auto p = clipPose(f).project(k, Eigen::Vector3d(-0.013, -0.010, 0.028));
+    ASSERT_TRUE(p.has_value());
+    const cv::Point at(int(std::lround(p->x())), int(std::lround(p->y())));
+    const cv::Vec3b object = composited.at<cv::Vec3b>(at), card = in.at<cv::Vec3b>(at);
+    EXPECT_GT(object[2], object[1] + 60) << "not red at " << at;  // BGR
+    EXPECT_GT(cv::norm(cv::Vec3d(object) - cv::Vec3d(card)), 40.0);
+    const cv::Vec3b cornerIn = in.at<cv::Vec3b>(2, 2), cornerOut = composited.at<cv::Vec3b>(2, 2);
+    EXPECT_LT(cv::norm(cv::Vec3d(cornerIn) - cv::Vec3d(cornerOut)), 12.0);
+  }
+}
+
+TEST_F(CamctlAr, SideBySideShowsNoneAffineAndRbf) {
+  const fs::path video = makeVideo("clip.mp4", 4);
+  const fs::path output = out() / "sbs.avi";
+  const ToolResult result =
+      run({"--video", video.string(), "--card", card(), "--model", model().string(), "--fov=50",
+           "--output", output.string(), "--side-by-side", "--balance", "affine"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  cv::VideoCapture capture(output.string());
+  EXPECT_EQ(int(capture.get(cv::CAP_PROP_FRAME_WIDTH)), 3 * kWidth / 2);
+  EXPECT_EQ(int(capture.get(cv::CAP_PROP_FRAME_HEIGHT)), kHeight / 2);
+  EXPECT_EQ(frameCount(output), 4);
+}
+
+TEST_F(CamctlAr, SampleVideoWithGroundTruth) {
+#ifndef CAMCTL_MAKE_SAMPLE_VIDEO
+  GTEST_SKIP() << "camctl-make-sample-video is not built";
+#else
+  const fs::path video = _root / "sample.mp4";
+  const ToolResult made = Process(CAMCTL_MAKE_SAMPLE_VIDEO,
+                                  {"--card", card(), "-o", video.string(), "--frames", "8",
+                                   "--size", "320x180", "--supersample", "1"},
+                                  logs())
+                              .wait(kToolTimeout);
+  ASSERT_EQ(made.status, 0) << made.err;
+  const auto truth = readCsv(video.string() + ".truth.csv");
+  ASSERT_EQ(truth.size(), 9u);
+  const auto& header = truth[0];
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return it - header.begin();
+  };
+  // Intrinsics of the simulated camera as an OpenCV file.
+  const fs::path intrinsics = _root / "camera.yml";
+  {
+    cv::FileStorage storage(intrinsics.string(), cv::FileStorage::WRITE);
+    const auto& r = truth[1];
+    storage << "image_width" << 320 << "image_height" << 180;
+    storage << "camera_matrix"
+            << cv::Mat(cv::Matx33d(std::stod(r[col("fx")]), 0, std::stod(r[col("cx")]), 0,
+                                   std::stod(r[col("fy")]), std::stod(r[col("cy")]), 0, 0, 1));
+  }
+  const fs::path output = out() / "ar.mp4", csv = out() / "ar.csv";
+  const ToolResult result =
+      run({"--video", video.string(), "--card", card(), "--model", model().string(), "--intrinsics",
+           intrinsics.string(), "-o", output.string(), "--diagnostics", csv.string()});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(frameCount(output), 8);
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 9u);
+  int visible = 0, detectedWhenVisible = 0;
+  for (int f = 1; f <= 8; ++f) {
+    if (truth[f][col("marker_visible")] != "1") continue;
+    ++visible;
+    detectedWhenVisible += rows[f][1] == "1";
+    // The object's red box covers its true projection.
+    Eigen::Matrix3d rotation;
+    for (int i = 0; i < 9; ++i) rotation(i / 3, i % 3) = std::stod(truth[f][col("R00") + i]);
+    const Eigen::Vector3d t(std::stod(truth[f][col("t0")]), std::stod(truth[f][col("t1")]),
+                            std::stod(truth[f][col("t2")]));
+    const Eigen::Vector3d c = rotation * Eigen::Vector3d(-0.013, -0.010, 0.028) + t;
+    const double u =
+        std::stod(truth[f][col("fx")]) * c.x() / c.z() + std::stod(truth[f][col("cx")]);
+    const double v =
+        std::stod(truth[f][col("fy")]) * c.y() / c.z() + std::stod(truth[f][col("cy")]);
+    const cv::Mat composited = readFrame(output, f - 1);
+    const cv::Vec3b object = composited.at<cv::Vec3b>(int(std::lround(v)), int(std::lround(u)));
+    EXPECT_GT(object[2], object[1] + 40) << "frame " << f - 1;
+  }
+  ASSERT_GT(visible, 0);
+  EXPECT_EQ(detectedWhenVisible, visible);
+#endif
+}
+
+TEST_F(CamctlAr, InterruptFinalizesWhatWasWritten) {
+  const fs::path video = makeVideo("long.mp4", 90);
+  const fs::path output = out() / "ar.mp4";
+  Process process(CAMCTL_AR,
+                  {"--video", video.string(), "--card", card(), "--model", model().string(),
+                   "--fov", "50", "-o", output.string()},
+                  logs());
+  // Wait until the tool has started writing (its temporary output exists), then Ctrl-C.
+  for (int i = 0; i < 4000 && listing(out()).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(process.pid(), SIGINT);
+  const ToolResult result = process.wait(kToolTimeout);
+  // Either it finished first (0) or it stopped and finalized the frames so far (130);
+  // never a temporary or a corrupt file.
+  ASSERT_TRUE(result.status == 0 || result.status == 130) << result.status << result.err;
+  const auto names = listing(out());
+  if (names.empty()) {
+    EXPECT_NE(result.out.find("removed"), std::string::npos) << result.out;
+  } else {
+    ASSERT_EQ(names, std::vector<std::string>{"ar.mp4"});
+    const int frames = frameCount(output);
+    EXPECT_GT(frames, 0);
+    EXPECT_LE(frames, 90);
+    if (result.status == 130) {
+      EXPECT_NE(result.out.find("interrupted"), std::string::npos);
+    }
+  }
+}
+
+TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {
+  const fs::path video = makeVideo("clip.mp4", 3);
+  const std::string o = (out() / "ar.mp4").string();
+  const auto args = [&](const std::string& v, const std::string& c, const std::string& m,
+                        const std::string& output) {
+    return std::vector<std::string>{"--video", v, "--card", c, "--model", m, "-o", output};
+  };
+  // Missing and corrupt videos.
+  expectOneLineError(run(args((_root / "none.mp4").string(), card(), model().string(), o)),
+                     "none.mp4': no such file");
+  std::ofstream(_root / "corrupt.mp4") << "this is not a video\n";
+  expectOneLineError(run(args((_root / "corrupt.mp4").string(), card(), model().string(), o)),
+                     "corrupt.mp4': cannot decode");
+  // A video without the marker in any frame.
+  const fs::path plain = makeVideo("plain.mp4", 3, false);
+  expectOneLineError(run(args(plain.string(), card(), model().string(), o)), "no marker card");
+  // Bad card files.
+  std::ofstream(_root / "card.json") << "{\"format\": \"camctl-marker-card\", \"version\": 1,";
+  expectOneLineError(run(args(video.string(), (_root / "card.json").string(), model().string(), o)),
+                     "card.json");
+  expectOneLineError(
+      run(args(video.string(), (_root / "nocard.json").string(), model().string(), o)),
+      "nocard.json': no such file");
+  // Unreadable and missing models.
+  std::ofstream(_root / "broken.osgt") << "#Ascii Scene\nnonsense {\n";
+  expectOneLineError(run(args(video.string(), card(), (_root / "broken.osgt").string(), o)),
+                     "broken.osgt");
+  expectOneLineError(run(args(video.string(), card(), (_root / "nomodel.obj").string(), o)),
+                     "nomodel.obj': no such file");
+  // Unwritable outputs.
+  expectOneLineError(
+      run(args(video.string(), card(), model().string(), (out() / "no/ar.mp4").string())),
+      "does not exist");
+  expectOneLineError(run(args(video.string(), card(), model().string(), out().string() + "/")),
+                     "cannot write output");
+  expectOneLineError(
+      run(args(video.string(), card(), model().string(), (out() / "ar.png").string())),
+      ".mp4 or .avi");
+  // Bad options.
+  auto bad = args(video.string(), card(), model().string(), o);
+  bad.insert(bad.end(), {"--balance", "lut"});
+  expectOneLineError(run(bad), "--balance");
+  bad = args(video.string(), card(), model().string(), o);
+  bad.insert(bad.end(), {"--fov", "0"});
+  expectOneLineError(run(bad), "--fov");
+  bad = args(video.string(), card(), model().string(), o);
+  bad.insert(bad.end(), {"--intrinsics", (_root / "cam.yml").string()});
+  expectOneLineError(run(bad), "cam.yml': no such file");
+  expectOneLineError(run({"--video", video.string(), "-o", o}), "missing --card");
+  expectOneLineError(run({"--frobnicate"}), "unknown option");
+  // A forgotten value is an error, not a value called "--card".
+  expectOneLineError(run(args("--card", card(), model().string(), o)),
+                     "option '--video' needs a value");
+  expectOneLineError(run({"--video", video.string(), "stray"}), "unexpected argument 'stray'");
+}

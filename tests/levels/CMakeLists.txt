@@ -1,0 +1,10 @@
+# camctl_levels, OpenArena levels: listing, unpacking into a temp cache, metre-scaled
+# loading, the camctl-openarena CLI; BspRepair of the plugin's levels (and
+# OpenArenaLevel::load handing out the mended level).
+camctl_add_test(test_levels SOURCES OpenArenaLevelTest.cpp BspRepairTest.cpp
+  LIBS camctl_levels camctl_test_support)
+if(TARGET camctl-openarena)
+  target_compile_definitions(test_levels PRIVATE
+    CAMCTL_OPENARENA_TOOL="$<TARGET_FILE:camctl-openarena>")
+  add_dependencies(test_levels camctl-openarena)
+endif()

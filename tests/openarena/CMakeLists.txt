@@ -1,9 +1,0 @@
-# OpenArena levels: listing, unpacking into a temp cache, metre-scaled loading, the CLI;
-# BspRepair of the plugin's levels (and OpenArenaLevel::load handing out the mended level).
-camctl_add_test(test_openarena SOURCES OpenArenaLevelTest.cpp BspRepairTest.cpp
-  LIBS camctl_levels camctl_test_support)
-if(TARGET camctl-openarena)
-  target_compile_definitions(test_openarena PRIVATE
-    CAMCTL_OPENARENA_TOOL="$<TARGET_FILE:camctl-openarena>")
-  add_dependencies(test_openarena camctl-openarena)
-endif()

@@ -1,9 +1,0 @@
-# Sample scenes (media/scenes): the committed files are exactly what camctl-make-scenes
-# writes, they load, and they hold the layout facts the planning tests rely on.
-camctl_add_test(test_scenes SOURCES SceneFilesTest.cpp SceneFactsTest.cpp
-  LIBS osgCamCtl camctl_common camctl_test_support)  # common/SceneLayout.h: the published numbers
-if(TARGET camctl-make-scenes)  # absent with CAMCTL_BUILD_TOOLS=OFF: those tests skip
-  target_compile_definitions(test_scenes PRIVATE
-    CAMCTL_MAKE_SCENES="$<TARGET_FILE:camctl-make-scenes>")
-  add_dependencies(test_scenes camctl-make-scenes)
-endif()

@@ -1,0 +1,9 @@
+# camctl-view: CLI tests that run the real binary and inspect what it writes, plus its
+# options (camctl_view's ViewOptions).
+if(NOT TARGET camctl-view)
+  return()  # CAMCTL_BUILD_TOOLS=OFF
+endif()
+camctl_add_test(test_tools_camctl_view SOURCES CamctlViewTest.cpp ViewOptionsTest.cpp
+  LIBS osgCamCtl camctl_view camctl_common ${OpenCV_LIBS} camctl_test_support)
+target_compile_definitions(test_tools_camctl_view PRIVATE CAMCTL_VIEW="$<TARGET_FILE:camctl-view>")
+add_dependencies(test_tools_camctl_view camctl-view)

@@ -1,0 +1,6 @@
+# camctl_common, the tools' shared code: the command-line conventions (common/CliApp, CLI11
+# with the camctl conventions; the strict value parsers; runTool's one-line errors), the
+# camera paths and ImageIO.
+camctl_add_test(test_tools_common
+  SOURCES ValueParsersTest.cpp CliAppTest.cpp CameraPathTest.cpp ImageIOTest.cpp
+  LIBS camctl_common ${OpenCV_LIBS})
