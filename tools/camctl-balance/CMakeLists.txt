@@ -3,7 +3,6 @@
 # Everything but main.cpp is a library so the tests can check the pieces directly (only
 # the program and its tests link it). The atomic image output is tools/common's FrameWriter.
 add_library(camctl_balance STATIC BalanceOptions.cpp Balancer.cpp Correspondences.cpp)
-target_include_directories(camctl_balance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(camctl_balance PUBLIC osgCamCtl camctl_common ${OpenCV_LIBS} PRIVATE camctl_warnings)
 
 add_executable(camctl-balance main.cpp)

@@ -4,7 +4,6 @@
 # with camctl-view). Everything but main.cpp is a library so the tests check the option
 # parsing in-process; only the program and its tests link it.
 add_library(camctl_roadmap_cli STATIC RoadmapOptions.cpp RoadmapReport.cpp)
-target_include_directories(camctl_roadmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(camctl_roadmap_cli PUBLIC camctl_common osgCamCtl
   PRIVATE camctl_warnings)
 

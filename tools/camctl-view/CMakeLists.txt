@@ -4,7 +4,6 @@
 # holds the command line and the transition shot. camctl_view is linked only by the
 # program and its tests (tests/tools/camctl-view).
 add_library(camctl_view STATIC TransitionShot.cpp ViewOptions.cpp)
-target_include_directories(camctl_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(camctl_view PUBLIC osgCamCtl camctl_common PRIVATE camctl_warnings)
 
 add_executable(camctl-view main.cpp)

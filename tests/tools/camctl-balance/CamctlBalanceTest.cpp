@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "../../nodes/color/ColorTestSupport.h"
-#include "Balancer.h"
-#include "Correspondences.h"
 #include "ToolProcess.h"
+#include "camctl-balance/Balancer.h"
+#include "camctl-balance/Correspondences.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "RoadmapOptions.h"
+#include "camctl-roadmap/RoadmapOptions.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/RoadmapNode.h"
 

@@ -1,4 +1,4 @@
-#include "ViewOptions.h"
+#include "camctl-view/ViewOptions.h"
 
 #include <gtest/gtest.h>
 
