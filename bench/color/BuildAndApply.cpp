@@ -20,6 +20,7 @@
 #include "camctl/color/ColorField.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/color/SrgbPixels.h"
+#include "camctl/sim/RandomColors.h"
 
 namespace camctl::bench {
 
@@ -124,7 +125,7 @@ void printBuildAndApply(ColorBenchRun& run) {
   const std::size_t side = run.quick ? 64 : 256;
   const std::vector<float> image = testFrame(side, side, 1);
   std::vector<float> output(image.size());
-  const std::vector<Vector3d> heldOut = randomLab(run.quick ? 200 : 2000, 3);
+  const std::vector<Vector3d> heldOut = randomLabColors(run.quick ? 200 : 2000, 3);
   const std::size_t pixels = side * side;
   std::printf(
       "## Build and apply on a synthetic smooth camera change (tone curve, hue shear, white "

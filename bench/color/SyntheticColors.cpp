@@ -5,6 +5,7 @@
 #include <random>
 
 #include "camctl/color/ColorSpace.h"
+#include "camctl/sim/RandomColors.h"
 
 namespace camctl::bench {
 
@@ -14,19 +15,9 @@ Eigen::Vector3d cameraChange(const Eigen::Vector3d& lab) {
           0.15 * lab.y() + 0.9 * lab.z() - 4.0 + 0.002 * lab.y() * lab.y()};
 }
 
-std::vector<Eigen::Vector3d> randomLab(std::size_t count, unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Eigen::Vector3d> colors;
-  for (std::size_t i = 0; i < count; ++i) {
-    colors.push_back(srgbToLab({unit(random), unit(random), unit(random)}));
-  }
-  return colors;
-}
-
 std::vector<ColorCorrespondence> references(std::size_t count, unsigned seed) {
   std::vector<ColorCorrespondence> pairs;
-  for (const Eigen::Vector3d& source : randomLab(count, seed))
+  for (const Eigen::Vector3d& source : randomLabColors(count, seed))
     pairs.push_back({source, cameraChange(source)});
   return pairs;
 }

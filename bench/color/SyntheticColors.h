@@ -13,9 +13,7 @@ namespace camctl::bench {
 
 // The synthetic camera change (Lab -> Lab): tone curve, hue shear, white balance.
 Eigen::Vector3d cameraChange(const Eigen::Vector3d& lab);
-// `count` Lab colors of uniformly random sRGB colors.
-std::vector<Eigen::Vector3d> randomLab(std::size_t count, unsigned seed);
-// `count` random colors paired with their image under cameraChange().
+// `count` random colors (camctl/sim/RandomColors.h) paired with their image under cameraChange().
 std::vector<ColorCorrespondence> references(std::size_t count, unsigned seed);
 // A photo-like sRGB frame (3 floats per pixel): smooth color gradients (neighbouring
 // pixels have similar colors, as in real footage, which is what makes LUT reads

@@ -5,4 +5,4 @@ camctl_add_test(test_core_color
   SOURCES ColorSpaceTest.cpp DeltaETest.cpp RbfKernelTest.cpp ReferenceClustersTest.cpp
           ColorFieldTest.cpp AffineColorMapTest.cpp ColorLut3dTest.cpp FixedPointLut3dTest.cpp
           CubeFileTest.cpp RansacAffineTest.cpp ColorTrackerTest.cpp
-  LIBS camctl_core)
+  LIBS camctl_core camctl_sim)  # camctl_sim: reproducible random colors

@@ -7,19 +7,12 @@
 
 #include "camctl/color/ColorCorrespondence.h"
 #include "camctl/color/ColorSpace.h"
+#include "camctl/sim/RandomColors.h"
 
 namespace camctl::test {
 
-// Uniform random sRGB colors in [0, 1]³, converted to Lab.
-inline std::vector<Eigen::Vector3d> randomLabColors(std::size_t count, unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Eigen::Vector3d> colors;
-  for (std::size_t i = 0; i < count; ++i) {
-    colors.push_back(srgbToLab({unit(random), unit(random), unit(random)}));
-  }
-  return colors;
-}
+// Uniform random sRGB colors in [0, 1]³, converted to Lab (camctl/sim/RandomColors.h).
+using camctl::randomLabColors;
 
 // `count` references whose sources are pairwise at least `minimumSpacing` DE76 apart,
 // moved by a smooth non-linear "camera" change (gain, a hue twist and a lightness curve)
