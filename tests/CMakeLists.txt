@@ -12,6 +12,16 @@ function(camctl_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# camctl_test_runs_tool(test tool MACRO): `test` runs the program `tool` as a process, built
+# first, and finds it through the compile definition MACRO (its path). Without the tools
+# (CAMCTL_BUILD_TOOLS=OFF) MACRO stays undefined and those cases skip.
+function(camctl_test_runs_tool test tool macro)
+  if(TARGET ${tool})
+    target_compile_definitions(${test} PRIVATE ${macro}="$<TARGET_FILE:${tool}>")
+    add_dependencies(${test} ${tool})
+  endif()
+endfunction()
+
 # tests/support: header-only helpers shared by the suites. camctl_test_support: running
 # the tools as processes (ToolProcess.h), file helpers (TestFiles.h). camctl_test_plugins
 # adds this build's osgDB plugins, built first and found through CAMCTL_OSG_LIBRARY_DIR,

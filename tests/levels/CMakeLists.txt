@@ -3,8 +3,4 @@
 # OpenArenaLevel::load handing out the mended level).
 camctl_add_test(test_levels SOURCES OpenArenaLevelTest.cpp BspRepairTest.cpp
   LIBS camctl_levels camctl_test_support)
-if(TARGET camctl-openarena)
-  target_compile_definitions(test_levels PRIVATE
-    CAMCTL_OPENARENA_TOOL="$<TARGET_FILE:camctl-openarena>")
-  add_dependencies(test_levels camctl-openarena)
-endif()
+camctl_test_runs_tool(test_levels camctl-openarena CAMCTL_OPENARENA_TOOL)

@@ -4,6 +4,4 @@ if(NOT TARGET camctl-roadmap)
 endif()
 camctl_add_test(test_tools_camctl_roadmap SOURCES CamctlRoadmapTest.cpp RoadmapOptionsTest.cpp
   LIBS camctl_roadmap_cli osgCamCtl ${OpenCV_LIBS} camctl_test_support)
-target_compile_definitions(test_tools_camctl_roadmap PRIVATE
-  CAMCTL_ROADMAP="$<TARGET_FILE:camctl-roadmap>")
-add_dependencies(test_tools_camctl_roadmap camctl-roadmap)
+camctl_test_runs_tool(test_tools_camctl_roadmap camctl-roadmap CAMCTL_ROADMAP)

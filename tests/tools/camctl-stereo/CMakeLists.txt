@@ -4,6 +4,4 @@ if(NOT TARGET camctl-stereo)
 endif()
 camctl_add_test(test_tools_camctl_stereo SOURCES CamctlStereoTest.cpp
   LIBS camctl_core camctl_test_support)
-target_compile_definitions(test_tools_camctl_stereo PRIVATE
-  CAMCTL_STEREO="$<TARGET_FILE:camctl-stereo>")
-add_dependencies(test_tools_camctl_stereo camctl-stereo)
+camctl_test_runs_tool(test_tools_camctl_stereo camctl-stereo CAMCTL_STEREO)

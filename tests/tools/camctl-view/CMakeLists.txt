@@ -5,5 +5,4 @@ if(NOT TARGET camctl-view)
 endif()
 camctl_add_test(test_tools_camctl_view SOURCES CamctlViewTest.cpp ViewOptionsTest.cpp
   LIBS osgCamCtl camctl_view camctl_common ${OpenCV_LIBS} camctl_test_support)
-target_compile_definitions(test_tools_camctl_view PRIVATE CAMCTL_VIEW="$<TARGET_FILE:camctl-view>")
-add_dependencies(test_tools_camctl_view camctl-view)
+camctl_test_runs_tool(test_tools_camctl_view camctl-view CAMCTL_VIEW)

@@ -5,8 +5,4 @@ camctl_add_test(test_tools_make_marker_card SOURCES MarkerCardTest.cpp
   LIBS camctl_common camctl_test_support apriltag::apriltag apriltag::apriltag-utils
        opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(test_tools_make_marker_card SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-if(TARGET make-marker-card)  # absent with CAMCTL_BUILD_TOOLS=OFF: those tests skip
-  target_compile_definitions(test_tools_make_marker_card PRIVATE
-    CAMCTL_MAKE_MARKER_CARD="$<TARGET_FILE:make-marker-card>")
-  add_dependencies(test_tools_make_marker_card make-marker-card)
-endif()
+camctl_test_runs_tool(test_tools_make_marker_card make-marker-card CAMCTL_MAKE_MARKER_CARD)

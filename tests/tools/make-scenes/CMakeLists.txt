@@ -3,8 +3,4 @@
 # rely on.
 camctl_add_test(test_tools_make_scenes SOURCES SceneFilesTest.cpp SceneFactsTest.cpp
   LIBS osgCamCtl camctl_common camctl_test_support)  # common/SceneLayout.h: the published numbers
-if(TARGET camctl-make-scenes)  # absent with CAMCTL_BUILD_TOOLS=OFF: those tests skip
-  target_compile_definitions(test_tools_make_scenes PRIVATE
-    CAMCTL_MAKE_SCENES="$<TARGET_FILE:camctl-make-scenes>")
-  add_dependencies(test_tools_make_scenes camctl-make-scenes)
-endif()
+camctl_test_runs_tool(test_tools_make_scenes camctl-make-scenes CAMCTL_MAKE_SCENES)
