@@ -25,15 +25,19 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "camctl/DeterministicRandom.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/ParallelFor.h"
+#include "common/CliApp.h"
+#include "common/ValueParsers.h"
 #include "osgCamCtl/SceneCollision.h"
 #include "osgCamCtl/levels/OpenArenaLevel.h"
 
@@ -47,38 +51,32 @@ struct Options {
   std::string cache;
 };
 
-Options parse(int argc, char** argv) {
+// nullopt for --help (printed); throws camctl::Error naming the option for bad values.
+std::optional<Options> parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw camctl::Error(arg + " needs a value");
-      return argv[++i];
+  camctl::cli::CliApp app("bench_rays",
+                          "SceneCollision rays/s on an OpenArena level against a plain "
+                          "btCollisionWorld::rayTest loop.");
+  auto count = [](auto& target, long long min, long long max) {
+    return [&target, min, max](const std::string& option, const std::string& text) {
+      target = static_cast<std::remove_reference_t<decltype(target)>>(
+          camctl::cli::parseInteger(option, text, min, max));
     };
-    auto number = [&](long min) {
-      const std::string text = value();
-      char* end = nullptr;
-      const long v = std::strtol(text.c_str(), &end, 10);
-      if (text.empty() || *end || v < min)
-        throw camctl::Error(arg + " wants an integer >= " + std::to_string(min) + ", not '" + text +
-                            "'");
-      return v;
-    };
-    if (arg == "--map")
-      o.map = value();
-    else if (arg == "--rays")
-      o.rays = static_cast<std::size_t>(number(1));
-    else if (arg == "--runs")
-      o.runs = static_cast<int>(number(1));
-    else if (arg == "--seed")
-      o.seed = static_cast<std::uint32_t>(number(0));
-    else if (arg == "--cache")
-      o.cache = value();
-    else
-      throw camctl::Error(
-          "unknown argument '" + arg +
-          "' (bench_rays [--map M] [--rays N] [--runs K] [--seed S] [--cache DIR])");
-  }
+  };
+  camctl::cli::CliApp::addText(app, "--map", o.map, "OpenArena map (default oa_dm1)")
+      ->type_name("M");
+  camctl::cli::CliApp::addValue(app, "--rays", count(o.rays, 1, 1000000000),
+                                "rays per run (default 200000)")
+      ->type_name("N");
+  camctl::cli::CliApp::addValue(app, "--runs", count(o.runs, 1, 1000000),
+                                "runs, median (default 5)")
+      ->type_name("K");
+  camctl::cli::CliApp::addValue(app, "--seed", count(o.seed, 0, 4294967295LL),
+                                "ray seed (default 1)")
+      ->type_name("S");
+  camctl::cli::CliApp::addText(app, "--cache", o.cache, "unpacked-level cache folder")
+      ->type_name("DIR");
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   return o;
 }
 
@@ -191,7 +189,9 @@ std::string loadAverage() {
 int main(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::FATAL);
   try {
-    const Options options = parse(argc, argv);
+    const std::optional<Options> parsed = parse(argc, argv);
+    if (!parsed) return 0;
+    const Options& options = *parsed;
     const osgCamCtl::OpenArenaLevel arena(options.cache);
     osg::ref_ptr<osg::Node> level = arena.load(options.map);
     const camctl::CollisionScene scene(osgCamCtl::SceneCollision::triangles(*level));

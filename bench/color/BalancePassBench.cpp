@@ -30,6 +30,11 @@
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
+#include "common/CliApp.h"
+#include "common/ImageSize.h"
+#include "common/RunTool.h"
+#include "common/ValueParsers.h"
+#include "common/ViewArguments.h"
 #include "osgCamCtl/ColorBalancePass.h"
 #include "osgCamCtl/HeadlessContext.h"
 
@@ -153,26 +158,34 @@ Accuracy accuracy(const osg::Image& input, const osg::Image& output,
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int benchMain(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
   int width = 1920, height = 1080, frames = 5;
   bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0) {
-      quick = true;
-      width = 64;
-      height = 36;
-      frames = 1;
-    } else if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc &&
-               std::sscanf(argv[i + 1], "%dx%d", &width, &height) == 2 && width > 0 && height > 0) {
-      ++i;
-    } else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
-      frames = std::max(1, std::atoi(argv[++i]));
-    } else {
-      std::fprintf(stderr, "usage: bench_color_pass [--quick] [--size WxH] [--frames N]\n");
-      return 2;
-    }
-  }
+  std::optional<camctl::view::ImageSize> size;
+  std::optional<int> framesGiven;
+  camctl::cli::CliApp app(
+      "bench_color_pass",
+      "ColorBalancePass frame time, headless (thesis ch. 5: field and LUT modes).");
+  app.add_flag("--quick", quick, "a smoke run: 64x36, one frame");
+  camctl::cli::CliApp::addValue(
+      app, "--size",
+      [&](const std::string& option, const std::string& text) {
+        size = camctl::cli::parseSize(option, text);
+      },
+      "frame size (default 1920x1080)")
+      ->type_name("WxH");
+  camctl::cli::CliApp::addValue(
+      app, "--frames",
+      [&](const std::string& option, const std::string& text) {
+        framesGiven = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 100000));
+      },
+      "timed frames per case (default 5)")
+      ->type_name("N");
+  if (!app.parseOrPrintHelp(argc, argv)) return 0;
+  if (quick) width = 64, height = 36, frames = 1;
+  if (size) width = size->width, height = size->height;
+  if (framesGiven) frames = *framesGiven;
   osgCamCtl::HeadlessContext context(osgCamCtl::HeadlessContext::Options{width, height, 24, false});
   osg::Camera* camera = context.camera();
   camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
@@ -351,4 +364,8 @@ int main(int argc, char** argv) {
         defaultLut.maxRounded, defaultFloatMax <= 0.5 ? "pass" : "FAIL");
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return camctl::cli::runTool("bench_color_pass", [&] { return benchMain(argc, argv); });
 }

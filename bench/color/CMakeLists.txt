@@ -5,7 +5,7 @@
 add_executable(bench_color ColorBench.cpp ColorPeers.cpp BenchTiming.cpp SyntheticColors.cpp
   HeldOutErrors.cpp SolveTimes.cpp BuildAndApply.cpp LutAccuracy.cpp FrameApply.cpp)
 # osgCamCtl: ColorBalancePass::bakeLut, the LUT the pass uploads (its must-check row).
-target_link_libraries(bench_color PRIVATE camctl_sim osgCamCtl camctl_warnings)
+target_link_libraries(bench_color PRIVATE camctl_sim camctl_common camctl_warnings)
 # OpenCV's cv::ccm::ColorCorrectionModel is in the contrib module mcc (Debian
 # libopencv-contrib-dev): the ccm rows are built only where it is installed.
 find_package(OpenCV 4 QUIET COMPONENTS core mcc)
@@ -18,7 +18,7 @@ else()
 endif()
 
 add_executable(bench_color_pass BalancePassBench.cpp)
-target_link_libraries(bench_color_pass PRIVATE osgCamCtl camctl_warnings)
+target_link_libraries(bench_color_pass PRIVATE camctl_common camctl_warnings)
 
 if(CAMCTL_BUILD_TESTS)
   # Smoke runs only (benchmarks are not timed in CI).

@@ -27,11 +27,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <string>
 
 #include "ColorBenchRun.h"
 #include "ColorBenchSections.h"
 #include "camctl/geometry/ParallelFor.h"
+#include "common/CliApp.h"
+#include "common/RunTool.h"
+#include "common/ValueParsers.h"
 
 namespace camctl::bench {
 
@@ -45,20 +48,27 @@ void printChecks(const ColorBenchRun& run) {
 
 }  // namespace camctl::bench
 
-int main(int argc, char** argv) {
+namespace {
+
+int runBench(int argc, char** argv) {
   camctl::bench::ColorBenchRun run;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0) {
-      run.quick = true;
-      run.effectFrames = 4;
-    } else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
-      run.effectFrames =
-          static_cast<std::size_t>(std::max(1L, std::strtol(argv[++i], nullptr, 10)));
-    } else {
-      std::fprintf(stderr, "usage: bench_color [--quick] [--frames N]\n");
-      return 2;
-    }
-  }
+  bool quick = false;
+  long long frames = 0;
+  camctl::cli::CliApp app("bench_color",
+                          "Thesis ch. 5: held-out error per camera effect against the peers, "
+                          "solve times (Fig. 9), LUT accuracy and frame apply cost.");
+  app.add_flag("--quick", quick, "a smoke run: 4 frames per effect, one timing run");
+  camctl::cli::CliApp::addValue(
+      app, "--frames",
+      [&](const std::string& option, const std::string& text) {
+        frames = camctl::cli::parseInteger(option, text, 1, 100000);
+      },
+      "frames per effect sweep (default 50)")
+      ->type_name("N");
+  if (!app.parseOrPrintHelp(argc, argv)) return 0;
+  run.quick = quick;
+  if (quick) run.effectFrames = 4;
+  if (frames > 0) run.effectFrames = static_cast<std::size_t>(frames);
   run.runs = run.quick ? 1 : 5;
   run.applyRuns = run.quick ? 1 : 11;
   run.allCores = camctl::resolveThreadCount(0);
@@ -73,4 +83,10 @@ int main(int argc, char** argv) {
   camctl::bench::printFrameApply(run, fixture);
   camctl::bench::printChecks(run);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return camctl::cli::runTool("bench_color", [&] { return runBench(argc, argv); });
 }

@@ -3,7 +3,7 @@
 # with the Fig. 11 / Fig. 16 analogs and the min-max reduction cost
 # (bench_stereo_flythrough, camctl-view's stereo path in tools/common).
 add_executable(bench_stereo bench_stereo.cpp)
-target_link_libraries(bench_stereo PRIVATE camctl_core camctl_warnings)
+target_link_libraries(bench_stereo PRIVATE camctl_core camctl_common camctl_warnings)
 if(CAMCTL_BUILD_TESTS)
   # Smoke run only (benchmarks are not timed in CI).
   add_test(NAME bench_stereo_smoke COMMAND bench_stereo --runs 1 --calls 10)

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "camctl/stereo/Display.h"
@@ -18,6 +18,9 @@
 #include "camctl/stereo/SolveStereo.h"
 #include "camctl/stereo/StereoConstraintSolver.h"
 #include "camctl/stereo/StereoController.h"
+#include "common/CliApp.h"
+#include "common/RunTool.h"
+#include "common/ValueParsers.h"
 
 using camctl::DepthRange;
 using camctl::Display;
@@ -143,30 +146,25 @@ void printSolveTimes(int runs, int calls) {
   std::printf("\nGauss–Newton / closed form, one range: %.1f×\n", gaussNewtonOne / closedForm);
 }
 
-int positiveArgument(const char* text) {
-  const int value = std::atoi(text);
-  if (value <= 0) {
-    std::fprintf(stderr, "bench_stereo: expected a positive count, got '%s'\n", text);
-    std::exit(2);
-  }
-  return value;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 15, calls = 20000;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
-      runs = positiveArgument(argv[++i]);
-    } else if (std::strcmp(argv[i], "--calls") == 0 && i + 1 < argc) {
-      calls = positiveArgument(argv[++i]);
-    } else {
-      std::fprintf(stderr, "usage: bench_stereo [--runs R] [--calls N]\n");
-      return 2;
-    }
-  }
-  printTable2();
-  printSolveTimes(runs, calls);
-  return 0;
+  return camctl::cli::runTool("bench_stereo", [&] {
+    int runs = 15, calls = 20000;
+    camctl::cli::CliApp app("bench_stereo",
+                            "Thesis ch. 4 Table 2 content scaling and the stereo solvers' cost.");
+    auto count = [](int& target) {
+      return [&target](const std::string& option, const std::string& text) {
+        target = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 100000000));
+      };
+    };
+    camctl::cli::CliApp::addValue(app, "--runs", count(runs), "timing runs (default 15)")
+        ->type_name("R");
+    camctl::cli::CliApp::addValue(app, "--calls", count(calls), "calls per run (default 20000)")
+        ->type_name("N");
+    if (!app.parseOrPrintHelp(argc, argv)) return 0;
+    printTable2();
+    printSolveTimes(runs, calls);
+    return 0;
+  });
 }
