@@ -20,22 +20,6 @@ constexpr const char* kFooter =
     "Bad input prints one line and exits with status 2; Ctrl-C finalizes the frames written so "
     "far.";
 
-using Set = std::function<void(const std::string& option, const std::string& text)>;
-
-// An integer option in [min, max].
-Set integer(int& value, long long min, long long max) {
-  return [&value, min, max](const std::string& option, const std::string& text) {
-    value = static_cast<int>(cli::parseInteger(option, text, min, max));
-  };
-}
-
-// A number option in [min, max].
-Set number(double& value, double min, double max) {
-  return [&value, min, max](const std::string& option, const std::string& text) {
-    value = cli::parseNumber(option, text, min, max);
-  };
-}
-
 void addInputs(CLI::App& app, ArOptions& o) {
   app.add_option("--video", o.video, "input video (anything OpenCV/FFmpeg decodes)")
       ->type_name("IN");
@@ -98,7 +82,7 @@ void addOutputs(CLI::App& app, ArOptions& o) {
   app.add_option("--diagnostics", o.diagnostics,
                  "per frame: detection, references, inliers, outliers, comebacks, stage ms")
       ->type_name("CSV");
-  cli::CliApp::addValue(app, "--frames", integer(o.maxFrames, 1, 10000000),
+  cli::CliApp::addValue(app, "--frames", cli::CliApp::integer(o.maxFrames, 1, 10000000),
                         "process at most N frames")
       ->type_name("N");
   app.add_flag_callback(
@@ -106,7 +90,7 @@ void addOutputs(CLI::App& app, ArOptions& o) {
 }
 
 void addTuning(CLI::App& app, ArOptions& o) {
-  cli::CliApp::addValue(app, "--render-size", integer(o.renderSize, 16, 4096),
+  cli::CliApp::addValue(app, "--render-size", cli::CliApp::integer(o.renderSize, 16, 4096),
                         "object render window, pixels (default 256; larger objects are rendered at "
                         "reduced resolution and scaled up)")
       ->type_name("N");
@@ -119,29 +103,32 @@ void addTuning(CLI::App& app, ArOptions& o) {
       "rbf: bake the field into an N³ LUT per frame and look it up per pixel (default 17); 0: "
       "evaluate the field per pixel over every reference")
       ->type_name("N");
-  cli::CliApp::addValue(app, "--decimate", number(o.decimate, 1.0, 8.0),
+  cli::CliApp::addValue(app, "--decimate", cli::CliApp::number(o.decimate, 1.0, 8.0),
                         "AprilTag quad decimation (default 2; 1 = full resolution)")
       ->type_name("D");
-  cli::CliApp::addValue(app, "--hold-frames", integer(o.holdFrames, 0, 1000),
+  cli::CliApp::addValue(app, "--hold-frames", cli::CliApp::integer(o.holdFrames, 0, 1000),
                         "tracking loss: hold the last pose N frames, then hide (default 5)")
       ->type_name("N");
-  cli::CliApp::addValue(app, "--threads", integer(o.threads, 1, 64), "detector threads (default 2)")
+  cli::CliApp::addValue(app, "--threads", cli::CliApp::integer(o.threads, 1, 64),
+                        "detector threads (default 2)")
       ->type_name("N");
-  cli::CliApp::addValue(app, "--ransac-threshold", number(o.ransacThreshold, 0.5, 100.0),
+  cli::CliApp::addValue(app, "--ransac-threshold",
+                        cli::CliApp::number(o.ransacThreshold, 0.5, 100.0),
                         "outlier threshold of the affine RANSAC, ΔE76 (default 10)")
       ->type_name("DE");
   cli::CliApp::addValue(
-      app, "--ransac-adaptive", number(o.ransacAdaptive, 0.0, 100.0),
+      app, "--ransac-adaptive", cli::CliApp::number(o.ransacAdaptive, 0.0, 100.0),
       "extension: lower the threshold to K robust standard deviations of the frame's "
       "residuals (at least 3 ΔE; default 3; 0: the fixed threshold)")
       ->type_name("K");
   cli::CliApp::addValue(
-      app, "--anchor-smoothing", number(o.anchorSmoothing, 0.0, 1.0),
+      app, "--anchor-smoothing", cli::CliApp::number(o.anchorSmoothing, 0.0, 1.0),
       "extension: also reject samples drifting from their anchor color (the color "
       "when first trusted, carried by the RANSAC model, pulled toward the sample by A "
       "per trusted frame; default 0.3; 0: off)")
       ->type_name("A");
-  cli::CliApp::addValue(app, "--outlier-hysteresis", number(o.outlierHysteresis, 0.0, 1.0),
+  cli::CliApp::addValue(app, "--outlier-hysteresis",
+                        cli::CliApp::number(o.outlierHysteresis, 0.0, 1.0),
                         "extension: an outlier stays one while its residual exceeds H times the "
                         "threshold (default 0.5; 0: off)")
       ->type_name("H");

@@ -131,38 +131,35 @@ int main(int argc, char** argv) {
                             "(VIDEO.mp4.truth.csv from camctl-make-sample-video)");
     app.add_option("VIDEO", video, "the sample video")->type_name("VIDEO.mp4");
     app.add_option("--card", cardPath, "the marker card")->type_name("CARD.json");
-    const auto integer = [](int& value, long long min, long long max) {
-      return [&value, min, max](const std::string& option, const std::string& text) {
-        value = static_cast<int>(camctl::cli::parseInteger(option, text, min, max));
-      };
-    };
-    const auto number = [](double& value, double min, double max) {
-      return [&value, min, max](const std::string& option, const std::string& text) {
-        value = camctl::cli::parseNumber(option, text, min, max);
-      };
-    };
-    camctl::cli::CliApp::addValue(app, "--frames", integer(maxFrames, 1, 100000),
-                                  "at most N frames")
+    camctl::cli::CliApp::addValue(
+        app, "--frames", camctl::cli::CliApp::integer(maxFrames, 1, 100000), "at most N frames")
         ->type_name("N");
-    camctl::cli::CliApp::addValue(app, "--render-size", integer(renderSize, 16, 4096),
+    camctl::cli::CliApp::addValue(app, "--render-size",
+                                  camctl::cli::CliApp::integer(renderSize, 16, 4096),
                                   "object render window, pixels")
         ->type_name("N");
-    camctl::cli::CliApp::addValue(app, "--lut-size", integer(lutSize, 0, 129), "rbf LUT size")
+    camctl::cli::CliApp::addValue(app, "--lut-size", camctl::cli::CliApp::integer(lutSize, 0, 129),
+                                  "rbf LUT size")
         ->type_name("N");
-    camctl::cli::CliApp::addValue(app, "--threshold", number(threshold, 0.5, 100.0),
+    camctl::cli::CliApp::addValue(app, "--threshold",
+                                  camctl::cli::CliApp::number(threshold, 0.5, 100.0),
                                   "RANSAC threshold, ΔE76")
         ->type_name("DE");
-    camctl::cli::CliApp::addValue(app, "--adaptive", number(adaptive, 0.0, 100.0),
+    camctl::cli::CliApp::addValue(app, "--adaptive",
+                                  camctl::cli::CliApp::number(adaptive, 0.0, 100.0),
                                   "adaptive threshold K")
         ->type_name("K");
-    camctl::cli::CliApp::addValue(app, "--anchor", number(anchor, 0.0, 1.0), "anchor smoothing A")
+    camctl::cli::CliApp::addValue(app, "--anchor", camctl::cli::CliApp::number(anchor, 0.0, 1.0),
+                                  "anchor smoothing A")
         ->type_name("A");
-    camctl::cli::CliApp::addValue(app, "--hysteresis", number(hysteresis, 0.0, 1.0),
+    camctl::cli::CliApp::addValue(app, "--hysteresis",
+                                  camctl::cli::CliApp::number(hysteresis, 0.0, 1.0),
                                   "outlier hysteresis H")
         ->type_name("H");
     bool thesis = false;
     app.add_flag("--thesis", thesis, "step 2 exactly as in the thesis (no extensions)");
-    camctl::cli::CliApp::addValue(app, "--pixel-stride", integer(pixelStride, 1, 64),
+    camctl::cli::CliApp::addValue(app, "--pixel-stride",
+                                  camctl::cli::CliApp::integer(pixelStride, 1, 64),
                                   "pixel stride of the color error")
         ->type_name("K");
     app.add_option("--samples", samplesCsv,

@@ -29,7 +29,6 @@
 #include <span>
 #include <string>
 #include <thread>
-#include <type_traits>
 #include <vector>
 
 #include "camctl/DeterministicRandom.h"
@@ -57,22 +56,16 @@ std::optional<Options> parse(int argc, char** argv) {
   camctl::cli::CliApp app("bench_rays",
                           "SceneCollision rays/s on an OpenArena level against a plain "
                           "btCollisionWorld::rayTest loop.");
-  auto count = [](auto& target, long long min, long long max) {
-    return [&target, min, max](const std::string& option, const std::string& text) {
-      target = static_cast<std::remove_reference_t<decltype(target)>>(
-          camctl::cli::parseInteger(option, text, min, max));
-    };
-  };
   camctl::cli::CliApp::addText(app, "--map", o.map, "OpenArena map (default oa_dm1)")
       ->type_name("M");
-  camctl::cli::CliApp::addValue(app, "--rays", count(o.rays, 1, 1000000000),
+  camctl::cli::CliApp::addValue(app, "--rays", camctl::cli::CliApp::integer(o.rays, 1, 1000000000),
                                 "rays per run (default 200000)")
       ->type_name("N");
-  camctl::cli::CliApp::addValue(app, "--runs", count(o.runs, 1, 1000000),
+  camctl::cli::CliApp::addValue(app, "--runs", camctl::cli::CliApp::integer(o.runs, 1, 1000000),
                                 "runs, median (default 5)")
       ->type_name("K");
-  camctl::cli::CliApp::addValue(app, "--seed", count(o.seed, 0, 4294967295LL),
-                                "ray seed (default 1)")
+  camctl::cli::CliApp::addValue(
+      app, "--seed", camctl::cli::CliApp::integer(o.seed, 0, 4294967295LL), "ray seed (default 1)")
       ->type_name("S");
   camctl::cli::CliApp::addText(app, "--cache", o.cache, "unpacked-level cache folder")
       ->type_name("DIR");

@@ -153,14 +153,11 @@ int main(int argc, char** argv) {
     int runs = 15, calls = 20000;
     camctl::cli::CliApp app("bench_stereo",
                             "Thesis ch. 4 Table 2 content scaling and the stereo solvers' cost.");
-    auto count = [](int& target) {
-      return [&target](const std::string& option, const std::string& text) {
-        target = static_cast<int>(camctl::cli::parseInteger(option, text, 1, 100000000));
-      };
-    };
-    camctl::cli::CliApp::addValue(app, "--runs", count(runs), "timing runs (default 15)")
+    camctl::cli::CliApp::addValue(app, "--runs", camctl::cli::CliApp::integer(runs, 1, 100000000),
+                                  "timing runs (default 15)")
         ->type_name("R");
-    camctl::cli::CliApp::addValue(app, "--calls", count(calls), "calls per run (default 20000)")
+    camctl::cli::CliApp::addValue(app, "--calls", camctl::cli::CliApp::integer(calls, 1, 100000000),
+                                  "calls per run (default 20000)")
         ->type_name("N");
     if (!app.parseOrPrintHelp(argc, argv)) return 0;
     printTable2();

@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/ValueParsers.h"
+
 namespace camctl::cli {
 
 class CliApp : public CLI::App {
@@ -38,6 +40,24 @@ class CliApp : public CLI::App {
       CLI::App& app, const std::string& names,
       std::function<void(const std::string& option, const std::string& text)> set,
       const std::string& description);
+
+  // Setters for addValue: a whole number (into any integer type) or a finite number in
+  // [min, max], through the strict parsers, so the messages name the option and the value.
+  template <class Integer>
+  static std::function<void(const std::string&, const std::string&)> integer(Integer& target,
+                                                                             long long min,
+                                                                             long long max) {
+    return [&target, min, max](const std::string& option, const std::string& text) {
+      target = static_cast<Integer>(parseInteger(option, text, min, max));
+    };
+  }
+  static std::function<void(const std::string&, const std::string&)> number(double& target,
+                                                                            double min,
+                                                                            double max) {
+    return [&target, min, max](const std::string& option, const std::string& text) {
+      target = parseNumber(option, text, min, max);
+    };
+  }
 
   // The conventions, also for subcommands (add_subcommand copies only some settings).
   static void applyConventions(CLI::App& app);
