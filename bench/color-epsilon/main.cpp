@@ -23,14 +23,17 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
-#include "camctl/Error.h"
 #include "camctl/sim/ColorCheckerDataset.h"
 #include "camctl/sim/EpsilonSearch.h"
 #include "camctl/sim/KernelEvaluation.h"
+#include "common/CliApp.h"
+#include "common/RunTool.h"
 
 namespace {
 
@@ -108,52 +111,72 @@ std::string fixed(double value, int digits = 4) {
   return out.str();
 }
 
+struct Options {
+  std::size_t frames = 200;
+  std::filesystem::path outDir = "bench-color-epsilon";
+  std::string chartPath = "/usr/share/color/argyll/ref/ColorCheckerPassport.cie";
+  std::string maker = "Canon", model = "EOS 5D Mark II";
+  std::uint32_t seed = 1;
+  bool plot = true;
+  double conditionLimit = 0.0;
+};
+
+// The options; -h prints the generated help and parse() returns nothing (exit 0).
+std::optional<Options> parse(int argc, char** argv) {
+  using camctl::cli::CliApp;
+  Options o;
+  CliApp app("bench_color_epsilon",
+             "Thesis ch. 5 §2.2 kernel and ε optimisation (Fig. 5, Table 1) on synthetic "
+             "color-checker frames.");
+  CliApp::addValue(app, "--frames", CliApp::integer(o.frames, 1, 1000000),
+                   "frames per dataset (default 200)")
+      ->type_name("N");
+  std::string outDir = o.outDir.string();
+  CliApp::addText(app, "--out", outDir, "output folder (default bench-color-epsilon)")
+      ->type_name("DIR");
+  CliApp::addText(app, "--chart", o.chartPath,
+                  "CGATS chart reference (default: ColorChecker Passport)")
+      ->type_name("FILE");
+  CliApp::addValue(
+      app, "--camera",
+      [&o](const std::string& option, const std::string& text) {
+        std::tie(o.maker, o.model) = camctl::cli::parseMakerModel(option, text);
+      },
+      "white-balance presets of this camera (default Canon/EOS 5D Mark II)")
+      ->type_name("MAKER/MODEL");
+  CliApp::addValue(app, "--seed", CliApp::integer(o.seed, 0, 0xffffffffLL),
+                   "random seed (default 1)")
+      ->type_name("S");
+  CliApp::addValue(
+      app, "--condition-limit",
+      [&o](const std::string& option, const std::string& text) {
+        o.conditionLimit = camctl::cli::parseNumber(option, text);
+        if (!(o.conditionLimit == 0.0 || o.conditionLimit >= 1.0))
+          camctl::cli::badValue(option, text, "expected 0 or a number >= 1");
+      },
+      "ridge-regularize Φ above this condition number (default 0: exact)")
+      ->type_name("K");
+  bool noPlot = false;
+  app.add_flag("--no-plot", noPlot, "no gnuplot figure");
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
+  o.outDir = outDir;
+  o.plot = !noPlot;
+  return o;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    std::size_t frames = 200;
-    std::filesystem::path outDir = "bench-color-epsilon";
-    std::string chartPath = "/usr/share/color/argyll/ref/ColorCheckerPassport.cie";
-    std::string maker = "Canon", model = "EOS 5D Mark II";
-    std::uint32_t seed = 1;
-    bool plot = true;
-    double conditionLimit = 0.0;
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw camctl::Error(flag + ": missing value");
-        return argv[++i];
-      };
-      if (flag == "--frames") {
-        const long n = std::strtol(value().c_str(), nullptr, 10);
-        if (n < 1) throw camctl::Error("--frames: need a positive integer");
-        frames = static_cast<std::size_t>(n);
-      } else if (flag == "--out") {
-        outDir = value();
-      } else if (flag == "--chart") {
-        chartPath = value();
-      } else if (flag == "--camera") {
-        const std::string camera = value();
-        const std::size_t slash = camera.find('/');
-        if (slash == std::string::npos) throw camctl::Error("--camera: expected MAKER/MODEL");
-        maker = camera.substr(0, slash);
-        model = camera.substr(slash + 1);
-      } else if (flag == "--seed") {
-        seed = static_cast<std::uint32_t>(std::strtoul(value().c_str(), nullptr, 10));
-      } else if (flag == "--condition-limit") {
-        conditionLimit = std::strtod(value().c_str(), nullptr);
-        if (!(conditionLimit == 0.0 || conditionLimit >= 1.0))
-          throw camctl::Error("--condition-limit: need 0 or a number >= 1");
-      } else if (flag == "--no-plot") {
-        plot = false;
-      } else {
-        throw camctl::Error(
-            "unknown option " + flag +
-            " (usage: bench_color_epsilon [--frames N] [--out DIR] [--chart FILE]"
-            " [--camera MAKER/MODEL] [--seed S] [--no-plot] [--condition-limit K])");
-      }
-    }
+  return camctl::cli::runTool("bench_color_epsilon", [&] {
+    const std::optional<Options> options = parse(argc, argv);
+    if (!options) return 0;
+    const std::size_t frames = options->frames;
+    const std::filesystem::path& outDir = options->outDir;
+    const std::string& chartPath = options->chartPath;
+    const std::string &maker = options->maker, &model = options->model;
+    const std::uint32_t seed = options->seed;
+    const bool plot = options->plot;
+    const double conditionLimit = options->conditionLimit;
     std::filesystem::create_directories(outDir);
 
     // --- the datasets -------------------------------------------------------------------
@@ -377,8 +400,5 @@ int main(int argc, char** argv) {
               << ", optima: " << (outDir / "fig5_optima.csv").string()
               << ", plot: " << (outDir / "fig5.gp").string() << (plot ? " → fig5.png" : "") << '\n';
     return 0;
-  } catch (const std::exception& error) {
-    std::cerr << "bench_color_epsilon: " << error.what() << '\n';
-    return 2;
-  }
+  });
 }

@@ -33,6 +33,7 @@
 #include <sstream>
 
 #include "../common/BenchScenes.h"
+#include "../common/SceneBenchOptions.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
@@ -46,18 +47,13 @@
 namespace fs = std::filesystem;
 using namespace camctl::scenarios;
 using camctl::cli::parseChoice;
-using camctl::cli::parseInteger;
-using camctl::cli::parseNumber;
 using Eigen::Vector3f;
 
 namespace {
 
-struct Options {
-  std::vector<std::string> scenes;
-  std::size_t spheres = 2000;
+struct Options : camctl::bench::SceneBenchOptions {
+  Options() : SceneBenchOptions(2000, 1) {}
   int trials = 3;
-  std::uint64_t seed = 1;
-  std::string cache;
   double pace = 1.0 / 30.0;
   int blocks = 8;
   bool hall = true;
@@ -67,32 +63,26 @@ struct Options {
 // Returns nullopt for --help (printed).
 std::optional<Options> parse(int argc, char** argv) {
   Options o;
-  std::string spheres, trials, seed, pace, blocks, maps;
-  camctl::cli::CliApp app("bench_dynamic",
-                          "The dynamic scenarios of thesis ch. 3 §4 (Fig. 16-19) with real Bullet "
-                          "worlds, as markdown tables.");
-  app.add_option("SCENE", o.scenes, "scenes to run (default media/scenes/arena.osgt)");
-  app.add_option("--spheres", spheres, "roadmap spheres, 10..100000 (default 2000)")
+  std::string maps;
+  using camctl::cli::CliApp;
+  CliApp app("bench_dynamic",
+             "The dynamic scenarios of thesis ch. 3 §4 (Fig. 16-19) with real Bullet "
+             "worlds, as markdown tables.");
+  o.define(app, "scenes to run (default media/scenes/arena.osgt)");
+  CliApp::addValue(app, "--trials", CliApp::integer(o.trials, 0, 10000),
+                   "trials per scenario, 0..10000 (default 3)")
       ->type_name("N");
-  app.add_option("--trials", trials, "trials per scenario, 0..10000 (default 3)")->type_name("N");
-  app.add_option("--seed", seed, "random seed (default 1)")->type_name("S");
-  camctl::cli::CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
-  app.add_option("--pace", pace, "seconds per simulated frame, 0..1 (default 1/30)")
+  CliApp::addValue(app, "--pace", CliApp::number(o.pace, 0.0, 1.0),
+                   "seconds per simulated frame, 0..1 (default 1/30)")
       ->type_name("S");
-  app.add_option("--blocks", blocks, "falling blocks, 0..1000 (default 8)")->type_name("N");
+  CliApp::addValue(app, "--blocks", CliApp::integer(o.blocks, 0, 1000),
+                   "falling blocks, 0..1000 (default 8)")
+      ->type_name("N");
   bool noHall = false;
   app.add_flag("--no-hall", noHall, "skip the analytic halls");
   app.add_option("--maps", maps, "occlusion maps of the occluders (default exact)")
       ->type_name("exact|spheres|none");
   if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
-  if (app.count("--spheres"))
-    o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
-  if (app.count("--trials"))
-    o.trials = static_cast<int>(parseInteger("--trials", trials, 0, 10000));
-  if (app.count("--seed"))
-    o.seed = static_cast<std::uint64_t>(parseInteger("--seed", seed, 0, 1LL << 62));
-  if (app.count("--pace")) o.pace = parseNumber("--pace", pace, 0.0, 1.0);
-  if (app.count("--blocks")) o.blocks = static_cast<int>(parseInteger("--blocks", blocks, 0, 1000));
   o.hall = !noHall;
   if (app.count("--maps")) {
     const std::string_view m = parseChoice("--maps", maps, {"exact", "spheres", "none"});

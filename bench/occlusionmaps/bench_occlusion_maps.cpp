@@ -20,8 +20,8 @@
 #include "camctl/planning/CoarsePlanner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "common/CliApp.h"
-#include "common/ValueParsers.h"
 #include "common/RunTool.h"
+#include "common/ValueParsers.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/OcclusionMapRenderer.h"
 #include "osgCamCtl/RoadmapNode.h"
@@ -50,19 +50,22 @@ int run(int argc, char** argv) {
   std::string scene = std::string(CAMCTL_SOURCE_DIR).append("/media/scenes/town.osgt");
   double cell = 3.0;
   long long maps = 100, size = 32;
-  std::string cellText, mapsText, sizeText;
-  camctl::cli::CliApp app("bench_occlusion_maps",
-                          "Cost per occlusion map (thesis ch. 3 §2.2, §3.1): the GPU renderer "
-                          "against the CPU ray caster on the same views, with their agreement.");
-  camctl::cli::CliApp::addText(app, "--scene", scene, "the scene (default media/scenes/town.osgt)")
+  using camctl::cli::CliApp;
+  CliApp app("bench_occlusion_maps",
+             "Cost per occlusion map (thesis ch. 3 §2.2, §3.1): the GPU renderer against the CPU "
+             "ray caster on the same views, with their agreement.");
+  CliApp::addText(app, "--scene", scene, "the scene (default media/scenes/town.osgt)")
       ->type_name("FILE");
-  app.add_option("--cell", cellText, "roadmap Δx, 0.05..100 (default 3)")->type_name("X");
-  app.add_option("--maps", mapsText, "maps per renderer, 1..100000 (default 100)")->type_name("N");
-  app.add_option("--size", sizeText, "map side in pixels, 2..1024 (default 32)")->type_name("N");
+  CliApp::addValue(app, "--cell", CliApp::number(cell, 0.05, 100),
+                   "roadmap Δx, 0.05..100 (default 3)")
+      ->type_name("X");
+  CliApp::addValue(app, "--maps", CliApp::integer(maps, 1, 100000),
+                   "maps per renderer, 1..100000 (default 100)")
+      ->type_name("N");
+  CliApp::addValue(app, "--size", CliApp::integer(size, 2, 1024),
+                   "map side in pixels, 2..1024 (default 32)")
+      ->type_name("N");
   if (!app.parseOrPrintHelp(argc, argv)) return 0;
-  if (app.count("--cell")) cell = camctl::cli::parseNumber("--cell", cellText, 0.05, 100);
-  if (app.count("--maps")) maps = camctl::cli::parseInteger("--maps", mapsText, 1, 100000);
-  if (app.count("--size")) size = camctl::cli::parseInteger("--size", sizeText, 2, 1024);
   osg::ref_ptr<osg::Node> level = osgDB::readRefNodeFile(scene);
   if (!level) throw camctl::Error("cannot read scene '" + scene + "'");
   osgCamCtl::BspRepair::applyIfBsp(scene, *level);

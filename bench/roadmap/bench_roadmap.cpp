@@ -30,10 +30,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -48,6 +48,8 @@
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/VisibilityEstimator.h"
+#include "common/CliApp.h"
+#include "common/RunTool.h"
 #include "osgCamCtl/SceneCollision.h"
 
 #if CAMCTL_HAVE_EMBREE
@@ -75,74 +77,61 @@ struct Options {
   std::size_t peerPairs = 20000;
 };
 
-constexpr const char* kUsage =
-    "usage: bench_roadmap [SCENE ...] [--dx X | --spheres N] [--rmin R] [--rmax R]\n"
-    "                     [--rays N] [--early-out K] [--vis-distance F] [--threads T]\n"
-    "                     [--seed S] [--scale S] [--reference-pairs P] [--reference-rays R]\n"
-    "                     [--peer-pairs Q] [--out FILE.camroadmap] [--compare-bullet]\n";
-
-double number(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw camctl::Error(flag + " needs a number, got '" + text + "'");
-  return v;
-}
-
-Options parse(int argc, char** argv) {
+// The options; -h prints the generated help and parse() returns nothing (exit 0).
+std::optional<Options> parse(int argc, char** argv) {
+  using camctl::cli::CliApp;
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (arg.rfind("--", 0) != 0) {
-      o.scenes.push_back(arg);
-      continue;
-    }
-    if (arg == "--compare-bullet") {
-      o.compareBullet = true;
-      continue;
-    }
-    if (i + 1 >= argc) throw camctl::Error(arg + " needs a value");
-    const std::string text = argv[++i];
-    const double v = arg == "--out" ? 0.0 : number(arg, text);
-    auto count = [&] {
-      if (v < 0 || v != std::floor(v)) throw camctl::Error(arg + " needs a whole number ≥ 0");
-      return v;
-    };
-    if (arg == "--dx")
-      o.dx = static_cast<float>(v);
-    else if (arg == "--spheres")
-      o.targetSpheres = static_cast<std::size_t>(count());
-    else if (arg == "--rmin")
-      o.minRadius = static_cast<float>(v);
-    else if (arg == "--rmax")
-      o.maxRadius = static_cast<float>(v);
-    else if (arg == "--rays")
-      o.rays = static_cast<std::uint32_t>(count());
-    else if (arg == "--early-out")
-      o.earlyOut = static_cast<std::uint32_t>(count());
-    else if (arg == "--vis-distance")
-      o.visibilityDistance = static_cast<float>(v);
-    else if (arg == "--threads")
-      o.threads = static_cast<unsigned>(count());
-    else if (arg == "--seed")
-      o.seed = static_cast<std::uint64_t>(count());
-    else if (arg == "--scale")
-      o.scale = static_cast<float>(v);
-    else if (arg == "--reference-pairs")
-      o.referencePairs = static_cast<std::size_t>(count());
-    else if (arg == "--reference-rays")
-      o.referenceRays = static_cast<std::uint32_t>(count());
-    else if (arg == "--peer-pairs")
-      o.peerPairs = static_cast<std::size_t>(count());
-    else if (arg == "--out")
-      o.out = text;
-    else
-      throw camctl::Error("unknown option " + arg + "\n" + kUsage);
-  }
+  CliApp app("bench_roadmap",
+             "Thesis ch. 3 Table 1 for scene files, ray throughput and visibility error.");
+  app.add_option("SCENE", o.scenes, "scene file or folder (default: the built-in analytic town)");
+  constexpr double kBig = 1e9;
+  float dx = 0.0f;
+  CLI::Option* dxOption =
+      CliApp::addValue(app, "--dx", CliApp::number(dx, 1e-6, kBig), "grid spacing Δx")
+          ->type_name("X");
+  CliApp::addValue(app, "--spheres", CliApp::integer(o.targetSpheres, 1, 100000000),
+                   "pick Δx for about N spheres (default 3000)")
+      ->type_name("N")
+      ->excludes(dxOption);
+  CliApp::addValue(app, "--rmin", CliApp::number(o.minRadius, 0.0, kBig),
+                   "smallest sphere radius r_min (default: from Δx)")
+      ->type_name("R");
+  CliApp::addValue(app, "--rmax", CliApp::number(o.maxRadius, 0.0, kBig),
+                   "largest sphere radius r_max (default 4·Δx)")
+      ->type_name("R");
+  CliApp::addValue(app, "--rays", CliApp::integer(o.rays, 1, 1 << 20),
+                   "visibility rays per pair (default 32)")
+      ->type_name("N");
+  CliApp::addValue(app, "--early-out", CliApp::integer(o.earlyOut, 0, 1 << 20),
+                   "rays before an all-agreeing pair is decided; 0: all (default 8)")
+      ->type_name("K");
+  CliApp::addValue(app, "--vis-distance", CliApp::number(o.visibilityDistance, 0.0, 1.0),
+                   "visibility distance, share of the region's diagonal (default 1)")
+      ->type_name("F");
+  CliApp::addValue(app, "--threads", CliApp::integer(o.threads, 0, 4096),
+                   "threads (default 0: all)")
+      ->type_name("T");
+  CliApp::addValue(app, "--seed", CliApp::integer(o.seed, 0, std::numeric_limits<long long>::max()),
+                   "random seed (default 1)")
+      ->type_name("S");
+  CliApp::addValue(app, "--scale", CliApp::number(o.scale, 1e-9, kBig),
+                   "scene scale, e.g. 0.0254 for a raw Quake .bsp (default 1)")
+      ->type_name("S");
+  CliApp::addValue(app, "--reference-pairs", CliApp::integer(o.referencePairs, 0, 100000000),
+                   "pairs checked against the reference (default 500)")
+      ->type_name("P");
+  CliApp::addValue(app, "--reference-rays", CliApp::integer(o.referenceRays, 1, 1 << 24),
+                   "rays of the reference estimate (default 1024)")
+      ->type_name("R");
+  CliApp::addValue(app, "--peer-pairs", CliApp::integer(o.peerPairs, 0, 100000000),
+                   "pairs traced by every ray caster (default 20000)")
+      ->type_name("Q");
+  CliApp::addText(app, "--out", o.out, "write the last scene's roadmap")
+      ->type_name("FILE.camroadmap");
+  app.add_flag("--compare-bullet", o.compareBullet,
+               "also compute the visibility table with Bullet ray casts");
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
+  if (dxOption->count() > 0) o.dx = dx;
   return o;
 }
 
@@ -485,24 +474,22 @@ void printTable(const std::vector<Row>& rows, const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return camctl::cli::runTool("bench_roadmap", [&] {
     osg::setNotifyLevel(osg::WARN);
-    const Options o = parse(argc, argv);
+    const std::optional<Options> o = parse(argc, argv);
+    if (!o) return 0;
     std::vector<Row> rows;
-    const std::vector<std::string> scenes = camctl::bench::expandScenes(o.scenes);
+    const std::vector<std::string> scenes = camctl::bench::expandScenes(o->scenes);
     if (scenes.empty()) {
-      rows.push_back(measure("analytic town", analyticTown(), o));
+      rows.push_back(measure("analytic town", analyticTown(), *o));
     } else {
       for (const std::string& path : scenes) {
         std::cerr << "bench_roadmap: " << path << " ...\n";
         rows.push_back(measure(fs::path(path).stem().string(),
-                               camctl::bench::loadSceneTriangles(path, o.scale), o));
+                               camctl::bench::loadSceneTriangles(path, o->scale), *o));
       }
     }
-    printTable(rows, o);
+    printTable(rows, *o);
     return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "bench_roadmap: " << e.what() << '\n';
-    return 2;
-  }
+  });
 }

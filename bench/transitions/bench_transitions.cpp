@@ -30,25 +30,23 @@
 #include <vector>
 
 #include "../common/BenchScenes.h"
+#include "../common/SceneBenchOptions.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/TransitionPlanner.h"
 #include "common/CliApp.h"
-#include "common/ValueParsers.h"
 #include "common/RunTool.h"
+#include "common/ValueParsers.h"
 
 namespace fs = std::filesystem;
 using Eigen::Vector3f;
 
 namespace {
 
-struct Options {
-  std::vector<std::string> scenes;
-  std::size_t spheres = 3000;
+struct Options : camctl::bench::SceneBenchOptions {
+  Options() : SceneBenchOptions(3000, 7) {}
   float dx = 0.0f;
   int triples = 100;
-  std::uint64_t seed = 7;
-  std::string cache;
   int mapSize = 32;
   unsigned threads = 0;
 };
@@ -57,33 +55,22 @@ struct Options {
 std::optional<Options> parse(int argc, char** argv) {
   using namespace camctl::cli;
   Options o;
-  std::string spheres, dx, triples, seed, mapSize, threads;
   CliApp app("bench_transitions",
              "Thesis ch. 3 Table 1 (search and post-processing rows) and the quality of planned "
              "transitions against shortest paths, straight lines and a ray-cast jump camera.");
-  app.add_option("SCENE", o.scenes, "scenes to plan in (needed)");
-  app.add_option("--spheres", spheres, "roadmap spheres, 10..100000 (default 3000)")
+  o.define(app, "scenes to plan in (needed)");
+  CliApp::addValue(app, "--dx", CliApp::number(o.dx, 1e-4, 1e6), "roadmap Δx instead of --spheres")
+      ->type_name("X");
+  CliApp::addValue(app, "--triples", CliApp::integer(o.triples, 1, 100000),
+                   "start/end/focus triples, 1..100000 (default 100)")
       ->type_name("N");
-  app.add_option("--dx", dx, "roadmap Δx instead of --spheres")->type_name("X");
-  app.add_option("--triples", triples, "start/end/focus triples, 1..100000 (default 100)")
+  CliApp::addValue(app, "--map-size", CliApp::integer(o.mapSize, 4, 1024),
+                   "occlusion map side, 4..1024 (default 32)")
       ->type_name("N");
-  app.add_option("--seed", seed, "random seed (default 7)")->type_name("S");
-  CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
-  app.add_option("--map-size", mapSize, "occlusion map side, 4..1024 (default 32)")->type_name("N");
-  app.add_option("--threads", threads, "roadmap build threads (default 0: all cores)")
+  CliApp::addValue(app, "--threads", CliApp::integer(o.threads, 0, 1024),
+                   "roadmap build threads (default 0: all cores)")
       ->type_name("T");
   if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
-  if (app.count("--spheres"))
-    o.spheres = static_cast<std::size_t>(parseInteger("--spheres", spheres, 10, 100000));
-  if (app.count("--dx")) o.dx = static_cast<float>(parseNumber("--dx", dx, 1e-4, 1e6));
-  if (app.count("--triples"))
-    o.triples = static_cast<int>(parseInteger("--triples", triples, 1, 100000));
-  if (app.count("--seed"))
-    o.seed = static_cast<std::uint64_t>(parseInteger("--seed", seed, 0, 1LL << 62));
-  if (app.count("--map-size"))
-    o.mapSize = static_cast<int>(parseInteger("--map-size", mapSize, 4, 1024));
-  if (app.count("--threads"))
-    o.threads = static_cast<unsigned>(parseInteger("--threads", threads, 0, 1024));
   if (o.scenes.empty()) throw camctl::Error("no scene given (bench_transitions SCENE...)");
   return o;
 }

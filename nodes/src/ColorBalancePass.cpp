@@ -81,15 +81,6 @@ void ColorBalancePass::initialize() {
   // clear color, and it draws the camera's whole viewport.
   setCullingActive(false);
 
-  _blendUniform = new osg::Uniform("camctl_blend", _blend);
-  _countUniform = new osg::Uniform("camctl_referenceCount", 0);
-  _rowsUniform = new osg::Uniform("camctl_referenceRows", 2.0f);
-  _shapeUniform = new osg::Uniform("camctl_kernelShape", 0);
-  _epsilonUniform = new osg::Uniform("camctl_epsilon", 1.0f);
-  _alphaUniform = new osg::Uniform("camctl_alpha", 0.0f);
-  _lutSizeUniform = new osg::Uniform("camctl_lutSize", static_cast<float>(_lutSize));
-  updateKernelUniforms();
-
   _fieldProgram = balanceProgram("color/balance_field.frag");
   _lutProgram = balanceProgram("color/balance_lut.frag");
 
@@ -102,13 +93,20 @@ void ColorBalancePass::initialize() {
   state->addUniform(new osg::Uniform("camctl_scene", kSceneUnit));
   state->addUniform(new osg::Uniform("camctl_references", kReferenceUnit));
   state->addUniform(new osg::Uniform("camctl_lut", kLutUnit));
-  state->addUniform(_blendUniform.get());
-  state->addUniform(_countUniform.get());
-  state->addUniform(_rowsUniform.get());
-  state->addUniform(_shapeUniform.get());
-  state->addUniform(_epsilonUniform.get());
-  state->addUniform(_alphaUniform.get());
-  state->addUniform(_lutSizeUniform.get());
+  // The uniforms the pass changes: made, attached and kept in one step.
+  const auto dynamic = [state](const char* name, auto value) {
+    osg::ref_ptr<osg::Uniform> uniform = new osg::Uniform(name, value);
+    state->addUniform(uniform.get());
+    return uniform;
+  };
+  _blendUniform = dynamic("camctl_blend", _blend);
+  _countUniform = dynamic("camctl_referenceCount", 0);
+  _rowsUniform = dynamic("camctl_referenceRows", 2.0f);
+  _shapeUniform = dynamic("camctl_kernelShape", 0);
+  _epsilonUniform = dynamic("camctl_epsilon", 1.0f);
+  _alphaUniform = dynamic("camctl_alpha", 0.0f);
+  _lutSizeUniform = dynamic("camctl_lutSize", static_cast<float>(_lutSize));
+  updateKernelUniforms();
   state->addUniform(matrixRows("camctl_rgbToXyz", camctl::linearRgbToXyzMatrix()).get());
   state->addUniform(matrixRows("camctl_xyzToRgb", camctl::xyzToLinearRgbMatrix()).get());
   const Eigen::Vector3d& white = camctl::d65White();

@@ -5,8 +5,8 @@
 
 #include "camctl/Error.h"
 #include "common/CliApp.h"
-#include "common/ValueParsers.h"
 #include "common/StereoArguments.h"
+#include "common/ValueParsers.h"
 #include "common/ViewArguments.h"
 
 namespace camctl::view {
@@ -20,8 +20,8 @@ namespace {
 // as text, converted and checked together after parsing.
 struct Definition {
   CliApp app{"camctl-view",
-             "Renders the models (any format osgDB reads) headless, osgviewer-style, and "
-             "writes images or a video."};
+             "Renders the models (any format osgDB reads) headless, osgviewer-style, and writes "
+             "images or a video."};
   std::string size, frames, eye, center, up, stereo, display, targetRange, velocity, speed,
       cameraRadius;
   std::vector<std::string> transition;
@@ -31,6 +31,11 @@ struct Definition {
   CLI::Option *transitionOption, *roadmapOption, *speedOption, *radiusOption, *overviewOption;
 
   Definition(ViewOptions& options, TransitionOptions& path);
+  // An option kept as text for convert(), shown as `name typeName` in the help.
+  CLI::Option* value(const std::string& name, std::string& text, const std::string& typeName,
+                     const std::string& description) {
+    return app.add_option(name, text, description)->type_name(typeName);
+  }
   void defineCamera(ViewOptions& options, TransitionOptions& path);
   void defineStereo();
   std::optional<StereoOptions> stereoOptions() const;
@@ -40,102 +45,71 @@ struct Definition {
 Definition::Definition(ViewOptions& options, TransitionOptions& path) {
   app.footer("Output appears only when everything succeeded. Exit status: 0 success, 2 bad input.");
   app.add_option("MODEL", options.models, "the models to render (any format osgDB reads)");
-  sizeOption = app.add_option("--size", size,
-                              "frame size in pixels (default 1280x720, each side "
-                              "1..8192)")
-                   ->type_name("WxH");
-  framesOption =
-      app.add_option("--frames", frames, "number of frames to render (default 1)")->type_name("N");
+  sizeOption =
+      value("--size", size, "WxH", "frame size in pixels (default 1280x720, each side 1..8192)");
+  framesOption = value("--frames", frames, "N", "number of frames to render (default 1)");
   defineCamera(options, path);
-  const std::string output = "output";
-  CliApp::addText(app, "--out", options.output,
-                  "out.png: one image, with N > 1 frames the last one (default out.png); "
-                  "out_%04d.png: one image per frame, numbered from 0; out.mp4: a video (.mp4 "
-                  "or .avi, MPEG-4 at 30 fps)")
-      ->type_name("FILE")
-      ->group(output);
+  app.option_defaults()->group("output");
+  CliApp::addText(
+      app, "--out", options.output,
+      "out.png: one image, with N > 1 frames the last one (default out.png); out_%04d.png: one "
+      "image per frame, numbered from 0; out.mp4: a video (.mp4 or .avi, MPEG-4 at 30 fps)")
+      ->type_name("FILE");
   app.add_flag("--stats", options.stats,
-               "print frame time statistics (mean, median, min ms and fps) on stdout")
-      ->group(output);
+               "print frame time statistics (mean, median, min ms and fps) on stdout");
   defineStereo();
 }
 
 void Definition::defineCamera(ViewOptions& options, TransitionOptions& path) {
-  const std::string camera =
-      "camera (one of; default: osgviewer's home position, looking along "
-      "+y at the bounding sphere, z up)";
-  eyeOption = app.add_option("--eye", eye,
-                             "fixed look-at; parts left out come from the home "
-                             "position")
-                  ->type_name("x,y,z")
-                  ->group(camera);
-  centerOption =
-      app.add_option("--center", center, "fixed look-at center")->type_name("x,y,z")->group(camera);
-  upOption = app.add_option("--up", up, "fixed look-at up")->type_name("x,y,z")->group(camera);
+  app.option_defaults()->group(
+      "camera (one of; default: osgviewer's home position, looking along +y at the bounding "
+      "sphere, z up)");
+  eyeOption =
+      value("--eye", eye, "x,y,z", "fixed look-at; parts left out come from the home position");
+  centerOption = value("--center", center, "x,y,z", "fixed look-at center");
+  upOption = value("--up", up, "x,y,z", "fixed look-at up");
   CliApp::addText(app, "--path", options.pathFile,
                   "an osg::AnimationPath text file (lines \"time x y z qx qy qz qw\"), sampled "
                   "evenly over its duration")
-      ->type_name("FILE")
-      ->group(camera);
-  app.add_flag("--orbit", options.orbit, "orbit the bounding sphere once over the N frames")
-      ->group(camera);
-  transitionOption = app.add_option("--transition", transition,
-                                    "fly a visibility transition (thesis ch. 3) from START to "
-                                    "END looking at FOCUS, planned on the --roadmap; without "
-                                    "--frames the video lasts the transition at 30 fps")
-                         ->expected(3)
-                         ->type_name("x,y,z x,y,z x,y,z")
-                         ->group(camera);
+      ->type_name("FILE");
+  app.add_flag("--orbit", options.orbit, "orbit the bounding sphere once over the N frames");
+  transitionOption =
+      app.add_option(
+             "--transition", transition,
+             "fly a visibility transition (thesis ch. 3) from START to END looking at FOCUS, "
+             "planned on the --roadmap; without --frames the video lasts the transition at 30 fps")
+          ->expected(3)
+          ->type_name("x,y,z x,y,z x,y,z");
   roadmapOption = CliApp::addText(app, "--roadmap", path.roadmapFile,
                                   "the roadmap of --transition (camctl-roadmap build)")
-                      ->type_name("FILE")
-                      ->group(camera);
-  speedOption = app.add_option("--speed", speed,
-                               "the camera's maximum speed (default: the path "
-                               "in about 4 s)")
-                    ->type_name("V")
-                    ->group(camera);
-  radiusOption = app.add_option("--camera-radius", cameraRadius,
-                                "clearance kept from the geometry (default 0)")
-                     ->type_name("R")
-                     ->group(camera);
+                      ->type_name("FILE");
+  speedOption =
+      value("--speed", speed, "V", "the camera's maximum speed (default: the path in about 4 s)");
+  radiusOption =
+      value("--camera-radius", cameraRadius, "R", "clearance kept from the geometry (default 0)");
   overviewOption = CliApp::addText(app, "--overview", path.overview,
                                    "also write the path over the roadmap spheres seen from above")
-                       ->type_name("OUT.png")
-                       ->group(camera);
+                       ->type_name("OUT.png");
 }
 
 void Definition::defineStereo() {
-  const std::string group =
-      "stereo (thesis ch. 4; off-axis eyes, perceived depth kept in the "
-      "target range)";
-  stereoOption = app.add_option("--stereo", stereo,
-                                "anaglyph: red left eye, cyan right eye; sbs / tb: half-width "
-                                "side by side (left eye left) / half-height top-bottom (left "
-                                "eye on top) in the --size frame; separate: OUT-left.EXT and "
-                                "OUT-right.EXT")
-                     ->type_name("anaglyph|sbs|tb|separate")
-                     ->group(group);
-  displayOption = app.add_option("--display", display,
-                                 "viewing conditions (Table 2 presets, or screen width, viewer "
-                                 "distance and eye separation in cm); default pc")
-                      ->type_name("tv|pc|3ds|w_s,d_v,d_e")
-                      ->group(group);
-  targetRangeOption = app.add_option("--target-range", targetRange,
-                                     "perceived depth range in cm around the screen (negative: "
-                                     "in front); default: the preset's (pc -8,14; tv -51.4,86.5; "
-                                     "3ds -1,1.5)")
-                          ->type_name("z1,z2")
-                          ->group(group);
-  velocityOption = app.add_option("--velocity", velocity,
-                                  "how fast the controller moves the perceived range, cm/s "
-                                  "(default 10)")
-                       ->type_name("V")
-                       ->group(group);
+  app.option_defaults()->group(
+      "stereo (thesis ch. 4; off-axis eyes, perceived depth kept in the target range)");
+  stereoOption = value("--stereo", stereo, "anaglyph|sbs|tb|separate",
+                       "anaglyph: red left eye, cyan right eye; sbs / tb: half-width side by side "
+                       "(left eye left) / half-height top-bottom (left eye on top) in the --size "
+                       "frame; separate: OUT-left.EXT and OUT-right.EXT");
+  displayOption = value("--display", display, "tv|pc|3ds|w_s,d_v,d_e",
+                        "viewing conditions (Table 2 presets, or screen width, viewer distance and "
+                        "eye separation in cm); default pc");
+  targetRangeOption = value("--target-range", targetRange, "z1,z2",
+                            "perceived depth range in cm around the screen (negative: in front); "
+                            "default: the preset's (pc -8,14; tv -51.4,86.5; 3ds -1,1.5)");
+  velocityOption = value("--velocity", velocity, "V",
+                         "how fast the controller moves the perceived range, cm/s (default 10)");
   fixedOption = app.add_flag("--fixed-stereo", fixedStereo,
-                             "OSG's own osg::DisplaySettings stereo with constant separation "
-                             "and convergence, calibrated from the first frame (for comparison)")
-                    ->group(group);
+                             "OSG's own osg::DisplaySettings stereo with constant separation and "
+                             "convergence, calibrated from the first frame (for comparison)");
 }
 
 // The first of `options` given, in command-line order (for "... needs ...").

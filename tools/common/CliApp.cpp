@@ -49,12 +49,19 @@ void rejectRemaining(const CLI::App& app) {
 // CLI11 gives an option its minimum number of values whatever they look like, so a
 // forgotten value ("--out --size 64x48") would become a file called "--size"; as before,
 // a value that is an option ("--x", "-o", "-h") means the value is missing.
+bool isOption(std::string_view value) {
+  return (value.size() > 2 && value.starts_with("--")) || value == "-o" || value == "-h";
+}
+
+camctl::Error missingValue(const std::string& option) {
+  return camctl::Error("option " + inQuotes(option) + " needs a value");
+}
+
 void rejectOptionsAsValues(const CLI::App& app) {
   for (const CLI::Option* option : app.get_options()) {
     if (option->get_positional() || option->get_expected_max() == 0) continue;
     for (const std::string& value : option->results())
-      if ((value.size() > 2 && value.starts_with("--")) || value == "-o" || value == "-h")
-        throw camctl::Error("option " + inQuotes(option->get_name()) + " needs a value");
+      if (isOption(value)) throw missingValue(option->get_name());
   }
   for (const CLI::App* sub : app.get_subcommands()) rejectOptionsAsValues(*sub);
 }
@@ -111,7 +118,12 @@ CLI::Option* CliApp::addValue(
     const std::string& description) {
   const std::string option = names.substr(names.rfind(',') + 1);
   return app.add_option_function<std::string>(
-      names, [option, set](const std::string& text) { set(option, text); }, description);
+      names,
+      [option, set](const std::string& text) {
+        if (isOption(text)) throw missingValue(option);
+        set(option, text);
+      },
+      description);
 }
 
 CLI::Option* CliApp::addText(CLI::App& app, const std::string& name, std::string& target,

@@ -5,9 +5,10 @@
 // given and prints help() itself, exit 0), and every parse problem — unknown option,
 // missing value, extra argument — is one camctl::Error in the camctl wording, which
 // runTool() turns into one line on stderr and exit status 2. Values are taken as text and
-// converted by the strict parsers of common/CommandLine.h after parsing, so their
+// converted by the strict parsers of common/ValueParsers.h, so their
 // messages name the option and the value.
 #include <functional>
+#include <limits>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -34,15 +35,18 @@ class CliApp : public CLI::App {
   static CLI::Option* addText(CLI::App& app, const std::string& name, std::string& target,
                               const std::string& description);
 
-  // An option whose text `set` converts (with the strict parsers of common/CommandLine.h)
-  // and stores while parsing; `set` gets the option's long name for its messages.
+  // An option whose text `set` converts (with the strict parsers of common/ValueParsers.h)
+  // and stores while parsing; `set` gets the option's long name for its messages. A value
+  // that is itself an option ("--fov --card x") is reported as a missing value, before
+  // `set` would call it a bad one.
   static CLI::Option* addValue(
       CLI::App& app, const std::string& names,
       std::function<void(const std::string& option, const std::string& text)> set,
       const std::string& description);
 
-  // Setters for addValue: a whole number (into any integer type) or a finite number in
-  // [min, max], through the strict parsers, so the messages name the option and the value.
+  // Setters for addValue: a whole number (into any integer type) or a finite number (into
+  // float or double) in [min, max], through the strict parsers, so the messages name the
+  // option and the value.
   template <class Integer>
   static std::function<void(const std::string&, const std::string&)> integer(Integer& target,
                                                                              long long min,
@@ -51,11 +55,12 @@ class CliApp : public CLI::App {
       target = static_cast<Integer>(parseInteger(option, text, min, max));
     };
   }
-  static std::function<void(const std::string&, const std::string&)> number(double& target,
-                                                                            double min,
-                                                                            double max) {
+  template <class Real>
+  static std::function<void(const std::string&, const std::string&)> number(
+      Real& target, double min = -std::numeric_limits<double>::infinity(),
+      double max = std::numeric_limits<double>::infinity()) {
     return [&target, min, max](const std::string& option, const std::string& text) {
-      target = parseNumber(option, text, min, max);
+      target = static_cast<Real>(parseNumber(option, text, min, max));
     };
   }
 

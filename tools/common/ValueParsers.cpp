@@ -90,4 +90,12 @@ std::string_view parseChoice(std::string_view option, std::string_view text,
   badValue(option, text, expected);
 }
 
+std::pair<std::string, std::string> parseMakerModel(std::string_view option,
+                                                    std::string_view text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos || slash == 0 || slash + 1 == text.size())
+    badValue(option, text, "expected MAKER/MODEL");
+  return {std::string(text.substr(0, slash)), std::string(text.substr(slash + 1))};
+}
+
 }  // namespace camctl::cli

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace camctl::cli {
@@ -27,6 +28,9 @@ std::vector<double> parseNumberList(std::string_view option, std::string_view te
 // One of `choices`, else badValue() listing them.
 std::string_view parseChoice(std::string_view option, std::string_view text,
                              std::initializer_list<std::string_view> choices);
+// "MAKER/MODEL", a camera of darktable's white-balance presets: split at the first '/',
+// both parts non-empty.
+std::pair<std::string, std::string> parseMakerModel(std::string_view option, std::string_view text);
 
 }  // namespace camctl::cli
 

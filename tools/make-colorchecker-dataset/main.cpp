@@ -7,13 +7,14 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "camctl/Error.h"
 #include "camctl/sim/ColorCheckerDataset.h"
 #include "common/CliApp.h"
-#include "common/ValueParsers.h"
 #include "common/RunTool.h"
+#include "common/ValueParsers.h"
 
 namespace {
 
@@ -35,13 +36,13 @@ struct Options {
 // Returns nullopt for --help (printed).
 std::optional<Options> parseOptions(int argc, char** argv) {
   Options o;
-  std::string frames, camera, seed, jpeg, shotNoise, readNoise;
-  camctl::cli::CliApp app("camctl-make-colorchecker-dataset",
-                          "Writes a CSV of color-checker frames rendered by camctl's camera model "
-                          "under changing camera parameters (thesis ch. 5 §2.2).");
-  camctl::cli::CliApp::addText(app, "-o,--out", o.out, "the CSV to write (needed)")
-      ->type_name("OUT.csv");
-  app.add_option("--frames", frames, "frames (per sweep with --mode effects; default 200)")
+  using camctl::cli::CliApp;
+  CliApp app("camctl-make-colorchecker-dataset",
+             "Writes a CSV of color-checker frames rendered by camctl's camera model under "
+             "changing camera parameters (thesis ch. 5 §2.2).");
+  CliApp::addText(app, "-o,--out", o.out, "the CSV to write (needed)")->type_name("OUT.csv");
+  CliApp::addValue(app, "--frames", CliApp::integer(o.frames, 1, 1000000),
+                   "frames (per sweep with --mode effects; default 200)")
       ->type_name("N");
   app.add_option("--mode", o.mode,
                  "walk: one smooth random walk of all parameters (default); effects: the six "
@@ -51,31 +52,27 @@ std::optional<Options> parseOptions(int argc, char** argv) {
   app.add_option("--chart", o.chart, "the chart's reference values")->type_name("FILE.cie|.ti2");
   app.add_option("--presets", o.presets, "darktable's white-balance presets")
       ->type_name("wb_presets.json");
-  app.add_option("--camera", camera, "the camera of the presets (default Canon/EOS 5D Mark II)")
+  CliApp::addValue(
+      app, "--camera",
+      [&o](const std::string& option, const std::string& text) {
+        std::tie(o.maker, o.model) = camctl::cli::parseMakerModel(option, text);
+      },
+      "the camera of the presets (default Canon/EOS 5D Mark II)")
       ->type_name("MAKER/MODEL");
   app.add_option("--neutral", o.neutral, "the neutral preset (default Daylight)")
       ->type_name("PRESET");
-  app.add_option("--seed", seed, "random seed (default 1)")->type_name("S");
-  app.add_option("--jpeg", jpeg, "JPEG quality (default 85)")->type_name("Q");
-  app.add_option("--shot-noise", shotNoise, "shot-noise variance (default 2e-4)")->type_name("V");
-  app.add_option("--read-noise", readNoise, "read-noise deviation (default 2e-3)")->type_name("S");
+  CliApp::addValue(app, "--seed", CliApp::integer(o.seed, 0, 0xffffffffLL),
+                   "random seed (default 1)")
+      ->type_name("S");
+  CliApp::addValue(app, "--jpeg", CliApp::integer(o.jpeg, 0, 100), "JPEG quality (default 85)")
+      ->type_name("Q");
+  CliApp::addValue(app, "--shot-noise", CliApp::number(o.shotNoise),
+                   "shot-noise variance (default 2e-4)")
+      ->type_name("V");
+  CliApp::addValue(app, "--read-noise", CliApp::number(o.readNoise),
+                   "read-noise deviation (default 2e-3)")
+      ->type_name("S");
   if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
-  using camctl::cli::parseInteger;
-  using camctl::cli::parseNumber;
-  if (app.count("--frames"))
-    o.frames = static_cast<std::size_t>(parseInteger("--frames", frames, 1, 1000000));
-  if (app.count("--camera")) {
-    const std::size_t slash = camera.find('/');
-    if (slash == std::string::npos)
-      camctl::cli::badValue("--camera", camera, "expected MAKER/MODEL");
-    o.maker = camera.substr(0, slash);
-    o.model = camera.substr(slash + 1);
-  }
-  if (app.count("--seed"))
-    o.seed = static_cast<std::uint32_t>(parseInteger("--seed", seed, 0, 0xffffffffLL));
-  if (app.count("--jpeg")) o.jpeg = static_cast<int>(parseInteger("--jpeg", jpeg, 0, 100));
-  if (app.count("--shot-noise")) o.shotNoise = parseNumber("--shot-noise", shotNoise);
-  if (app.count("--read-noise")) o.readNoise = parseNumber("--read-noise", readNoise);
   if (o.out.empty()) throw camctl::Error("no output file (-o OUT.csv)");
   return o;
 }

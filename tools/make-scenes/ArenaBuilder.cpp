@@ -95,23 +95,18 @@ void addVault(Mesh& mesh, float cx, float spring, float inner, float outer, floa
 }  // namespace
 
 osg::ref_ptr<osg::Group> buildArena() {
-  Mesh floor("floor", {0.76f, 0.68f, 0.52f, 1.0f});
-  Mesh walls("walls", {0.5f, 0.48f, 0.46f, 1.0f});
-  Mesh platforms("platforms", {0.66f, 0.64f, 0.6f, 1.0f});
-  Mesh arches("arches", {0.78f, 0.6f, 0.44f, 1.0f});
-  Mesh ledges("ledges", {0.45f, 0.32f, 0.2f, 1.0f});
-  Mesh columns("columns", {0.88f, 0.88f, 0.84f, 1.0f});
-  Mesh crates("crates", {0.62f, 0.45f, 0.25f, 1.0f});
-
   const float half = kArenaHalf, in = kArenaWallInner, h = kArenaWallHeight;
+  Mesh floor("floor", {0.76f, 0.68f, 0.52f, 1.0f});
   addBox(floor, {-half, -half, -0.5f}, {half, half, 0.0f});
   // Enclosing wall: four closed boxes; east and west fit between north and south.
+  Mesh walls("walls", {0.5f, 0.48f, 0.46f, 1.0f});
   addBox(walls, {-half, -half, 0.0f}, {half, -in, h});
   addBox(walls, {-half, in, 0.0f}, {half, half, h});
   addBox(walls, {-half, -in, 0.0f}, {-in, in, h});
   addBox(walls, {in, -in, 0.0f}, {half, in, h});
 
   // Platforms and the steps up to them (from the side facing the arena centre).
+  Mesh platforms("platforms", {0.66f, 0.64f, 0.6f, 1.0f});
   for (const Platform& p : kArenaPlatforms)
     addBox(platforms, {p.x0, p.y0, 0.0f}, {p.x1, p.y1, p.top});
   const Platform& ne = kArenaPlatforms[0];
@@ -127,6 +122,7 @@ osg::ref_ptr<osg::Group> buildArena() {
   const float y0 = kArcadeY - 0.5f * kArcadeDepth, y1 = kArcadeY + 0.5f * kArcadeDepth;
   const float inner = 0.5f * kArchSpan, outer = inner + kVaultThickness;
   const float crown = kArchSpring + outer;
+  Mesh arches("arches", {0.78f, 0.6f, 0.44f, 1.0f});
   for (int a = 0; a < kArcadeArches; ++a) {
     const float cx = arenaArchCenter(a);
     addVault(arches, cx, kArchSpring, inner, outer, y0, y1, 16);
@@ -139,11 +135,13 @@ osg::ref_ptr<osg::Group> buildArena() {
   addBox(arches, {-arcadeX, y0, crown}, {arcadeX, y1, crown + 0.4f});
 
   // Ledges jutting from the wall at different heights.
+  Mesh ledges("ledges", {0.45f, 0.32f, 0.2f, 1.0f});
   addBox(ledges, {-in, -10.0f, 3.2f}, {-in + 1.2f, 10.0f, 3.5f});
   addBox(ledges, {-20.0f, in - 1.2f, 4.5f}, {5.0f, in, 4.8f});
   addBox(ledges, {0.0f, -in, 2.5f}, {16.0f, -in + 1.2f, 2.8f});
 
   // A ring of six columns in the north-west quarter.
+  Mesh columns("columns", {0.88f, 0.88f, 0.84f, 1.0f});
   for (int k = 0; k < 6; ++k) {
     const double angle = 2.0 * std::numbers::pi * k / 6.0;
     addCylinder(columns,
@@ -155,6 +153,7 @@ osg::ref_ptr<osg::Group> buildArena() {
   const float crateList[][4] = {
       {-8, -18, 1.0f, 0}, {-6.5f, -18.2f, 1.2f, 0}, {8, 0, 1.5f, 0},   {9.2f, 1.5f, 1.0f, 0},
       {-20, 2, 1.5f, 0},  {-20, 2, 1.0f, 1.5f},     {12, 22, 1.2f, 0}, {4, 20, 1.0f, 0}};
+  Mesh crates("crates", {0.62f, 0.45f, 0.25f, 1.0f});
   for (const auto& c : crateList)
     addBox(crates, {c[0], c[1], c[3]}, {c[0] + c[2], c[1] + c[2], c[3] + c[2]});
 

@@ -115,20 +115,12 @@ void addTeapot(Mesh& porcelain, const osg::Vec3& base) {
 }  // namespace
 
 osg::ref_ptr<osg::Group> buildHouse() {
-  Mesh lawn("lawn", {0.36f, 0.56f, 0.26f, 1.0f});
-  Mesh path("path", {0.7f, 0.66f, 0.58f, 1.0f});
-  Mesh floor("floor", {0.6f, 0.45f, 0.3f, 1.0f});
-  Mesh walls("walls", {0.9f, 0.86f, 0.76f, 1.0f});
-  Mesh interior("interior-walls", {0.8f, 0.82f, 0.74f, 1.0f});
-  Mesh ceiling("ceiling", {0.94f, 0.93f, 0.9f, 1.0f});
-  Mesh roof("roof", {0.62f, 0.26f, 0.2f, 1.0f});
-  Mesh furniture("furniture", {0.48f, 0.3f, 0.16f, 1.0f});
-  Mesh porcelain("teapot", {0.86f, 0.9f, 0.95f, 1.0f});
-  Mesh glass("glass", {0.6f, 0.78f, 0.9f, 0.35f});
-
   const float hx = kHouseHalfX, hy = kHouseHalfY, t = kHouseWall, h = kHouseWallHeight;
+  Mesh lawn("lawn", {0.36f, 0.56f, 0.26f, 1.0f});
   addBox(lawn, {-20.0f, -20.0f, -0.3f}, {20.0f, 20.0f, 0.0f});
+  Mesh path("path", {0.7f, 0.66f, 0.58f, 1.0f});
   addBox(path, {kDoorX0, -20.0f, 0.0f}, {kDoorX1, -hy, 0.03f});
+  Mesh floor("floor", {0.6f, 0.45f, 0.3f, 1.0f});
   addBox(floor, {-hx, -hy, 0.0f}, {hx, hy, kHouseFloor});
 
   // Outer walls: front and back run the full length; the sides fit between them.
@@ -138,10 +130,12 @@ osg::ref_ptr<osg::Group> buildHouse() {
       {-4.5f, -3.0f, 0.9f, 2.1f}, {-1.5f, 0.0f, 0.9f, 2.1f}, {2.5f, 4.0f, 0.9f, 2.1f}};
   const std::vector<Opening> left = {{1.5f, 3.0f, 0.9f, 2.1f}};
   const std::vector<Opening> right = {{-2.5f, -1.0f, 0.9f, 2.1f}};
+  Mesh walls("walls", {0.9f, 0.86f, 0.76f, 1.0f});
   addWall(walls, true, -hx, hx, -hy, -hy + t, h, front);
   addWall(walls, true, -hx, hx, hy - t, hy, h, back);
   addWall(walls, false, -hy + t, hy - t, -hx, -hx + t, h, left);
   addWall(walls, false, -hy + t, hy - t, hx - t, hx, h, right);
+  Mesh glass("glass", {0.6f, 0.78f, 0.9f, 0.35f});
   addPanes(glass, true, -hy, -hy + t, {front.begin() + 1, front.end()});  // not the door
   addPanes(glass, true, hy - t, hy, back);
   addPanes(glass, false, -hx, -hx + t, left);
@@ -150,23 +144,28 @@ osg::ref_ptr<osg::Group> buildHouse() {
   // Interior walls: one across the house at x = kInteriorWallX, one splitting the rooms
   // east of it at y = 0; each has a doorway.
   const float it = 0.06f;  // half thickness
+  Mesh interior("interior-walls", {0.8f, 0.82f, 0.74f, 1.0f});
   addWall(interior, false, -hy + t, hy - t, kInteriorWallX - it, kInteriorWallX + it, h,
           {{0.5f, 1.5f, 0.0f, 2.1f}});
   addWall(interior, true, kInteriorWallX + it, hx - t, -it, it, h, {{3.0f, 3.9f, 0.0f, 2.1f}});
 
   // Ceiling slab closes the house; the gable roof (a triangular prism along x) sits on it.
   const float top = kHouseFloor + h;
+  Mesh ceiling("ceiling", {0.94f, 0.93f, 0.9f, 1.0f});
   addBox(ceiling, {-hx, -hy, top}, {hx, hy, top + 0.2f});
   const osg::Vec3 gable[] = {{-hx - 0.4f, -hy - 0.5f, top + 0.2f},
                              {-hx - 0.4f, hy + 0.5f, top + 0.2f},
                              {-hx - 0.4f, 0.0f, top + 2.2f}};
+  Mesh roof("roof", {0.62f, 0.26f, 0.2f, 1.0f});
   addPrism(roof, gable, {2.0f * hx + 0.8f, 0.0f, 0.0f});
 
+  Mesh furniture("furniture", {0.48f, 0.3f, 0.16f, 1.0f});
   addTable(furniture, kTableX, kTableY, 0.8f, 0.6f);
   addChair(furniture, kTableX - 1.15f, kTableY, -1.0f);
   addChair(furniture, kTableX + 1.15f, kTableY, 1.0f);
   addBox(furniture, {-hx + t, -3.6f, kHouseFloor}, {-hx + t + 0.4f, -1.2f, kHouseFloor + 1.8f});
   addTable(furniture, 4.3f, 2.6f, 0.5f, 0.9f);  // in the north-east room
+  Mesh porcelain("teapot", {0.86f, 0.9f, 0.95f, 1.0f});
   addTeapot(porcelain, {kTableX, kTableY, kHouseFloor + kTableTop});
 
   osg::ref_ptr<osg::Group> house = sceneRoot("house");

@@ -152,13 +152,9 @@ class ColorBalancePass : public osg::Group {
   osg::ref_ptr<osg::Program> _fieldProgram;
   osg::ref_ptr<osg::Program> _lutProgram;
 
-  osg::ref_ptr<osg::Uniform> _blendUniform;
-  osg::ref_ptr<osg::Uniform> _countUniform;
-  osg::ref_ptr<osg::Uniform> _rowsUniform;
-  osg::ref_ptr<osg::Uniform> _shapeUniform;
-  osg::ref_ptr<osg::Uniform> _epsilonUniform;
-  osg::ref_ptr<osg::Uniform> _alphaUniform;
-  osg::ref_ptr<osg::Uniform> _lutSizeUniform;
+  // The uniforms the pass updates (on the quad's state set).
+  osg::ref_ptr<osg::Uniform> _blendUniform, _countUniform, _rowsUniform, _shapeUniform,
+      _epsilonUniform, _alphaUniform, _lutSizeUniform;
 };
 
 }  // namespace osgCamCtl

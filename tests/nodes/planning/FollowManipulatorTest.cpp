@@ -18,15 +18,12 @@
 #include "camctl/Error.h"
 #include "osgCamCtl/HeadlessContext.h"
 
-using follow_test::Avatar;
-using follow_test::hall;
+using namespace follow_test;
 using osgCamCtl::FollowManipulator;
 
 namespace {
 
-constexpr double kFrame = 1.0 / 30.0;
 constexpr double kMaxSpeed = 8.0;
-constexpr float kRadius = 0.2f;
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 
 osg::ref_ptr<FollowManipulator> makeFollow() {

@@ -22,6 +22,10 @@
 
 namespace follow_test {
 
+// The simulation step of the tests (30 fps) and the cameras' clearance from the geometry.
+constexpr double kFrame = 1.0 / 30.0;
+constexpr float kRadius = 0.2f;
+
 struct Hall {
   osg::ref_ptr<osg::Geode> node = camctl_test::geodeOf(camctl::test::dividedHall());
   osg::ref_ptr<osgCamCtl::SceneCollision> collision = new osgCamCtl::SceneCollision(*node);

@@ -43,15 +43,14 @@ World& town() {
     const osg::ref_ptr<osg::Node> node =
         osgDB::readNodeFile(std::string(CAMCTL_SOURCE_DIR) + "/media/scenes/town.osgt");
     if (!node) throw std::runtime_error("cannot read town.osgt");
-    RoadmapSettings settings;
     // The south-west quarter with the square: blocks are 16 m, streets 5 m, alleys 2.5 m.
-    settings.bounds = Aabb{{-42, -42, 0}, {6, 6, 33}};
-    settings.cellSize = 1.5f;
-    settings.minRadius = 0.5f;
-    settings.maxRadius = 6.0f;
-    settings.visibilityDistance = 0.6f;
-    settings.visibilityRays = 16;
-    settings.earlyOutRays = 8;
+    const RoadmapSettings settings{.cellSize = 1.5f,
+                                   .minRadius = 0.5f,
+                                   .maxRadius = 6.0f,
+                                   .bounds = Aabb{{-42, -42, 0}, {6, 6, 33}},
+                                   .visibilityRays = 16,
+                                   .earlyOutRays = 8,
+                                   .visibilityDistance = 0.6f};
     return World(osgCamCtl::SceneCollision::triangles(*node), settings);
   }();
   return world;
@@ -163,12 +162,11 @@ TEST(OpenArenaTransitions, RandomTransitionsKeepTheGuarantees) {
   } catch (const std::exception& e) {
     GTEST_SKIP() << "OpenArena maps not installed: " << e.what();
   }
-  RoadmapSettings settings;
-  settings.cellSize = 1.25f;
-  settings.minRadius = 0.4f;
-  settings.maxRadius = 3.0f;
-  settings.visibilityRays = 8;
-  settings.earlyOutRays = 4;
+  const RoadmapSettings settings{.cellSize = 1.25f,
+                                 .minRadius = 0.4f,
+                                 .maxRadius = 3.0f,
+                                 .visibilityRays = 8,
+                                 .earlyOutRays = 4};
   World w(osgCamCtl::SceneCollision::triangles(*level), settings);
   PlannerSettings planning;
   planning.cameraRadius = 0.15f;

@@ -16,15 +16,12 @@
 #include "FollowScenes.h"
 #include "camctl/Error.h"
 
-using follow_test::Avatar;
-using follow_test::hall;
+using namespace follow_test;
 using osgCamCtl::SpectatorManipulator;
 
 namespace {
 
-constexpr double kFrame = 1.0 / 30.0;
 constexpr double kMaxSpeed = 6.0;
-constexpr float kRadius = 0.2f;
 
 osg::ref_ptr<SpectatorManipulator> makeSpectator() {
   return follow_test::cameraInHall<SpectatorManipulator>(kMaxSpeed, kRadius);

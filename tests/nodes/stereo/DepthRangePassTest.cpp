@@ -21,6 +21,15 @@ osg::ref_ptr<DepthRangePass> measuringPass() {
   return pass;
 }
 
+// The measured range is [near, far], within relative 1e-4 at the near end and 1e-3 at the
+// far end (24-bit depth is coarser there).
+void expectRange(const DepthRangePass& pass, double near, double far) {
+  const std::optional<camctl::DepthRange> range = pass.sceneRange();
+  ASSERT_TRUE(range.has_value());
+  EXPECT_NEAR(range->near, near, near * 1e-4);
+  EXPECT_NEAR(range->far, far, far * 1e-3);
+}
+
 }  // namespace
 
 TEST(DepthRangePass, OddSizedReductionGivesTheAnalyticRange) {
@@ -42,10 +51,7 @@ TEST(DepthRangePass, OddSizedReductionGivesTheAnalyticRange) {
   const std::vector<osg::Vec2i> expectedSizes{{63, 47}, {32, 24}, {16, 12}, {8, 6},
                                               {4, 3},   {2, 2},   {1, 1}};
   EXPECT_EQ(pass->reductionSizes(), expectedSizes);
-  const std::optional<camctl::DepthRange> range = pass->sceneRange();
-  ASSERT_TRUE(range.has_value());
-  EXPECT_NEAR(range->near, 4.25, 4.25 * 1e-4);
-  EXPECT_NEAR(range->far, 61.75, 61.75 * 1e-3);
+  expectRange(*pass, 4.25, 61.75);
 }
 
 TEST(DepthRangePass, ExplicitClipRangeAndFixedResolution) {
@@ -60,10 +66,7 @@ TEST(DepthRangePass, ExplicitClipRangeAndFixedResolution) {
   context.frame();
   ASSERT_EQ(pass->reductionSizes().front(), osg::Vec2i(17, 9));
   EXPECT_EQ(pass->reductionSizes().back(), osg::Vec2i(1, 1));
-  const auto range = pass->sceneRange();
-  ASSERT_TRUE(range.has_value());
-  EXPECT_NEAR(range->near, 3.5, 3.5 * 1e-4);
-  EXPECT_NEAR(range->far, 80.0, 80.0 * 1e-3);
+  expectRange(*pass, 3.5, 80.0);
 }
 
 TEST(DepthRangePass, NothingRenderedGivesNoRange) {

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -372,55 +373,44 @@ TEST_F(CamctlBalance, BadInputFailsWithOneLineAndNoOutput) {
       "garbage.png");
   // colors
   expectFailure({_photo, "-o", o, "--colors", (_dir / "in" / "none.csv").string()}, "none.csv");
-  expectFailure({_photo, "-o", o, "--colors",
-                 csv("short.csv", "sr,sg,sb,tr,tg,tb\n1,2,3,4,5,6\n1,2,3,4,5\n")},
-                "short.csv:3:");
-  expectFailure({_photo, "-o", o, "--colors", csv("nan.csv", "1,2,3,4,5,6\n\n7,8,nan,1,2,3\n")},
-                "nan.csv:3: value 3 'nan' is not a finite number");
-  expectFailure({_photo, "-o", o, "--colors", csv("word.csv", "1,2,3,4,5,6\n1,2,x,4,5,6\n")},
-                "word.csv:2:");
-  expectFailure({_photo, "-o", o, "--colors", csv("range.csv", "# comment\n1,2,3,4,5,256\n")},
-                "range.csv:2: value 6 '256' is outside");
-  expectFailure({_photo, "-o", o, "--colors", csv("empty.csv", "sr,sg,sb,tr,tg,tb\n# nothing\n")},
-                "no correspondences");
-  expectFailure({_photo, "-o", o, "--colors", csv("header.csv", "r,g,b,x,y,z\n1,2,3,4,5,6\n")},
-                "header.csv:1: unknown header");
-  expectFailure(
-      {_photo, "-o", o, "--colors", csv("dup.csv", "1,2,3,4,5,6\n9,9,9,8,8,8\n1,2,3,4,5,6\n")},
-      "dup.csv:3: duplicates line 1");
-  expectFailure({_photo, "-o", o, "--colors", csv("conflict.csv", "1,2,3,4,5,6\n1,2,3,40,50,60\n")},
-                "conflict.csv:2: conflicts with line 1");
-  expectFailure(
-      {_photo, "-o", o, "--colors", csv("labL.csv", "sL,sa,sb,tL,ta,tb\n50,0,0,120,0,0\n")},
-      "labL.csv:2: value 4 '120' is outside the Lab lightness range");
-  expectFailure(
-      {_photo, "-o", o, "--colors", csv("labA.csv", "sL,sa,sb,tL,ta,tb\n50,-300,0,50,0,0\n")},
-      "labA.csv:2: value 2 '-300' is outside the Lab a/b range");
-  expectFailure(
-      {_photo, "-o", o, "--colors", csv("labNan.csv", "sL,sa,sb,tL,ta,tb\n50,0,0,50,nan,0\n")},
-      "labNan.csv:2: value 5 'nan' is not a finite number");
+  // A bad file per line: its name, its content and what the message must say.
+  struct BadFile {
+    const char *name, *content, *message;
+  };
+  for (const BadFile& bad : std::initializer_list<BadFile>{
+           {"short.csv", "sr,sg,sb,tr,tg,tb\n1,2,3,4,5,6\n1,2,3,4,5\n", "short.csv:3:"},
+           {"nan.csv", "1,2,3,4,5,6\n\n7,8,nan,1,2,3\n",
+            "nan.csv:3: value 3 'nan' is not a finite number"},
+           {"word.csv", "1,2,3,4,5,6\n1,2,x,4,5,6\n", "word.csv:2:"},
+           {"range.csv", "# comment\n1,2,3,4,5,256\n", "range.csv:2: value 6 '256' is outside"},
+           {"empty.csv", "sr,sg,sb,tr,tg,tb\n# nothing\n", "no correspondences"},
+           {"header.csv", "r,g,b,x,y,z\n1,2,3,4,5,6\n", "header.csv:1: unknown header"},
+           {"dup.csv", "1,2,3,4,5,6\n9,9,9,8,8,8\n1,2,3,4,5,6\n", "dup.csv:3: duplicates line 1"},
+           {"conflict.csv", "1,2,3,4,5,6\n1,2,3,40,50,60\n",
+            "conflict.csv:2: conflicts with line 1"},
+           {"labL.csv", "sL,sa,sb,tL,ta,tb\n50,0,0,120,0,0\n",
+            "labL.csv:2: value 4 '120' is outside the Lab lightness range"},
+           {"labA.csv", "sL,sa,sb,tL,ta,tb\n50,-300,0,50,0,0\n",
+            "labA.csv:2: value 2 '-300' is outside the Lab a/b range"},
+           {"labNan.csv", "sL,sa,sb,tL,ta,tb\n50,0,0,50,nan,0\n",
+            "labNan.csv:2: value 5 'nan' is not a finite number"},
+       })
+    expectFailure({_photo, "-o", o, "--colors", csv(bad.name, bad.content)}, bad.message);
   // pixel pairs
-  expectFailure({_photo, "-o", o, "--target", target, "--pairs",
-                 csv("outside.csv", "10,10,10,10\n512,3,5,5\n")},
-                "outside.csv:2: source position (512, 3) lies outside the source image (512x512");
-  expectFailure(
-      {_photo, "-o", o, "--target", target, "--pairs", csv("outsideT.csv", "10,10,10,900\n")},
-      "outsideT.csv:1: target position (10, 900) lies outside the target image");
-  expectFailure({_photo, "-o", o, "--target", target, "--pairs", csv("neg.csv", "10,-1,10,10\n")},
-                "neg.csv:1: value 2 '-1' is not a pixel position");
-  expectFailure({_photo, "-o", o, "--target", target, "--pairs", csv("frac.csv", "10,1.5,10,10\n")},
-                "frac.csv:1: value 2 '1.5' is not a pixel position");
-  expectFailure({_photo, "-o", o, "--target", target, "--pairs", csv("three.csv", "10,1,10\n")},
-                "three.csv:1: expected 4");
-  expectFailure({_photo, "-o", o, "--target", target, "--pairs",
-                 csv("pdup.csv", "1,2,3,4\n5,6,7,8\n1,2,3,4\n")},
-                "pdup.csv:3: duplicates line 1");
-  expectFailure({_photo, "-o", o, "--target", target, "--pairs",
-                 csv("pconflict.csv", "1,2,3,4\n1,2,30,40\n")},
-                "pconflict.csv:2: conflicts with line 1");
-  expectFailure(
-      {_photo, "-o", o, "--target", target, "--pairs", csv("pempty.csv", "sx,sy,tx,ty\n")},
-      "no pixel pairs");
+  for (const BadFile& bad : std::initializer_list<BadFile>{
+           {"outside.csv", "10,10,10,10\n512,3,5,5\n",
+            "outside.csv:2: source position (512, 3) lies outside the source image (512x512"},
+           {"outsideT.csv", "10,10,10,900\n",
+            "outsideT.csv:1: target position (10, 900) lies outside the target image"},
+           {"neg.csv", "10,-1,10,10\n", "neg.csv:1: value 2 '-1' is not a pixel position"},
+           {"frac.csv", "10,1.5,10,10\n", "frac.csv:1: value 2 '1.5' is not a pixel position"},
+           {"three.csv", "10,1,10\n", "three.csv:1: expected 4"},
+           {"pdup.csv", "1,2,3,4\n5,6,7,8\n1,2,3,4\n", "pdup.csv:3: duplicates line 1"},
+           {"pconflict.csv", "1,2,3,4\n1,2,30,40\n", "pconflict.csv:2: conflicts with line 1"},
+           {"pempty.csv", "sx,sy,tx,ty\n", "no pixel pairs"},
+       })
+    expectFailure({_photo, "-o", o, "--target", target, "--pairs", csv(bad.name, bad.content)},
+                  bad.message);
   expectFailure({_photo, "-o", o, "--target", target, "--pairs", positions, "--window", "4"},
                 "'--window'");
   expectFailure({_photo, "-o", o, "--target", target, "--pairs", positions, "--window", "0"},

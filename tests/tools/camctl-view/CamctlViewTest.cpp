@@ -91,6 +91,12 @@ class CamctlView : public ::testing::Test {
     return Process(CAMCTL_VIEW, args, logs(), env, cwd).wait();
   }
 
+  // box + marks at 64x48, with the camera and output arguments `args`.
+  Result runSmall(std::vector<std::string> args) {
+    args.insert(args.begin(), {model("box.osgt"), model("marks.osgt"), "--size", "64x48"});
+    return runView(args);
+  }
+
   // The fixed front view of box + marks used by several tests.
   std::vector<std::string> frontView(const std::string& out) {
     return {model("box.osgt"),
@@ -195,14 +201,8 @@ TEST_F(CamctlView, PatternWritesOnePngPerFrame) {
 }
 
 TEST_F(CamctlView, SingleNameWithManyFramesHoldsTheLastFrame) {
-  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--orbit",
-                     "--frames", "3", "--out", output("all_%d.png")})
-                .status,
-            0);
-  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--orbit",
-                     "--frames", "3", "--out", output("last.png")})
-                .status,
-            0);
+  ASSERT_EQ(runSmall({"--orbit", "--frames", "3", "--out", output("all_%d.png")}).status, 0);
+  ASSERT_EQ(runSmall({"--orbit", "--frames", "3", "--out", output("last.png")}).status, 0);
   // Frames are addressed by index, so the same orbit renders the same pictures.
   EXPECT_EQ(difference(cv::imread(output("last.png")), cv::imread(output("all_2.png"))), 0.0);
   EXPECT_GT(difference(cv::imread(output("last.png")), cv::imread(output("all_0.png"))), 0.0);
@@ -210,8 +210,7 @@ TEST_F(CamctlView, SingleNameWithManyFramesHoldsTheLastFrame) {
 
 TEST_F(CamctlView, VideoHasOneFramePerRenderedFrame) {
   for (const char* name : {"clip.mp4", "clip.avi"}) {
-    const Result run = runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48",
-                                "--orbit", "--frames", "7", "--out", output(name)});
+    const Result run = runSmall({"--orbit", "--frames", "7", "--out", output(name)});
     ASSERT_EQ(run.status, 0) << run.err;
     cv::VideoCapture video(output(name));
     ASSERT_TRUE(video.isOpened()) << name;
@@ -233,14 +232,10 @@ TEST_F(CamctlView, PathAndOrbitMoveTheCamera) {
                       << "0 -1 -10 0 0.70710678 0 0 0.70710678\n"
                       << "1  1 -10 0 0.70710678 0 0 0.70710678\n"
                       << "2  1 -10 3 0.70710678 0 0 0.70710678";  // no final newline
-  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--path",
-                     path.string(), "--frames", "3", "--out", output("path_%d.png")})
-                .status,
-            0);
-  ASSERT_EQ(runView({model("box.osgt"), model("marks.osgt"), "--size", "64x48", "--orbit",
-                     "--frames", "3", "--out", output("orbit_%d.png")})
-                .status,
-            0);
+  ASSERT_EQ(
+      runSmall({"--path", path.string(), "--frames", "3", "--out", output("path_%d.png")}).status,
+      0);
+  ASSERT_EQ(runSmall({"--orbit", "--frames", "3", "--out", output("orbit_%d.png")}).status, 0);
   std::vector<cv::Mat> path3, orbit3;
   for (int i = 0; i < 3; ++i) {
     path3.push_back(cv::imread(output("path_" + std::to_string(i) + ".png")));

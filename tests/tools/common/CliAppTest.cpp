@@ -105,3 +105,28 @@ TEST(CliApp, SubcommandsKeepTheConventions) {
     EXPECT_STREQ(e.what(), "option '--flag' takes no value");
   }
 }
+
+// A converted value (addValue) is checked while CLI11 parses: an option given as its
+// value is a missing value, not a bad number; a bad number names the option and the text.
+TEST(CliApp, ConvertedValuesNameTheOptionAndTellAMissingValueFromABadOne) {
+  auto errorOfNumber = [](std::vector<const char*> args) -> std::string {
+    args.insert(args.begin(), "tool");
+    float fov = 0.0f;
+    std::string card;
+    CliApp app("tool", "a test tool");
+    CliApp::addValue(app, "--fov", CliApp::number(fov, 1.0, 179.0), "field of view");
+    app.add_option("--card", card);
+    try {
+      app.parseArguments(static_cast<int>(args.size()), args.data());
+    } catch (const camctl::Error& e) {
+      return e.what();
+    }
+    return "<accepted " + std::to_string(fov) + ">";
+  };
+  EXPECT_EQ(errorOfNumber({"--fov", "--card", "x"}), "option '--fov' needs a value");
+  EXPECT_EQ(errorOfNumber({"--fov", "-h"}), "option '--fov' needs a value");
+  EXPECT_EQ(errorOfNumber({"--fov", "45"}), "<accepted 45.000000>");
+  EXPECT_NE(errorOfNumber({"--fov", "wide"}).find("'--fov'"), std::string::npos);
+  EXPECT_NE(errorOfNumber({"--fov", "wide"}).find("wide"), std::string::npos);
+  EXPECT_NE(errorOfNumber({"--fov", "200"}).find("'--fov'"), std::string::npos);
+}

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the AR media tests: temp dirs, running a CLI (tests/support ToolProcess), reading
-// files, card.json (common/MarkerCard), and libapriltag detection on an 8-bit image.
+// files, card.json (common/MarkerCard), and tag detection on an 8-bit image.
 #include <unistd.h>
 
 #include <array>
@@ -13,13 +13,12 @@
 #include <string>
 #include <vector>
 
-#include <apriltag/apriltag.h>
-#include <apriltag/tag36h11.h>
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "TestFiles.h"
 #include "ToolProcess.h"
+#include "camctl/ar/MarkerDetector.h"
 #include "common/MarkerCard.h"
 
 namespace ar_media_test {
@@ -81,34 +80,13 @@ inline Card readCard(const fs::path& path) {
   return {camctl::common::MarkerCard::load(path.string())};
 }
 
-struct Detection {
-  int id;
-  std::array<Eigen::Vector2d, 4> corners;  // det->p[0..3], pixels
-};
-
-// tag36h11 detections in an 8-bit gray image.
-inline std::vector<Detection> detectTags(const cv::Mat& gray) {
-  apriltag_family_t* family = tag36h11_create();
-  apriltag_detector_t* detector = apriltag_detector_create();
-  apriltag_detector_add_family(detector, family);
-  detector->quad_decimate = 1.0f;
-  detector->nthreads = 1;
-  cv::Mat contiguous = gray.isContinuous() ? gray : gray.clone();
-  image_u8_t image{contiguous.cols, contiguous.rows, contiguous.cols, contiguous.data};
-  zarray_t* found = apriltag_detector_detect(detector, &image);
-  std::vector<Detection> result;
-  for (int i = 0; i < zarray_size(found); ++i) {
-    apriltag_detection_t* det = nullptr;
-    zarray_get(found, i, &det);
-    Detection d;
-    d.id = det->id;
-    for (int c = 0; c < 4; ++c) d.corners[c] = Eigen::Vector2d(det->p[c][0], det->p[c][1]);
-    result.push_back(d);
-  }
-  apriltag_detections_destroy(found);
-  apriltag_detector_destroy(detector);
-  tag36h11_destroy(family);
-  return result;
+// tag36h11 detections in an 8-bit gray image by camctl-ar's detector (itself checked
+// against real photos with ground-truth corners), at full resolution and without the
+// region-of-interest search; corners in OpenCV's convention (pixel i centred on i).
+inline std::vector<camctl::ar::TagDetection> detectTags(const Card& card, const cv::Mat& gray) {
+  camctl::ar::MarkerDetector detector(card,
+                                      {.decimate = 1.0f, .threads = 1, .regionOfInterest = false});
+  return detector.detect(gray);
 }
 
 }  // namespace ar_media_test

@@ -1,5 +1,5 @@
 // The marker card of media/marker (thesis ch. 5 §5): camctl-make-marker-card reproduces it
-// byte for byte, card.json follows the shared contract, libapriltag detects its tags in
+// byte for byte, card.json follows the shared contract, the AprilTag detector finds its tags in
 // card.png exactly at corners_m, and the sampling positions are equidistant, on flat color
 // (patches away from their edges, the photo away from features, §5.4) and away from tags.
 #include <gtest/gtest.h>
@@ -108,18 +108,21 @@ TEST(MarkerCard, JsonFollowsTheContract) {
   }
 }
 
-TEST(MarkerCard, LibapriltagDetectsTheTagsAtCornersM) {
+TEST(MarkerCard, TheDetectorFindsTheTagsAtCornersM) {
   const Card& card = committedCard();
   cv::Mat gray = cv::imread(card.imagePath(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(gray.empty());
-  const std::vector<Detection> detections = detectTags(gray);
+  const std::vector<camctl::ar::TagDetection> detections = detectTags(card, gray);
   ASSERT_EQ(detections.size(), card.tags().size());
   for (const Card::Tag& tag : card.tags()) {
-    const auto found = std::find_if(detections.begin(), detections.end(),
-                                    [&](const Detection& d) { return d.id == tag.id; });
+    const auto found =
+        std::find_if(detections.begin(), detections.end(),
+                     [&](const camctl::ar::TagDetection& d) { return d.id == tag.id; });
     ASSERT_NE(found, detections.end()) << "tag " << tag.id;
     for (int c = 0; c < 4; ++c) {
-      const Eigen::Vector2d expected = card.toPixel(tag.corners[c]);
+      // card.json's pixels span [i, i + 1]; the detector's are centred on i.
+      const Eigen::Vector2d expected = card.toPixel(tag.corners[c]) -
+                                       Eigen::Vector2d::Constant(camctl::ar::kApriltagPixelOffset);
       EXPECT_LT((found->corners[c] - expected).norm(), 1.0)
           << "tag " << tag.id << " corner " << c << ": detected (" << found->corners[c].transpose()
           << "), card.json (" << expected.transpose() << ")";

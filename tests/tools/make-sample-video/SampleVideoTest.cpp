@@ -251,19 +251,19 @@ TEST(SampleVideo, TagsAreDetectedWhereTheTruthProjectsThem) {
     if (!row.number(c.header, "marker_visible")) continue;
     cv::Mat gray;
     cv::cvtColor(c.frames[f], gray, cv::COLOR_RGB2GRAY);
-    const std::vector<Detection> detections = detectTags(gray);
+    const std::vector<camctl::ar::TagDetection> detections = detectTags(card, gray);
     const FrameGeometry g = geometry(row);
     for (int id : ids(row.text(c.header, "visible_tags"))) {
       const auto tag = std::find_if(card.tags().begin(), card.tags().end(),
                                     [&](const Card::Tag& t) { return t.id == id; });
       ASSERT_NE(tag, card.tags().end());
-      const auto found = std::find_if(detections.begin(), detections.end(),
-                                      [&](const Detection& d) { return d.id == id; });
+      const auto found =
+          std::find_if(detections.begin(), detections.end(),
+                       [&](const camctl::ar::TagDetection& d) { return d.id == id; });
       ASSERT_NE(found, detections.end()) << "frame " << f << ": tag " << id << " not detected";
       for (int k = 0; k < 4; ++k) {
         const Eigen::Vector2d expected = *g.project(tag->corners[k]);
-        // libapriltag's pixel i spans [i, i + 1]; the truth's (OpenCV) pixel centres are at i.
-        const Eigen::Vector2d detected = found->corners[k] - Eigen::Vector2d(0.5, 0.5);
+        const Eigen::Vector2d& detected = found->corners[k];  // both in OpenCV's convention
         EXPECT_LT((detected - expected).norm(), 1.5)
             << "frame " << f << " tag " << id << " corner " << k << ": detected "
             << detected.transpose() << ", truth " << expected.transpose();

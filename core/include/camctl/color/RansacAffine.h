@@ -39,8 +39,7 @@ struct RansacAffineSettings {
   // models whose matrix A has a singular value outside [minScale, maxScale] are rejected
   // like degenerate draws. This keeps a card covered entirely by one occluder color (every
   // d_i equal, fitted exactly by A = 0) from passing as a global change.
-  double minScale = 0.2;
-  double maxScale = 5.0;
+  double minScale = 0.2, maxScale = 5.0;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;

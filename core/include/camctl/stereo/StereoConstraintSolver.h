@@ -23,9 +23,7 @@ namespace camctl {
 // Scene depth c_i that should appear at perceived depth z_i, weighted in the sum of
 // squared perceived-depth errors.
 struct DepthConstraint {
-  double sceneDepth = 0.0;
-  double perceivedDepth = 0.0;
-  double weight = 1.0;
+  double sceneDepth = 0.0, perceivedDepth = 0.0, weight = 1.0;
 };
 
 struct StereoConstraintResult {

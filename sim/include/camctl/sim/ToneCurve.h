@@ -17,10 +17,8 @@
 namespace camctl {
 
 struct ToneCurve {
-  double shoulder = 0.0;
-  double gamma = 0.0;
-  double contrast = 1.0;
-  double pivot = 0.5;
+  // The stages' parameters, as numbered above.
+  double shoulder = 0.0, gamma = 0.0, contrast = 1.0, pivot = 0.5;
 
   // Throws camctl::Error for a negative shoulder, negative gamma, contrast ≤ 0, pivot
   // outside (0, 1) or any non-finite parameter.
