@@ -16,6 +16,8 @@ packages=(
   libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libgbm1
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev
+  # windowed tests of camctl-viewer: a virtual X server and real input events (XTest)
+  xvfb xauth libxtst-dev xdotool
   # the ray-throughput ceiling peer of bench_roadmap (bench only)
   libembree-dev
   # OpenCV's cv::ccm::ColorCorrectionModel (mcc module), a peer of bench_color (bench only)
