@@ -58,6 +58,8 @@ if(CAMCTL_BUILD_TOOLS)
   add_subdirectory(tools)
   add_subdirectory(ar_app)
 endif()
+# Windowed example programs and README.md's code blocks (compiled; tests/examples runs them).
+add_subdirectory(examples)
 # Test scenarios shared by the suites and the benchmarks (camctl_scenarios).
 if(CAMCTL_BUILD_TESTS OR CAMCTL_BUILD_BENCH)
   add_subdirectory(tests/support)

@@ -65,6 +65,7 @@ set(CAMCTL_TEST_DIRS
   tools/common tools/camctl-view tools/camctl-roadmap tools/camctl-balance tools/camctl-stereo
   tools/make-scenes tools/make-marker-card tools/make-sample-video
   ar ar_app
+  examples
   consumer)
 foreach(dir ${CAMCTL_TEST_DIRS})
   add_subdirectory(${dir})

@@ -34,9 +34,11 @@
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/TransitionPlanner.h"
+#include "camctl/planning/ViewpointFinder.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
 #include "common/ValueParsers.h"
+#include "osgCamCtl/TransitionManipulator.h"
 
 namespace fs = std::filesystem;
 using Eigen::Vector3f;
@@ -152,6 +154,9 @@ struct Row {
          pixelSearches = 0, straightStretches = 0;
   std::vector<double> searchTimes, postTimes, postCpuTimes;
   std::map<std::string, Totals> cameras;
+  // Pick → transition start (TransitionManipulator::inspect): viewpoint search + plan.
+  std::vector<double> pickTimes;
+  int picks = 0, pickFailures = 0;
 };
 
 double median(std::vector<double> v) {
@@ -174,6 +179,26 @@ std::shared_ptr<const camctl::Roadmap> roadmapFor(const std::string& path,
         return settings;
       },
       "bench_transitions");
+}
+
+// A click from `eye` along `direction`: the surface point hit (if any) is inspected as
+// TransitionManipulator::inspect does — a free viewpoint that sees it at the default pick
+// distance (camctl::ViewpointFinder), then the plan there; timed from the hit to the plan.
+void measurePick(Row& row, const camctl::CollisionScene& scene,
+                 const camctl::TransitionPlanner& planner, const Vector3f& eye,
+                 const Vector3f& direction) {
+  const camctl::RayHit hit = scene.closestHit(eye, eye + direction.normalized() * 1000.0f);
+  if (!hit.hit) return;
+  const auto begin = std::chrono::steady_clock::now();
+  const camctl::ViewpointFinder finder(planner.coarsePlanner(), &scene);
+  camctl::ViewpointSettings settings;
+  settings.distance = static_cast<float>(osgCamCtl::TransitionManipulator::kDefaultPickDistance);
+  const std::optional<camctl::Viewpoint> viewpoint = finder.find(hit.point, eye, settings);
+  if (viewpoint) planner.plan({eye, viewpoint->eye, hit.point});
+  const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - begin;
+  ++row.picks;
+  row.pickFailures += !viewpoint;
+  if (viewpoint) row.pickTimes.push_back(took.count());
 }
 
 Row run(const std::string& path, const Options& o) {
@@ -248,6 +273,7 @@ Row run(const std::string& path, const Options& o) {
         measure(scene, straight(start, end, count), focus, radius, (end - start).norm() / count));
     row.cameras["jump"].add(measure(scene, jumpCamera(scene, start, end, focus, radius, count),
                                     focus, radius, (end - start).norm() / count));
+    measurePick(row, scene, planner, start, randomPoint() - start);
   }
   return row;
 }
@@ -313,6 +339,25 @@ void print(const std::vector<Row>& rows) {
   });
   std::cout << "\nThesis (GTX 580 era PC): search 1.8–27.7 ms, post-processing 0.41–6.61 ms "
                "(Town: 14.48 / 0.63 ms for 14.7 nodes).\n\n";
+
+  std::cout
+      << "### Pick → transition start (viewpoint search + plan, one click per transition)\n\n";
+  header("Environment");
+  line("Clicks on a surface (no free viewpoint)", [](const Row& r) {
+    return std::to_string(r.picks) + " (" + std::to_string(r.pickFailures) + ")";
+  });
+  line("Median [ms]", [](const Row& r) { return fixed(median(r.pickTimes), 2); });
+  line("Max [ms]", [](const Row& r) {
+    return fixed(
+        r.pickTimes.empty() ? 0.0 : *std::max_element(r.pickTimes.begin(), r.pickTimes.end()), 2);
+  });
+  line("Must: max ≤ 50 ms", [](const Row& r) {
+    return std::string(!r.pickTimes.empty() &&
+                               *std::max_element(r.pickTimes.begin(), r.pickTimes.end()) <= 50.0
+                           ? "yes"
+                           : "no");
+  });
+  std::cout << "\n";
 
   std::cout << "### Transition quality per camera (mean over transitions; curvature and jump: "
                "max)\n\n";

@@ -1,7 +1,9 @@
 #include "osgCamCtl/FollowManipulator.h"
 
+#include <osg/Geode>
 #include <osg/Math>
 #include <osg/Quat>
+#include <osg/ShapeDrawable>
 #include <osgGA/GUIActionAdapter>
 #include <osgGA/GUIEventAdapter>
 
@@ -11,6 +13,7 @@
 #include "ManipulatorView.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/EigenOsg.h"
+#include "osgCamCtl/RoadmapNode.h"
 
 namespace osgCamCtl {
 
@@ -28,17 +31,63 @@ osg::Vec3d osgd(const Eigen::Vector3f& v) {
   return osg::Vec3d(toOsg(v));
 }
 
+// The avatar's keys, as bits of FollowManipulator::_avatarKeys.
+enum AvatarKey : unsigned { Forward = 1, Back = 2, Left = 4, Right = 8, Up = 16, Down = 32 };
+
+unsigned avatarKey(int key) {
+  switch (key) {
+    case 'w':
+    case 'W':
+      return Forward;
+    case 's':
+    case 'S':
+      return Back;
+    case 'a':
+    case 'A':
+      return Left;
+    case 'd':
+    case 'D':
+      return Right;
+    case ' ':
+      return Up;
+    case 'c':
+    case 'C':
+      return Down;
+    default:
+      return 0;
+  }
+}
+
+osg::ref_ptr<osg::MatrixTransform> makeAvatar(float radius) {
+  osg::ref_ptr<osg::Geode> ball = new osg::Geode;
+  auto* shape = new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), radius));
+  shape->setColor({0.95f, 0.55f, 0.1f, 1.0f});
+  ball->addDrawable(shape);
+  osg::ref_ptr<osg::MatrixTransform> avatar = new osg::MatrixTransform;
+  avatar->setName("FollowManipulator avatar");
+  avatar->addChild(ball);
+  return avatar;
+}
+
 }  // namespace
 
 FollowManipulator::FollowManipulator()
     : PlannedCameraManipulator("FollowManipulator", kDefaultMaxSpeed, kDefaultTurnRate,
-                               kDefaultCameraRadius) {}
+                               kDefaultCameraRadius),
+      _avatar(makeAvatar(kDefaultAvatarRadius)) {}
 
 FollowManipulator::FollowManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
                                      std::shared_ptr<const camctl::CollisionScene> scene,
                                      camctl::OcclusionMapSource* maps)
     : FollowManipulator() {
   setRoadmap(std::move(roadmap), std::move(scene), maps);
+}
+
+FollowManipulator::FollowManipulator(RoadmapNode* roadmap, camctl::OcclusionMapSource* maps)
+    : FollowManipulator() {
+  if (!roadmap) throw camctl::Error("FollowManipulator: the roadmap node is null");
+  _roadmapNode = roadmap;
+  _maps = maps;
 }
 
 FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::CopyOp& copyop)
@@ -55,6 +104,8 @@ FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::
       _scene(other._scene),
       _maps(other._maps),
       _tracked(other._tracked),
+      _avatar(makeAvatar(kDefaultAvatarRadius)),
+      _avatarSpeed(other._avatarSpeed),
       _heading(other._heading) {}
 
 FollowManipulator::~FollowManipulator() = default;
@@ -134,6 +185,11 @@ void FollowManipulator::motionSettingChanged(MotionSetting setting, bool changed
   if (setting == CameraRadius) _planner.reset();
 }
 
+void FollowManipulator::setAvatarSpeed(double speed) {
+  if (!(std::isfinite(speed) && speed > 0.0)) badSetting("avatar speed", speed, "must be > 0");
+  _avatarSpeed = speed;
+}
+
 void FollowManipulator::setJumpThreshold(double threshold) {
   if (!(std::isfinite(threshold) && threshold > 0.0))
     badSetting("jump threshold", threshold, "must be > 0");
@@ -201,8 +257,8 @@ void FollowManipulator::advance(double time) {
   const double dt = _timeValid ? std::max(0.0, time - _time) : 0.0;
   _time = time;
   _timeValid = true;
-  osg::ref_ptr<osg::Node> node;
-  if (!_tracked.lock(node) || !_roadmap || !_scene) return;
+  if (!connected()) return;
+  const osg::ref_ptr<osg::Node> node = followed(dt);
   const osg::Vec3d target = worldCenter(*node);
   if (!finite(target)) return;  // a node without bounds
   camctl::DynamicPlanner& dynamic = planner();
@@ -216,6 +272,8 @@ void FollowManipulator::advance(double time) {
   _targetValid = true;
   osg::Vec3d horizontal(_velocity.x(), _velocity.y(), 0.0);
   if (horizontal.length() > 1e-3) _heading = horizontal / horizontal.length();
+  // The avatar turns on the spot too: the camera swings round behind it.
+  if (node == _avatar) _heading = {-std::sin(_avatarHeading), std::cos(_avatarHeading), 0.0};
 
   // ch. 3 §3.4, Fig. 14: align the heading with the projected risk direction.
   _risk.reset();
@@ -274,34 +332,92 @@ void FollowManipulator::advance(double time) {
     _eye = osgd(dynamic.advance(step));
   }
   turnToward(target, dt);
+  clearError();
 }
 
 // --- osgGA::CameraManipulator ----------------------------------------------------------
 
-void FollowManipulator::setByMatrix(const osg::Matrixd& matrix) {
-  PlannedCameraManipulator::setByMatrix(matrix);
+void FollowManipulator::placed(bool home) {
+  _mode = Direct;
+  if (home) {
+    _initialized = false;
+    return;
+  }
   const osg::Vec3d horizontal(_look.x(), _look.y(), 0.0);
   if (horizontal.length() > 1e-6) _heading = horizontal / horizontal.length();
-  _mode = Direct;
 }
 
-void FollowManipulator::home(double) {
-  // Back to the local model's position at the next frame.
-  _initialized = false;
-  _mode = Direct;
+bool FollowManipulator::connected() {
+  if (_roadmap && _scene) return true;
+  if (!_roadmapNode) return false;
+  if (!_roadmapNode->getRoadmap() || !_roadmapNode->getCollision())
+    throw camctl::Error("FollowManipulator: the roadmap node has no " +
+                        std::string(_roadmapNode->getRoadmap()
+                                        ? "collision scene (not the scene it was built "
+                                          "from, or not given to the viewer yet)"
+                                        : "roadmap"));
+  setRoadmap(_roadmapNode->getRoadmap(), _roadmapNode->getCollision(), _maps);
+  return true;
 }
 
-bool FollowManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
-  if (ea.getEventType() != osgGA::GUIEventAdapter::FRAME) return false;
-  try {
-    advance(simulationTime(ea, aa));
-    _lastError.clear();
-  } catch (const camctl::Error& error) {
-    _lastError = error.what();
-    OSG_WARN << _lastError << std::endl;
+// --- the keyboard avatar ---------------------------------------------------------------
+
+osg::ref_ptr<osg::Node> FollowManipulator::followed(double dt) {
+  osg::ref_ptr<osg::Node> tracked;
+  if (_tracked.lock(tracked)) return tracked;
+  if (!_avatarPlaced) {
+    // In the free roadmap, nearest to the centre of the scene (or of the roadmap).
+    const osg::Vec3d centre =
+        _node.valid() ? osg::Vec3d(_node->getBound().center()) : osgd(_roadmap->bounds().center());
+    const Eigen::Vector3f start =
+        planner().transitionPlanner().coarsePlanner().locate(eigen(centre), "avatar").position;
+    _avatar->setMatrix(osg::Matrixd::translate(osgd(start)));
+    _avatarPlaced = true;
   }
-  aa.requestRedraw();
-  return false;
+  moveAvatar(dt);
+  return _avatar;
+}
+
+void FollowManipulator::moveAvatar(double dt) {
+  const auto held = [this](unsigned key) { return (_avatarKeys & key) ? 1.0 : 0.0; };
+  _avatarHeading += (held(Left) - held(Right)) * kDefaultAvatarTurnRate * dt;
+  const osg::Vec3d forward(-std::sin(_avatarHeading), std::cos(_avatarHeading), 0.0);
+  const osg::Vec3d step = (forward * (held(Forward) - held(Back)) + kUp * (held(Up) - held(Down))) *
+                          (_avatarSpeed * dt);
+  osg::Vec3d position = _avatar->getMatrix().getTrans();
+  const auto free = [&](const osg::Vec3d& to) {
+    return !_scene->anyHit(eigen(position), eigen(to)) &&
+           !_scene->sphereOverlaps(eigen(to), kDefaultAvatarRadius);
+  };
+  if (step.length2() == 0.0) return;
+  if (free(position + step)) {
+    position += step;
+  } else {
+    // Blocked: slide along the wall, one axis at a time.
+    for (int axis = 0; axis < 3; ++axis) {
+      osg::Vec3d part;
+      part[axis] = step[axis];
+      if (part.length2() > 0.0 && free(position + part)) position += part;
+    }
+  }
+  _avatar->setMatrix(osg::Matrixd::translate(position));
+}
+
+bool FollowManipulator::handleEvent(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter&) {
+  using Event = osgGA::GUIEventAdapter;
+  const bool down = ea.getEventType() == Event::KEYDOWN;
+  if ((!down && ea.getEventType() != Event::KEYUP) || _tracked.valid()) return false;
+  const unsigned key = avatarKey(ea.getKey());
+  if (!key) return false;
+  _avatarKeys = down ? (_avatarKeys | key) : (_avatarKeys & ~key);
+  return true;
+}
+
+void FollowManipulator::addUsage(osg::ApplicationUsage& usage) const {
+  const std::string name(className());
+  usage.addKeyboardMouseBinding(name + ": W / S", "Avatar forward / back (no tracked node)");
+  usage.addKeyboardMouseBinding(name + ": A / D", "Avatar turns left / right");
+  usage.addKeyboardMouseBinding(name + ": Space / C", "Avatar up / down");
 }
 
 }  // namespace osgCamCtl

@@ -19,16 +19,26 @@ namespace {
 
 std::string eglErrorText() {
   switch (eglGetError()) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error";
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error";
   }
 }
 
@@ -63,8 +73,7 @@ EGLDisplay openDisplay(std::string& platform) {
 }  // namespace
 
 HeadlessContext::HeadlessContext(const Options& options) : _options(options) {
-  if (options.width <= 0 || options.height <= 0 || options.width > 16384 ||
-      options.height > 16384)
+  if (options.width <= 0 || options.height <= 0 || options.width > 16384 || options.height > 16384)
     throw camctl::Error("HeadlessContext: bad size " + std::to_string(options.width) + "x" +
                         std::to_string(options.height) + " (each side must be 1..16384)");
 
@@ -76,10 +85,21 @@ HeadlessContext::HeadlessContext(const Options& options) : _options(options) {
         eglErrorText() + "); is libegl-mesa0 installed?");
   }
 
-  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,  //
-                                     EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                     EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, options.depthBits,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const EGLint configAttributes[] = {EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,  //
+                                     EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     options.depthBits,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   if (!eglChooseConfig(_egl->display, configAttributes, &config, 1, &configs) || configs < 1) {
@@ -109,8 +129,10 @@ HeadlessContext::HeadlessContext(const Options& options) : _options(options) {
   cam->attach(osg::Camera::COLOR_BUFFER, _color.get());
   _depth = new osg::Image;
   _depth->allocateImage(options.width, options.height, 1, GL_DEPTH_COMPONENT, GL_FLOAT);
-  if (options.readDepth) cam->attach(osg::Camera::DEPTH_BUFFER, _depth.get());
-  else cam->attach(osg::Camera::DEPTH_BUFFER, GL_DEPTH_COMPONENT24);
+  if (options.readDepth)
+    cam->attach(osg::Camera::DEPTH_BUFFER, _depth.get());
+  else
+    cam->attach(osg::Camera::DEPTH_BUFFER, GL_DEPTH_COMPONENT24);
 }
 
 HeadlessContext::~HeadlessContext() {

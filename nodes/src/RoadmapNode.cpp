@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
 #include <utility>
@@ -153,6 +154,28 @@ osg::ref_ptr<RoadmapNode> RoadmapNode::build(osg::Node& scene,
       new RoadmapNode(std::make_shared<const camctl::Roadmap>(builder.build()));
   node->setCollision(std::move(collision));
   return node;
+}
+
+bool RoadmapNode::attachCollision(const osg::Node& scene) {
+  if (!_roadmap) return false;
+  const camctl::RoadmapBuildInfo& info = _roadmap->info();
+  // Breadth first, so the largest matching part is found first; roadmap nodes are not
+  // part of the level.
+  std::deque<std::pair<const osg::Node*, int>> open{{&scene, 0}};
+  for (int tried = 0; !open.empty() && tried < kMaxCollisionCandidates; ++tried) {
+    const auto [node, depth] = open.front();
+    open.pop_front();
+    if (dynamic_cast<const RoadmapNode*>(node)) continue;
+    camctl::TriangleSoup soup = SceneCollision::triangles(*node);
+    if (soup.triangleCount() > 0 && soup.fingerprint() == info.sceneFingerprint) {
+      setCollision(std::make_shared<const camctl::CollisionScene>(std::move(soup)));
+      return true;
+    }
+    if (const osg::Group* group = node->asGroup(); group && depth < kMaxCollisionDepth)
+      for (unsigned i = 0; i < group->getNumChildren(); ++i)
+        open.emplace_back(group->getChild(i), depth + 1);
+  }
+  return false;
 }
 
 void RoadmapNode::setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap) {

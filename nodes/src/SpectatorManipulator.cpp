@@ -10,18 +10,12 @@ namespace osgCamCtl {
 
 SpectatorManipulator::SpectatorManipulator() = default;
 
-SpectatorManipulator::SpectatorManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
-                                           std::shared_ptr<const camctl::CollisionScene> scene,
-                                           camctl::OcclusionMapSource* maps)
-    : FollowManipulator(std::move(roadmap), std::move(scene), maps) {}
-
 SpectatorManipulator::SpectatorManipulator(const SpectatorManipulator& other,
                                            const osg::CopyOp& copyop)
     : osg::Object(other, copyop),
       osg::Callback(other, copyop),
       FollowManipulator(other, copyop),
       _targets(other._targets),
-      _current(other._current),
       _switchKey(other._switchKey) {}
 
 SpectatorManipulator::~SpectatorManipulator() = default;
@@ -29,10 +23,14 @@ SpectatorManipulator::~SpectatorManipulator() = default;
 void SpectatorManipulator::addTarget(osg::Node* node) {
   if (!node) throw camctl::Error("SpectatorManipulator: target node is null");
   _targets.emplace_back(node);
-  if (_current < 0) {
-    _current = 0;
-    setTrackedNode(node);
-  }
+  if (getCurrentTarget() < 0) setTrackedNode(node);
+}
+
+int SpectatorManipulator::getCurrentTarget() const {
+  const osg::Node* tracked = getTrackedNode();
+  for (std::size_t i = 0; tracked && i < _targets.size(); ++i)
+    if (_targets[i].get() == tracked) return static_cast<int>(i);
+  return -1;
 }
 
 osg::Node* SpectatorManipulator::getTarget(std::size_t index) const {
@@ -53,28 +51,36 @@ void SpectatorManipulator::switchTo(std::size_t index) {
     throw camctl::Error(std::string("SpectatorManipulator: target ")
                             .append(std::to_string(index))
                             .append(" no longer exists"));
-  if (static_cast<int>(index) == _current) return;
-  _current = static_cast<int>(index);
+  if (static_cast<int>(index) == getCurrentTarget()) return;
   // ch. 3 §4.3: a new focus; the follow camera plans the transition to its follow position.
   setTrackedNode(node.get());
 }
 
 void SpectatorManipulator::nextTarget() {
   if (_targets.empty()) throw camctl::Error("SpectatorManipulator: no targets to switch to");
-  switchTo(static_cast<std::size_t>(_current + 1) % _targets.size());
+  switchTo(static_cast<std::size_t>(getCurrentTarget() + 1) % _targets.size());
 }
 
-bool SpectatorManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+bool SpectatorManipulator::handleEvent(const osgGA::GUIEventAdapter& ea,
+                                       osgGA::GUIActionAdapter& aa) {
   if (ea.getEventType() == osgGA::GUIEventAdapter::KEYDOWN && ea.getKey() == _switchKey &&
       !_targets.empty()) {
     try {
       nextTarget();
     } catch (const camctl::Error& error) {
-      OSG_WARN << error.what() << std::endl;
+      reportError(error);
     }
     return true;
   }
-  return FollowManipulator::handle(ea, aa);
+  return FollowManipulator::handleEvent(ea, aa);
+}
+
+void SpectatorManipulator::addUsage(osg::ApplicationUsage& usage) const {
+  if (!_targets.empty())
+    usage.addKeyboardMouseBinding(
+        std::string("SpectatorManipulator: ") + static_cast<char>(_switchKey),
+        "Switch to the next player (a planned transition)");
+  FollowManipulator::addUsage(usage);
 }
 
 }  // namespace osgCamCtl

@@ -4,6 +4,9 @@
 #include <osg/Quat>
 #include <osgGA/GUIActionAdapter>
 #include <osgGA/GUIEventAdapter>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
+#include <osgViewer/View>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +15,7 @@
 #include "ManipulatorView.h"
 #include "camctl/Error.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "camctl/planning/ViewpointFinder.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/RoadmapNode.h"
 
@@ -37,7 +41,7 @@ TransitionManipulator::TransitionManipulator()
 TransitionManipulator::TransitionManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
                                              camctl::OcclusionMapSource* maps)
     : TransitionManipulator() {
-  _roadmap = std::move(roadmap);
+  _connections.roadmap = std::move(roadmap);
   setOcclusionMapSource(maps);
 }
 
@@ -52,44 +56,55 @@ TransitionManipulator::TransitionManipulator(const TransitionManipulator& other,
     : osg::Object(other, copyop),
       osg::Callback(other, copyop),
       PlannedCameraManipulator(other, copyop),
-      _maxAcceleration(other._maxAcceleration),
-      _planner(other._planner),
-      _stationKey(other._stationKey),
-      _highlightPath(other._highlightPath),
-      _stations(other._stations),
-      _roadmap(other._roadmap),
-      _roadmapNode(other._roadmapNode),
-      _maps(other._maps),
-      _mapsHolder(other._mapsHolder) {}
+      _settings(other._settings),
+      _connections(other._connections) {}
 
 TransitionManipulator::~TransitionManipulator() = default;
 
 // --- roadmap and maps ------------------------------------------------------------------
 
 void TransitionManipulator::setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap) {
-  _roadmap = std::move(roadmap);
+  _connections.roadmap = std::move(roadmap);
   _roadmapNode = nullptr;
   invalidatePlanner();
 }
 
 void TransitionManipulator::setRoadmapNode(RoadmapNode* node) {
   _roadmapNode = node;
-  _roadmap = nullptr;
+  _connections.roadmap = nullptr;
   invalidatePlanner();
 }
 
 std::shared_ptr<const camctl::Roadmap> TransitionManipulator::getRoadmap() const {
-  return _roadmapNode ? _roadmapNode->getRoadmap() : _roadmap;
+  return _roadmapNode ? _roadmapNode->getRoadmap() : _connections.roadmap;
 }
 
 void TransitionManipulator::setOcclusionMapSource(camctl::OcclusionMapSource* maps) {
-  _maps = maps;
-  _mapsHolder = dynamic_cast<osg::Referenced*>(maps);
+  _connections.maps = maps;
+  _connections.mapsHolder = dynamic_cast<osg::Referenced*>(maps);
   invalidatePlanner();
 }
 
 camctl::OcclusionMapSource* TransitionManipulator::getOcclusionMapSource() const {
-  return _maps ? _maps : _collisionMaps.get();
+  return _connections.maps ? _connections.maps : _collisionMaps.get();
+}
+
+void TransitionManipulator::setCollisionScene(std::shared_ptr<const camctl::CollisionScene> scene) {
+  _connections.collision = std::move(scene);
+  invalidatePlanner();
+}
+
+std::shared_ptr<const camctl::CollisionScene> TransitionManipulator::getCollisionScene() const {
+  if (_roadmapNode && _roadmapNode->getCollision()) return _roadmapNode->getCollision();
+  return _connections.collision;
+}
+
+const camctl::CollisionScene* TransitionManipulator::getNavigationScene() const {
+  return getCollisionScene().get();
+}
+
+bool TransitionManipulator::isRefining() const {
+  return _settings.planner.refine && (_connections.maps || getCollisionScene());
 }
 
 void TransitionManipulator::invalidatePlanner() {
@@ -119,7 +134,7 @@ void TransitionManipulator::enterDynamic() {
     camctl::DynamicPlanner::Settings settings;
     settings.maxSpeed = static_cast<float>(getMaxSpeed());
     planner();  // resolves the roadmap and the map source
-    _dynamic = std::make_unique<camctl::DynamicPlanner>(getRoadmap(), _planner,
+    _dynamic = std::make_unique<camctl::DynamicPlanner>(getRoadmap(), _settings.planner,
                                                         getOcclusionMapSource(), settings);
   }
   _dynamicSpeed = getSpeed();
@@ -135,8 +150,8 @@ void TransitionManipulator::advanceDynamic(double dt) {
   // speed, brake so that the camera stops at the end.
   _dynamic->setTargets(toEigen(osg::Vec3f(_end)), toEigen(osg::Vec3f(getFocus())));
   const double remaining = _dynamic->remaining();
-  const double brake = std::sqrt(2.0 * _maxAcceleration * remaining);
-  _dynamicSpeed = std::min({getMaxSpeed(), _dynamicSpeed + _maxAcceleration * dt, brake});
+  const double brake = std::sqrt(2.0 * _settings.maxAcceleration * remaining);
+  _dynamicSpeed = std::min({getMaxSpeed(), _dynamicSpeed + _settings.maxAcceleration * dt, brake});
   // Never stall before the end: at least a crawl while anything is left.
   const double step = std::max(_dynamicSpeed * dt, std::min(remaining, 1e-3 * getMaxSpeed() * dt));
   const osg::Vec3d before = _eye;
@@ -158,20 +173,27 @@ const camctl::TransitionPlanner& TransitionManipulator::planner() {
   if (!roadmap)
     throw camctl::Error(
         "TransitionManipulator: no roadmap to plan on (setRoadmap or setRoadmapNode)");
-  // Without a source of its own: CPU maps on the roadmap node's collision scene.
-  if (!_maps && _roadmapNode && _roadmapNode->getCollision()) {
-    const std::shared_ptr<const camctl::CollisionScene>& scene = _roadmapNode->getCollision();
+  // Without a source of its own: CPU maps on the collision scene.
+  const std::shared_ptr<const camctl::CollisionScene> scene = getCollisionScene();
+  if (!_connections.maps && scene) {
     if (!_collisionMaps || _collisionScene != scene) {
       _collisionScene = scene;
       _collisionMaps = std::make_shared<camctl::RayCastOcclusionMapSource>(*scene);
     }
-  } else if (_maps) {
+  } else {
     _collisionMaps = nullptr;
     _collisionScene = nullptr;
   }
+  if (!isRefining() && _settings.planner.refine && !_warnedUnrefined) {
+    OSG_WARN << "TransitionManipulator: no occlusion-map source and no collision scene; "
+                "transitions are planned without refinement (isRefining() is false)"
+             << std::endl;
+    _warnedUnrefined = true;
+  }
   camctl::OcclusionMapSource* maps = getOcclusionMapSource();
   if (!_transitionPlanner || _plannedRoadmap != roadmap || _plannedMaps != maps) {
-    _transitionPlanner = std::make_unique<camctl::TransitionPlanner>(roadmap, _planner, maps);
+    _transitionPlanner =
+        std::make_unique<camctl::TransitionPlanner>(roadmap, _settings.planner, maps);
     _plannedRoadmap = roadmap;
     _plannedMaps = maps;
   }
@@ -183,32 +205,38 @@ const camctl::TransitionPlanner& TransitionManipulator::planner() {
 void TransitionManipulator::setMaxAcceleration(double acceleration) {
   if (!(std::isfinite(acceleration) && acceleration > 0.0))
     badSetting("max acceleration", acceleration, "must be > 0");
-  _maxAcceleration = acceleration;
+  _settings.maxAcceleration = acceleration;
 }
 
 void TransitionManipulator::motionSettingChanged(MotionSetting setting, bool) {
   // The dynamic planner's switch points (eq. 6) follow the new speed; its path stays.
   if (setting == MaxSpeed && _dynamic) _dynamic->setMaxSpeed(static_cast<float>(getMaxSpeed()));
   if (setting != CameraRadius) return;
-  _planner.cameraRadius = getCameraRadius();
+  _settings.planner.cameraRadius = getCameraRadius();
   invalidatePlanner();
 }
 
 void TransitionManipulator::setAlpha(float alpha) {
   if (!std::isfinite(alpha)) badSetting("alpha", alpha, "must be finite (negative: automatic)");
-  _planner.alpha = alpha;
+  _settings.planner.alpha = alpha;
   invalidatePlanner();
 }
 
 void TransitionManipulator::setRefine(bool refine) {
-  _planner.refine = refine;
+  _settings.planner.refine = refine;
   invalidatePlanner();
 }
 
 void TransitionManipulator::setOcclusionMapSize(int size) {
   if (size < 2 || size > 1024) badSetting("occlusion map size", size, "must be 2..1024");
-  _planner.occlusionMapSize = size;
+  _settings.planner.occlusionMapSize = size;
   invalidatePlanner();
+}
+
+void TransitionManipulator::setPickDistance(double distance) {
+  if (!(std::isfinite(distance) && distance > 0.0))
+    badSetting("pick distance", distance, "must be > 0");
+  _settings.pickDistance = distance;
 }
 
 void TransitionManipulator::setUpAxis(const osg::Vec3d& up) {
@@ -228,12 +256,12 @@ void TransitionManipulator::setStations(const std::vector<Station>& stations) {
                               .append(", focus ")
                               .append(text(stations[i].focus))
                               .append(") is not finite"));
-  _stations = stations;
-  if (_stationIndex >= static_cast<int>(_stations.size())) _stationIndex = -1;
+  _settings.stations = stations;
+  if (_stationIndex >= static_cast<int>(_settings.stations.size())) _stationIndex = -1;
 }
 
 void TransitionManipulator::addStation(const osg::Vec3d& end, const osg::Vec3d& focus) {
-  std::vector<Station> stations = _stations;
+  std::vector<Station> stations = _settings.stations;
   stations.push_back({end, focus});
   setStations(stations);
 }
@@ -249,10 +277,28 @@ void TransitionManipulator::transitionTo(const osg::Vec3d& end, osg::Node* focus
   startTransition(end, worldCenter(*focus), focus);
 }
 
+void TransitionManipulator::inspect(const osg::Vec3d& point) {
+  if (!finite(point))
+    throw camctl::Error("TransitionManipulator: point " + text(point) + " is not finite");
+  const camctl::ViewpointFinder finder(planner().coarsePlanner(), getCollisionScene().get());
+  camctl::ViewpointSettings settings;
+  settings.distance = static_cast<float>(_settings.pickDistance);
+  const std::optional<camctl::Viewpoint> viewpoint =
+      finder.find(toEigen(osg::Vec3f(point)), toEigen(osg::Vec3f(_eye)), settings);
+  if (!viewpoint)
+    throw camctl::Error("TransitionManipulator: no free roadmap viewpoint within " +
+                        std::to_string(0.5 * _settings.pickDistance) + ".." +
+                        std::to_string(2.0 * _settings.pickDistance) + " of " + text(point) +
+                        " sees it (inside a solid, or no free space near it)");
+  transitionTo(osg::Vec3d(toOsg(viewpoint->eye)), point);
+  _inspected = point;
+}
+
 void TransitionManipulator::nextStation() {
-  if (_stations.empty()) throw camctl::Error("TransitionManipulator: no stations to go to");
-  const int next = (_stationIndex + 1) % static_cast<int>(_stations.size());
-  transitionTo(_stations[next].end, _stations[next].focus);
+  if (_settings.stations.empty())
+    throw camctl::Error("TransitionManipulator: no stations to go to");
+  const int next = (_stationIndex + 1) % static_cast<int>(_settings.stations.size());
+  transitionTo(_settings.stations[next].end, _settings.stations[next].focus);
   _stationIndex = next;
 }
 
@@ -278,7 +324,7 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
       {toEigen(start), toEigen(osg::Vec3f(end)), toEigen(osg::Vec3f(focus))}));
   if (plan->path.empty())
     throw camctl::Error("TransitionManipulator: the planner returned no path to " + text(end));
-  MotionProfile profile(plan->path.length(), getMaxSpeed(), _maxAcceleration, speed);
+  MotionProfile profile(plan->path.length(), getMaxSpeed(), _settings.maxAcceleration, speed);
 
   _plan = std::move(plan);
   _profile = profile;
@@ -294,14 +340,16 @@ void TransitionManipulator::startTransition(const osg::Vec3d& end, const osg::Ve
   _hasFocus = true;
   _focus = focus;
   _focusNode = focusNode;
-  _lastError.clear();
+  _inspected.reset();
+  _advancedSincePlan = false;
+  clearError();
   // Occluders are set: hand over to the dynamic planner, which replans with them at once.
   if (_state == Moving && (!_occluders.empty() || wasDynamic)) {
     _dynamicSpeed = speed;
     enterDynamic();
     _dynamicSpeed = speed;
   }
-  if (_highlightPath && _roadmapNode) {
+  if (_settings.highlightPath && _roadmapNode) {
     std::vector<osg::Vec3> points;
     const float spacing = std::max(_plan->path.length() / 200.0f, 0.05f);
     for (const camctl::PathSample& sample : _plan->path.samples(spacing))
@@ -357,6 +405,7 @@ void TransitionManipulator::advance(double time) {
       enterDynamic();
     }
   }
+  if (_state == Moving) _advancedSincePlan = true;
   if (_state == Moving && _dynamicMode) {
     advanceDynamic(dt);
   } else if (_state == Moving && _plan) {
@@ -369,61 +418,121 @@ void TransitionManipulator::advance(double time) {
     _eye = toOsg(_plan->path.position(static_cast<float>(_distance)));
   }
   if (_hasFocus) turnToward(getFocus(), dt);
+  if (_state == Idle) {
+    _inspected.reset();
+    if (_hasFocus) _center = getFocus();  // the mouse orbits what the camera looks at
+  }
 }
 
 // --- osgGA::CameraManipulator ----------------------------------------------------------
 
-void TransitionManipulator::setByMatrix(const osg::Matrixd& matrix) {
-  PlannedCameraManipulator::setByMatrix(matrix);
-  _state = Idle;
+void TransitionManipulator::placed(bool) {
+  if (_state == Moving && !_advancedSincePlan && _plan) {
+    // Requested before the camera was placed (e.g. before setCameraManipulator()): the
+    // same transition, from here.
+    osg::ref_ptr<osg::Node> node;
+    _focusNode.lock(node);
+    const std::optional<osg::Vec3d> inspected = _inspected;
+    try {
+      if (inspected)
+        inspect(*inspected);
+      else
+        startTransition(_end, _plannedFocus, node.get());
+      return;
+    } catch (const camctl::Error& error) {
+      reportError(error);
+    }
+  }
+  stop();
+  _hasFocus = false;
+  _focusNode = nullptr;
+  _inspected.reset();
+}
+
+void TransitionManipulator::navigated(bool panned) {
+  if (!panned) return;
   _hasFocus = false;
   _focusNode = nullptr;
 }
 
-void TransitionManipulator::home(double) {
-  if (getAutoComputeHomePosition()) computeHomePosition(nullptr, false);
-  _eye = _homeEye;
-  setLook(_homeCenter - _homeEye);
-  _state = Idle;
-  _hasFocus = false;
-  _focusNode = nullptr;
+// --- events ----------------------------------------------------------------------------
+
+void TransitionManipulator::pick(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+  auto* view = dynamic_cast<osgViewer::View*>(aa.asView());
+  if (!view || !view->getSceneData())
+    throw camctl::Error("TransitionManipulator: no scene to pick in");
+  // The ray under the mouse, from the near to the far plane of the view's camera.
+  const osg::Camera& camera = *view->getCamera();
+  const osg::Matrixd toWorld =
+      osg::Matrixd::inverse(camera.getViewMatrix() * camera.getProjectionMatrix());
+  const double x = ea.getXnormalized(), y = ea.getYnormalized();
+  osg::ref_ptr<osgUtil::LineSegmentIntersector> picker = new osgUtil::LineSegmentIntersector(
+      osg::Vec3d(x, y, -1.0) * toWorld, osg::Vec3d(x, y, 1.0) * toWorld);
+  osgUtil::IntersectionVisitor visitor(picker.get());
+  view->getSceneData()->accept(visitor);
+  for (const osgUtil::LineSegmentIntersector::Intersection& hit : picker->getIntersections()) {
+    // The roadmap's own spheres and paths are not part of the scene.
+    const bool roadmap = std::any_of(hit.nodePath.begin(), hit.nodePath.end(), [](osg::Node* n) {
+      return dynamic_cast<RoadmapNode*>(n) != nullptr;
+    });
+    if (!roadmap) return inspect(hit.getWorldIntersectPoint());
+  }
+  throw camctl::Error("TransitionManipulator: the click hit nothing to look at");
 }
 
-bool TransitionManipulator::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
-  auto reject = [this](const std::exception& error) {
-    _lastError = error.what();
-    OSG_WARN << _lastError << std::endl;
-  };
-  switch (ea.getEventType()) {
-    case osgGA::GUIEventAdapter::FRAME:
-      advance(simulationTime(ea, aa));
-      if (isMoving()) aa.requestRedraw();
-      return false;
-    case osgGA::GUIEventAdapter::KEYDOWN:
-      if (ea.getKey() != _stationKey || _stations.empty()) return false;
-      try {
+bool TransitionManipulator::handleEvent(const osgGA::GUIEventAdapter& ea,
+                                        osgGA::GUIActionAdapter& aa) {
+  using Event = osgGA::GUIEventAdapter;
+  try {
+    switch (ea.getEventType()) {
+      case Event::KEYDOWN:
+        if (ea.getKey() != _settings.stationKey || _settings.stations.empty()) return false;
         nextStation();
-      } catch (const camctl::Error& error) {
-        reject(error);
-      }
-      return true;
-    case osgGA::GUIEventAdapter::USER: {
-      const auto* target = dynamic_cast<const Target*>(ea.getUserData());
-      if (!target) return false;
-      try {
+        return true;
+      case Event::PUSH:
+        if (ea.getButton() != Event::LEFT_MOUSE_BUTTON ||
+            !(ea.getModKeyMask() & Event::MODKEY_SHIFT))
+          return false;
+        pick(ea, aa);
+        aa.requestRedraw();
+        return true;
+      case Event::SCROLL:
+        if (_state != Moving || !_inspected) return false;
+        if (ea.getScrollingMotion() != Event::SCROLL_UP &&
+            ea.getScrollingMotion() != Event::SCROLL_DOWN)
+          return false;
+        // The end distance of the pick's flight, replanned from where the camera is.
+        _settings.pickDistance *= ea.getScrollingMotion() == Event::SCROLL_UP ? 0.85 : 1.0 / 0.85;
+        inspect(*_inspected);
+        return true;
+      case Event::USER: {
+        const auto* target = dynamic_cast<const Target*>(ea.getUserData());
+        if (!target) return false;
         osg::ref_ptr<osg::Node> node;
         if (target->focusNode.lock(node))
           transitionTo(target->end, node.get());
         else
           transitionTo(target->end, target->focus);
-      } catch (const camctl::Error& error) {
-        reject(error);
+        return true;
       }
-      return true;
+      default:
+        return false;
     }
-    default:
-      return false;
+  } catch (const camctl::Error& error) {
+    reportError(error);
+    return true;
   }
+}
+
+void TransitionManipulator::addUsage(osg::ApplicationUsage& usage) const {
+  usage.addKeyboardMouseBinding("TransitionManipulator: Shift + left click",
+                                "Fly a planned transition to see the point clicked");
+  usage.addKeyboardMouseBinding("TransitionManipulator: Wheel during that flight",
+                                "Nearer / farther end point (replans without a jump)");
+  if (!_settings.stations.empty())
+    usage.addKeyboardMouseBinding(
+        std::string("TransitionManipulator: ") + static_cast<char>(_settings.stationKey),
+        "Fly to the next station");
 }
 
 }  // namespace osgCamCtl

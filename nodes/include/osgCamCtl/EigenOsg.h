@@ -7,10 +7,18 @@
 
 namespace osgCamCtl {
 
-inline Eigen::Vector3f toEigen(const osg::Vec3f& v) { return {v.x(), v.y(), v.z()}; }
-inline Eigen::Vector3d toEigen(const osg::Vec3d& v) { return {v.x(), v.y(), v.z()}; }
-inline osg::Vec3f toOsg(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
-inline osg::Vec3d toOsg(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+inline Eigen::Vector3f toEigen(const osg::Vec3f& v) {
+  return {v.x(), v.y(), v.z()};
+}
+inline Eigen::Vector3d toEigen(const osg::Vec3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+inline osg::Vec3f toOsg(const Eigen::Vector3f& v) {
+  return {v.x(), v.y(), v.z()};
+}
+inline osg::Vec3d toOsg(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 // osg::Matrixd is row-vector convention (v' = v * M); Eigen is column-vector.
 inline Eigen::Matrix4d toEigen(const osg::Matrixd& m) {

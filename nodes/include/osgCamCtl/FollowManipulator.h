@@ -22,9 +22,15 @@
 // one, the local model's heading is aligned with the projected risk direction, so the
 // camera swings round before the avatar escapes behind a corner (Fig. 14).
 //
-//   auto camera = new osgCamCtl::FollowManipulator(roadmap, collisionScene);
+//   auto camera = new osgCamCtl::FollowManipulator(roadmapNode);  // or (roadmap, scene)
 //   camera->setTrackedNode(avatar);
 //   viewer.setCameraManipulator(camera);
+//
+// Without a tracked node the camera follows its own avatar (getAvatar(): a small ball the
+// application may add to its scene), driven from the keyboard as in games: W / S forward
+// and back along its heading, A / D turn left and right, Space up, C down; the avatar
+// is kept its radius away from the geometry (it slides along walls). It starts in the
+// free roadmap nearest to the home centre.
 //
 // The camera looks at the avatar with a rate-limited look direction and the fixed up
 // axis +z. Time is the viewer's simulation time (FRAME events), or advance(time) in loops
@@ -33,6 +39,7 @@
 #include <optional>
 #include <string>
 
+#include <osg/MatrixTransform>
 #include <osg/Node>
 #include <osg/Vec3d>
 #include <osg/observer_ptr>
@@ -45,6 +52,8 @@
 #include "osgCamCtl/PlannedCameraManipulator.h"
 
 namespace osgCamCtl {
+
+class RoadmapNode;
 
 class FollowManipulator : public PlannedCameraManipulator {
  public:
@@ -59,6 +68,9 @@ class FollowManipulator : public PlannedCameraManipulator {
   static constexpr double kDefaultTurnRate = 6.283185307179586;  // rad / s
   static constexpr float kDefaultRiskLookahead = 1.0f;           // s (d_max = c·|v| + r_max)
   static constexpr float kDefaultRiskThreshold = 0.5f;           // p_p
+  static constexpr double kDefaultAvatarSpeed = 3.0;             // scene units / s
+  static constexpr double kDefaultAvatarTurnRate = 2.0;          // rad / s
+  static constexpr float kDefaultAvatarRadius = 0.3f;            // scene units
 
   FollowManipulator();  // without roadmap and scene (e.g. read from a file): does nothing
   // Throws camctl::Error for a null roadmap or scene. `maps` (may be null: no occlusion-map
@@ -66,6 +78,11 @@ class FollowManipulator : public PlannedCameraManipulator {
   FollowManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
                     std::shared_ptr<const camctl::CollisionScene> scene,
                     camctl::OcclusionMapSource* maps = nullptr);
+  // The node's roadmap and collision scene. A node read from a .camroadmap file has no
+  // collision: setNode() (the viewer calls it with the scene) finds the part of the scene
+  // the roadmap was built from (RoadmapNode::attachCollision); until then frames do nothing
+  // and getLastError() says why. `maps` as above. Throws camctl::Error for a null node.
+  explicit FollowManipulator(RoadmapNode* roadmap, camctl::OcclusionMapSource* maps = nullptr);
   // Copies settings, roadmap, scene, maps and the tracked node; the copy starts afresh.
   FollowManipulator(const FollowManipulator& other,
                     const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
@@ -82,6 +99,10 @@ class FollowManipulator : public PlannedCameraManipulator {
   // planned transition from the current eye to its follow position (see SpectatorManipulator).
   void setTrackedNode(osg::Node* node);
   osg::Node* getTrackedNode() const { return _tracked.get(); }
+  // The keyboard avatar followed while no tracked node is set (see above).
+  osg::Node* getAvatar() const { return _avatar.get(); }
+  void setAvatarSpeed(double speed);  // > 0
+  double getAvatarSpeed() const { return _avatarSpeed; }
 
   // --- settings (serialized) ---------------------------------------------------------
   // Also from PlannedCameraManipulator: setMaxSpeed (> 0), setTurnRate (> 0, rad/s) and
@@ -118,31 +139,28 @@ class FollowManipulator : public PlannedCameraManipulator {
   std::size_t getPlannedTransitions() const { return _plannedTransitions; }
   // The dynamic planner (null before the first frame with a roadmap).
   const camctl::DynamicPlanner* getDynamicPlanner() const { return _planner.get(); }
-  // Why the last FRAME event could not move the camera ("" if it could).
-  const std::string& getLastError() const { return _lastError; }
 
   // The local ray-cast model for an avatar at `target` with heading `heading`: the
   // desired eye; `occluded` says whether it was pulled in front of geometry.
   osg::Vec3d desiredEye(const osg::Vec3d& target, const osg::Vec3d& heading,
                         bool* occluded = nullptr) const;
 
-  // Moves the camera to `time` (seconds; FRAME events call it with the simulation time).
-  void advance(double time);
-
-  // --- osgGA::CameraManipulator (the rest: PlannedCameraManipulator) ------------------
-  // Also sets the heading to the horizontal look direction and ends a planned move.
-  void setByMatrix(const osg::Matrixd& matrix) override;
-  // Back to the local model's position at the next frame.
-  void home(double currentTime) override;
-  using PlannedCameraManipulator::home;
-  // FRAME events advance the camera to the viewer's simulation time.
-  bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
-  using osgGA::CameraManipulator::handle;
+  void advance(double time) override;
 
  protected:
   ~FollowManipulator() override;
   // Max speed and camera radius: the dynamic planner is rebuilt with them.
   void motionSettingChanged(MotionSetting setting, bool changed) override;
+  // The avatar's keys.
+  bool handleEvent(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  // The camera always follows (a tracked node or the avatar): the mouse does not move it.
+  bool isNavigable() const override { return false; }
+  bool usesMouse() const override { return false; }
+  const camctl::CollisionScene* getNavigationScene() const override { return _scene.get(); }
+  void addUsage(osg::ApplicationUsage& usage) const override;
+  // setByMatrix(): the heading becomes the horizontal look direction and a planned move
+  // ends; home(): back to the local model's position at the next frame.
+  void placed(bool home) override;
 
   // Starts a planned transition to the follow position of the tracked node at the next
   // frame (target switching).
@@ -153,6 +171,11 @@ class FollowManipulator : public PlannedCameraManipulator {
   // The straight move a→b stays in line of sight and inside the free spheres.
   bool straightClear(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const;
   void enterPlanned(const Eigen::Vector3f& end, const Eigen::Vector3f& focus);
+  // Takes the roadmap node's roadmap and collision once it has both; false until then.
+  bool connected();
+  // The node followed now: the tracked node, else the avatar (moved by its keys first).
+  osg::ref_ptr<osg::Node> followed(double dt);
+  void moveAvatar(double dt);
 
   // Settings.
   double _distance = kDefaultFollowDistance;
@@ -170,6 +193,11 @@ class FollowManipulator : public PlannedCameraManipulator {
   std::unique_ptr<camctl::RiskPredictor> _riskPredictor;
   float _sampleSpacing = 0.25f;  // of the straight-move test
   osg::observer_ptr<osg::Node> _tracked;
+  osg::ref_ptr<osg::MatrixTransform> _avatar;
+  double _avatarSpeed = kDefaultAvatarSpeed;
+  double _avatarHeading = 0.0;  // rad about +z from +y
+  bool _avatarPlaced = false;
+  unsigned _avatarKeys = 0;  // the avatar keys held (bits)
 
   // State.
   Mode _mode = Direct;
@@ -185,7 +213,6 @@ class FollowManipulator : public PlannedCameraManipulator {
   osg::Vec3d _velocity{0.0, 0.0, 0.0};
   std::optional<camctl::RiskPrediction> _risk;
   std::size_t _plannedTransitions = 0;
-  std::string _lastError;
 };
 
 }  // namespace osgCamCtl

@@ -46,7 +46,7 @@ class HeadlessContext {
   osg::Image* depth() const { return _depth.get(); }  // window depth in [0, 1]
 
   const std::string& platform() const { return _platform; }  // "surfaceless" or "device"
-  std::string renderer();                                     // GL_RENDERER string
+  std::string renderer();                                    // GL_RENDERER string
 
  private:
   struct Egl;

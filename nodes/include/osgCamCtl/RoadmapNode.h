@@ -82,6 +82,14 @@ class RoadmapNode : public osg::Group {
   void setCollision(std::shared_ptr<const camctl::CollisionScene> collision) {
     _collision = std::move(collision);
   }
+  // For a roadmap read from a file: finds the part of `scene` it was built from (`scene`
+  // itself, else a descendant, breadth first, at most kMaxCollisionDepth levels down and
+  // kMaxCollisionCandidates subgraphs; roadmap nodes skipped) by the triangle fingerprint
+  // of its build info, and keeps that part's collision scene. False if no part matches
+  // (the node is left unchanged).
+  bool attachCollision(const osg::Node& scene);
+  static constexpr int kMaxCollisionDepth = 3;
+  static constexpr int kMaxCollisionCandidates = 64;
   // Reads `path` (camctl::RoadmapFile) and sets roadmap and file name; with a collision
   // scene, also checks that the file was built for it. Throws camctl::Error (and keeps
   // the node unchanged) for a bad file.

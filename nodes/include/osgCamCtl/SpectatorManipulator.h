@@ -8,14 +8,15 @@
 // every frame while the target keeps moving, so the new player comes into view as quickly
 // as possible and the viewer sees the way between the two instead of a cut.
 //
-//   auto camera = new osgCamCtl::SpectatorManipulator(roadmap, collisionScene);
+//   auto camera = new osgCamCtl::SpectatorManipulator(roadmapNode);  // or (roadmap, scene)
 //   camera->addTarget(playerA);
 //   camera->addTarget(playerB);
 //   viewer.setCameraManipulator(camera);
-//   camera->switchTo(1);                   // or press the switch key (default 't')
+//   camera->switchTo(1);                   // or press the switch key (default Tab)
 #include <vector>
 
 #include <osg/observer_ptr>
+#include <osgGA/GUIEventAdapter>
 
 #include "osgCamCtl/FollowManipulator.h"
 
@@ -23,13 +24,13 @@ namespace osgCamCtl {
 
 class SpectatorManipulator : public FollowManipulator {
  public:
-  static constexpr int kDefaultSwitchKey = 't';
+  // Tab: 't' is osgviewer's texture toggle (osgGA::StateSetManipulator).
+  static constexpr int kDefaultSwitchKey = osgGA::GUIEventAdapter::KEY_Tab;
 
   SpectatorManipulator();
-  // Throws camctl::Error for a null roadmap or scene (see FollowManipulator).
-  SpectatorManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
-                       std::shared_ptr<const camctl::CollisionScene> scene,
-                       camctl::OcclusionMapSource* maps = nullptr);
+  // FollowManipulator's: (RoadmapNode*, maps) and (roadmap, collision scene, maps).
+  using FollowManipulator::FollowManipulator;
+  // Copies the settings, the targets and the current one (the tracked node).
   SpectatorManipulator(const SpectatorManipulator& other,
                        const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
   META_Object(osgCamCtl, SpectatorManipulator);
@@ -44,7 +45,8 @@ class SpectatorManipulator : public FollowManipulator {
   void switchTo(std::size_t index);
   // The next target, cyclic (as the switch key does). Throws camctl::Error without targets.
   void nextTarget();
-  int getCurrentTarget() const { return _current; }  // -1 without targets
+  // The tracked node's index among the targets (-1: none, or it is not one of them).
+  int getCurrentTarget() const;
   // Whether the camera is still on its way to the current target (planned motion).
   bool isSwitching() const { return isPlanning(); }
 
@@ -52,15 +54,14 @@ class SpectatorManipulator : public FollowManipulator {
   void setSwitchKey(int key) { _switchKey = key; }
   int getSwitchKey() const { return _switchKey; }
 
-  bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
-  using FollowManipulator::handle;
-
  protected:
   ~SpectatorManipulator() override;
+  // The switch key, then the avatar's keys.
+  bool handleEvent(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  void addUsage(osg::ApplicationUsage& usage) const override;
 
  private:
   std::vector<osg::observer_ptr<osg::Node>> _targets;
-  int _current = -1;
   int _switchKey = kDefaultSwitchKey;
 };
 

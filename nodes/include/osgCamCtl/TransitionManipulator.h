@@ -13,13 +13,30 @@
 //   viewer.setCameraManipulator(camera);                              // collision scene
 //   camera->transitionTo(endPoint, avatarNode);
 //
-// Triggers: transitionTo(); the station key (default 'n') cycles through the stations;
-// a USER event whose user data is a TransitionManipulator::Target (e.g.
-// viewer.getEventQueue()->userEvent(new Target(end, focus))). A transition requested while
-// the camera moves is replanned from the current position and starts at the current speed.
-// Bad targets (NaN or infinite coordinates) make transitionTo() throw camctl::Error; from
-// events they are rejected (the camera keeps its motion) and getLastError() says why.
-// Targets outside the free roadmap are snapped by the planner (see the plan's warnings).
+// Triggers: transitionTo(); inspect(point), which flies to a free viewpoint that sees the
+// point from getPickDistance() (camctl::ViewpointFinder); Shift + left click, which picks
+// the scene under the mouse (osgUtil::LineSegmentIntersector) and inspects the point hit,
+// while the wheel during such a flight changes its distance; the station key (default
+// 'n') cycles through the stations; a USER event whose user data is a
+// TransitionManipulator::Target (e.g. viewer.getEventQueue()->userEvent(new Target(end,
+// focus))). A transition requested while the camera moves is replanned from the current
+// position and starts at the current speed, so it never jumps. Bad targets (NaN or
+// infinite coordinates) make transitionTo() throw camctl::Error; from events they are
+// rejected (the camera keeps its motion) and getLastError() says why, as for a click on
+// the sky or on a point no free viewpoint sees. Targets outside the free roadmap are
+// snapped by the planner (see the plan's warnings). At rest, the mouse orbits, pans and
+// zooms about the focus (PlannedCameraManipulator), kept out of the geometry.
+//
+// Either order works: transitionTo() before viewer.setCameraManipulator() (whose home()
+// places the camera) is replanned from the home position. home() and setByMatrix() place
+// the camera; a transition that has not moved yet is replanned from there, one in flight
+// ends there (the camera is where it was put, at rest, without focus).
+//
+// The collision scene (occlusion maps, the mouse's guard, the pick's line of sight) is
+// the roadmap node's. A node read from a .camroadmap file has none: setNode() (the viewer
+// calls it with the scene) finds the subgraph the roadmap was built from by its
+// fingerprint and gives the node its collision. Without one the camera still plans, but
+// without occlusion-map refinement: isRefining() says so, and it warns once.
 //
 // The first plan runs synchronously in transitionTo() (a few ms, ch. 3 Table 1), so the
 // occlusion-map source must answer on the calling thread: RayCastOcclusionMapSource, or an
@@ -42,6 +59,7 @@
 // Time is the viewer's simulation time (viewer.frame(t)), which follows the reference
 // time unless the application sets it.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +109,7 @@ class TransitionManipulator : public PlannedCameraManipulator {
   static constexpr double kDefaultMaxAcceleration = 4.0;              // scene units / s²
   static constexpr double kDefaultTurnRate = 3.14159265358979323846;  // rad / s
   static constexpr int kDefaultStationKey = 'n';
+  static constexpr double kDefaultPickDistance = 6.0;  // scene units
 
   TransitionManipulator();
   // `maps` (may be null: no refinement) must outlive the manipulator unless it is an
@@ -108,7 +127,6 @@ class TransitionManipulator : public PlannedCameraManipulator {
   // --- roadmap and occlusion maps ----------------------------------------------------
   void setRoadmap(std::shared_ptr<const camctl::Roadmap> roadmap);
   void setRoadmapNode(RoadmapNode* node);
-  RoadmapNode* getRoadmapNode() const { return _roadmapNode.get(); }
   std::shared_ptr<const camctl::Roadmap> getRoadmap() const;
   void setOcclusionMapSource(camctl::OcclusionMapSource* maps);
   camctl::OcclusionMapSource* getOcclusionMapSource() const;
@@ -117,27 +135,31 @@ class TransitionManipulator : public PlannedCameraManipulator {
   // Also from PlannedCameraManipulator: setMaxSpeed (> 0), setTurnRate (> 0, rad/s) and
   // setCameraRadius (>= 0, the planner's clearance from the geometry), with their getters.
   void setMaxAcceleration(double acceleration);  // > 0
-  double getMaxAcceleration() const { return _maxAcceleration; }
+  double getMaxAcceleration() const { return _settings.maxAcceleration; }
   // The planner's parameters (camctl::PlannerSettings; its camera radius is the one above):
   // α of ch. 3 eq. 1 (negative: automatic), refinement on/off, occlusion-map size.
   void setAlpha(float alpha);  // finite
-  float getAlpha() const { return _planner.alpha; }
+  float getAlpha() const { return _settings.planner.alpha; }
   void setRefine(bool refine);
-  bool getRefine() const { return _planner.refine; }
+  bool getRefine() const { return _settings.planner.refine; }
   void setOcclusionMapSize(int size);  // 2..1024
-  int getOcclusionMapSize() const { return _planner.occlusionMapSize; }
-  const camctl::PlannerSettings& getPlannerSettings() const { return _planner; }
+  int getOcclusionMapSize() const { return _settings.planner.occlusionMapSize; }
+  const camctl::PlannerSettings& getPlannerSettings() const { return _settings.planner; }
   // The fixed up axis of the view (non-zero; normalized).
   void setUpAxis(const osg::Vec3d& up);
   const osg::Vec3d& getUpAxis() const { return _up; }
   // The key (osgGA::GUIEventAdapter::KeySymbol or character) that goes to the next station.
-  void setStationKey(int key) { _stationKey = key; }
-  int getStationKey() const { return _stationKey; }
+  void setStationKey(int key) { _settings.stationKey = key; }
+  int getStationKey() const { return _settings.stationKey; }
   // Show each planned path on the roadmap node (RoadmapNode::setHighlightedPath).
-  void setHighlightPath(bool highlight) { _highlightPath = highlight; }
-  bool getHighlightPath() const { return _highlightPath; }
+  void setHighlightPath(bool highlight) { _settings.highlightPath = highlight; }
+  bool getHighlightPath() const { return _settings.highlightPath; }
+  // How far from a picked point the camera ends (> 0, scene units); the wheel changes it
+  // during a pick's flight.
+  void setPickDistance(double distance);
+  double getPickDistance() const { return _settings.pickDistance; }
   void setStations(const std::vector<Station>& stations);  // finite coordinates
-  const std::vector<Station>& getStations() const { return _stations; }
+  const std::vector<Station>& getStations() const { return _settings.stations; }
   void addStation(const osg::Vec3d& end, const osg::Vec3d& focus);
 
   // --- transitions -------------------------------------------------------------------
@@ -146,6 +168,11 @@ class TransitionManipulator : public PlannedCameraManipulator {
   // current motion is kept then.
   void transitionTo(const osg::Vec3d& end, const osg::Vec3d& focus);
   void transitionTo(const osg::Vec3d& end, osg::Node* focus);
+  // Flies to a free viewpoint at about getPickDistance() from `point` that sees it, and
+  // looks at it; throws like transitionTo(), and when no free viewpoint sees the point.
+  void inspect(const osg::Vec3d& point);
+  // The point of the last inspect() while its flight lasts.
+  const std::optional<osg::Vec3d>& getInspectedPoint() const { return _inspected; }
   // The next station (cyclic), as the station key does. Throws like transitionTo().
   void nextStation();
   // Ends the transition where the camera is (at rest).
@@ -168,38 +195,45 @@ class TransitionManipulator : public PlannedCameraManipulator {
   bool isMoving() const { return _state == Moving; }
   // Travelled share of the current (or last) path's length, in [0, 1].
   double getProgress() const;
-  double getSpeed() const;     // along the path now
+  double getSpeed() const;                                   // along the path now
   double getDistanceTravelled() const { return _distance; }  // on the current path
   const MotionProfile& getProfile() const { return _profile; }
   // The current (or last) plan: status, warnings, path; null before the first transition.
   const camctl::TransitionPlan* getPlan() const { return _plan.get(); }
-  // Why the last event-triggered transition was rejected ("" if it was not).
-  const std::string& getLastError() const { return _lastError; }
   int getStationIndex() const { return _stationIndex; }  // -1 before the first station
   // The point looked at now (the focus node's world bound centre when following one).
   osg::Vec3d getFocus() const;
   bool hasFocus() const { return _hasFocus; }
 
-  // Moves the camera to time `time` (seconds; the handler calls it on every FRAME event
-  // with the viewer's simulation time). Exposed for loops without an osgViewer.
-  void advance(double time);
+  // The collision scene the camera uses (the roadmap node's, or the one set here for a
+  // plain roadmap); null: no refinement, unguarded mouse moves, no line of sight.
+  void setCollisionScene(std::shared_ptr<const camctl::CollisionScene> scene);
+  std::shared_ptr<const camctl::CollisionScene> getCollisionScene() const;
+  // The planner refines with occlusion maps (a map source or a collision scene exists).
+  bool isRefining() const;
 
-  // --- osgGA::CameraManipulator (the rest: PlannedCameraManipulator) ------------------
-  // Placing the camera (setByMatrix, home: the home position) ends the transition there
-  // and drops the focus.
-  void setByMatrix(const osg::Matrixd& matrix) override;
-  void home(double currentTime) override;
-  using PlannedCameraManipulator::home;
-  // FRAME events advance the camera; the station key and USER events start transitions.
-  bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
-  using osgGA::CameraManipulator::handle;
+  void advance(double time) override;
 
  protected:
   ~TransitionManipulator() override;
   // The camera radius goes to the planner settings (the planners are rebuilt).
   void motionSettingChanged(MotionSetting setting, bool changed) override;
+  // The station key, USER targets, Shift + left click and the wheel during a pick's flight.
+  bool handleEvent(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override;
+  bool isNavigable() const override { return _state == Idle; }
+  const camctl::CollisionScene* getNavigationScene() const override;
+  void addUsage(osg::ApplicationUsage& usage) const override;
+  // A pan is the user taking the camera: the focus is dropped.
+  void navigated(bool panned) override;
+  void collisionAttached() override { invalidatePlanner(); }
+  // setByMatrix(), home(): a transition that has not moved yet is replanned from the new
+  // place, one in flight ends there (see above).
+  void placed(bool home) override;
 
  private:
+  // The scene point under the mouse, else an error for getLastError().
+  void pick(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa);
+
   const camctl::TransitionPlanner& planner();
   void startTransition(const osg::Vec3d& end, const osg::Vec3d& focus, osg::Node* focusNode);
   void invalidatePlanner();
@@ -207,20 +241,25 @@ class TransitionManipulator : public PlannedCameraManipulator {
   void enterDynamic();
   void advanceDynamic(double dt);
 
-  // Settings.
-  double _maxAcceleration = kDefaultMaxAcceleration;
-  camctl::PlannerSettings _planner;  // cameraRadius follows getCameraRadius()
-  int _stationKey = kDefaultStationKey;
-  bool _highlightPath = false;
-  std::vector<Station> _stations;
-
-  // Roadmap and maps.
-  std::shared_ptr<const camctl::Roadmap> _roadmap;
-  osg::ref_ptr<RoadmapNode> _roadmapNode;
-  camctl::OcclusionMapSource* _maps = nullptr;
-  osg::ref_ptr<osg::Referenced> _mapsHolder;                      // keeps a Referenced source alive
+  // The settings (serialized) and what the camera plans on: both copied by the copy
+  // constructor, unlike the state below.
+  struct Settings {
+    double maxAcceleration = kDefaultMaxAcceleration;
+    camctl::PlannerSettings planner;  // cameraRadius follows getCameraRadius()
+    int stationKey = kDefaultStationKey;
+    double pickDistance = kDefaultPickDistance;
+    bool highlightPath = false;
+    std::vector<Station> stations;
+  } _settings;
+  struct Connections {
+    std::shared_ptr<const camctl::Roadmap> roadmap;
+    camctl::OcclusionMapSource* maps = nullptr;
+    osg::ref_ptr<osg::Referenced> mapsHolder;                 // keeps a Referenced source alive
+    std::shared_ptr<const camctl::CollisionScene> collision;  // setCollisionScene()
+  } _connections;
   std::shared_ptr<camctl::OcclusionMapSource> _collisionMaps;     // from the node's collision
   std::shared_ptr<const camctl::CollisionScene> _collisionScene;  // what it ray casts
+  bool _warnedUnrefined = false;
   std::unique_ptr<camctl::TransitionPlanner> _transitionPlanner;  // built on demand
   std::shared_ptr<const camctl::Roadmap> _plannedRoadmap;         // what it was built for
   camctl::OcclusionMapSource* _plannedMaps = nullptr;
@@ -238,7 +277,8 @@ class TransitionManipulator : public PlannedCameraManipulator {
   osg::Vec3d _focus;
   osg::observer_ptr<osg::Node> _focusNode;
   int _stationIndex = -1;
-  std::string _lastError;
+  bool _advancedSincePlan = false;  // the current transition has moved
+  std::optional<osg::Vec3d> _inspected;
 
   // Dynamic replanning (ch. 3 §3.1–3.2).
   std::vector<camctl::Occluder> _occluders;

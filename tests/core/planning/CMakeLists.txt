@@ -8,5 +8,5 @@ camctl_add_test(test_core_planning
           RoadmapTest.cpp VisibilityTableTest.cpp RoadmapFileTest.cpp
           OcclusionMapTest.cpp TransitionPlannerTest.cpp RiskPredictorTest.cpp
           DynamicOccludersTest.cpp DynamicPlannerTest.cpp
-          OccluderTest.cpp OccluderMapsTest.cpp
+          OccluderTest.cpp OccluderMapsTest.cpp ViewpointFinderTest.cpp
   LIBS camctl_core Threads::Threads)

@@ -11,6 +11,7 @@
 camctl_add_test(test_nodes_planning
   SOURCES RoadmapNodeTest.cpp
           MotionProfileTest.cpp OcclusionMapRendererTest.cpp TransitionManipulatorTest.cpp
+          PlannedCameraManipulatorTest.cpp
           NodeOccluderTest.cpp
           FollowManipulatorTest.cpp SpectatorManipulatorTest.cpp
           SceneTransitionsTest.cpp OcclusionRasterizerTest.cpp

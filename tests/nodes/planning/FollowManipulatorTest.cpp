@@ -14,6 +14,9 @@
 #include <limits>
 #include <thread>
 
+#include <osgGA/GUIActionAdapter>
+#include <osgGA/GUIEventAdapter>
+
 #include "FollowScenes.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/HeadlessContext.h"
@@ -233,10 +236,93 @@ TEST(FollowManipulator, BadInputThrows) {
   Avatar avatar({{3, 3, 1}}, 1.0);
   fat->setTrackedNode(avatar.node());
   EXPECT_THROW(fat->advance(0.0), camctl::Error);
-  // Without roadmap or tracked node, frames do nothing.
+  // Without a roadmap, frames do nothing; without a tracked node, the camera follows its
+  // keyboard avatar (below).
   osg::ref_ptr<FollowManipulator> bare = new FollowManipulator;
   EXPECT_NO_THROW(bare->advance(0.0));
-  osg::ref_ptr<FollowManipulator> idle = makeFollow();
-  EXPECT_NO_THROW(idle->advance(0.0));
-  EXPECT_EQ(idle->getDynamicPlanner(), nullptr);
+  EXPECT_EQ(bare->getDynamicPlanner(), nullptr);
+  EXPECT_THROW(bare->setAvatarSpeed(0.0), camctl::Error);
+  EXPECT_THROW(bare->setAvatarSpeed(kNan), camctl::Error);
+}
+
+namespace {
+
+class NoActions : public osgGA::GUIActionAdapter {
+ public:
+  void requestRedraw() override {}
+  void requestContinuousUpdate(bool) override {}
+  void requestWarpPointer(float, float) override {}
+};
+
+void key(FollowManipulator& m, int symbol, bool down) {
+  osg::ref_ptr<osgGA::GUIEventAdapter> event = new osgGA::GUIEventAdapter;
+  event->setEventType(down ? osgGA::GUIEventAdapter::KEYDOWN : osgGA::GUIEventAdapter::KEYUP);
+  event->setKey(symbol);
+  NoActions actions;
+  m.handle(*event, actions);
+}
+
+osg::Vec3d avatarAt(const FollowManipulator& m) {
+  return osg::Vec3d(m.getAvatar()->getBound().center());
+}
+
+}  // namespace
+
+TEST(FollowManipulator, WithoutATrackedNodeTheKeyboardDrivesItsAvatar) {
+  osg::ref_ptr<FollowManipulator> m = makeFollow();
+  double time = 0.0;
+  const auto frames = [&](int count) {
+    for (int i = 0; i < count; ++i) {
+      m->advance(time += kFrame);
+      pace();
+      const osg::Vec3d eye = m->getEye();
+      ASSERT_GE(hall().scene->distance({float(eye.x()), float(eye.y()), float(eye.z())}),
+                kRadius - 1e-3f);
+      const osg::Vec3d a = avatarAt(*m);
+      ASSERT_GE(hall().scene->distance({float(a.x()), float(a.y()), float(a.z())}),
+                FollowManipulator::kDefaultAvatarRadius - 1e-4f);
+    }
+  };
+  frames(2);
+  const osg::Vec3d start = avatarAt(*m);
+  ASSERT_NE(m->getDynamicPlanner(), nullptr);  // following the avatar
+  frames(10);
+  EXPECT_LT((avatarAt(*m) - start).length(), 1e-9);  // no key: it stands
+  // D turns right (heading from +y toward +x), then W walks east.
+  key(*m, 'd', true);
+  frames(static_cast<int>(osg::PI_2 / FollowManipulator::kDefaultAvatarTurnRate / kFrame));
+  key(*m, 'd', false);
+  key(*m, 'w', true);
+  frames(30);
+  key(*m, 'w', false);
+  const osg::Vec3d walked = avatarAt(*m) - start;
+  EXPECT_NEAR(walked.x(), FollowManipulator::kDefaultAvatarSpeed, 0.25);
+  EXPECT_LT(std::abs(walked.y()), 0.25);
+  frames(60);  // the camera settles behind it (west), looking at it
+  EXPECT_LT(m->getEye().x(), avatarAt(*m).x() - 1.0);
+  EXPECT_NEAR((m->getEye() - avatarAt(*m)).length(), m->getFollowDistance(), 0.5);
+  // Space rises; C sinks; walking into the dividing wall (north) stops at it.
+  const double z = avatarAt(*m).z();
+  key(*m, ' ', true);
+  frames(10);
+  key(*m, ' ', false);
+  EXPECT_GT(avatarAt(*m).z(), z + 0.5);
+  key(*m, 'c', true);
+  frames(10);
+  key(*m, 'c', false);
+  EXPECT_NEAR(avatarAt(*m).z(), z, 0.05);
+  key(*m, 'a', true);
+  frames(static_cast<int>(osg::PI_2 / FollowManipulator::kDefaultAvatarTurnRate / kFrame));
+  key(*m, 'a', false);
+  key(*m, 'w', true);
+  frames(90);
+  key(*m, 'w', false);
+  EXPECT_LT(avatarAt(*m).y(), 6.8 - FollowManipulator::kDefaultAvatarRadius + 1e-3);
+  // With a tracked node the keys are not the avatar's.
+  Avatar tracked({{4, 3, 1}}, 1.0);
+  m->setTrackedNode(tracked.node());
+  const osg::Vec3d parked = avatarAt(*m);
+  key(*m, 'w', true);
+  frames(10);
+  EXPECT_LT((avatarAt(*m) - parked).length(), 1e-9);
 }

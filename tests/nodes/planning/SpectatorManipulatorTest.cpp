@@ -100,6 +100,7 @@ TEST(SpectatorManipulator, TheSwitchKeyCyclesThroughTheTargets) {
   m->addTarget(a.node());
   m->addTarget(b.node());
   m->addTarget(c.node());
+  EXPECT_EQ(m->getSwitchKey(), osgGA::GUIEventAdapter::KEY_Tab);  // 't' is osgviewer's
   m->setSwitchKey('k');
   NoActions actions;
   osg::ref_ptr<osgGA::EventQueue> events = new osgGA::EventQueue;

@@ -23,6 +23,7 @@
 #include "osgCamCtl/OcclusionMapRenderer.h"
 
 using osgCamCtl::TransitionManipulator;
+using transition_test::Flight;
 using transition_test::hall;
 
 namespace {
@@ -31,40 +32,8 @@ const osg::Vec3d kStart(2, 4, 2), kEnd(22, 4, 2);
 const osg::Vec3d kSouthFocus(12, 1, 1);  // seen from the whole south side, away from the path
 const osg::Vec3d kNorthFocus(12, 10, 2);
 const osg::Vec3d kUp(0, 0, 1);
-constexpr double kFrame = 1.0 / 30.0;
+using transition_test::kFrame;
 const double kNan = std::numeric_limits<double>::quiet_NaN();
-
-// A viewer rendering the hall through a headless context, frames at 30 Hz simulation time.
-class Flight {
- public:
-  explicit Flight(TransitionManipulator* manipulator) : _context(48, 48), _root(new osg::Group) {
-    _root->addChild(hall().node.get());
-    _context.setSceneData(_root.get());
-    _context.camera()->setProjectionMatrixAsPerspective(70.0, 1.0, 0.05, 100.0);
-    _context.viewer().setCameraManipulator(manipulator);
-    frame();
-  }
-  void frame() {
-    _time += kFrame;
-    _context.makeCurrent();
-    _context.viewer().frame(_time);
-  }
-  osg::Group* root() { return _root.get(); }
-  osgCamCtl::HeadlessContext& context() { return _context; }
-  osgGA::EventQueue& events() { return *_context.viewer().getEventQueue(); }
-  // Whether `p` projects inside the view of the last frame (in front of the camera).
-  bool inView(const osg::Vec3d& p) {
-    const osg::Vec4d clip = transition_test::clipOf(p, _context.camera()->getViewMatrix(),
-                                                    _context.camera()->getProjectionMatrix());
-    if (!(clip.w() > 0.0)) return false;
-    return std::abs(clip.x() / clip.w()) <= 1.0 && std::abs(clip.y() / clip.w()) <= 1.0;
-  }
-
- private:
-  osgCamCtl::HeadlessContext _context;
-  osg::ref_ptr<osg::Group> _root;
-  double _time = 0.0;
-};
 
 osg::ref_ptr<TransitionManipulator> makeManipulator() {
   osg::ref_ptr<TransitionManipulator> m = new TransitionManipulator(hall().roadmap.get());
@@ -429,4 +398,167 @@ TEST(TransitionManipulator, MatrixRoundTripAndHome) {
   copy->transitionTo({20, 4, 2}, kSouthFocus);
   EXPECT_TRUE(copy->isMoving());
   EXPECT_FALSE(m->isMoving());
+}
+
+namespace {
+
+// The first surface along the camera's look direction: under the window's centre.
+osg::Vec3d sceneAhead(const TransitionManipulator& m) {
+  const camctl::RayHit hit = hall().roadmap->getCollision()->closestHit(
+      osgCamCtl::toEigen(osg::Vec3f(m.getEye())),
+      osgCamCtl::toEigen(osg::Vec3f(m.getEye() + m.getLookDirection() * 100.0)));
+  EXPECT_TRUE(hit.hit);
+  return osg::Vec3d(osgCamCtl::toOsg(hit.point));
+}
+
+void shiftClick(Flight& flight, float x, float y) {
+  flight.events().getCurrentEventState()->setModKeyMask(osgGA::GUIEventAdapter::MODKEY_SHIFT);
+  flight.events().mouseButtonPress(x, y, 1);
+  flight.events().mouseButtonRelease(x, y, 1);
+  flight.frame();
+  flight.events().getCurrentEventState()->setModKeyMask(0);
+}
+
+bool seesFrom(const osg::Vec3d& eye, const osg::Vec3d& point) {
+  const osg::Vec3d back = eye - point;
+  return !hall().roadmap->getCollision()->anyHit(
+      osgCamCtl::toEigen(osg::Vec3f(eye)),
+      osgCamCtl::toEigen(osg::Vec3f(point + back * (0.02 / back.length()))));
+}
+
+}  // namespace
+
+TEST(TransitionManipulator, TransitionBeforeSetCameraManipulatorStartsFromTheHomePosition) {
+  // The README's order: transitionTo() first, then the viewer places the camera (home()).
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  m->setAutoComputeHomePosition(false);
+  m->setHomePosition(kStart, kSouthFocus, kUp);
+  m->transitionTo(kEnd, kSouthFocus);
+  ASSERT_TRUE(m->isMoving());
+  Flight flight(m.get());
+  ASSERT_TRUE(m->isMoving()) << m->getLastError();
+  EXPECT_LT((osgCamCtl::toOsg(m->getPlan()->path.position(0.0f)) - osg::Vec3f(kStart)).length(),
+            1e-4);
+  flyToTheEnd(flight, *m);
+  EXPECT_LT((m->getEye() - kEnd).length(), 1e-4);
+  EXPECT_TRUE(flight.inView(kSouthFocus));
+  // A transition in flight ends where home() (or setByMatrix) puts the camera.
+  m->transitionTo(kStart, kNorthFocus);
+  flight.frame();
+  m->home(0.0);
+  EXPECT_FALSE(m->isMoving());
+  EXPECT_LT((m->getEye() - kStart).length(), 1e-9);
+}
+
+TEST(TransitionManipulator, ShiftClickFliesToAViewpointOfThePickedPoint) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  m->setPickDistance(3.0);
+  Flight flight(m.get());
+  placeAt(*m, {4, 9, 2}, {12, 11.5, 1});  // north of the dividing wall, looking east-north
+  flight.frame();
+  const osg::Vec3d picked = sceneAhead(*m);
+  shiftClick(flight, 23.5f, 23.5f);  // the window's centre (the mouse range is 0..47)
+  ASSERT_TRUE(m->isMoving()) << m->getLastError();
+  ASSERT_TRUE(m->getInspectedPoint());
+  EXPECT_LT((*m->getInspectedPoint() - picked).length(), 1e-3)
+      << "picked " << picked.x() << "," << picked.y() << "," << picked.z() << " inspected "
+      << m->getInspectedPoint()->x() << "," << m->getInspectedPoint()->y() << ","
+      << m->getInspectedPoint()->z();
+  const camctl::CollisionScene& scene = *hall().roadmap->getCollision();
+  float closest = 1e9f;
+  osg::Vec3d last = m->getEye();
+  double maxStep = 0.0;
+  while (m->isMoving()) {
+    flight.frame();
+    closest = std::min(closest, scene.distance(osgCamCtl::toEigen(osg::Vec3f(m->getEye()))));
+    maxStep = std::max(maxStep, (m->getEye() - last).length());
+    last = m->getEye();
+  }
+  EXPECT_GE(closest, 0.2f - 1e-3f);  // never inside the camera radius
+  EXPECT_LE(maxStep, 6.0 * kFrame + 1e-5);
+  const double distance = (m->getEye() - picked).length();
+  EXPECT_GT(distance, 1.5);
+  EXPECT_LT(distance, 6.0);
+  EXPECT_TRUE(seesFrom(m->getEye(), picked));
+  for (int i = 0; i < 60; ++i) flight.frame();  // the rate-limited look catches up
+  EXPECT_TRUE(flight.inView(picked));
+  EXPECT_LT((m->getNavigationCenter() - picked).length(), 1e-6);  // the mouse orbits it now
+}
+
+TEST(TransitionManipulator, TheWheelDuringAPickFlightReplansItsDistanceWithoutAJump) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  m->setPickDistance(4.0);
+  Flight flight(m.get());
+  placeAt(*m, {2, 3, 2}, {22, 3, 1});
+  flight.frame();
+  m->inspect({23.99, 3, 1.5});  // the east wall
+  for (int i = 0; i < 20; ++i) flight.frame();
+  ASSERT_TRUE(m->isMoving());
+  const osg::Vec3d here = m->getEye();
+  const double speed = m->getSpeed();
+  flight.events().mouseScroll(osgGA::GUIEventAdapter::SCROLL_DOWN);
+  flight.frame();
+  EXPECT_NEAR(m->getPickDistance(), 4.0 / 0.85, 1e-9);
+  EXPECT_LE((m->getEye() - here).length(), (speed + 6.0 * kFrame) * kFrame + 1e-6);
+  flyToTheEnd(flight, *m);
+  EXPECT_NEAR((m->getEye() - osg::Vec3d(23.99, 3, 1.5)).length(), 4.0 / 0.85, 1.5);
+}
+
+TEST(TransitionManipulator, BadPicksLeaveTheCameraWhereItIs) {
+  osg::ref_ptr<TransitionManipulator> m = makeManipulator();
+  // Nothing under the mouse: the scene is empty (the sky).
+  osg::ref_ptr<osg::Group> nothing = new osg::Group;
+  Flight empty(m.get(), nothing.get());
+  placeAt(*m, kStart, kSouthFocus);
+  empty.frame();
+  shiftClick(empty, 24, 24);
+  EXPECT_FALSE(m->isMoving());
+  EXPECT_NE(m->getLastError().find("hit nothing"), std::string::npos) << m->getLastError();
+  EXPECT_LT((m->getEye() - kStart).length(), 1e-9);
+  // Inside the dividing wall, or far from any free space: no viewpoint sees it.
+  for (const osg::Vec3d& point : {osg::Vec3d(12, 7, 2), osg::Vec3d(300, 300, 300)}) {
+    try {
+      m->inspect(point);
+      FAIL() << "no error";
+    } catch (const camctl::Error& error) {
+      EXPECT_NE(std::string(error.what()).find("no free roadmap viewpoint"), std::string::npos)
+          << error.what();
+    }
+    EXPECT_FALSE(m->isMoving());
+  }
+  EXPECT_THROW(m->inspect({kNan, 1, 1}), camctl::Error);
+  EXPECT_THROW(m->setPickDistance(0.0), camctl::Error);
+  EXPECT_THROW(m->setPickDistance(kNan), camctl::Error);
+}
+
+TEST(TransitionManipulator, ARoadmapReadFromAFileGetsItsCollisionFromTheScene) {
+  const std::string file = ::testing::TempDir() + "hall.camroadmap";
+  hall().roadmap->saveRoadmap(file);
+  osg::ref_ptr<osgCamCtl::RoadmapNode> read = new osgCamCtl::RoadmapNode;
+  read->loadRoadmap(file);
+  ASSERT_EQ(read->getCollision(), nullptr);
+  osg::ref_ptr<TransitionManipulator> m = new TransitionManipulator(read.get());
+  EXPECT_FALSE(m->isRefining());
+  // The viewer hands the manipulator its scene: the hall inside a group with other things.
+  osg::ref_ptr<osg::Group> scene = new osg::Group;
+  osg::ref_ptr<osg::Geode> decoration = new osg::Geode;
+  decoration->addDrawable(new osg::ShapeDrawable(new osg::Box({12, 3, 1}, 0.2f)));
+  scene->addChild(decoration.get());
+  scene->addChild(read.get());
+  scene->addChild(hall().node.get());
+  Flight flight(m.get(), scene.get());
+  ASSERT_NE(read->getCollision(), nullptr);
+  EXPECT_TRUE(m->isRefining());
+  EXPECT_EQ(read->getCollision()->triangles().fingerprint(),
+            hall().roadmap->getCollision()->triangles().fingerprint());
+  // Another scene does not match: no collision, no refinement, still plans.
+  osg::ref_ptr<osgCamCtl::RoadmapNode> other = new osgCamCtl::RoadmapNode;
+  other->loadRoadmap(file);
+  osg::ref_ptr<TransitionManipulator> unrefined = new TransitionManipulator(other.get());
+  Flight elsewhere(unrefined.get(), decoration.get());
+  EXPECT_EQ(other->getCollision(), nullptr);
+  EXPECT_FALSE(unrefined->isRefining());
+  placeAt(*unrefined, kStart, kSouthFocus);
+  unrefined->transitionTo(kEnd, kSouthFocus);
+  EXPECT_TRUE(unrefined->isMoving());
 }

@@ -5,13 +5,18 @@
 // keeps the Bullet scene for CPU occlusion maps), with the planning tests' coarse
 // settings (camctl::test::coarseSettings). Built once per test binary (~1 s).
 #include <osg/Geode>
+#include <osg/Group>
 #include <osg/Matrixd>
 #include <osg/Vec3d>
 #include <osg/Vec4>
 #include <osg/Vec4d>
+#include <osgGA/EventQueue>
+
+#include <cmath>
 
 #include "../../core/planning/PlanningScenes.h"
 #include "TriangleGeode.h"
+#include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/RoadmapNode.h"
 
 namespace transition_test {
@@ -23,6 +28,8 @@ struct Hall {
       osgCamCtl::RoadmapNode::build(*node, camctl::test::coarseSettings());
 };
 
+constexpr double kFrame = 1.0 / 30.0;
+
 inline Hall& hall() {
   static Hall instance;
   return instance;
@@ -33,5 +40,40 @@ inline osg::Vec4d clipOf(const osg::Vec3d& p, const osg::Matrixd& view,
                          const osg::Matrixd& projection) {
   return osg::Vec4d(p, 1.0) * view * projection;
 }
+
+// A viewer rendering the hall through a headless context, frames at 30 Hz simulation time.
+class Flight {
+ public:
+  // `scene`: the hall unless given (e.g. an empty group: nothing to pick).
+  explicit Flight(osgGA::CameraManipulator* manipulator, osg::Node* scene = nullptr)
+      : _context(48, 48), _root(new osg::Group) {
+    _root->addChild(scene ? scene : hall().node.get());
+    _context.setSceneData(_root.get());
+    _context.camera()->setProjectionMatrixAsPerspective(70.0, 1.0, 0.05, 100.0);
+    _context.viewer().setCameraManipulator(manipulator);
+    events().windowResize(0, 0, 48, 48);  // window coordinates of the mouse events
+    frame();
+  }
+  void frame() {
+    _time += kFrame;
+    _context.makeCurrent();
+    _context.viewer().frame(_time);
+  }
+  osg::Group* root() { return _root.get(); }
+  osgCamCtl::HeadlessContext& context() { return _context; }
+  osgGA::EventQueue& events() { return *_context.viewer().getEventQueue(); }
+  // Whether `p` projects inside the view of the last frame (in front of the camera).
+  bool inView(const osg::Vec3d& p) {
+    const osg::Vec4d clip =
+        clipOf(p, _context.camera()->getViewMatrix(), _context.camera()->getProjectionMatrix());
+    if (!(clip.w() > 0.0)) return false;
+    return std::abs(clip.x() / clip.w()) <= 1.0 && std::abs(clip.y() / clip.w()) <= 1.0;
+  }
+
+ private:
+  osgCamCtl::HeadlessContext _context;
+  osg::ref_ptr<osg::Group> _root;
+  double _time = 0.0;
+};
 
 }  // namespace transition_test

@@ -33,7 +33,7 @@ struct PlannerSettings {
   float sampleSpacing = 0.25f;
 
   // Hierarchical criteria (§3.3, eq. 8), e.g. PlanningPenalty::heightBand.
-  std::vector<PlanningPenalty> penalties;
+  std::vector<PlanningPenalty> penalties{};
 
   // Throws camctl::Error naming the first bad parameter.
   void validate() const;

@@ -34,9 +34,9 @@ struct RoadmapSettings {
   // each grid (the coarse one and every fine region).
   float maxRadius = 0.0f;
   // The region to embed; unset: the scene's bounding box.
-  std::optional<Aabb> bounds;
+  std::optional<Aabb> bounds{};
   // Finer grids, processed first and in this order, before the coarse grid.
-  std::vector<FineRegion> fineRegions;
+  std::vector<FineRegion> fineRegions{};
 
   // Visibility (ch. 3 §2.1 "Adding Visibility Information").
   std::uint32_t visibilityRays = 32;  // N, Monte Carlo rays per sphere pair
