@@ -1,0 +1,17 @@
+# camctl-viewer: osgviewer with the camctl kit, for a person at a window (issue 16 item 3):
+# osgviewer's handlers and cameras plus the kit's planned cameras, stereo, roadmap and color
+# balance; windowed through osgViewer's X11 windowing, or headless through HeadlessContext
+# (tools/common's FrameRenderer), with scripted events. camctl_viewer is linked only by the
+# program and its tests (tests/tools/camctl-viewer).
+#
+# The COLORS.csv reader is camctl-balance's; its one source is compiled in here until it
+# moves to tools/common (a program does not link another program's library).
+add_library(camctl_viewer STATIC
+  BalanceSource.cpp EventScript.cpp HeadlessHud.cpp RoadmapSource.cpp SceneToggleHandler.cpp
+  ViewerCameras.cpp ViewerOptions.cpp ViewerScene.cpp ViewerSession.cpp WindowCapture.cpp
+  ${PROJECT_SOURCE_DIR}/tools/camctl-balance/Correspondences.cpp)
+target_link_libraries(camctl_viewer PUBLIC osgCamCtl camctl_common PRIVATE camctl_warnings)
+
+add_executable(camctl-viewer main.cpp)
+target_link_libraries(camctl-viewer PRIVATE camctl_viewer camctl_warnings)
+install(TARGETS camctl-viewer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
