@@ -62,7 +62,7 @@ set(CAMCTL_TEST_DIRS
   nodes nodes/planning nodes/stereo nodes/color
   levels
   plugin
-  tools/common tools/camctl-view tools/camctl-roadmap tools/camctl-balance tools/camctl-stereo
+  tools/common tools/camctl-view tools/camctl-viewer tools/camctl-roadmap tools/camctl-balance tools/camctl-stereo
   tools/make-scenes tools/make-marker-card tools/make-sample-video
   ar ar_app
   consumer)

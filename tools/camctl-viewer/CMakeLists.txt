@@ -7,7 +7,7 @@
 # The COLORS.csv reader is camctl-balance's; its one source is compiled in here until it
 # moves to tools/common (a program does not link another program's library).
 add_library(camctl_viewer STATIC
-  BalanceSource.cpp EventScript.cpp HeadlessHud.cpp RoadmapSource.cpp SceneToggleHandler.cpp
+  BalanceSource.cpp CameraPathRecorder.cpp EventScript.cpp HeadlessHud.cpp RoadmapSource.cpp SceneToggleHandler.cpp
   ViewerCameras.cpp ViewerOptions.cpp ViewerScene.cpp ViewerSession.cpp WindowCapture.cpp
   ${PROJECT_SOURCE_DIR}/tools/camctl-balance/Correspondences.cpp)
 target_link_libraries(camctl_viewer PUBLIC osgCamCtl camctl_common PRIVATE camctl_warnings)

@@ -3,6 +3,7 @@
 #include "camctl/Error.h"
 #include "common/CliApp.h"
 #include "common/ValueParsers.h"
+#include "common/ViewArguments.h"
 
 namespace camctl::viewer {
 
@@ -34,6 +35,16 @@ struct Definition {
   CLI::Option *windowOption, *cubeOption, *colorsOption, *framesOption;
 
   explicit Definition(ViewerOptions& options);
+  void viewPoint(const std::string& name, std::optional<osg::Vec3d>& target,
+                 const std::string& description) {
+    CliApp::addValue(
+        app, name,
+        [&target](const std::string& option, const std::string& text) {
+          target = camctl::cli::parseVector(option, text);
+        },
+        description)
+        ->type_name("x,y,z");
+  }
   void defineKit(ViewerOptions& options);
   void defineOutput(ViewerOptions& options);
   void convert(ViewerOptions& options) const;
@@ -46,11 +57,15 @@ Definition::Definition(ViewerOptions& options) {
   app.option_defaults()->group("window (as osgviewer)");
   windowOption = app.add_option("--window", window, "window position and size (default 1280x720)")
                      ->expected(4)
+                     ->allow_extra_args(false)  // a model after it is no fifth value
                      ->type_name("X Y W H");
   CliApp::addValue(app, "--screen", CliApp::integer(options.screen, 0, 255),
                    "the X screen of the window (default 0)")
       ->type_name("N");
   app.add_flag("--fullscreen", options.fullscreen, "fill the screen instead of a window");
+  viewPoint("--eye", options.eye, "the start view's eye (also the home of every camera, space)");
+  viewPoint("--center", options.center, "the point the start view looks at");
+  viewPoint("--up", options.up, "the start view's up direction (default 0,0,1)");
   defineKit(options);
   defineOutput(options);
 }
@@ -94,12 +109,17 @@ void Definition::defineOutput(ViewerOptions& options) {
       ->type_name("F.png");
   CliApp::addText(app, "--events", options.eventsFile, "inject the timed input events of FILE")
       ->type_name("FILE");
+  CliApp::addText(app, "--camera-path", options.cameraPathFile,
+                  "record the eye of every frame (osg::AnimationPath text, camctl-view --path)")
+      ->type_name("FILE.path");
   app.add_flag("--stats", options.stats,
                "print frame time statistics (mean, median, min ms and fps) on stdout at the end");
 }
 
 void Definition::convert(ViewerOptions& options) const {
   if (*windowOption) {
+    if (window.size() != 4 || window[3].empty())
+      throw camctl::Error("option '--window' needs four values X Y W H");
     options.window.x =
         static_cast<int>(camctl::cli::parseInteger("--window", window[0], -100000, 100000));
     options.window.y =

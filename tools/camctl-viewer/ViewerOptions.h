@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <osg/Vec3d>
+
 #include "common/ImageSize.h"
 
 namespace camctl::viewer {
@@ -25,14 +27,17 @@ struct ViewerOptions {
   bool windowGiven = false;  // else a window at osgviewer's default place
   int screen = 0;
   bool fullscreen = false;
+  // --eye/--center/--up: the start (and home) view; parts left out: the home position's.
+  std::optional<osg::Vec3d> eye, center, up;
   std::string roadmapFile;        // --roadmap: read (checked against the scene) instead of built
   std::optional<float> cellSize;  // --dx: Δx of the roadmap built at start-up
   std::string cubeFile;           // --balance FILE.cube
   std::string colorsFile;         // --balance-colors COLORS.csv
   bool headless = false;
-  std::optional<int> frames;  // --frames: stop after N frames (headless: default 1)
-  std::string output;         // --out: the last frame, or one image per frame (%d)
-  std::string eventsFile;     // --events: scripted input (EventScript)
+  std::optional<int> frames;   // --frames: stop after N frames (headless: default 1)
+  std::string output;          // --out: the last frame, or one image per frame (%d)
+  std::string eventsFile;      // --events: scripted input (EventScript)
+  std::string cameraPathFile;  // --camera-path: the eye of every frame (CameraPathRecorder)
   bool stats = false;
   bool help = false;
 

@@ -52,6 +52,8 @@ void ViewerSession::load() {
                                                       _options.frameCount());
     if (isSequence(_options.output)) _sequence = std::move(writer);
   }
+  if (!_options.cameraPathFile.empty())
+    _cameraPath = std::make_unique<CameraPathRecorder>(_options.cameraPathFile);
   osg::ref_ptr<osg::Group> models = view::SceneLoader::load(_options.models);
   osg::ref_ptr<osgCamCtl::RoadmapNode> roadmap;
   if (!_options.roadmapFile.empty()) {
@@ -74,6 +76,7 @@ void ViewerSession::configure(osgViewer::Viewer& viewer, bool headless) {
   viewer.setSceneData(_scene->root());
   osg::ref_ptr<osgGA::KeySwitchMatrixManipulator> cameras = ViewerCameras::make(_scene->roadmap());
   cameras->setNode(_scene->models());  // homes and terrain picks on the models alone
+  if (_options.eye || _options.center || _options.up) setStartView(*cameras);
   viewer.setCameraManipulator(cameras.get());
   // osgviewer's handlers, then the kit's toggles.
   viewer.addEventHandler(new osgViewer::StatsHandler);
@@ -81,10 +84,23 @@ void ViewerSession::configure(osgViewer::Viewer& viewer, bool headless) {
   viewer.addEventHandler(new osgViewer::HelpHandler(new osg::ApplicationUsage(
       "camctl-viewer: osgviewer with the camctl kit (keys below; camctl-viewer --help)")));
   viewer.addEventHandler(new osgViewer::ScreenCaptureHandler);
+  viewer.addEventHandler(new osgViewer::RecordCameraPathHandler);
+  viewer.addEventHandler(new osgViewer::LODScaleHandler);
+  viewer.addEventHandler(new osgViewer::ThreadingHandler);
   viewer.addEventHandler(new osgGA::StateSetManipulator(viewer.getCamera()->getOrCreateStateSet()));
   viewer.addEventHandler(new SceneToggleHandler(*_scene));
   if (headless) viewer.addEventHandler(new HeadlessHud(_scene->hud()));
   viewer.setKeyEventSetsDone(osgGA::GUIEventAdapter::KEY_Escape);
+}
+
+void ViewerSession::setStartView(osgGA::KeySwitchMatrixManipulator& cameras) const {
+  osgGA::CameraManipulator& current = *cameras.getCurrentMatrixManipulator();
+  osg::Vec3d eye, center, up;
+  current.computeHomePosition();
+  current.getHomePosition(eye, center, up);
+  // Forwarded to every camera, without automatic home positions from now on.
+  cameras.setHomePosition(_options.eye.value_or(eye), _options.center.value_or(center),
+                          _options.up.value_or(osg::Vec3d(0, 0, 1)));
 }
 
 int ViewerSession::run() {
@@ -98,7 +114,7 @@ int ViewerSession::runHeadless() {
   windowEvents(viewer).syncWindowRectangleWithGraphicsContext();  // pixels as in a window
   for (int index = 0; index < _options.frameCount() && !viewer.done(); ++index) {
     renderer.context().makeCurrent();
-    frame(viewer, view::FrameRenderer::simulationTime(index), index);
+    frame(viewer, view::FrameRenderer::simulationTime(index));
     writeFrame(index, renderer.color());
   }
   finish(&renderer.color());
@@ -124,14 +140,14 @@ int ViewerSession::runWindowed() {
     viewer.getCamera()->getGraphicsContext()->setSwapCallback(capture.get());
   }
   for (int index = 0; !viewer.done() && (!_options.frames || index < *_options.frames); ++index) {
-    frame(viewer, std::nullopt, index);
+    frame(viewer, std::nullopt);
     if (capture) writeFrame(index, capture->image());
   }
   finish(capture ? &capture->image() : nullptr);
   return 0;
 }
 
-void ViewerSession::frame(osgViewer::Viewer& viewer, std::optional<double> time, int) {
+void ViewerSession::frame(osgViewer::Viewer& viewer, std::optional<double> time) {
   // Windowed: the reference time since the viewer started, which frame() stamps next.
   _events.dispatchUntil(time.value_or(viewer.elapsedTime()), windowEvents(viewer));
   const auto start = std::chrono::steady_clock::now();
@@ -141,6 +157,8 @@ void ViewerSession::frame(osgViewer::Viewer& viewer, std::optional<double> time,
     viewer.frame();
   const auto end = std::chrono::steady_clock::now();
   _stats.add(std::chrono::duration<double, std::milli>(end - start).count());
+  if (_cameraPath)
+    _cameraPath->record(viewer.getFrameStamp()->getSimulationTime(), *viewer.getCamera());
 }
 
 void ViewerSession::writeFrame(int index, const osg::Image& image) {
@@ -149,6 +167,7 @@ void ViewerSession::writeFrame(int index, const osg::Image& image) {
 
 void ViewerSession::finish(const osg::Image* last) {
   if (_sequence) _sequence->commit();
+  if (_cameraPath) _cameraPath->commit();
   if (!_sequence && !_options.output.empty() && last && last->data()) {
     view::FrameWriter writer(_options.output, {last->s(), last->t()}, 1);
     writer.write(0, *last);

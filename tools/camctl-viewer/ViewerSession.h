@@ -7,8 +7,10 @@
 #include <memory>
 #include <optional>
 
+#include <osgGA/KeySwitchMatrixManipulator>
 #include <osgViewer/Viewer>
 
+#include "CameraPathRecorder.h"
 #include "EventScript.h"
 #include "ViewerOptions.h"
 #include "ViewerScene.h"
@@ -28,11 +30,13 @@ class ViewerSession {
  private:
   void load();
   void configure(osgViewer::Viewer& viewer, bool headless);
+  // --eye/--center/--up as the home position of every camera (the viewer starts there).
+  void setStartView(osgGA::KeySwitchMatrixManipulator& cameras) const;
   int runHeadless();
   int runWindowed();
-  // One frame: the events due by `time`, the frame, its wall time; `image` (may be null)
-  // goes to a numbered --out.
-  void frame(osgViewer::Viewer& viewer, std::optional<double> time, int index);
+  // One frame at simulation time `time` (windowed: the viewer's clock): the events due by
+  // then, the frame, its wall time and eye.
+  void frame(osgViewer::Viewer& viewer, std::optional<double> time);
   void writeFrame(int index, const osg::Image& image);
   void finish(const osg::Image* last);
 
@@ -40,6 +44,7 @@ class ViewerSession {
   EventScript _events;
   std::unique_ptr<ViewerScene> _scene;
   std::unique_ptr<view::FrameWriter> _sequence;  // --out with %d
+  std::unique_ptr<CameraPathRecorder> _cameraPath;
   view::FrameStats _stats;
 };
 

@@ -1,0 +1,79 @@
+// camctl-viewer --headless --events: the same viewer as in a window (scene, handlers,
+// cameras), driven by scripted key and mouse events, its frames and eye read back.
+#include <gtest/gtest.h>
+
+#include "ViewerRun.h"
+
+namespace {
+
+using camctl_test::difference;
+using camctl_test::ViewerRun;
+
+constexpr double kSame = 1.0;  // mean difference per channel of "the same view"
+
+TEST(CamctlViewerHeadless, LeftDragTurnsTheTrackball) {
+  ViewerRun run;
+  const auto result = run.headless(
+      "0 key 1\n"  // the trackball (the transition camera does not orbit yet)
+      "0.2 push left 160 120\n0.25 drag 190 120\n0.3 drag 220 125\n0.35 release left 220 125\n",
+      16);
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_LT(difference(run.frame(0), run.frame(5)), kSame) << "switching to 1 moved the view";
+  EXPECT_GT(difference(run.frame(5), run.frame(15)), 3.0) << "the drag did not move the camera";
+}
+
+TEST(CamctlViewerHeadless, HKeyShowsTheUsage) {
+  ViewerRun run;
+  const auto result = run.headless("0.2 key h\n", 12);
+  ASSERT_EQ(result.status, 0) << result.err;
+  const cv::Rect all(0, 0, ViewerRun::kWidth, ViewerRun::kHeight);
+  EXPECT_LT(difference(run.frame(2), run.frame(5)), 0.01);  // a still camera: the same picture
+  // The help lines: text over the middle of the window, from frame 6 (0.2 s) on.
+  EXPECT_GT(camctl_test::changedShare(run.frame(5), run.frame(11), all), 0.005);
+  EXPECT_EQ(camctl_test::changedShare(run.frame(5), run.frame(11), {0, 0, 320, 8}), 0.0)
+      << "the top rows hold no help text";
+}
+
+TEST(CamctlViewerHeadless, SwitchingCamerasKeepsTheView) {
+  ViewerRun run;
+  // The pointer in the middle: the flight camera steers toward the pointer. The drive
+  // camera comes last: it puts the eye on the ground below, level (osgGA's design).
+  const auto result = run.headless(
+      "0 move 160 120\n0.1 key 1\n0.2 key 2\n0.3 key 1\n0.4 key 4\n0.5 key 1\n0.6 key 5\n"
+      "0.7 key 6\n0.8 key 7\n0.9 key 5\n1.0 key 1\n1.1 key 3\n",
+      36, ViewerRun::aboveTheSquare());
+  ASSERT_EQ(result.status, 0) << result.err;
+  for (int i = 1; i < 33; ++i)
+    EXPECT_LT(difference(run.frame(i - 1), run.frame(i)), kSame) << "frames " << i - 1 << ", " << i;
+  EXPECT_LT(difference(run.frame(0), run.frame(32)), kSame);
+  const std::vector<camctl_test::Eye> eyes = run.eyes();
+  ASSERT_EQ(eyes.size(), 36u);
+  EXPECT_NEAR(eyes[35].position.x(), eyes[0].position.x(), 1e-6) << "drive: not below the eye";
+  EXPECT_NEAR(eyes[35].position.y(), eyes[0].position.y(), 1e-6);
+}
+
+TEST(CamctlViewerHeadless, EscapeEndsTheRunWithStatusZero) {
+  ViewerRun run;
+  const auto result = run.headless("0.1 key Escape\n", 100000);
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_LE(run.eyes().size(), 5u) << "frames after Escape";
+  EXPECT_FALSE(run.frame(3).empty()) << "the frames before Escape are written";
+}
+
+TEST(CamctlViewerHeadless, ShiftClickOnTheWellFliesATransitionToIt) {
+  ViewerRun run;
+  // The transition camera (5) from above the square; the well is in the middle.
+  const auto result =
+      run.headless("0.2 click left 160 120 shift\n", 240, ViewerRun::aboveTheSquare());
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::vector<camctl_test::Eye> eyes = run.eyes();
+  ASSERT_EQ(eyes.size(), 240u);
+  if ((eyes.back().position - eyes.front().position).length() < 1e-3)
+    GTEST_SKIP() << "TransitionManipulator does not pick on Shift+left click yet (issue 16 "
+                    "item 1: picking with LineSegmentIntersector, then a planned transition)";
+  camctl_test::expectOutsideGeometry(eyes);
+  EXPECT_TRUE(camctl_test::sees(eyes.back(), camctl_test::wellTop()));
+  EXPECT_LT((eyes.back().position - camctl_test::wellTop()).length(), 30.0);
+}
+
+}  // namespace

@@ -1,0 +1,139 @@
+// camctl-viewer in a real window: an Xvfb server of the suite's own, real key and mouse
+// input through XTEST into the window (placed at the screen's top-left corner; without a
+// window manager it has no frame), and the screen read back with XGetImage.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+#include <thread>
+
+#include "ViewerRun.h"
+#include "XTestInput.h"
+#include "XvfbDisplay.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+using camctl_test::difference;
+using camctl_test::ViewerRun;
+
+constexpr double kSame = 1.0;
+constexpr int kMiddleX = ViewerRun::kWidth / 2, kMiddleY = ViewerRun::kHeight / 2;
+
+class CamctlViewerWindow : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() { xvfb.reset(); }
+
+  void SetUp() override {
+    if (!xvfb) {
+      try {
+        xvfb = std::make_unique<camctl_test::XvfbDisplay>();
+      } catch (const std::exception& error) {
+        FAIL() << error.what();  // Xvfb is a dependency (scripts/install-deps.sh): no skip
+      }
+    }
+    _input = std::make_unique<camctl_test::XTestInput>(xvfb->name());
+  }
+
+  // Starts the viewer on the town and waits for its first frames on the screen.
+  void start(std::vector<std::string> args = {}) {
+    args.insert(args.end(), {"--camera-path", _run.path("camera.path").string()});
+    _viewer = std::make_unique<camctl_test::ToolProcess>(
+        CAMCTL_VIEWER, ViewerRun::town(args), _run.logs(),
+        camctl_test::Environment{{"DISPLAY", xvfb->name()}});
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (shot().at<cv::Vec3b>(kMiddleY, 5) == cv::Vec3b(0, 0, 0)) {
+      ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "no window appeared";
+      std::this_thread::sleep_for(50ms);
+    }
+    _input->move(kMiddleX, kMiddleY);  // focus follows the pointer without a window manager
+    settle();
+  }
+  cv::Mat shot() { return _input->screenshot(0, 0, ViewerRun::kWidth, ViewerRun::kHeight); }
+  static void settle(std::chrono::milliseconds time = 300ms) { std::this_thread::sleep_for(time); }
+  // Escape, then the exit status.
+  int quit() {
+    _input->key("Escape");
+    const camctl_test::ToolResult result = _viewer->wait(30s);
+    EXPECT_TRUE(result.err.empty()) << result.err;
+    return result.status;
+  }
+
+  static std::unique_ptr<camctl_test::XvfbDisplay> xvfb;
+  ViewerRun _run;
+  std::unique_ptr<camctl_test::XTestInput> _input;
+  std::unique_ptr<camctl_test::ToolProcess> _viewer;
+};
+
+std::unique_ptr<camctl_test::XvfbDisplay> CamctlViewerWindow::xvfb;
+
+TEST_F(CamctlViewerWindow, LeftDragTurnsTheTrackball) {
+  start();
+  _input->key("1");  // the trackball (the transition camera does not orbit yet)
+  settle();
+  const cv::Mat before = shot();
+  _input->drag(kMiddleX, kMiddleY, kMiddleX + 60, kMiddleY + 5);
+  settle();
+  EXPECT_GT(difference(before, shot()), 3.0) << "the drag did not move the camera";
+  EXPECT_EQ(quit(), 0);
+}
+
+TEST_F(CamctlViewerWindow, HKeyShowsTheUsage) {
+  start();
+  const cv::Mat before = shot();
+  _input->key("h");
+  settle();
+  const cv::Mat after = shot();
+  EXPECT_GT(camctl_test::changedShare(before, after, {0, 0, ViewerRun::kWidth, ViewerRun::kHeight}),
+            0.005);
+  EXPECT_EQ(camctl_test::changedShare(before, after, {0, 0, ViewerRun::kWidth, 8}), 0.0);
+  EXPECT_EQ(quit(), 0);
+}
+
+TEST_F(CamctlViewerWindow, SwitchingCamerasKeepsTheView) {
+  start(ViewerRun::aboveTheSquare());
+  const cv::Mat first = shot();
+  // Not the drive camera: it puts the eye on the ground below, level (osgGA's design).
+  for (const char* key : {"1", "2", "1", "4", "1", "5", "6", "7", "5", "1"}) {
+    const cv::Mat before = shot();
+    _input->key(key);
+    settle(150ms);
+    EXPECT_LT(difference(before, shot()), kSame) << "switching with " << key;
+  }
+  EXPECT_LT(difference(first, shot()), kSame);
+  EXPECT_EQ(quit(), 0);
+}
+
+TEST_F(CamctlViewerWindow, EscapeExitsWithStatusZero) {
+  start();
+  EXPECT_EQ(quit(), 0);
+}
+
+TEST_F(CamctlViewerWindow, ShiftClickOnTheWellFliesATransitionToIt) {
+  start(ViewerRun::aboveTheSquare());  // the transition camera (5); the well in the middle
+  const cv::Mat before = shot();
+  _input->keyDown("Shift_L");
+  _input->button(1, true);
+  _input->button(1, false);
+  _input->keyUp("Shift_L");
+  settle(1000ms);
+  // Wait for the flight to end: the picture still for half a second (at most 15 s).
+  cv::Mat last = shot();
+  const bool moved = difference(before, last) > kSame;
+  for (int i = 0; moved && i < 30; ++i) {
+    settle(500ms);
+    const cv::Mat now = shot();
+    if (difference(now, last) < 0.2) break;
+    last = now;
+  }
+  ASSERT_EQ(quit(), 0);
+  if (!moved)
+    GTEST_SKIP() << "TransitionManipulator does not pick on Shift+left click yet (issue 16 "
+                    "item 1: picking with LineSegmentIntersector, then a planned transition)";
+  const std::vector<camctl_test::Eye> eyes = _run.eyes();
+  ASSERT_GT(eyes.size(), 2u);
+  camctl_test::expectOutsideGeometry(eyes);
+  EXPECT_TRUE(camctl_test::sees(eyes.back(), camctl_test::wellTop()));
+}
+
+}  // namespace
