@@ -17,6 +17,9 @@ echo "## camctl-view frame time, 1280x720 (bench_view)"
 OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")" \
   "$bin/bench_view" --size 1280x720 --frames 30 media/scenes/*.osgt "$bsp" 2>/dev/null
 echo
+echo "## camctl-viewer in a window (Xvfb, llvmpipe) vs camctl-view headless, town 1280x720 (bench_viewer)"
+"$bin/bench_viewer" --size 1280x720 --frames 200 --runs 5
+echo
 echo "## SceneCollision rays/s on OpenArena oa_dm1 vs a plain btCollisionWorld::rayTest loop (bench_rays)"
 "$bin/bench_rays" --map oa_dm1 --cache "$cache"
 echo
