@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -82,7 +83,7 @@ class XvfbDisplay {
         _pid = -1;
         return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       }
-      if (connects(number)) {
+      if (ownsLock(number) && connects(number)) {
         _name = display;
         return kStarted;
       }
@@ -93,6 +94,14 @@ class XvfbDisplay {
     _pid = -1;
     throw std::runtime_error("cannot start Xvfb: no connection to " + display + " after " +
                              std::to_string(kStartTimeout.count()) + " s");
+  }
+
+  // The display's lock names our Xvfb: not one that another process started on the same
+  // number a moment earlier (ours then exits, "server already active").
+  bool ownsLock(int number) const {
+    std::ifstream lock("/tmp/.X" + std::to_string(number) + "-lock");
+    long pid = 0;
+    return lock >> pid && pid == _pid;
   }
 
   // The server accepts connections on its socket (what XOpenDisplay needs first).

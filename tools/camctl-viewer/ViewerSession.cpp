@@ -86,7 +86,9 @@ void ViewerSession::configure(osgViewer::Viewer& viewer, bool headless) {
   viewer.addEventHandler(new osgViewer::ScreenCaptureHandler);
   viewer.addEventHandler(new osgViewer::RecordCameraPathHandler);
   viewer.addEventHandler(new osgViewer::LODScaleHandler);
-  viewer.addEventHandler(new osgViewer::ThreadingHandler);
+  // 'm' changes the threading model; HeadlessContext's EGL context is current on the main
+  // thread only, so headless runs stay single-threaded.
+  if (!headless) viewer.addEventHandler(new osgViewer::ThreadingHandler);
   viewer.addEventHandler(new osgGA::StateSetManipulator(viewer.getCamera()->getOrCreateStateSet()));
   viewer.addEventHandler(new SceneToggleHandler(*_scene));
   if (headless) viewer.addEventHandler(new HeadlessHud(_scene->hud()));

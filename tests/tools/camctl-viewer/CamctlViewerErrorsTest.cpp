@@ -80,6 +80,12 @@ TEST_F(CamctlViewerErrors, NoDisplayWithoutHeadless) {
   expectError(runViewer({camctl_test::townModel()}, {{"DISPLAY", ""}}), "no DISPLAY", "--headless");
 }
 
+TEST_F(CamctlViewerErrors, DisplayWithoutAServer) {
+  expectError(runViewer({camctl_test::townModel(), "--roadmap", camctl_test::townRoadmap()},
+                        {{"DISPLAY", ":989"}}),
+              "':989'", "cannot open a window");
+}
+
 TEST_F(CamctlViewerErrors, MissingRoadmap) {
   expectError(runViewer(headless(
                   {camctl_test::townModel(), "--roadmap", _run.path("none.camroadmap").string()})),

@@ -2,6 +2,8 @@
 // cameras), driven by scripted key and mouse events, its frames and eye read back.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "ViewerRun.h"
 
 namespace {
@@ -50,6 +52,33 @@ TEST(CamctlViewerHeadless, SwitchingCamerasKeepsTheView) {
   ASSERT_EQ(eyes.size(), 36u);
   EXPECT_NEAR(eyes[35].position.x(), eyes[0].position.x(), 1e-6) << "drive: not below the eye";
   EXPECT_NEAR(eyes[35].position.y(), eyes[0].position.y(), 1e-6);
+}
+
+TEST(CamctlViewerHeadless, EveryBindingInEveryCameraRunsCleanly) {
+  ViewerRun run;
+  // Per camera, in one frame: every key of the handlers, cameras and toggles, a Shift-drag,
+  // a scroll and a Ctrl-right-click; then frames to draw what they turned on.
+  std::string script;
+  const std::string keys = "Tab n Space s s s s s f h c w l b t z z m * / F2 F3 F4 Up Down Left";
+  for (int camera = 1; camera <= 7; ++camera) {
+    const std::string t = std::to_string(camera * 0.1) + " ";
+    script += t + "key " + std::to_string(camera) + "\n";
+    for (std::size_t from = 0, to; from < keys.size(); from = to + 1) {
+      to = std::min(keys.find(' ', from), keys.size());
+      script += t + "key " + keys.substr(from, to - from) + "\n";
+    }
+    script += t + "push left 100 100 shift\n" + t + "drag 150 120\n" + t + "release left 150 120\n";
+    script += t + "scroll up 100 100\n" + t + "click right 10 10 ctrl\n";
+  }
+  std::ofstream(run.path("all.txt")) << script;
+  const auto result = camctl_test::runTool(
+      CAMCTL_VIEWER,
+      ViewerRun::town({"--headless", "--frames", "30", "--events", run.path("all.txt").string(),
+                       "--camera-path", run.path("camera.path").string()}),
+      run.logs(), {}, run.path(""));  // screenshots ('c') land in the run's folder
+  EXPECT_EQ(result.status, 0);
+  EXPECT_EQ(result.err, "");
+  EXPECT_EQ(run.eyes().size(), 30u);
 }
 
 TEST(CamctlViewerHeadless, EscapeEndsTheRunWithStatusZero) {

@@ -51,6 +51,18 @@ class CamctlViewerWindow : public ::testing::Test {
   }
   cv::Mat shot() { return _input->screenshot(0, 0, ViewerRun::kWidth, ViewerRun::kHeight); }
   static void settle(std::chrono::milliseconds time = 300ms) { std::this_thread::sleep_for(time); }
+  // The screen once it differs from `before` (a loaded machine may take a while to draw the
+  // first help text), or after `timeout` as it is.
+  cv::Mat changedFrom(const cv::Mat& before, std::chrono::seconds timeout = 10s) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    cv::Mat now = shot();
+    while (difference(before, now) == 0.0 && std::chrono::steady_clock::now() < deadline) {
+      settle(50ms);
+      now = shot();
+    }
+    settle(200ms);  // the rest of the motion or text
+    return shot();
+  }
   // Escape, then the exit status.
   int quit() {
     _input->key("Escape");
@@ -73,8 +85,7 @@ TEST_F(CamctlViewerWindow, LeftDragTurnsTheTrackball) {
   settle();
   const cv::Mat before = shot();
   _input->drag(kMiddleX, kMiddleY, kMiddleX + 60, kMiddleY + 5);
-  settle();
-  EXPECT_GT(difference(before, shot()), 3.0) << "the drag did not move the camera";
+  EXPECT_GT(difference(before, changedFrom(before)), 3.0) << "the drag did not move the camera";
   EXPECT_EQ(quit(), 0);
 }
 
@@ -82,8 +93,7 @@ TEST_F(CamctlViewerWindow, HKeyShowsTheUsage) {
   start();
   const cv::Mat before = shot();
   _input->key("h");
-  settle();
-  const cv::Mat after = shot();
+  const cv::Mat after = changedFrom(before);
   EXPECT_GT(camctl_test::changedShare(before, after, {0, 0, ViewerRun::kWidth, ViewerRun::kHeight}),
             0.005);
   EXPECT_EQ(camctl_test::changedShare(before, after, {0, 0, ViewerRun::kWidth, 8}), 0.0);
