@@ -258,6 +258,15 @@ void FollowManipulator::advance(double time) {
   _time = time;
   _timeValid = true;
   if (!connected()) return;
+  if (_parked) {
+    if (_tracked.valid() || _avatarKeys) {
+      _parked = false;
+      requestTransition();  // from the view it was switched in with, no jump
+    } else {
+      followed(0.0);  // placed, not moved
+      return;
+    }
+  }
   const osg::ref_ptr<osg::Node> node = followed(dt);
   const osg::Vec3d target = worldCenter(*node);
   if (!finite(target)) return;  // a node without bounds
@@ -341,8 +350,13 @@ void FollowManipulator::placed(bool home) {
   _mode = Direct;
   if (home) {
     _initialized = false;
+    _parked = false;
     return;
   }
+  // Placed from outside: the eye is where it was put, and it stays there while the camera
+  // follows its own avatar and nothing drives it.
+  _initialized = true;
+  _parked = !_tracked.valid();
   const osg::Vec3d horizontal(_look.x(), _look.y(), 0.0);
   if (horizontal.length() > 1e-6) _heading = horizontal / horizontal.length();
 }
@@ -366,9 +380,11 @@ osg::ref_ptr<osg::Node> FollowManipulator::followed(double dt) {
   osg::ref_ptr<osg::Node> tracked;
   if (_tracked.lock(tracked)) return tracked;
   if (!_avatarPlaced) {
-    // In the free roadmap, nearest to the centre of the scene (or of the roadmap).
-    const osg::Vec3d centre =
-        _node.valid() ? osg::Vec3d(_node->getBound().center()) : osgd(_roadmap->bounds().center());
+    // In the free roadmap, nearest to what the switched-in camera looks at, else to the
+    // centre of the scene (or of the roadmap).
+    const osg::Vec3d centre = _parked         ? _eye + _look * _distance
+                              : _node.valid() ? osg::Vec3d(_node->getBound().center())
+                                              : osgd(_roadmap->bounds().center());
     const Eigen::Vector3f start =
         planner().transitionPlanner().coarsePlanner().locate(eigen(centre), "avatar").position;
     _avatar->setMatrix(osg::Matrixd::translate(osgd(start)));

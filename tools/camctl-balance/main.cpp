@@ -17,7 +17,7 @@
 
 #include "BalanceOptions.h"
 #include "Balancer.h"
-#include "Correspondences.h"
+#include "common/CorrespondenceFiles.h"
 #include "camctl/Error.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
@@ -29,6 +29,7 @@
 
 namespace fs = std::filesystem;
 using namespace camctl::balance;
+using namespace camctl::common;
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "camctl-balance/Correspondences.h"
+#include "common/CorrespondenceFiles.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/CubeFile.h"
 
@@ -14,7 +14,7 @@ osg::ref_ptr<osgCamCtl::ColorBalancePass> BalanceSource::fromCube(const std::str
 }
 
 osg::ref_ptr<osgCamCtl::ColorBalancePass> BalanceSource::fromColors(const std::string& file) {
-  return pass(camctl::balance::readColorsFile(file));
+  return pass(camctl::common::readColorsFile(file));
 }
 
 std::vector<camctl::ColorCorrespondence> BalanceSource::latticePairs(const camctl::ColorLut3d& lut,

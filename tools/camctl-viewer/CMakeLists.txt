@@ -3,13 +3,9 @@
 # balance; windowed through osgViewer's X11 windowing, or headless through HeadlessContext
 # (tools/common's FrameRenderer), with scripted events. camctl_viewer is linked only by the
 # program and its tests (tests/tools/camctl-viewer).
-#
-# The COLORS.csv reader is camctl-balance's; its one source is compiled in here until it
-# moves to tools/common (a program does not link another program's library).
 add_library(camctl_viewer STATIC
   BalanceSource.cpp CameraPathRecorder.cpp EventScript.cpp HeadlessHud.cpp RoadmapSource.cpp SceneToggleHandler.cpp
-  ViewerCameras.cpp ViewerOptions.cpp ViewerScene.cpp ViewerSession.cpp WindowCapture.cpp
-  ${PROJECT_SOURCE_DIR}/tools/camctl-balance/Correspondences.cpp)
+  ViewerCameras.cpp ViewerOptions.cpp ViewerScene.cpp ViewerSession.cpp WindowCapture.cpp)
 target_link_libraries(camctl_viewer PUBLIC osgCamCtl camctl_common PRIVATE camctl_warnings)
 
 add_executable(camctl-viewer main.cpp)

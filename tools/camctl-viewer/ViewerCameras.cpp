@@ -20,14 +20,8 @@ osg::ref_ptr<osgGA::KeySwitchMatrixManipulator> ViewerCameras::make(
   cameras->addMatrixManipulator('4', "Terrain", new osgGA::TerrainManipulator);
   if (!roadmap) return cameras;
   cameras->addMatrixManipulator('5', "Transition", new osgCamCtl::TransitionManipulator(roadmap));
-  cameras->addMatrixManipulator(
-      '6', "Follow",
-      new osgCamCtl::FollowManipulator(roadmap->getRoadmap(), roadmap->getCollision()));
-  osg::ref_ptr<osgCamCtl::SpectatorManipulator> spectator =
-      new osgCamCtl::SpectatorManipulator(roadmap->getRoadmap(), roadmap->getCollision());
-  // Its default 't' is osgviewer's texture toggle (StateSetManipulator).
-  spectator->setSwitchKey(osgGA::GUIEventAdapter::KEY_Tab);
-  cameras->addMatrixManipulator('7', "Spectator", spectator.get());
+  cameras->addMatrixManipulator('6', "Follow", new osgCamCtl::FollowManipulator(roadmap));
+  cameras->addMatrixManipulator('7', "Spectator", new osgCamCtl::SpectatorManipulator(roadmap));
   cameras->selectMatrixManipulator(Transition);
   return cameras;
 }

@@ -26,6 +26,8 @@ class ViewerScene {
   osg::Node* models() const { return _models.get(); }
   osg::Group* hud() const { return _hud.get(); }
   osgCamCtl::RoadmapNode* roadmap() const { return _roadmap.get(); }
+  // Shown with the models (e.g. the follow camera's keyboard avatar), not part of them.
+  void addExtra(osg::Node* node) { _content->addChild(node); }
   bool hasBalance() const { return _balance.valid(); }
 
   void setStereo(bool on);

@@ -14,6 +14,7 @@
 #include "RoadmapSource.h"
 #include "SceneToggleHandler.h"
 #include "ViewerCameras.h"
+#include "osgCamCtl/FollowManipulator.h"
 #include "WindowCapture.h"
 #include "camctl/Error.h"
 #include "common/FrameRenderer.h"
@@ -76,6 +77,10 @@ void ViewerSession::configure(osgViewer::Viewer& viewer, bool headless) {
   viewer.setSceneData(_scene->root());
   osg::ref_ptr<osgGA::KeySwitchMatrixManipulator> cameras = ViewerCameras::make(_scene->roadmap());
   cameras->setNode(_scene->models());  // homes and terrain picks on the models alone
+  // The ball the follow camera (6) follows; W A S D, Space and C drive it.
+  if (auto* follow = dynamic_cast<osgCamCtl::FollowManipulator*>(
+          cameras->getMatrixManipulatorWithIndex(ViewerCameras::Follow)))
+    _scene->addExtra(follow->getAvatar());
   if (_options.eye || _options.center || _options.up) setStartView(*cameras);
   viewer.setCameraManipulator(cameras.get());
   // osgviewer's handlers, then the kit's toggles.

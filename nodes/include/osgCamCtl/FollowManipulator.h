@@ -30,7 +30,10 @@
 // application may add to its scene), driven from the keyboard as in games: W / S forward
 // and back along its heading, A / D turn left and right, Space up, C down; the avatar
 // is kept its radius away from the geometry (it slides along walls). It starts in the
-// free roadmap nearest to the home centre.
+// free roadmap nearest to the scene's centre, or, when the camera was switched in
+// (setByMatrix, e.g. osgGA::KeySwitchMatrixManipulator), nearest to the point the camera
+// looks at; then the camera keeps the view until a key drives the avatar, and flies a
+// planned transition behind it.
 //
 // The camera looks at the avatar with a rate-limited look direction and the fixed up
 // axis +z. Time is the viewer's simulation time (FRAME events), or advance(time) in loops
@@ -197,6 +200,9 @@ class FollowManipulator : public PlannedCameraManipulator {
   double _avatarSpeed = kDefaultAvatarSpeed;
   double _avatarHeading = 0.0;  // rad about +z from +y
   bool _avatarPlaced = false;
+  // Switched in (setByMatrix) while following the avatar: the camera keeps the view until
+  // an avatar key is pressed, then flies a planned transition to it.
+  bool _parked = false;
   unsigned _avatarKeys = 0;  // the avatar keys held (bits)
 
   // State.

@@ -326,3 +326,27 @@ TEST(FollowManipulator, WithoutATrackedNodeTheKeyboardDrivesItsAvatar) {
   frames(10);
   EXPECT_LT((avatarAt(*m) - parked).length(), 1e-9);
 }
+
+TEST(FollowManipulator, SwitchedInItKeepsTheViewUntilTheAvatarIsDriven) {
+  osg::ref_ptr<FollowManipulator> m = makeFollow();
+  // As osgGA::KeySwitchMatrixManipulator hands over the previous camera's view.
+  const osg::Vec3d eye(4, 3, 2);
+  m->setByMatrix(osg::Matrixd::inverse(osg::Matrixd::lookAt(eye, {8, 3, 1.5}, {0, 0, 1})));
+  double time = 0.0;
+  for (int i = 0; i < 20; ++i) m->advance(time += kFrame);
+  EXPECT_LT((m->getEye() - eye).length(), 1e-9);
+  // The avatar waits in front of the camera, where it looked.
+  EXPECT_LT((avatarAt(*m) - osg::Vec3d(8, 3, 1.5)).length(), 1.5);
+  key(*m, 'w', true);
+  osg::Vec3d last = m->getEye();
+  double maxStep = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    m->advance(time += kFrame);
+    pace();
+    maxStep = std::max(maxStep, (m->getEye() - last).length());
+    last = m->getEye();
+  }
+  key(*m, 'w', false);
+  EXPECT_GT((m->getEye() - eye).length(), 0.5);           // it follows now
+  EXPECT_LE(maxStep, m->getMaxSpeed() * kFrame + 1e-6);  // without a jump
+}

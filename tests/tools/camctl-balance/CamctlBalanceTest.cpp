@@ -19,7 +19,7 @@
 #include "../../nodes/color/ColorTestSupport.h"
 #include "ToolProcess.h"
 #include "camctl-balance/Balancer.h"
-#include "camctl-balance/Correspondences.h"
+#include "common/CorrespondenceFiles.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
@@ -117,7 +117,7 @@ class CamctlBalance : public ::testing::Test {
   }
 
   camctl::ColorField libraryField(const camctl::RbfKernel& kernel = {}) const {
-    return camctl::ColorField(camctl::balance::readColorsFile(_pairs), {kernel});
+    return camctl::ColorField(camctl::common::readColorsFile(_pairs), {kernel});
   }
 
   fs::path _data, _dir;
@@ -266,11 +266,11 @@ TEST_F(CamctlBalance, PixelPairsSampleWindowsOfBothImages) {
   ASSERT_EQ(result.status, 0) << result.err;
 
   // The correspondences: the corner's colors are the mean of the clipped 3×3 window.
-  const std::vector<camctl::balance::PixelPair> pairs =
-      camctl::balance::readPixelPairsFile(pairsFile);
+  const std::vector<camctl::common::PixelPair> pairs =
+      camctl::common::readPixelPairsFile(pairsFile);
   ASSERT_EQ(pairs.size(), 40u);
   const std::vector<camctl::ColorCorrespondence> correspondences =
-      camctl::balance::samplePixelPairs(photo, target, pairs, 5, pairsFile);
+      camctl::common::samplePixelPairs(photo, target, pairs, 5, pairsFile);
   const cv::Scalar corner = cv::mean(photo(cv::Rect(0, 0, 3, 3)));
   const Eigen::Vector3d cornerLab =
       camctl::srgbToLab(Eigen::Vector3d(corner[2], corner[1], corner[0]) / 255.0);
@@ -299,7 +299,7 @@ TEST_F(CamctlBalance, PixelPairsSampleWindowsOfBothImages) {
 TEST_F(CamctlBalance, LabColorsEqualTheirSrgbColors) {
   std::ostringstream lab;
   lab << std::setprecision(17) << "sL,sa,sb,tL,ta,tb\n";
-  for (const camctl::ColorCorrespondence& pair : camctl::balance::readColorsFile(_pairs)) {
+  for (const camctl::ColorCorrespondence& pair : camctl::common::readColorsFile(_pairs)) {
     lab << pair.source.x() << "," << pair.source.y() << "," << pair.source.z() << ","
         << pair.target.x() << "," << pair.target.y() << "," << pair.target.z() << "\n";
   }
@@ -320,7 +320,7 @@ TEST_F(CamctlBalance, LabColorsEqualTheirSrgbColors) {
 
 TEST_F(CamctlBalance, AffineKernelAndClusterRadiusReachTheModel) {
   const cv::Mat photo = cv::imread(_photo, cv::IMREAD_COLOR);
-  const std::vector<camctl::ColorCorrespondence> pairs = camctl::balance::readColorsFile(_pairs);
+  const std::vector<camctl::ColorCorrespondence> pairs = camctl::common::readColorsFile(_pairs);
   const Result affine =
       run({_photo, "-o", out("affine.png"), "--colors", _pairs, "--kernel", "affine", "--blend",
            "0.7", "--lut", out("affine.cube"), "--lut-size", "9"});

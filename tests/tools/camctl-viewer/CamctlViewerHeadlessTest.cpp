@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "ViewerRun.h"
 
@@ -16,12 +17,26 @@ constexpr double kSame = 1.0;  // mean difference per channel of "the same view"
 TEST(CamctlViewerHeadless, LeftDragTurnsTheTrackball) {
   ViewerRun run;
   const auto result = run.headless(
-      "0 key 1\n"  // the trackball (the transition camera does not orbit yet)
+      "0 key 1\n"  // the trackball
       "0.2 push left 160 120\n0.25 drag 190 120\n0.3 drag 220 125\n0.35 release left 220 125\n",
       16);
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_LT(difference(run.frame(0), run.frame(5)), kSame) << "switching to 1 moved the view";
   EXPECT_GT(difference(run.frame(5), run.frame(15)), 3.0) << "the drag did not move the camera";
+}
+
+TEST(CamctlViewerHeadless, LeftDragOrbitsTheTransitionCameraOutsideTheGeometry) {
+  ViewerRun run;  // camera 5, the start camera with a roadmap
+  const auto result = run.headless(
+      "0.2 push left 160 120\n0.25 drag 200 120\n0.3 drag 240 110\n0.35 drag 300 100\n"
+      "0.4 release left 300 100\n0.5 scroll up 160 120\n0.55 scroll up 160 120\n",
+      20);
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_GT(difference(run.frame(5), run.frame(19)), 3.0) << "the drag did not move the camera";
+  const std::vector<camctl_test::Eye> eyes = run.eyes();
+  ASSERT_EQ(eyes.size(), 20u);
+  EXPECT_GT((eyes.back().position - eyes.front().position).length(), 1.0);
+  camctl_test::expectOutsideGeometry(eyes);
 }
 
 TEST(CamctlViewerHeadless, HKeyShowsTheUsage) {
@@ -77,7 +92,10 @@ TEST(CamctlViewerHeadless, EveryBindingInEveryCameraRunsCleanly) {
                        "--camera-path", run.path("camera.path").string()}),
       run.logs(), {}, run.path(""));  // screenshots ('c') land in the run's folder
   EXPECT_EQ(result.status, 0);
-  EXPECT_EQ(result.err, "");
+  // Nothing but the transition camera's answer to a Shift + click on the sky.
+  std::istringstream lines(result.err);
+  for (std::string line; std::getline(lines, line);)
+    EXPECT_EQ(line, "TransitionManipulator: the click hit nothing to look at");
   EXPECT_EQ(run.eyes().size(), 30u);
 }
 
@@ -97,9 +115,7 @@ TEST(CamctlViewerHeadless, ShiftClickOnTheWellFliesATransitionToIt) {
   ASSERT_EQ(result.status, 0) << result.err;
   const std::vector<camctl_test::Eye> eyes = run.eyes();
   ASSERT_EQ(eyes.size(), 240u);
-  if ((eyes.back().position - eyes.front().position).length() < 1e-3)
-    GTEST_SKIP() << "TransitionManipulator does not pick on Shift+left click yet (issue 16 "
-                    "item 1: picking with LineSegmentIntersector, then a planned transition)";
+  ASSERT_GT((eyes.back().position - eyes.front().position).length(), 1.0) << "no flight";
   camctl_test::expectOutsideGeometry(eyes);
   EXPECT_TRUE(camctl_test::sees(eyes.back(), camctl_test::wellTop()));
   EXPECT_LT((eyes.back().position - camctl_test::wellTop()).length(), 30.0);

@@ -81,12 +81,22 @@ std::unique_ptr<camctl_test::XvfbDisplay> CamctlViewerWindow::xvfb;
 
 TEST_F(CamctlViewerWindow, LeftDragTurnsTheTrackball) {
   start();
-  _input->key("1");  // the trackball (the transition camera does not orbit yet)
+  _input->key("1");  // the trackball
   settle();
   const cv::Mat before = shot();
   _input->drag(kMiddleX, kMiddleY, kMiddleX + 60, kMiddleY + 5);
   EXPECT_GT(difference(before, changedFrom(before)), 3.0) << "the drag did not move the camera";
   EXPECT_EQ(quit(), 0);
+}
+
+TEST_F(CamctlViewerWindow, LeftDragOrbitsTheTransitionCamera) {
+  start();  // camera 5, the start camera with a roadmap
+  settle();
+  const cv::Mat before = shot();
+  _input->drag(kMiddleX, kMiddleY, kMiddleX + 80, kMiddleY - 10);
+  EXPECT_GT(difference(before, changedFrom(before)), 3.0) << "the drag did not move the camera";
+  EXPECT_EQ(quit(), 0);
+  camctl_test::expectOutsideGeometry(_run.eyes());
 }
 
 TEST_F(CamctlViewerWindow, HKeyShowsTheUsage) {
@@ -137,9 +147,7 @@ TEST_F(CamctlViewerWindow, ShiftClickOnTheWellFliesATransitionToIt) {
     last = now;
   }
   ASSERT_EQ(quit(), 0);
-  if (!moved)
-    GTEST_SKIP() << "TransitionManipulator does not pick on Shift+left click yet (issue 16 "
-                    "item 1: picking with LineSegmentIntersector, then a planned transition)";
+  ASSERT_TRUE(moved) << "the Shift + click flew no transition";
   const std::vector<camctl_test::Eye> eyes = _run.eyes();
   ASSERT_GT(eyes.size(), 2u);
   camctl_test::expectOutsideGeometry(eyes);

@@ -1,4 +1,4 @@
-#include "Correspondences.h"
+#include "common/CorrespondenceFiles.h"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 
-namespace camctl::balance {
+namespace camctl::common {
 
 namespace {
 
@@ -351,4 +351,4 @@ std::vector<camctl::ColorCorrespondence> sampleReference(const cv::Mat& source,
   return pairs;
 }
 
-}  // namespace camctl::balance
+}  // namespace camctl::common

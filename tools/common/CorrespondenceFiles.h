@@ -1,5 +1,5 @@
 #pragma once
-// Where camctl-balance gets its color correspondences (issue 7 item 5): pixel positions in
+// Where camctl-balance and camctl-viewer get color correspondences: pixel positions in
 // a source and a target image (PAIRS.csv, sampled with a neighbourhood average), explicit
 // sRGB or Lab color pairs (COLORS.csv), or a registered reference image (optionally
 // masked). All give CIE Lab correspondences (camctl::ColorCorrespondence) for
@@ -20,7 +20,7 @@
 
 #include "camctl/color/ColorCorrespondence.h"
 
-namespace camctl::balance {
+namespace camctl::common {
 
 // COLORS.csv: "sr,sg,sb,tr,tg,tb", encoded sRGB in [0, 255] (fractions allowed) — the
 // default, and what the header "sr,sg,sb,tr,tg,tb" says — or, after the header
@@ -66,4 +66,4 @@ std::vector<camctl::ColorCorrespondence> sampleReference(const cv::Mat& source,
                                                          const cv::Mat& reference,
                                                          const cv::Mat& mask, int samples);
 
-}  // namespace camctl::balance
+}  // namespace camctl::common
