@@ -48,6 +48,12 @@ struct Definition {
   void defineKit(ViewerOptions& options);
   void defineOutput(ViewerOptions& options);
   void convert(ViewerOptions& options) const;
+  // The command line into `options`: converted and checked unless it asks for help.
+  void parse(int argc, const char* const* argv, ViewerOptions& options) {
+    app.parseArguments(argc, argv);
+    options.help = app.helpRequested();
+    if (!options.help) convert(options);
+  }
 };
 
 Definition::Definition(ViewerOptions& options) {
@@ -140,10 +146,7 @@ void Definition::convert(ViewerOptions& options) const {
 
 ViewerOptions ViewerOptions::parse(int argc, const char* const* argv) {
   ViewerOptions options;
-  Definition definition(options);
-  definition.app.parseArguments(argc, argv);
-  options.help = definition.app.helpRequested();
-  if (!options.help) definition.convert(options);
+  Definition(options).parse(argc, argv, options);
   return options;
 }
 
