@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/CorrespondenceFiles.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/CubeFile.h"
+#include "common/CorrespondenceFiles.h"
 
 namespace camctl::viewer {
 

@@ -1,6 +1,7 @@
 #include "ViewerSession.h"
 
 #include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
 #include <osgGA/StateSetManipulator>
 #include <osgViewer/ViewerEventHandlers>
 
@@ -14,11 +15,12 @@
 #include "RoadmapSource.h"
 #include "SceneToggleHandler.h"
 #include "ViewerCameras.h"
-#include "osgCamCtl/FollowManipulator.h"
 #include "WindowCapture.h"
 #include "camctl/Error.h"
 #include "common/FrameRenderer.h"
 #include "common/SceneLoader.h"
+#include "osgCamCtl/FollowManipulator.h"
+#include "osgCamCtl/levels/BspSpawnPoints.h"
 
 namespace camctl::viewer {
 
@@ -81,7 +83,10 @@ void ViewerSession::configure(osgViewer::Viewer& viewer, bool headless) {
   if (auto* follow = dynamic_cast<osgCamCtl::FollowManipulator*>(
           cameras->getMatrixManipulatorWithIndex(ViewerCameras::Follow)))
     _scene->addExtra(follow->getAvatar());
-  if (_options.eye || _options.center || _options.up) setStartView(*cameras);
+  if (_options.eye || _options.center || _options.up)
+    setStartView(*cameras);
+  else
+    startAtSpawnPoint(*cameras);
   viewer.setCameraManipulator(cameras.get());
   // osgviewer's handlers, then the kit's toggles.
   viewer.addEventHandler(new osgViewer::StatsHandler);
@@ -108,6 +113,19 @@ void ViewerSession::setStartView(osgGA::KeySwitchMatrixManipulator& cameras) con
   // Forwarded to every camera, without automatic home positions from now on.
   cameras.setHomePosition(_options.eye.value_or(eye), _options.center.value_or(center),
                           _options.up.value_or(osg::Vec3d(0, 0, 1)));
+}
+
+void ViewerSession::startAtSpawnPoint(osgGA::KeySwitchMatrixManipulator& cameras) const {
+  for (const std::string& model : _options.models) {
+    if (osgDB::getLowerCaseFileExtension(model) != "bsp") continue;
+    const std::vector<osgCamCtl::BspSpawnPoint> spawns =
+        osgCamCtl::BspSpawnPoints::read(osgDB::findDataFile(model));
+    if (spawns.empty()) continue;
+    // A Quake 3 level opens where its first player starts, looking where the player looks.
+    const osgCamCtl::BspSpawnPoint& spawn = spawns.front();
+    cameras.setHomePosition(spawn.eye(), spawn.eye() + spawn.lookDirection(), {0, 0, 1});
+    return;
+  }
 }
 
 int ViewerSession::run() {

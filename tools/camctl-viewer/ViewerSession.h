@@ -32,6 +32,8 @@ class ViewerSession {
   void configure(osgViewer::Viewer& viewer, bool headless);
   // --eye/--center/--up as the home position of every camera (the viewer starts there).
   void setStartView(osgGA::KeySwitchMatrixManipulator& cameras) const;
+  // A .bsp model: the home position at its first spawn point (BspSpawnPoints).
+  void startAtSpawnPoint(osgGA::KeySwitchMatrixManipulator& cameras) const;
   int runHeadless();
   int runWindowed();
   // One frame at simulation time `time` (windowed: the viewer's clock): the events due by

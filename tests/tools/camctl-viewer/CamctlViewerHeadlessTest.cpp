@@ -2,10 +2,13 @@
 // cameras), driven by scripted key and mouse events, its frames and eye read back.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "ViewerRun.h"
+#include "osgCamCtl/levels/BspSpawnPoints.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 namespace {
 
@@ -122,3 +125,22 @@ TEST(CamctlViewerHeadless, ShiftClickOnTheWellFliesATransitionToIt) {
 }
 
 }  // namespace
+
+TEST(CamctlViewerHeadless, AQuake3LevelOpensAtItsFirstSpawnPoint) {
+  const std::filesystem::path data = "/usr/share/games/openarena/baseoa";
+  ASSERT_TRUE(std::filesystem::is_directory(data)) << "openarena-data (install-deps.sh)";
+  camctl_test::TempFolder cache("viewer-oa");
+  const auto level = osgCamCtl::OpenArenaLevel(cache.path(), data).unpack("oa_dm1");
+  ViewerRun run;
+  const auto result =
+      camctl_test::runTool(CAMCTL_VIEWER,
+                           {level.bsp.string(), "--headless", "--frames", "2", "--dx", "1.5",
+                            "--window", "0", "0", "160", "120", "--out", run.path("f.png").string(),
+                            "--camera-path", run.path("camera.path").string()},
+                           run.logs());
+  ASSERT_EQ(result.status, 0) << result.err;
+  const std::vector<camctl_test::Eye> eyes = run.eyes();
+  ASSERT_EQ(eyes.size(), 2u);
+  const osgCamCtl::BspSpawnPoint spawn = osgCamCtl::BspSpawnPoints::read(level.bsp).front();
+  EXPECT_LT((eyes.front().position - spawn.eye()).length(), 1e-3);
+}
