@@ -5,7 +5,7 @@
 #include <string>
 
 #include "camctl/Error.h"
-#include "common/AtomicOutput.h"
+#include "camctl/AtomicOutput.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
 #include "common/ToyModel.h"
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     app.add_option("OUT", out, "output model (.osgt or .osgb)")->type_name("");
     if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (out.empty()) throw camctl::Error("missing OUT.osgt (see --help)");
-    camctl::common::AtomicOutput output(out);
+    camctl::AtomicOutput output(out);
     if (!osgDB::writeNodeFile(*camctl::common::makeToyModel(), output.temporary().string()))
       output.fail("OSG cannot write that format (use .osgt or .osgb)");
     output.commit();

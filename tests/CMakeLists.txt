@@ -57,7 +57,7 @@ endif()
 # one executable per folder, test_<folder with underscores>. support/ is added from the top
 # level (the benchmarks use it too); consumer/ tests the installed package.
 set(CAMCTL_TEST_DIRS
-  core/geometry core/planning core/stereo core/color
+  core core/geometry core/planning core/stereo core/color
   sim
   nodes nodes/planning nodes/stereo nodes/color
   levels

@@ -12,10 +12,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 #include "camctl/ar/BoundedQueue.h"
 #include "camctl/ar/ObjectRenderer.h"
-#include "common/AtomicOutput.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 #include "common/ProgressBar.h"
@@ -104,11 +104,13 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   const std::string extension = lowerExtension(options.output);
   if (extension != ".mp4" && extension != ".avi")
     throw Error("cannot write output '" + options.output + "': use a .mp4 or .avi name");
-  common::AtomicOutput output(options.output);
-  std::unique_ptr<common::AtomicOutput> diagnosticsFile;
+  camctl::AtomicOutput output(options.output);
+  for (const std::string& input : {options.video, options.card, options.model, options.intrinsics})
+    if (!input.empty()) output.refuseInput(input);
+  std::unique_ptr<camctl::AtomicOutput> diagnosticsFile;
   std::ofstream diagnostics;
   if (!options.diagnostics.empty()) {
-    diagnosticsFile = std::make_unique<common::AtomicOutput>(options.diagnostics);
+    diagnosticsFile = std::make_unique<camctl::AtomicOutput>(options.diagnostics);
     diagnostics.open(diagnosticsFile->temporary());
     if (!diagnostics) diagnosticsFile->fail("cannot open it for writing");
     diagnostics << kDiagnosticsHeader;

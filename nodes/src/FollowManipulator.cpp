@@ -88,6 +88,7 @@ FollowManipulator::FollowManipulator(RoadmapNode* roadmap, camctl::OcclusionMapS
   if (!roadmap) throw camctl::Error("FollowManipulator: the roadmap node is null");
   _roadmapNode = roadmap;
   _maps = maps;
+  _mapsHolder = dynamic_cast<osg::Referenced*>(maps);
 }
 
 FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::CopyOp& copyop)
@@ -103,6 +104,7 @@ FollowManipulator::FollowManipulator(const FollowManipulator& other, const osg::
       _roadmap(other._roadmap),
       _scene(other._scene),
       _maps(other._maps),
+      _mapsHolder(other._mapsHolder),
       _tracked(other._tracked),
       _avatar(makeAvatar(kDefaultAvatarRadius)),
       _avatarSpeed(other._avatarSpeed),
@@ -123,6 +125,7 @@ void FollowManipulator::setRoadmap(std::shared_ptr<const camctl::Roadmap> roadma
   _roadmap = std::move(roadmap);
   _scene = std::move(scene);
   _maps = maps;
+  _mapsHolder = dynamic_cast<osg::Referenced*>(maps);
   _mode = Direct;
   _initialized = false;
 }

@@ -17,15 +17,15 @@
 
 #include "BalanceOptions.h"
 #include "Balancer.h"
-#include "common/CorrespondenceFiles.h"
 #include "camctl/Error.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/CubeFile.h"
-#include "common/RunTool.h"
+#include "common/CorrespondenceFiles.h"
 #include "common/FrameWriter.h"
 #include "common/ImageIO.h"
+#include "common/RunTool.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::balance;
@@ -159,6 +159,9 @@ int run(const BalanceOptions& options) {
   // Cheap checks first: an unwritable output is reported before the field is solved.
   checkOutputName(options.output);
   camctl::view::FrameWriter writer(options.output, {input.cols, input.rows}, 1);
+  for (const std::string& file : {options.input, options.targetFile, options.pairsFile,
+                                  options.colorsFile, options.referenceFile, options.maskFile})
+    writer.refuseInput(file);
   if (!options.lutFile.empty()) checkCubeName(options.lutFile);
 
   const std::vector<camctl::ColorCorrespondence> correspondences =

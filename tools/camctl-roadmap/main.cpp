@@ -1,7 +1,5 @@
 // camctl-roadmap: precompute, inspect and render the visibility-aware roadmap of a scene
 // (thesis ch. 3 §2.1, Fig. 2, Table 1); see RoadmapOptions::usage().
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <opencv2/core/utils/logger.hpp>
 #include <osg/Group>
@@ -15,17 +13,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <random>
 
 #include "RoadmapOptions.h"
 #include "RoadmapReport.h"
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "common/CameraPath.h"
-#include "common/RunTool.h"
 #include "common/FrameRenderer.h"
 #include "common/FrameWriter.h"
 #include "common/ProgressBar.h"
+#include "common/RunTool.h"
 #include "common/SceneLoader.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/RoadmapNode.h"
@@ -44,46 +42,11 @@ void quietLibraries() {
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
 }
 
-[[noreturn]] void cannotWrite(const std::string& what, const std::string& name,
-                              const std::string& why) {
-  throw camctl::Error(std::string("cannot write ")
-                          .append(what)
-                          .append(" '")
-                          .append(name)
-                          .append("': ")
-                          .append(why));
-}
-
-// An unwritable roadmap file is reported before the (long) build: the folder must exist
-// and take a new file (probed with a temporary that is removed again).
-void checkWritable(const std::string& output) {
-  std::error_code error;
-  const fs::path path(output);
-  if (fs::is_directory(path, error)) cannotWrite("roadmap file", output, "is a directory");
-  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  if (!fs::exists(folder, error))
-    cannotWrite("roadmap file", output,
-                std::string("folder '").append(folder.string()).append("' does not exist"));
-  if (!fs::is_directory(folder, error))
-    cannotWrite("roadmap file", output,
-                std::string("'").append(folder.string()).append("' is not a folder"));
-  std::mt19937 random{std::random_device{}()};
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const fs::path probe =
-        folder / std::string(".camctl-roadmap-probe-").append(std::to_string(random()));
-    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-    if (fd >= 0) {
-      ::close(fd);
-      fs::remove(probe, error);
-      return;
-    }
-    if (errno != EEXIST) cannotWrite("roadmap file", output, std::strerror(errno));
-  }
-  cannotWrite("roadmap file", output, "cannot create a file in its folder");
-}
-
 int build(const RoadmapOptions& options) {
-  checkWritable(options.output);
+  // Reserved first: an unwritable output, or one that is the scene itself, is reported
+  // before the (long) build.
+  camctl::AtomicOutput output(options.output, "roadmap file");
+  output.refuseInput(options.scene);
   const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
   camctl::common::ProgressBar bar;
   camctl::RoadmapBuilder::Progress progress;
@@ -100,7 +63,9 @@ int build(const RoadmapOptions& options) {
                             .append(error.what()));
   }
   bar.finish();
-  node->saveRoadmap(options.output);  // temporary file + rename
+  const std::vector<std::uint8_t> bytes = camctl::RoadmapFile::encode(*node->getRoadmap());
+  output.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  output.commit();
   std::cout << "roadmap of '" << options.scene << "' written to '" << options.output << "'\n";
   camctl::roadmap::RoadmapReport::printTable1(std::cout, *node->getRoadmap());
   return 0;

@@ -95,6 +95,14 @@ int run(ViewOptions options) {
   if (separate)
     rightWriter = std::make_unique<FrameWriter>(StereoOptions::eyeOutput(options.output, false),
                                                 options.size, options.frames);
+  // An output never replaces what is read.
+  std::vector<std::string> inputs = options.models;
+  inputs.push_back(options.pathFile);
+  if (options.transition) inputs.push_back(options.transition->roadmapFile);
+  for (const std::string& input : inputs) {
+    writer.refuseInput(input);
+    if (rightWriter) rightWriter->refuseInput(input);
+  }
   if (!scene) scene = SceneLoader::load(options.models);
   FrameRenderer renderer(options.size, scene.get());
   const CameraPath path = shot ? CameraPath::animation(shot->animation())

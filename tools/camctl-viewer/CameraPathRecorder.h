@@ -2,7 +2,7 @@
 // --camera-path FILE: the eye of every frame as an osg::AnimationPath text file (lines
 // "time x y z qx qy qz qw", simulation time), the format camctl-view --path plays back and
 // osgviewer's 'z' records, so a scripted run's camera motion can be checked or rendered
-// again. Written atomically at the end (common/AtomicOutput).
+// again. Written atomically at the end (camctl/AtomicOutput).
 #include <memory>
 #include <string>
 
@@ -10,7 +10,7 @@
 #include <osg/Camera>
 #include <osg/ref_ptr>
 
-#include "common/AtomicOutput.h"
+#include "camctl/AtomicOutput.h"
 
 namespace camctl::viewer {
 
@@ -22,7 +22,7 @@ class CameraPathRecorder {
   void commit();
 
  private:
-  common::AtomicOutput _output;
+  camctl::AtomicOutput _output;
   osg::ref_ptr<osg::AnimationPath> _path;
 };
 

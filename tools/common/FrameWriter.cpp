@@ -1,8 +1,5 @@
 #include "common/FrameWriter.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -11,7 +8,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cstring>
-#include <random>
 
 #include "camctl/Error.h"
 #include "common/ImageIO.h"
@@ -132,26 +128,19 @@ void FrameWriter::checkFolder(const fs::path& final) {
 }
 
 fs::path FrameWriter::createTemporary(const fs::path& final) {
-  static std::mt19937 random{std::random_device{}()};
-  static constexpr char kLetters[] =
-      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
-  const fs::path folder = final.parent_path();
-  const std::string stem = final.stem().string(), extension = final.extension().string();
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    std::string tag;
-    for (int i = 0; i < 6; ++i) tag += kLetters[random() % (sizeof kLetters - 1)];
-    const fs::path temporary = folder / ("." + stem + ".tmp-" + tag + extension);
-    // O_EXCL: never reuse (or follow a link to) a file somebody else made. Mode 0666 goes
-    // through the umask, so the renamed output gets the permissions any new file would.
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0) {
-      ::close(fd);
-      _pending.push_back({temporary, final});
-      return temporary;
-    }
-    if (errno != EEXIST) fail(std::strerror(errno));
+  try {
+    _pending.push_back(std::make_unique<camctl::AtomicOutput>(final));
+  } catch (const camctl::Error& error) {
+    // Named after the output as given (a pattern, not one of its frames).
+    const std::string message = error.what();
+    const std::size_t why = message.find("': ");
+    fail(why == std::string::npos ? message : message.substr(why + 3));
   }
-  fail("cannot create a temporary file next to it");
+  return _pending.back()->temporary();
+}
+
+void FrameWriter::refuseInput(const std::string& input) const {
+  if (!input.empty()) _pending.front()->refuseInput(input);
 }
 
 void FrameWriter::writeImage(const fs::path& file, const osg::Image& image) {
@@ -170,11 +159,11 @@ void FrameWriter::write(int frame, const osg::Image& image) {
     fail("frame " + std::to_string(frame) + " has the wrong size");
   switch (_kind) {
     case Kind::Image:
-      if (frame == _frameCount - 1) writeImage(_pending.front().temporary, image);
+      if (frame == _frameCount - 1) writeImage(_pending.front()->temporary(), image);
       break;
     case Kind::Pattern: {
       const fs::path temporary =
-          frame == 0 ? _pending.front().temporary : createTemporary(outputName(frame));
+          frame == 0 ? _pending.front()->temporary() : createTemporary(outputName(frame));
       writeImage(temporary, image);
       break;
     }
@@ -188,19 +177,20 @@ void FrameWriter::commit() {
   if (_kind == Kind::Video) {
     _video->release();  // writes the container's index; the file is complete only now
     std::error_code error;
-    if (fs::file_size(_pending.front().temporary, error) == 0 || error)
+    if (fs::file_size(_pending.front()->temporary(), error) == 0 || error)
       fail("the video encoder wrote nothing");
   }
   for (std::size_t i = 0; i < _pending.size(); ++i) {
-    std::error_code error;
-    fs::rename(_pending[i].temporary, _pending[i].final, error);
-    if (error) {
-      const std::string why = "cannot rename '" + _pending[i].temporary.string() + "' to '" +
-                              _pending[i].final.string() + "': " + error.message();
+    try {
+      _pending[i]->commit();
+    } catch (const camctl::Error&) {
       // All or nothing: take back what was already renamed.
-      for (std::size_t j = 0; j < i; ++j) fs::remove(_pending[j].final, error);
-      _pending.erase(_pending.begin(), _pending.begin() + i);
-      fail(why);
+      for (std::size_t j = 0; j < i; ++j) {
+        std::error_code error;
+        fs::remove(_pending[j]->final(), error);
+      }
+      removeTemporaries();
+      throw;
     }
   }
   _committed = true;
@@ -209,11 +199,7 @@ void FrameWriter::commit() {
 
 void FrameWriter::removeTemporaries() noexcept {
   if (_video) _video->release();  // close the file before removing it
-  for (const Pending& pending : _pending) {
-    std::error_code error;
-    fs::remove(pending.temporary, error);
-  }
-  _pending.clear();
+  _pending.clear();               // each AtomicOutput removes its temporary
 }
 
 }  // namespace camctl::view

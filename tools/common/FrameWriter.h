@@ -15,6 +15,7 @@
 
 #include <osg/Image>
 
+#include "camctl/AtomicOutput.h"
 #include "common/ImageSize.h"
 
 namespace cv {
@@ -39,16 +40,15 @@ class FrameWriter {
   void write(int frame, const osg::Image& image);
   // Moves every file to its final name; throws (and leaves nothing) if that fails.
   void commit();
+  // Throws camctl::Error when the output (its first file) is the existing file `input`
+  // (camctl::AtomicOutput::refuseInput); empty names are skipped.
+  void refuseInput(const std::string& input) const;
 
   // The final name of frame `frame` (for a pattern), or of the single output file.
   std::string outputName(int frame) const;
 
  private:
   enum class Kind { Image, Pattern, Video };
-  struct Pending {
-    std::filesystem::path temporary, final;
-  };
-
   [[noreturn]] void fail(const std::string& why);
   void parsePattern();
   void checkFolder(const std::filesystem::path& final);
@@ -64,7 +64,7 @@ class FrameWriter {
   std::string _prefix, _suffix;
   int _digits = 0;
   bool _zeroPad = false;
-  std::vector<Pending> _pending;
+  std::vector<std::unique_ptr<camctl::AtomicOutput>> _pending;  // one per output file
   std::unique_ptr<cv::VideoWriter> _video;
   bool _committed = false;
 };

@@ -5,7 +5,7 @@
 #include <system_error>
 
 #include "camctl/Error.h"
-#include "common/AtomicOutput.h"
+#include "camctl/AtomicOutput.h"
 
 namespace camctl::cli {
 
@@ -21,7 +21,7 @@ void makeOutputDirectory(const fs::path& dir) {
 }
 
 void writeFileAtomically(const fs::path& path, std::string_view bytes) {
-  common::AtomicOutput output(path.string());
+  camctl::AtomicOutput output(path.string());
   {
     std::ofstream out(output.temporary(), std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

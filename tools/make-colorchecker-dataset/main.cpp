@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 #include "camctl/sim/ColorCheckerDataset.h"
 #include "common/CliApp.h"
@@ -106,21 +108,12 @@ int main(int argc, char** argv) {
       const Sequence::Effect effect = Sequence::parseEffect(o.mode);
       dataset.append(Sequence::effectName(effect), Sequence::effectSweep(effect, sequence), o.seed);
     }
-    // Write to a temporary file next to the output, rename on success.
-    const std::filesystem::path out(o.out);
-    const std::filesystem::path temp = out.string() + ".tmp";
-    {
-      std::ofstream file(temp, std::ios::binary);
-      if (!file) throw camctl::Error(o.out + ": cannot write");
-      dataset.writeCsv(file);
-      file.close();
-      if (!file) {
-        std::error_code ignored;
-        std::filesystem::remove(temp, ignored);
-        throw camctl::Error(o.out + ": writing failed");
-      }
-    }
-    std::filesystem::rename(temp, out);
+    camctl::AtomicOutput out(o.out);
+    for (const std::string& input : {o.chart, o.presets}) out.refuseInput(input);
+    std::ostringstream csv;
+    dataset.writeCsv(csv);
+    out.write(csv.str());
+    out.commit();
     std::cerr << "camctl-make-colorchecker-dataset: " << dataset.frames().size() << " frames × "
               << dataset.chart().size() << " patches of " << dataset.chart().name() << " ("
               << o.maker << " " << o.model << ", " << sequence.whiteBalances.size()

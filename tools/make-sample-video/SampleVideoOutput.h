@@ -1,5 +1,5 @@
 #pragma once
-// The two outputs of camctl-make-sample-video, written atomically (common/AtomicOutput.h):
+// The two outputs of camctl-make-sample-video, written atomically (camctl/AtomicOutput.h):
 // the video (MPEG-4 'mp4v' through cv::VideoWriter) and its sidecar `<video>.truth.csv`,
 // each first under a hidden temporary name in the output folder and renamed only by
 // commit(). Without commit() — an error, an exception — both temporaries are removed: no
@@ -12,7 +12,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "common/AtomicOutput.h"
+#include "camctl/AtomicOutput.h"
 
 namespace cv {
 class VideoWriter;
@@ -39,7 +39,7 @@ class SampleVideoOutput {
 
  private:
   // Declared before the streams writing into them, so that those close first.
-  common::AtomicOutput _video, _truthFile;
+  camctl::AtomicOutput _video, _truthFile;
   std::ofstream _truth;
   std::unique_ptr<cv::VideoWriter> _writer;
 };

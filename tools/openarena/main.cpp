@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
@@ -31,35 +32,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Writes `node` to a temporary file next to `out` (same extension, so osgDB picks the same
-// writer) and renames it onto `out`: an interrupted export leaves no half-written file.
+// Writes `node` to `out` through camctl::AtomicOutput (its temporary keeps the extension,
+// so osgDB picks the same writer): an interrupted export leaves no half-written file.
 void writeAtomically(const osg::Node& node, const fs::path& out) {
   const std::string ext = out.extension().string();
   if (ext.size() < 2 || !osgDB::Registry::instance()->getReaderWriterForExtension(ext.substr(1)))
     throw camctl::Error("cannot write '" + out.string() + "': no OSG writer for the extension '" +
                         ext + "'");
-  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  std::string temp = (dir / ("." + out.stem().string() + ".tmp-XXXXXX" + ext)).string();
-  const int fd = mkstemps(temp.data(), static_cast<int>(ext.size()));
-  if (fd < 0) throw camctl::Error("cannot write '" + out.string() + "': " + std::strerror(errno));
-  close(fd);
-
+  camctl::AtomicOutput output(out);
   // Embedded images make the file self-contained (readable without the cache).
   osg::ref_ptr<osgDB::Options> options = new osgDB::Options("WriteImageHint=IncludeData");
-  const bool written = osgDB::writeNodeFile(node, temp, options.get());
-  std::error_code error;
-  if (!written) {
-    fs::remove(temp, error);
-    throw camctl::Error("cannot write '" + out.string() + "': the OSG writer failed");
-  }
-  const mode_t mask = umask(0);  // mkstemps made it 0600; give it the usual permissions
-  umask(mask);
-  chmod(temp.c_str(), 0666 & ~mask);
-  fs::rename(temp, out, error);
-  if (error) {
-    fs::remove(temp, error);
-    throw camctl::Error("cannot write '" + out.string() + "': " + error.message());
-  }
+  if (!osgDB::writeNodeFile(node, output.temporary().string(), options.get()))
+    output.fail("the OSG writer failed");
+  output.commit();
 }
 
 int runCommand(int argc, char** argv) {

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 
 namespace camctl {
@@ -244,29 +245,9 @@ ColorLut3d parseCube(std::string_view text, std::string_view sourceName) {
 void writeCubeFile(const std::filesystem::path& path, const ColorLut3d& lut,
                    std::string_view title) {
   const std::string text = formatCube(lut, title);
-  // A name no other writer uses at the same time: time stamp and thread id.
-  const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-  const std::size_t thread = std::hash<std::thread::id>{}(std::this_thread::get_id());
-  std::filesystem::path temporary = path;
-  temporary += ".tmp-" + std::to_string(stamp) + "-" + std::to_string(thread);
-
-  const auto failure = [&](const std::string& why) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    return Error("cannot write .cube file '" + path.string() + "': " + why);
-  };
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw failure("cannot create '" + temporary.string() + "'");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) throw failure("writing failed (disk full?)");
-    out.close();
-    if (out.fail()) throw failure("closing failed");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw failure("cannot rename the temporary file into place: " + error.message());
+  AtomicOutput output(path, ".cube file");
+  output.write(text);
+  output.commit();
 }
 
 ColorLut3d readCubeFile(const std::filesystem::path& path) {

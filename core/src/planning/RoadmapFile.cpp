@@ -11,6 +11,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 
 namespace camctl {
@@ -297,32 +298,10 @@ Roadmap RoadmapFile::decode(std::span<const std::uint8_t> bytes, const std::stri
 }
 
 void RoadmapFile::write(const std::filesystem::path& path, const Roadmap& roadmap) {
-  namespace fs = std::filesystem;
   const std::vector<std::uint8_t> bytes = encode(roadmap);
-  // A unique temporary name next to the target (same file system, so rename is atomic).
-  static std::atomic<std::uint64_t> counter{0};
-  const std::uint64_t tag =
-      std::random_device{}() ^
-      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()) ^
-      (++counter << 40);
-  fs::path temp = path;
-  temp += ".tmp-" + hex(tag);
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw Error("cannot write roadmap file '" + path.string() + "': " + why);
-  };
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::strerror(errno));
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) fail("write failed (disk full?)");
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) fail(ec.message());
+  AtomicOutput output(path, "roadmap file");
+  output.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  output.commit();
 }
 
 namespace {

@@ -77,7 +77,8 @@ class FollowManipulator : public PlannedCameraManipulator {
 
   FollowManipulator();  // without roadmap and scene (e.g. read from a file): does nothing
   // Throws camctl::Error for a null roadmap or scene. `maps` (may be null: no occlusion-map
-  // refinement) must outlive the manipulator and answer on the planning thread.
+  // refinement) answers on the planning thread; an osg::Referenced one (e.g.
+  // OcclusionMapRenderer) is kept alive by the manipulator, another must outlive it.
   FollowManipulator(std::shared_ptr<const camctl::Roadmap> roadmap,
                     std::shared_ptr<const camctl::CollisionScene> scene,
                     camctl::OcclusionMapSource* maps = nullptr);
@@ -192,6 +193,7 @@ class FollowManipulator : public PlannedCameraManipulator {
   std::shared_ptr<const camctl::Roadmap> _roadmap;
   std::shared_ptr<const camctl::CollisionScene> _scene;
   camctl::OcclusionMapSource* _maps = nullptr;
+  osg::ref_ptr<osg::Referenced> _mapsHolder;  // keeps a Referenced source alive
   std::unique_ptr<camctl::DynamicPlanner> _planner;  // built on demand
   std::unique_ptr<camctl::RiskPredictor> _riskPredictor;
   float _sampleSpacing = 0.25f;  // of the straight-move test

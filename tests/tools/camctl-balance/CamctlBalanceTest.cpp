@@ -19,12 +19,12 @@
 #include "../../nodes/color/ColorTestSupport.h"
 #include "ToolProcess.h"
 #include "camctl-balance/Balancer.h"
-#include "common/CorrespondenceFiles.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/CubeFile.h"
+#include "common/CorrespondenceFiles.h"
 
 namespace fs = std::filesystem;
 
@@ -472,4 +472,18 @@ TEST_F(CamctlBalance, BadInputFailsWithOneLineAndNoOutput) {
   expectFailure({_photo, "-o", o, "--kernel", "affine", "--colors",
                  (_dir / "in" / "gray.csv").string(), "--lut", out("d.cube")},
                 "coplanar");
+}
+
+TEST_F(CamctlBalance, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+  const fs::path source = _dir / "out" / "source.png", link = _dir / "out" / "link.png";
+  fs::copy_file(_photo, source);
+  fs::create_symlink(source, link);
+  const auto size = fs::file_size(source);
+  for (const fs::path& output : {source, link}) {
+    const Result result = run({source.string(), "-o", output.string(), "--colors", _pairs});
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_NE(result.err.find("is the input"), std::string::npos) << result.err;
+  }
+  EXPECT_EQ(fs::file_size(source), size);
+  EXPECT_EQ(listing(_dir / "out"), (std::vector<std::string>{"link.png", "source.png"}));
 }

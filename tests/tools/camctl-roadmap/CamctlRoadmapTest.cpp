@@ -268,6 +268,8 @@ TEST_F(CamctlRoadmap, BadBuildInputs) {
   expectRejected({"build", rooms(), "-o", (out() / "no" / "x.camroadmap").string()},
                  "does not exist");
   expectRejected({"build", rooms(), "-o", out().string()}, "is a directory");
+  // The output is the scene itself (also through a link): refused before anything is built.
+  expectRejected({"build", rooms(), "-o", rooms()}, "is the input");
   if (geteuid() != 0) {  // root writes anywhere
     const fs::path locked = out() / "locked";
     fs::create_directories(locked);
