@@ -155,7 +155,7 @@ struct Row {
   std::vector<double> searchTimes, postTimes, postCpuTimes;
   std::map<std::string, Totals> cameras;
   // Pick → transition start (TransitionManipulator::inspect): viewpoint search + plan.
-  std::vector<double> pickTimes;
+  std::vector<double> pickTimes, pickSearchTimes;
   int picks = 0, pickFailures = 0;
 };
 
@@ -194,11 +194,13 @@ void measurePick(Row& row, const camctl::CollisionScene& scene,
   camctl::ViewpointSettings settings;
   settings.distance = static_cast<float>(osgCamCtl::TransitionManipulator::kDefaultPickDistance);
   const std::optional<camctl::Viewpoint> viewpoint = finder.find(hit.point, eye, settings);
+  const std::chrono::duration<double, std::milli> search = std::chrono::steady_clock::now() - begin;
   if (viewpoint) planner.plan({eye, viewpoint->eye, hit.point});
   const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - begin;
   ++row.picks;
   row.pickFailures += !viewpoint;
   if (viewpoint) row.pickTimes.push_back(took.count());
+  if (viewpoint) row.pickSearchTimes.push_back(search.count());
 }
 
 Row run(const std::string& path, const Options& o) {
@@ -347,6 +349,8 @@ void print(const std::vector<Row>& rows) {
     return std::to_string(r.picks) + " (" + std::to_string(r.pickFailures) + ")";
   });
   line("Median [ms]", [](const Row& r) { return fixed(median(r.pickTimes), 2); });
+  line("· of which the viewpoint search, median [ms]",
+       [](const Row& r) { return fixed(median(r.pickSearchTimes), 2); });
   line("Max [ms]", [](const Row& r) {
     return fixed(
         r.pickTimes.empty() ? 0.0 : *std::max_element(r.pickTimes.begin(), r.pickTimes.end()), 2);
