@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "camctl/Error.h"
+#include "osgCamCtl/levels/BspFile.h"
 #include "osgCamCtl/levels/BspRepair.h"
 
 namespace camctl::view {
@@ -36,6 +37,15 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
   if (!osgDB::Registry::instance()->getReaderWriterForExtension(extension))
     fail(file, "no osgDB plugin reads '." + extension + "' files");
 
+  // OSG's bsp plugin trusts the file's lump directory: a damaged level is refused first.
+  if (extension == "bsp") {
+    try {
+      osgCamCtl::BspFile::validate(found);
+    } catch (const camctl::Error& error) {
+      const std::string message = error.what();
+      fail(file, message.substr(message.find("': ") + 3));
+    }
+  }
   osgDB::ReaderWriter::ReadResult result =
       osgDB::Registry::instance()->readNode(found, osgDB::Registry::instance()->getOptions());
   if (!result.validNode()) {

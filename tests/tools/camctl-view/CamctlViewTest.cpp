@@ -294,6 +294,15 @@ TEST_F(CamctlView, BadModelsAreNamed) {
   expectError({model("noextension"), "--out", target}, model("noextension"), "no file extension");
   expectError({models().string(), "--out", target}, models().string(), "is a directory");
   expectError({"--out", target}, "no model given", "usage");
+  // A crafted Quake 3 level (an IBSP v46 header whose faces lump claims a gigabyte): refused
+  // before OSG's bsp plugin would trust the directory.
+  std::string crafted = "IBSP";
+  crafted.append("\x2e\0\0\0", 4);
+  for (int lump = 0; lump < 17; ++lump)
+    crafted.append(lump == 13 ? std::string("\x90\0\0\0\0\0\0\x40", 8) : std::string(8, '\0'));
+  std::ofstream(models() / "crafted.bsp", std::ios::binary) << crafted;
+  expectError({model("crafted.bsp"), "--out", target}, model("crafted.bsp"),
+              "faces lump lies outside the file");
 }
 
 TEST_F(CamctlView, BadOptionsAreNamed) {

@@ -1,0 +1,30 @@
+#pragma once
+// A Quake 3 level (.bsp, IBSP version 46) checked before anything trusts it: OSG's bsp
+// plugin believes the lump directory, so a crafted or damaged file makes it allocate
+// gigabytes or read out of bounds. validate() reads only the header and the lumps it
+// checks, in bounded memory, and throws camctl::Error naming the file and the first
+// problem:
+//  - the IBSP magic and version 46, a header of 17 lumps;
+//  - every lump inside the file (no negative offset or length), its length a whole number of
+//    its records, record counts bounded;
+//  - the faces' references in range: shader, vertices and mesh vertices
+//    (and the mesh vertices' offsets into the face's vertices), face types 1–4, patch sizes;
+//  - the visibility data inside its lump.
+// BspSpawnPoints reads the entities the same way; SceneLoader validates every .bsp first.
+#include <cstdint>
+#include <filesystem>
+
+namespace osgCamCtl {
+
+class BspFile {
+ public:
+  static constexpr int kVersion = 46;
+  static constexpr int kLumps = 17;
+  static constexpr std::size_t kHeaderBytes = 8 + 8 * kLumps;
+  // Far above any shipped level; a count beyond it is taken as damage.
+  static constexpr std::int64_t kMaxRecords = 1 << 24;
+
+  static void validate(const std::filesystem::path& file);
+};
+
+}  // namespace osgCamCtl

@@ -1,0 +1,140 @@
+// BspFile::validate: every level of Debian's OpenArena packages passes; crafted and damaged
+// files — random bytes after a valid header, lumps outside the file or of a negative or
+// huge length, lumps that are not whole records, faces whose references leave their lumps,
+// unknown face types, bad patch sizes, visibility data past its lump — are refused with one
+// error naming the file and the problem, in bounded memory, before OSG's plugin sees them.
+#include "osgCamCtl/levels/BspFile.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "OpenArenaTestSupport.h"
+#include "camctl/Error.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
+
+using namespace openarena_test;
+using osgCamCtl::BspFile;
+
+namespace {
+
+void put(std::string& bytes, std::int32_t v) {
+  for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+// A level built lump by lump: the directory says where each one is.
+struct Level {
+  std::array<std::string, BspFile::kLumps> lumps;
+  std::int32_t version = 46;
+
+  std::string bytes() const {
+    std::string header = "IBSP", body;
+    put(header, version);
+    std::int32_t offset = static_cast<std::int32_t>(BspFile::kHeaderBytes);
+    for (const std::string& lump : lumps) {
+      put(header, offset);
+      put(header, static_cast<std::int32_t>(lump.size()));
+      offset += static_cast<std::int32_t>(lump.size());
+      body += lump;
+    }
+    return header + body;
+  }
+};
+
+// One shader, nine vertices, six mesh vertices and one face of `type` over them.
+Level validLevel(std::int32_t type = 1, std::int32_t meshIndex = 2, std::int32_t shader = 0,
+                 std::int32_t patchWidth = 3) {
+  Level level;
+  level.lumps[1] = std::string(72, '\0');  // a shader
+  level.lumps[10] = std::string(9 * 44, '\0');
+  for (std::int32_t index : {0, 1, 2, 0, meshIndex, 3}) put(level.lumps[11], index);
+  std::string face;
+  for (std::int32_t v : {shader, -1, type, 0, 9, 0, 6, -1}) put(face, v);
+  face += std::string(96 - face.size(), '\0');
+  put(face, patchWidth);
+  put(face, 3);
+  level.lumps[13] = face;
+  return level;
+}
+
+std::string errorOf(const std::string& bytes) {
+  TempFolder folder;
+  const fs::path file = folder.path() / "level.bsp";
+  std::ofstream(file, std::ios::binary) << bytes;
+  try {
+    BspFile::validate(file);
+  } catch (const camctl::Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+    return message;
+  }
+  return "<accepted>";
+}
+
+std::string withLump(int lump, std::int32_t offset, std::int32_t length) {
+  std::string bytes = validLevel().bytes();
+  std::string field;
+  put(field, offset);
+  put(field, length);
+  bytes.replace(8 + 8 * lump, 8, field);
+  return bytes;
+}
+
+}  // namespace
+
+TEST(BspFile, EveryOpenArenaLevelPasses) {
+  REQUIRE_OPENARENA_DATA();
+  TempFolder cache;
+  const osgCamCtl::OpenArenaLevel levels(cache.path(), kPackageData);
+  const std::vector<std::string> names = levels.mapNames();
+  ASSERT_GE(names.size(), 20u);
+  for (const std::string& name : names)
+    EXPECT_NO_THROW(BspFile::validate(levels.unpack(name).bsp)) << name;
+}
+
+TEST(BspFile, AMinimalLevelPassesAndEachDamageIsNamed) {
+  EXPECT_EQ(errorOf(validLevel().bytes()), "<accepted>");
+  EXPECT_EQ(errorOf(validLevel(2).bytes()), "<accepted>");  // a 3 x 3 patch needs 9 vertices
+  EXPECT_NE(errorOf("IBSP").find("shorter than a .bsp header"), std::string::npos);
+  EXPECT_NE(errorOf("RBSP" + validLevel().bytes().substr(4)).find("no IBSP magic"),
+            std::string::npos);
+  Level v47 = validLevel();
+  v47.version = 47;
+  EXPECT_NE(errorOf(v47.bytes()).find("version 47"), std::string::npos);
+  EXPECT_NE(errorOf(withLump(13, 144, 1 << 30)).find("faces lump lies outside the file"),
+            std::string::npos);
+  EXPECT_NE(errorOf(withLump(10, -8, 44)).find("vertices lump lies outside"), std::string::npos);
+  EXPECT_NE(errorOf(withLump(10, 144, -44)).find("vertices lump lies outside"), std::string::npos);
+  Level ragged = validLevel();
+  ragged.lumps[10] += "x";
+  EXPECT_NE(errorOf(ragged.bytes()).find("not a whole number of records"), std::string::npos);
+  EXPECT_NE(errorOf(validLevel(1, 2, 5).bytes()).find("missing shader"), std::string::npos);
+  EXPECT_NE(errorOf(validLevel(9).bytes()).find("unknown type 9"), std::string::npos);
+  EXPECT_NE(errorOf(validLevel(3, 9).bytes()).find("indexes past its vertices"), std::string::npos);
+  EXPECT_NE(errorOf(validLevel(2, 2, 0, 4).bytes()).find("patch of a bad size"), std::string::npos);
+  Level beyond = validLevel();
+  std::string face = beyond.lumps[13];
+  std::string count;
+  put(count, 400);  // n_vertexes
+  face.replace(16, 4, count);
+  beyond.lumps[13] = face;
+  EXPECT_NE(errorOf(beyond.bytes()).find("vertices outside the vertex lump"), std::string::npos);
+  Level vis = validLevel();
+  put(vis.lumps[16], 1000);
+  put(vis.lumps[16], 1000);
+  EXPECT_NE(errorOf(vis.bytes()).find("visibility data runs past its lump"), std::string::npos);
+}
+
+TEST(BspFile, RandomBytesAfterAValidHeaderAreRefused) {
+  // The crafted file of the field report: an IBSP v46 header, then 200 random bytes.
+  std::mt19937 random(46);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::string bytes = "IBSP";
+    put(bytes, 46);
+    for (int i = 0; i < 200; ++i) bytes.push_back(static_cast<char>(random()));
+    EXPECT_NE(errorOf(bytes), "<accepted>") << "trial " << trial;
+  }
+}
