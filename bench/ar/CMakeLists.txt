@@ -16,4 +16,7 @@ if(CAMCTL_BUILD_TESTS AND TARGET make-sample-video)
             sh $<TARGET_FILE:make-sample-video> $<TARGET_FILE:bench_ar>
             ${PROJECT_SOURCE_DIR}/media/marker/card.json ${smoke})
   set_tests_properties(bench_ar_smoke PROPERTIES TIMEOUT 300)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_ar_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "rbf field \\(normalized Shepard, CPU, float\\) \\| [0-9.]+ \\| [0-9.]+ \\|")
 endif()

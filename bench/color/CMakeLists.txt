@@ -24,4 +24,9 @@ if(CAMCTL_BUILD_TESTS)
   # Smoke runs only (benchmarks are not timed in CI).
   add_test(NAME bench_color_smoke COMMAND bench_color --quick)
   add_test(NAME bench_color_pass_smoke COMMAND bench_color_pass --quick)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_color_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "\\| RBF shepard, [^|]+ \\| [0-9.]+ / [0-9.]+ \\|")
+  set_tests_properties(bench_color_pass_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "Field mode, Shepard, 10 references \\| [0-9.]+ \\|")
 endif()

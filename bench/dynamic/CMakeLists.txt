@@ -7,4 +7,7 @@ target_compile_definitions(bench_dynamic PRIVATE CAMCTL_SOURCE_DIR="${PROJECT_SO
 if(CAMCTL_BUILD_TESTS)
   # Smoke run only (benchmarks are not timed in CI): the analytic halls, no pacing.
   add_test(NAME bench_dynamic_smoke COMMAND bench_dynamic --trials 0 --pace 0.002)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_dynamic_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "hall: door closes \\(Fig. 17\\) \\| dynamic planner \\| 1 \\| [0-9]+ \\| [0-9]+ \\|")
 endif()

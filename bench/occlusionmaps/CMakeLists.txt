@@ -10,4 +10,7 @@ if(CAMCTL_BUILD_TESTS)
   add_test(NAME bench_occlusion_maps_smoke COMMAND bench_occlusion_maps --maps 4 --size 16
     --cell 5)
   set_tests_properties(bench_occlusion_maps_smoke PROPERTIES TIMEOUT 300)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_occlusion_maps_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "CPU ray casting \\(grid, exact triangles\\) \\| [0-9.]+ \\|")
 endif()

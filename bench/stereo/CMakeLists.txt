@@ -24,4 +24,9 @@ if(CAMCTL_BUILD_TESTS)
       --scene ${CMAKE_CURRENT_BINARY_DIR}/smoke-room.obj --no-map --walls 1 --hold 0.5
       --reduction-sizes 64x36 --reduction-frames 2 --no-plot)
   set_tests_properties(bench_stereo_flythrough_smoke PROPERTIES TIMEOUT 300)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_stereo_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "\\| PC \\| [^\n]*\\[-8.0, 14.0\\] ok")
+  set_tests_properties(bench_stereo_flythrough_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "\\| smoke-room \\| [0-9]+ \\|")
 endif()

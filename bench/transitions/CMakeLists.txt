@@ -8,4 +8,7 @@ if(CAMCTL_BUILD_TESTS)
   add_test(NAME bench_transitions_smoke
     COMMAND bench_transitions ${PROJECT_SOURCE_DIR}/media/scenes/house.osgt --spheres 150
             --triples 5)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_transitions_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "Spheres in the largest free part \\| [0-9]+ \\|.*Median \\[ms\\] \\| [0-9.]+ \\|")
 endif()

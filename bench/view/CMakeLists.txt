@@ -8,4 +8,7 @@ if(CAMCTL_BUILD_TESTS)
     "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 2 3 4\n")
   add_test(NAME bench_view_smoke
     COMMAND bench_view --size 64x48 --frames 3 ${CMAKE_CURRENT_BINARY_DIR}/smoke-quad.obj)
+  # The smoke run passes on its table, with numbers in it (not on the exit code alone).
+  set_tests_properties(bench_view_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+    "smoke-quad.obj \\| 2 \\| [0-9.]+ \\| [0-9.]+ \\|")
 endif()
