@@ -26,7 +26,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "camctl/sim/ColorCheckerDataset.h"
@@ -137,12 +136,8 @@ std::optional<Options> parse(int argc, char** argv) {
   CliApp::addText(app, "--chart", o.chartPath,
                   "CGATS chart reference (default: ColorChecker Passport)")
       ->type_name("FILE");
-  CliApp::addValue(
-      app, "--camera",
-      [&o](const std::string& option, const std::string& text) {
-        std::tie(o.maker, o.model) = camctl::cli::parseMakerModel(option, text);
-      },
-      "white-balance presets of this camera (default Canon/EOS 5D Mark II)")
+  CliApp::addValue(app, "--camera", CliApp::makerModel(o.maker, o.model),
+                   "white-balance presets of this camera (default Canon/EOS 5D Mark II)")
       ->type_name("MAKER/MODEL");
   CliApp::addValue(app, "--seed", CliApp::integer(o.seed, 0, 0xffffffffLL),
                    "random seed (default 1)")

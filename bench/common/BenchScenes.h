@@ -67,9 +67,7 @@ inline camctl::TriangleSoup loadSceneTriangles(const std::string& path, float sc
 // secant steps in log space (sphere placements only, no visibility).
 inline float cellSizeForSpheres(const camctl::CollisionScene& scene,
                                 camctl::RoadmapSettings settings, std::size_t target) {
-  const camctl::Aabb box = scene.bounds();
-  const double volume = std::max(1e-9, static_cast<double>(box.size().prod()));
-  float dx = static_cast<float>(std::cbrt(volume / (20.0 * static_cast<double>(target))));
+  float dx = camctl::RoadmapSettings::roughCellSize(scene.bounds(), target);
   float best = dx;
   double bestError = 1e30;
   for (int step = 0; step < 6; ++step) {

@@ -52,8 +52,8 @@ void AtomicOutput::removeTemporaries() noexcept {
     if (live[slot].load()) ::unlink(paths[slot].data());
 }
 
-AtomicOutput::AtomicOutput(const fs::path& path, std::string what)
-    : _final(path), _what(std::move(what)) {
+AtomicOutput::AtomicOutput(const fs::path& path, std::string what, std::string name)
+    : _final(path), _what(std::move(what)), _name(name.empty() ? path.string() : std::move(name)) {
   std::error_code error;
   if (path.empty()) fail("empty file name");
   const fs::file_status status = fs::status(_final, error);
@@ -97,7 +97,7 @@ AtomicOutput::~AtomicOutput() {
 }
 
 void AtomicOutput::fail(const std::string& why) const {
-  throw Error("cannot write " + _what + " '" + _final.string() + "': " + why);
+  throw Error("cannot write " + _what + " '" + _name + "': " + why);
 }
 
 void AtomicOutput::refuseInput(const fs::path& input) const {

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,15 +46,17 @@ std::int32_t little(const unsigned char* p) {
       static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
 }
 
+// What is wrong with the file; the public calls word it for their callers.
+struct Problem {
+  std::string why;
+};
+
 struct Checker {
-  std::string name;
   std::ifstream in;
   std::int64_t size = 0;
   std::array<std::int64_t, BspFile::kLumps> offset{}, length{}, count{};
 
-  [[noreturn]] void fail(const std::string& why) const {
-    throw camctl::Error("cannot read level '" + name + "': " + why);
-  }
+  [[noreturn]] void fail(const std::string& why) const { throw Problem{why}; }
 
   std::vector<unsigned char> read(int lump) {
     std::vector<unsigned char> bytes(static_cast<std::size_t>(length[lump]));
@@ -132,13 +135,39 @@ struct Checker {
   }
 };
 
+[[noreturn]] void cannotRead(const std::filesystem::path& file, const std::string& why) {
+  throw camctl::Error("cannot read level '" + file.string() + "': " + why);
+}
+
 }  // namespace
 
+std::optional<std::string> BspFile::problem(const std::filesystem::path& file) {
+  try {
+    Checker checker{std::ifstream(file, std::ios::binary)};
+    checker.header();
+    checker.faces();
+    checker.visibility();
+  } catch (const Problem& problem) {
+    return problem.why;
+  }
+  return std::nullopt;
+}
+
 void BspFile::validate(const std::filesystem::path& file) {
-  Checker checker{file.string(), std::ifstream(file, std::ios::binary)};
-  checker.header();
-  checker.faces();
-  checker.visibility();
+  if (const std::optional<std::string> why = problem(file)) cannotRead(file, *why);
+}
+
+std::string BspFile::entities(const std::filesystem::path& file, std::size_t maxBytes) {
+  try {
+    Checker checker{std::ifstream(file, std::ios::binary)};
+    checker.header();
+    if (static_cast<std::uint64_t>(checker.length[Entities]) > maxBytes)
+      checker.fail("its entities lump is too large");
+    const std::vector<unsigned char> bytes = checker.read(Entities);
+    return {bytes.begin(), bytes.end()};
+  } catch (const Problem& problem) {
+    cannotRead(file, problem.why);
+  }
 }
 
 }  // namespace osgCamCtl

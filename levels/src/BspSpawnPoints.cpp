@@ -1,31 +1,18 @@
 #include "osgCamCtl/levels/BspSpawnPoints.h"
 
-#include <array>
 #include <cctype>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
 
 #include "camctl/Error.h"
+#include "osgCamCtl/levels/BspFile.h"
+#include "osgCamCtl/levels/OpenArenaLevel.h"
 
 namespace osgCamCtl {
 
 namespace {
-
-constexpr int kVersion = 46;  // Quake 3 Arena / OpenArena
-constexpr int kLumps = 17;    // the IBSP v46 directory
-constexpr int kEntityLump = 0;
-constexpr double kMetresPerUnit = 0.0254;  // as the bsp plugin and OpenArenaLevel scale
-
-std::int32_t little(const unsigned char* p) {
-  return static_cast<std::int32_t>(
-      static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-      static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
-}
 
 [[noreturn]] void fail(std::string_view name, const std::string& why) {
   throw camctl::Error(
@@ -86,7 +73,7 @@ std::vector<BspSpawnPoint> BspSpawnPoints::parseEntities(std::string_view text,
     if (!(origin >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       fail(name, "a spawn point without a valid origin ('" + entity->origin + "')");
     BspSpawnPoint point;
-    point.origin = osg::Vec3d(x, -y, z) * kMetresPerUnit;
+    point.origin = osg::Vec3d(x, -y, z) * OpenArenaLevel::kMetresPerUnit;
     if (!entity->angle.empty()) {
       std::istringstream angle(entity->angle);
       if (!(angle >> point.yawDegrees) || !std::isfinite(point.yawDegrees))
@@ -98,27 +85,7 @@ std::vector<BspSpawnPoint> BspSpawnPoints::parseEntities(std::string_view text,
 }
 
 std::vector<BspSpawnPoint> BspSpawnPoints::read(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail(name, "cannot open it");
-  std::array<unsigned char, 8 + 8 * kLumps> header{};
-  if (!in.read(reinterpret_cast<char*>(header.data()), header.size()))
-    fail(name, "shorter than a .bsp header");
-  if (std::memcmp(header.data(), "IBSP", 4) != 0) fail(name, "not a Quake 3 .bsp (no IBSP magic)");
-  if (little(header.data() + 4) != kVersion)
-    fail(name, "BSP version " + std::to_string(little(header.data() + 4)) + ", not 46");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<long long>(in.tellg());
-  const std::int32_t offset = little(header.data() + 8 + 8 * kEntityLump);
-  const std::int32_t length = little(header.data() + 12 + 8 * kEntityLump);
-  if (offset < 0 || length < 0 || static_cast<long long>(offset) + length > size)
-    fail(name, "its entity lump lies outside the file");
-  if (static_cast<std::size_t>(length) > kMaxEntityBytes)
-    fail(name, "its entity lump is too large");
-  std::string text(static_cast<std::size_t>(length), '\0');
-  in.seekg(offset);
-  if (!in.read(text.data(), length)) fail(name, "cannot read its entity lump");
-  return parseEntities(text, name);
+  return parseEntities(BspFile::entities(file, kMaxEntityBytes), file.string());
 }
 
 }  // namespace osgCamCtl

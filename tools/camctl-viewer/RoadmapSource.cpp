@@ -1,7 +1,5 @@
 #include "RoadmapSource.h"
 
-#include <algorithm>
-#include <cmath>
 #include <memory>
 
 #include "common/ProgressBar.h"
@@ -22,19 +20,15 @@ osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::load(osg::Node& scene,
 osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::build(osg::Node& scene,
                                                           std::optional<float> cellSize) {
   camctl::RoadmapSettings settings;
+  // The box of the triangles alone (no Bullet scene: the build makes the one it needs).
   settings.cellSize =
-      cellSize
-          ? *cellSize
-          : defaultCellSize(camctl::CollisionScene(osgCamCtl::SceneCollision::triangles(scene)));
+      cellSize ? *cellSize
+               : camctl::RoadmapSettings::roughCellSize(
+                     osgCamCtl::SceneCollision::triangles(scene).bounds(), kDefaultSpheres);
   common::ProgressBar bar;
   return osgCamCtl::RoadmapNode::build(
       scene, settings,
       [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); });
-}
-
-float RoadmapSource::defaultCellSize(const camctl::CollisionScene& scene) {
-  const double volume = std::max(1e-9, static_cast<double>(scene.bounds().size().prod()));
-  return static_cast<float>(std::cbrt(volume / (20.0 * kDefaultSpheres)));
 }
 
 }  // namespace camctl::viewer

@@ -8,7 +8,6 @@
 #include <osg/Node>
 #include <osg/ref_ptr>
 
-#include "camctl/geometry/CollisionScene.h"
 #include "osgCamCtl/RoadmapNode.h"
 
 namespace camctl::viewer {
@@ -17,18 +16,16 @@ class RoadmapSource {
  public:
   // About this many spheres for the default Δx: a fine enough roadmap for the sample
   // scenes that builds in a few seconds on two cores.
-  static constexpr double kDefaultSpheres = 1000.0;
+  static constexpr std::size_t kDefaultSpheres = 1000;
 
   // Reads `file` for `scene`; throws camctl::Error naming the file when it is missing,
   // corrupt or built for another scene.
   static osg::ref_ptr<osgCamCtl::RoadmapNode> load(osg::Node& scene, const std::string& file);
-  // Builds the roadmap of `scene` with Δx `cellSize` (default: defaultCellSize). Throws
+  // Builds the roadmap of `scene` with Δx `cellSize` (default: RoadmapSettings::
+  // roughCellSize for kDefaultSpheres spheres in the scene's triangles' box). Throws
   // camctl::Error for a scene without triangles.
   static osg::ref_ptr<osgCamCtl::RoadmapNode> build(osg::Node& scene,
                                                     std::optional<float> cellSize);
-  // Δx for about kDefaultSpheres spheres in the scene's bounding box (the first guess of
-  // bench_roadmap's sphere-count search: N ≈ volume / (20 Δx³)).
-  static float defaultCellSize(const camctl::CollisionScene& scene);
 };
 
 }  // namespace camctl::viewer

@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include <CLI/CLI.hpp>
 
@@ -61,6 +62,14 @@ class CliApp : public CLI::App {
       double max = std::numeric_limits<double>::infinity()) {
     return [&target, min, max](const std::string& option, const std::string& text) {
       target = static_cast<Real>(parseNumber(option, text, min, max));
+    };
+  }
+
+  // A camera of darktable's white-balance presets, "MAKER/MODEL" (parseMakerModel).
+  static std::function<void(const std::string&, const std::string&)> makerModel(
+      std::string& maker, std::string& model) {
+    return [&maker, &model](const std::string& option, const std::string& text) {
+      std::tie(maker, model) = parseMakerModel(option, text);
     };
   }
 

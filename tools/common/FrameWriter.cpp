@@ -49,7 +49,6 @@ FrameWriter::FrameWriter(const std::string& output, ImageSize size, int frameCou
   }
 
   const fs::path first = outputName(0);
-  checkFolder(first);
   const fs::path temporary = createTemporary(first);
   if (_kind != Kind::Video) return;
 
@@ -119,23 +118,9 @@ std::string FrameWriter::outputName(int frame) const {
   return _prefix + number + _suffix;
 }
 
-void FrameWriter::checkFolder(const fs::path& final) {
-  std::error_code error;
-  if (fs::is_directory(final, error)) fail("is a directory");
-  const fs::path folder = final.parent_path().empty() ? fs::path(".") : final.parent_path();
-  if (!fs::exists(folder, error)) fail("folder '" + folder.string() + "' does not exist");
-  if (!fs::is_directory(folder, error)) fail("'" + folder.string() + "' is not a folder");
-}
-
 fs::path FrameWriter::createTemporary(const fs::path& final) {
-  try {
-    _pending.push_back(std::make_unique<camctl::AtomicOutput>(final));
-  } catch (const camctl::Error& error) {
-    // Named after the output as given (a pattern, not one of its frames).
-    const std::string message = error.what();
-    const std::size_t why = message.find("': ");
-    fail(why == std::string::npos ? message : message.substr(why + 3));
-  }
+  // Errors name the output as given (a pattern, not one of its frames).
+  _pending.push_back(std::make_unique<camctl::AtomicOutput>(final, "output", _output));
   return _pending.back()->temporary();
 }
 

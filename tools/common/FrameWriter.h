@@ -51,7 +51,6 @@ class FrameWriter {
   enum class Kind { Image, Pattern, Video };
   [[noreturn]] void fail(const std::string& why);
   void parsePattern();
-  void checkFolder(const std::filesystem::path& final);
   std::filesystem::path createTemporary(const std::filesystem::path& final);
   void writeImage(const std::filesystem::path& file, const osg::Image& image);
   void removeTemporaries() noexcept;

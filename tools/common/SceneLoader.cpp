@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 
 #include "camctl/Error.h"
 #include "osgCamCtl/levels/BspFile.h"
@@ -38,14 +40,8 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
     fail(file, "no osgDB plugin reads '." + extension + "' files");
 
   // OSG's bsp plugin trusts the file's lump directory: a damaged level is refused first.
-  if (extension == "bsp") {
-    try {
-      osgCamCtl::BspFile::validate(found);
-    } catch (const camctl::Error& error) {
-      const std::string message = error.what();
-      fail(file, message.substr(message.find("': ") + 3));
-    }
-  }
+  if (extension == "bsp")
+    if (const std::optional<std::string> why = osgCamCtl::BspFile::problem(found)) fail(file, *why);
   osgDB::ReaderWriter::ReadResult result =
       osgDB::Registry::instance()->readNode(found, osgDB::Registry::instance()->getOptions());
   if (!result.validNode()) {

@@ -8,7 +8,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "camctl/AtomicOutput.h"
@@ -54,12 +53,8 @@ std::optional<Options> parseOptions(int argc, char** argv) {
   app.add_option("--chart", o.chart, "the chart's reference values")->type_name("FILE.cie|.ti2");
   app.add_option("--presets", o.presets, "darktable's white-balance presets")
       ->type_name("wb_presets.json");
-  CliApp::addValue(
-      app, "--camera",
-      [&o](const std::string& option, const std::string& text) {
-        std::tie(o.maker, o.model) = camctl::cli::parseMakerModel(option, text);
-      },
-      "the camera of the presets (default Canon/EOS 5D Mark II)")
+  CliApp::addValue(app, "--camera", CliApp::makerModel(o.maker, o.model),
+                   "the camera of the presets (default Canon/EOS 5D Mark II)")
       ->type_name("MAKER/MODEL");
   app.add_option("--neutral", o.neutral, "the neutral preset (default Daylight)")
       ->type_name("PRESET");

@@ -24,7 +24,9 @@ class AtomicOutput {
  public:
   // Throws camctl::Error("cannot write WHAT 'NAME': WHY") when the name is empty, a folder
   // or another non-regular file, its folder is missing, or the temporary cannot be created.
-  explicit AtomicOutput(const std::filesystem::path& path, std::string what = "output");
+  // NAME is `name` when given (e.g. the frame pattern one file of which this is), else `path`.
+  explicit AtomicOutput(const std::filesystem::path& path, std::string what = "output",
+                        std::string name = {});
   ~AtomicOutput();
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
@@ -50,7 +52,7 @@ class AtomicOutput {
 
  private:
   std::filesystem::path _final, _temporary;
-  std::string _what;
+  std::string _what, _name;
   int _slot = -1;  // in the list of live temporaries
   bool _committed = false;
 };

@@ -1,5 +1,6 @@
 #include "camctl/planning/RoadmapSettings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -22,6 +23,12 @@ bool sameBox(const Aabb& a, const Aabb& b) {
 }
 
 }  // namespace
+
+float RoadmapSettings::roughCellSize(const Aabb& bounds, std::size_t spheres) {
+  const double volume = std::max(1e-9, static_cast<double>(bounds.size().prod()));
+  return static_cast<float>(
+      std::cbrt(volume / (20.0 * static_cast<double>(std::max<std::size_t>(spheres, 1)))));
+}
 
 void RoadmapSettings::validate() const {
   require(std::isfinite(cellSize) && cellSize > 0.0f,

@@ -39,12 +39,12 @@ bool ViewpointFinder::free(const Eigen::Vector3f& p) const {
 }
 
 bool ViewpointFinder::sees(const Eigen::Vector3f& from, const Eigen::Vector3f& point,
-                           const std::optional<std::uint32_t>& fromSphere,
                            std::uint32_t pointSphere, const ViewpointSettings& settings) const {
   const Eigen::Vector3f toEye = from - point;
   const float length = toEye.norm();
   if (!(length > kSurfaceGap)) return false;
   if (_scene) return !_scene->anyHit(from, point + toEye * (kSurfaceGap / length));
+  const std::optional<std::uint32_t> fromSphere = _planner.roadmap().sphereAt(from);
   return fromSphere && _planner.roadmap().visibility().probability(*fromSphere, pointSphere) >=
                            settings.minVisibility;
 }
@@ -64,8 +64,7 @@ std::optional<Viewpoint> ViewpointFinder::find(const Eigen::Vector3f& point,
   float bestScore = std::numeric_limits<float>::infinity();
   const auto consider = [&](const Eigen::Vector3f& candidate, bool fromSphere) {
     if (!free(candidate)) return;
-    const std::optional<std::uint32_t> sphere = _planner.roadmap().sphereAt(candidate);
-    if (!sees(candidate, point, sphere, pointSphere, settings)) return;
+    if (!sees(candidate, point, pointSphere, settings)) return;
     const Eigen::Vector3f offset = candidate - point;
     const float distance = offset.norm();
     const float angle = std::acos(std::clamp(offset.dot(side) / distance, -1.0f, 1.0f));

@@ -56,6 +56,10 @@ struct RoadmapSettings {
   // Throws camctl::Error naming the first bad parameter (Δx ≤ 0, r_min > r_max, NaN, ...).
   void validate() const;
 
+  // A first guess of Δx for about `spheres` spheres in `bounds`: the builder places about
+  // one sphere per 20 grid cells, so N ≈ volume / (20 Δx³).
+  static float roughCellSize(const Aabb& bounds, std::size_t spheres);
+
   bool operator==(const RoadmapSettings&) const;
 };
 

@@ -51,8 +51,7 @@ class ViewpointFinder {
 
  private:
   bool free(const Eigen::Vector3f& p) const;
-  bool sees(const Eigen::Vector3f& from, const Eigen::Vector3f& point,
-            const std::optional<std::uint32_t>& fromSphere, std::uint32_t pointSphere,
+  bool sees(const Eigen::Vector3f& from, const Eigen::Vector3f& point, std::uint32_t pointSphere,
             const ViewpointSettings& settings) const;
 
   const CoarsePlanner& _planner;

@@ -10,9 +10,11 @@
 //  - the faces' references in range: shader, vertices and mesh vertices
 //    (and the mesh vertices' offsets into the face's vertices), face types 1–4, patch sizes;
 //  - the visibility data inside its lump.
-// BspSpawnPoints reads the entities the same way; SceneLoader validates every .bsp first.
+// BspSpawnPoints reads the entities through it; SceneLoader checks every .bsp first.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace osgCamCtl {
 
@@ -24,7 +26,13 @@ class BspFile {
   // Far above any shipped level; a count beyond it is taken as damage.
   static constexpr std::int64_t kMaxRecords = 1 << 24;
 
+  // What is wrong with `file` ("its faces lump lies outside the file"), or nothing.
+  static std::optional<std::string> problem(const std::filesystem::path& file);
+  // problem() as camctl::Error("cannot read level 'FILE': WHY").
   static void validate(const std::filesystem::path& file);
+  // The entity lump's text, after the header and every lump's bounds checked out; throws
+  // like validate(), also for an entity lump longer than `maxBytes`.
+  static std::string entities(const std::filesystem::path& file, std::size_t maxBytes);
 };
 
 }  // namespace osgCamCtl
