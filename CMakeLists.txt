@@ -41,6 +41,15 @@ find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # PkgConfig::LIBZIP
 
+# Sanitizer builds (scripts/test.sh): "address,undefined" or "thread" instruments the whole
+# tree, the libraries, plugins and programs the tests run included.
+set(CAMCTL_SANITIZE "" CACHE STRING "Sanitizers for the whole build (address,undefined | thread)")
+if(CAMCTL_SANITIZE)
+  add_compile_options(-fsanitize=${CAMCTL_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CAMCTL_SANITIZE})
+endif()
+
 # Warnings for the project's own code only (third-party headers are SYSTEM).
 add_library(camctl_warnings INTERFACE)
 target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)

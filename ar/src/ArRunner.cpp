@@ -19,6 +19,7 @@
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 #include "common/ProgressBar.h"
+#include "common/VideoFileWriter.h"
 
 namespace camctl::ar {
 
@@ -161,17 +162,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   ArPipeline pipeline(card, model.get(), intrinsics, settings);
 
   const cv::Size outputSize = pipeline.outputSize();
-  if (outputSize.width % 2 || outputSize.height % 2)
-    output.fail("MPEG-4 video needs an even width and height, the output would be " +
-                std::to_string(outputSize.width) + "x" + std::to_string(outputSize.height));
-  cv::VideoWriter writer;
-  try {
-    writer.open(output.temporary().string(), cv::CAP_FFMPEG,
-                cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, outputSize);
-  } catch (const cv::Exception& e) {
-    output.fail(std::string("OpenCV cannot create the video: ") + e.err);
-  }
-  if (!writer.isOpened()) output.fail("OpenCV cannot encode MPEG-4 ('mp4v') video into it");
+  common::VideoFileWriter writer(output, fps, outputSize);
 
   RunSummary summary;
   summary.output = options.output;
@@ -276,7 +267,6 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   if (encodeError) std::rethrow_exception(encodeError);
   summary.interrupted = interruptedHere;
   progress.clear();
-  writer.release();  // writes the container's index: the file is complete only now
   summary.loopSeconds = std::chrono::duration<double>(Clock::now() - loopStart).count();
   summary.loopCpuSeconds = processCpuSeconds() - cpuStart;
 
@@ -291,8 +281,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
     throw Error("video '" + options.video + "': no marker card (tag36h11 id " + ids +
                 ") found in any of its " + std::to_string(summary.frames) + " frames");
   }
-  if (std::filesystem::file_size(output.temporary(), error) == 0 || error)
-    output.fail("the video encoder wrote nothing");
+  writer.finish();
   if (diagnosticsFile) {
     diagnostics.close();
     if (!diagnostics) diagnosticsFile->fail("writing failed (disk full?)");

@@ -20,6 +20,7 @@
 #include <osgDB/WriteFile>
 
 #include "../ar/SyntheticCardView.h"
+#include "FileSizeLimit.h"
 #include "ToolProcess.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
@@ -283,6 +284,19 @@ TEST_F(CamctlAr, InterruptFinalizesWhatWasWritten) {
       EXPECT_NE(result.out.find("interrupted"), std::string::npos);
     }
   }
+}
+
+TEST_F(CamctlAr, FullDiskIsAnErrorAndLeavesNothing) {
+  // Writes fail past 8 KiB, as on a full disk: OpenCV's writer does not notice, the
+  // check of the finished video does; neither the video nor its diagnostics are left.
+  const fs::path video = makeVideo("clip.mp4", kFrames);
+  const std::string o = (out() / "ar.mp4").string();
+  const camctl_test::Command limited = camctl_test::withFileSizeLimit(
+      8, CAMCTL_AR,
+      {"--video", video.string(), "--card", card(), "--model", model().string(), "-o", o,
+       "--diagnostics", (out() / "ar.csv").string()});
+  const ToolResult result = Process(limited.program, limited.args, logs()).wait(kToolTimeout);
+  expectOneLineError(result, "cannot write output '" + o + "': the video is incomplete");
 }
 
 TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {

@@ -17,6 +17,7 @@
 #include "common/FrameRenderer.h"
 #include "common/FrameStats.h"
 #include "common/FrameWriter.h"
+#include "common/RunTool.h"
 #include "common/SceneLoader.h"
 #include "common/StereoView.h"
 
@@ -135,18 +136,16 @@ int run(ViewOptions options) {
 
 int main(int argc, char** argv) {
   quietLibraries();
+  // Ctrl-C and kill stop between frames; a hang-up or a closed pipe removes the temporaries
+  // (common/RunTool).
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  try {
+  return camctl::cli::runTool("camctl-view", [&] {
     const ViewOptions options = ViewOptions::parse(argc, argv);
     if (options.help) {
       std::fputs(ViewOptions::usage().c_str(), stdout);
       return 0;
     }
     return run(options);
-  } catch (const camctl::Error& e) {
-    return fail(e.what(), 2);  // bad input: the message names it
-  } catch (const std::exception& e) {
-    return fail(std::string("internal error: ") + e.what(), 1);
-  }
+  });
 }

@@ -2,7 +2,6 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +10,7 @@
 
 #include "camctl/Error.h"
 #include "common/ImageIO.h"
+#include "common/VideoFileWriter.h"
 
 namespace fs = std::filesystem;
 
@@ -48,24 +48,10 @@ FrameWriter::FrameWriter(const std::string& output, ImageSize size, int frameCou
          " (use .png or .jpg, a pattern such as out_%04d.png, .mp4 or .avi)");
   }
 
-  const fs::path first = outputName(0);
-  const fs::path temporary = createTemporary(first);
-  if (_kind != Kind::Video) return;
-
-  // mp4v (MPEG-4 part 2) is in every FFmpeg build and plays everywhere; the encoder works
-  // on 2x2 chroma blocks, so it needs even sides.
-  if (size.width % 2 || size.height % 2)
-    fail("video needs an even width and height, not " + std::to_string(size.width) + "x" +
-         std::to_string(size.height));
-  try {
-    _video = std::make_unique<cv::VideoWriter>(temporary.string(),
-                                               cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                                               kVideoFps, cv::Size(size.width, size.height));
-  } catch (const cv::Exception& e) {
-    fail(std::string("OpenCV cannot create the video: ") + e.what());
-  }
-  if (!_video->isOpened())
-    fail("OpenCV cannot encode MPEG-4 ('mp4v') video into '" + extension + "' files");
+  createTemporary(outputName(0));
+  if (_kind == Kind::Video)
+    _video = std::make_unique<common::VideoFileWriter>(*_pending.front(), kVideoFps,
+                                                       cv::Size(size.width, size.height));
 }
 
 FrameWriter::~FrameWriter() {
@@ -118,25 +104,33 @@ std::string FrameWriter::outputName(int frame) const {
   return _prefix + number + _suffix;
 }
 
-fs::path FrameWriter::createTemporary(const fs::path& final) {
+void FrameWriter::createTemporary(const fs::path& final) {
   // Errors name the output as given (a pattern, not one of its frames).
   _pending.push_back(std::make_unique<camctl::AtomicOutput>(final, "output", _output));
-  return _pending.back()->temporary();
 }
 
 void FrameWriter::refuseInput(const std::string& input) const {
   if (!input.empty()) _pending.front()->refuseInput(input);
 }
 
-void FrameWriter::writeImage(const fs::path& file, const osg::Image& image) {
-  bool written = false;
-  std::string why = "the image encoder failed (disk full?)";
+void FrameWriter::writeImage(const camctl::AtomicOutput& file, const osg::Image& image) {
+  // Encoded in memory and written by AtomicOutput, which checks that every byte reaches
+  // the disk: cv::imwrite reports success for a PNG cut short by a full disk.
+  std::vector<unsigned char> bytes;
+  std::string why = "the image encoder failed";
   try {
-    written = cv::imwrite(file.string(), osgCamCtl::ImageIO::toBgr(image));
+    if (cv::imencode(file.final().extension().string(), osgCamCtl::ImageIO::toBgr(image), bytes))
+      why.clear();
   } catch (const cv::Exception& e) {
     why = e.what();
   }
-  if (!written) fail(why);
+  if (!why.empty()) fail(why);
+  try {
+    file.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+  } catch (const camctl::Error&) {
+    removeTemporaries();
+    throw;
+  }
 }
 
 void FrameWriter::write(int frame, const osg::Image& image) {
@@ -144,12 +138,11 @@ void FrameWriter::write(int frame, const osg::Image& image) {
     fail("frame " + std::to_string(frame) + " has the wrong size");
   switch (_kind) {
     case Kind::Image:
-      if (frame == _frameCount - 1) writeImage(_pending.front()->temporary(), image);
+      if (frame == _frameCount - 1) writeImage(*_pending.front(), image);
       break;
     case Kind::Pattern: {
-      const fs::path temporary =
-          frame == 0 ? _pending.front()->temporary() : createTemporary(outputName(frame));
-      writeImage(temporary, image);
+      if (frame > 0) createTemporary(outputName(frame));
+      writeImage(*_pending.back(), image);
       break;
     }
     case Kind::Video:
@@ -160,10 +153,12 @@ void FrameWriter::write(int frame, const osg::Image& image) {
 
 void FrameWriter::commit() {
   if (_kind == Kind::Video) {
-    _video->release();  // writes the container's index; the file is complete only now
-    std::error_code error;
-    if (fs::file_size(_pending.front()->temporary(), error) == 0 || error)
-      fail("the video encoder wrote nothing");
+    try {
+      _video->finish();
+    } catch (const camctl::Error&) {
+      removeTemporaries();
+      throw;
+    }
   }
   for (std::size_t i = 0; i < _pending.size(); ++i) {
     try {
@@ -183,8 +178,8 @@ void FrameWriter::commit() {
 }
 
 void FrameWriter::removeTemporaries() noexcept {
-  if (_video) _video->release();  // close the file before removing it
-  _pending.clear();               // each AtomicOutput removes its temporary
+  if (_video) _video->close();  // close the file before removing it
+  _pending.clear();             // each AtomicOutput removes its temporary
 }
 
 }  // namespace camctl::view

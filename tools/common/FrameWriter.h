@@ -1,6 +1,7 @@
 #pragma once
 // Writes rendered frames as one image, one image per frame (a printf-style pattern such as
-// out_%04d.png) or a video (.mp4/.avi, MPEG-4 'mp4v' at 30 fps, through cv::VideoWriter).
+// out_%04d.png) or a video (.mp4/.avi, MPEG-4 'mp4v' at 30 fps, common/VideoFileWriter: checked
+// before the rename, so a full disk is an error, not a broken file).
 //
 // Atomic: every file is first written under a hidden temporary name in its final folder
 // (".out.tmp-Ab12Cd.png", keeping the extension so that OpenCV picks the encoder or
@@ -18,8 +19,8 @@
 #include "camctl/AtomicOutput.h"
 #include "common/ImageSize.h"
 
-namespace cv {
-class VideoWriter;
+namespace camctl::common {
+class VideoFileWriter;
 }
 
 namespace camctl::view {
@@ -51,8 +52,8 @@ class FrameWriter {
   enum class Kind { Image, Pattern, Video };
   [[noreturn]] void fail(const std::string& why);
   void parsePattern();
-  std::filesystem::path createTemporary(const std::filesystem::path& final);
-  void writeImage(const std::filesystem::path& file, const osg::Image& image);
+  void createTemporary(const std::filesystem::path& final);
+  void writeImage(const camctl::AtomicOutput& file, const osg::Image& image);
   void removeTemporaries() noexcept;
 
   std::string _output;
@@ -64,7 +65,7 @@ class FrameWriter {
   int _digits = 0;
   bool _zeroPad = false;
   std::vector<std::unique_ptr<camctl::AtomicOutput>> _pending;  // one per output file
-  std::unique_ptr<cv::VideoWriter> _video;
+  std::unique_ptr<common::VideoFileWriter> _video;
   bool _committed = false;
 };
 

@@ -1,11 +1,10 @@
 #include "common/OutputFiles.h"
 
-#include <fstream>
 #include <string>
 #include <system_error>
 
-#include "camctl/Error.h"
 #include "camctl/AtomicOutput.h"
+#include "camctl/Error.h"
 
 namespace camctl::cli {
 
@@ -22,12 +21,7 @@ void makeOutputDirectory(const fs::path& dir) {
 
 void writeFileAtomically(const fs::path& path, std::string_view bytes) {
   camctl::AtomicOutput output(path.string());
-  {
-    std::ofstream out(output.temporary(), std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) output.fail("write failed");
-  }
+  output.write(bytes);
   output.commit();
 }
 

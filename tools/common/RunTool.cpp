@@ -42,6 +42,9 @@ int runTool(std::string_view tool, const std::function<int()>& body) {
     return 2;
   };
   removeTemporariesOnSignals();  // a tool's own handlers (set later) take precedence
+  // Past the file-size limit (ulimit -f) a write fails with EFBIG like on a full disk, and
+  // the outputs' checks report it, instead of SIGXFSZ killing the tool mid-file.
+  ::signal(SIGXFSZ, SIG_IGN);
   try {
     return body();
   } catch (const camctl::Error& error) {

@@ -1,8 +1,8 @@
 #pragma once
 // The two outputs of camctl-make-sample-video, written atomically (camctl/AtomicOutput.h):
-// the video (MPEG-4 'mp4v' through cv::VideoWriter) and its sidecar `<video>.truth.csv`,
-// each first under a hidden temporary name in the output folder and renamed only by
-// commit(). Without commit() — an error, an exception — both temporaries are removed: no
+// the video (MPEG-4 'mp4v', common/VideoFileWriter: verified before the rename) and its sidecar
+// `<video>.truth.csv`, each first under a hidden temporary name in the output folder and renamed
+// only by commit(). Without commit() — an error, an exception — both temporaries are removed: no
 // partial output is ever left. The temporaries are created by the constructor, so an
 // unwritable output is reported before anything is rendered.
 #include <filesystem>
@@ -13,10 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "camctl/AtomicOutput.h"
-
-namespace cv {
-class VideoWriter;
-}
+#include "common/VideoFileWriter.h"
 
 namespace camctl::samplevideo {
 
@@ -41,7 +38,7 @@ class SampleVideoOutput {
   // Declared before the streams writing into them, so that those close first.
   camctl::AtomicOutput _video, _truthFile;
   std::ofstream _truth;
-  std::unique_ptr<cv::VideoWriter> _writer;
+  std::unique_ptr<common::VideoFileWriter> _writer;
 };
 
 }  // namespace camctl::samplevideo

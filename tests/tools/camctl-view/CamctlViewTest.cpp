@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "FileSizeLimit.h"
 #include "ToolProcess.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/RoadmapBuilder.h"
@@ -382,6 +383,43 @@ TEST_F(CamctlView, UnwritableOutputsAreNamed) {
     expectError({box, "--out", "/sys/camctl-view-test_%03d.png"}, "/sys/camctl-view-test_%03d.png",
                 "Permission denied");
   }
+}
+
+TEST_F(CamctlView, FullDiskIsAnErrorAndLeavesNothing) {
+  // Writes fail past a few KiB, as on a full disk: a video whose index never reached the
+  // disk, a PNG cut short, a frame of a sequence. Each is exit 2 and one line, never a
+  // broken file with exit 0.
+  const std::string box = model("box.osgt");
+  struct Case {
+    std::vector<std::string> args;
+    std::string output, what;
+  };
+  const std::vector<Case> cases = {
+      {{"--orbit", "--frames", "200", "--size", "160x120"}, output("full.mp4"), "incomplete"},
+      {{"--orbit", "--frames", "200", "--size", "160x120"}, output("full.avi"), "incomplete"},
+      {{"--size", "640x480"}, output("full.png"), "write failed"},
+      {{"--orbit", "--frames", "4", "--size", "640x480"}, output("full_%02d.png"), "write failed"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.output);
+    std::vector<std::string> args = c.args;
+    args.insert(args.begin(), box);
+    args.insert(args.end(), {"--out", c.output});
+    const camctl_test::Command limited = camctl_test::withFileSizeLimit(4, CAMCTL_VIEW, args);
+    const Result run = Process(limited.program, limited.args, logs()).wait();
+    EXPECT_EQ(run.status, 2) << run.err;
+    ASSERT_FALSE(run.errLines().empty());
+    const std::string line = run.errLines().back();
+    EXPECT_EQ(line.rfind("camctl-view: cannot write output '" + c.output + "'", 0), 0u) << line;
+    EXPECT_NE(line.find(c.what), std::string::npos) << line;
+    EXPECT_TRUE(listing(out()).empty()) << ::testing::PrintToString(listing(out()));
+  }
+  // The same runs without the limit succeed: it was the disk.
+  const Result run = runView({box, "--orbit", "--frames", "200", "--size", "160x120", "--out",
+                              output("whole.mp4")});
+  EXPECT_EQ(run.status, 0) << run.err;
+  cv::VideoCapture video(output("whole.mp4"));
+  EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), 200);
 }
 
 TEST_F(CamctlView, NoEglIsAClearError) {

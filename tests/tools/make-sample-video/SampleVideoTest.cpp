@@ -13,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "../make-marker-card/ArMediaTestSupport.h"
+#include "FileSizeLimit.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/sim/CameraColorModel.h"
@@ -397,6 +398,23 @@ TEST(SampleVideo, BadInputIsOneLineAndExit2WithNoFileLeft) {
       EXPECT_TRUE(name == "adir.mp4" || name == "bad.json") << args << " left " << entry.path();
     }
   }
+}
+
+TEST(SampleVideo, FullDiskIsAnErrorAndLeavesNothing) {
+  // Writes fail past 16 KiB, as on a full disk: exit 2, and neither the video nor its
+  // truth sidecar (which would be whole) is left.
+  TempFolder dir("ar-media-video-full");
+  const fs::path out = dir.path() / "out.mp4";
+  const auto limited = camctl_test::withFileSizeLimit(
+      16, CAMCTL_MAKE_SAMPLE_VIDEO,
+      {"--card", committedCardJson().string(), "--frames", "30", "--size", "320x180", "-o",
+       out.string()});
+  const auto result = run(limited.program, limited.args, dir.path());
+  EXPECT_EQ(result.status, 2) << result.err;
+  EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+  EXPECT_NE(result.err.find("cannot write output '" + out.string() + "'"), std::string::npos)
+      << result.err;
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "left " << fs::directory_iterator(dir.path())->path();
 }
 
 #else
