@@ -25,6 +25,7 @@
 #include "common/CorrespondenceFiles.h"
 #include "common/FrameWriter.h"
 #include "common/ImageIO.h"
+#include "common/ProgressBar.h"
 #include "common/RunTool.h"
 
 namespace fs = std::filesystem;
@@ -164,8 +165,13 @@ int run(const BalanceOptions& options) {
     writer.refuseInput(file);
   if (!options.lutFile.empty()) checkCubeName(options.lutFile);
 
+  // Stages on a terminal: a 10⁶-line CSV takes a while to read, merge and solve.
+  camctl::common::ProgressBar progress;
+  progress.update("reading", 0.0f);
   const std::vector<camctl::ColorCorrespondence> correspondences =
       readCorrespondences(options, input);
+  progress.update("reading", 1.0f);
+  progress.update("solving", 0.0f);
 
   // The LUT of --lut / --apply-lut: least-squares nodes (ColorLut3d::fit), the more
   // accurate table for the same size (ffmpeg's tetrahedral lut3d interpolates it as we do).
@@ -187,6 +193,14 @@ int run(const BalanceOptions& options) {
     settings.kernel = options.kernel;
     settings.clusterRadius = options.clusterRadius;
     const camctl::ColorField field(correspondences, settings);
+    progress.update("solving", 1.0f);
+    progress.finish();
+    if (field.clusterRadius() > settings.clusterRadius)  // ColorFieldSettings::maxReferences
+      std::fprintf(stderr,
+                   "camctl-balance: %zu correspondences merged into %zu references (cluster "
+                   "radius %g DE instead of %g; at most %zu references are solved)\n",
+                   correspondences.size(), field.references().size(), field.clusterRadius(),
+                   settings.clusterRadius, settings.maxReferences);
     if (options.wantsLut()) lut = camctl::ColorLut3d::fit(field, options.lutSize, options.blend);
     result =
         options.gpu
@@ -194,6 +208,7 @@ int run(const BalanceOptions& options) {
                            options.applyLut ? std::optional<int>(options.lutSize) : std::nullopt)
             : balanceOnCpu(input, field, options.blend, options.applyLut ? &*lut : nullptr);
   }
+  progress.clear();
   writer.write(0, *osgCamCtl::ImageIO::toImage(result));
   if (!options.lutFile.empty()) {
     std::string title("camctl-balance ");

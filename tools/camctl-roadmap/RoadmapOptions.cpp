@@ -10,6 +10,7 @@
 
 #include "camctl/Error.h"
 #include "common/CliApp.h"
+#include "common/MemoryBudget.h"
 #include "common/ValueParsers.h"
 #include "common/ViewArguments.h"
 #include "osgCamCtl/RoadmapNode.h"
@@ -142,6 +143,7 @@ void Definition::defineBuild() {
                    "pairs within this fraction of the region's diagonal (default 1)")
       ->type_name("F");
   build->add_option("--threads", threads, "worker threads (default 0: all cores)")->type_name("T");
+  camctl::cli::MemoryBudget::addOption(*build);
   build->add_option("--seed", seed, "random seed")->type_name("S");
   build->add_option("--ray-caster", rayCaster, "visibility ray caster (default grid)")
       ->type_name("grid|bullet");
@@ -158,6 +160,7 @@ void Definition::defineRender() {
   camctl::cli::CliApp::addText(*render, "-o,--out", output, "the image to write")
       ->type_name("OUT.png");
   render->add_option("--size", size, "image size (default 1280x720)")->type_name("WxH");
+  camctl::cli::MemoryBudget::addOption(*render);
   render->add_option("--eye", eye, "camera eye (default: the home position)")->type_name("x,y,z");
   render->add_option("--center", center, "camera center")->type_name("x,y,z");
   render->add_option("--up", up, "camera up")->type_name("x,y,z");

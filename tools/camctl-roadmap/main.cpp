@@ -2,6 +2,7 @@
 // (thesis ch. 3 §2.1, Fig. 2, Table 1); see RoadmapOptions::usage().
 
 #include <opencv2/core/utils/logger.hpp>
+#include <osg/ComputeBoundsVisitor>
 #include <osg/Group>
 #include <osg/Notify>
 
@@ -18,10 +19,12 @@
 #include "RoadmapReport.h"
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
+#include "camctl/planning/RoadmapEstimate.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "common/CameraPath.h"
 #include "common/FrameRenderer.h"
 #include "common/FrameWriter.h"
+#include "common/MemoryBudget.h"
 #include "common/ProgressBar.h"
 #include "common/RunTool.h"
 #include "common/SceneLoader.h"
@@ -42,12 +45,29 @@ void quietLibraries() {
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
 }
 
+// Refuses a Δx whose grid, spheres and visibility pairs would not fit the memory budget,
+// before anything is allocated (camctl/planning/RoadmapEstimate.h).
+void requireMemory(osg::Node& scene, const RoadmapOptions& options) {
+  osg::ComputeBoundsVisitor bounds;
+  scene.accept(bounds);
+  const osg::BoundingBox& box = bounds.getBoundingBox();
+  if (!box.valid()) return;  // no geometry: the builder says so
+  const camctl::Aabb region = options.settings.bounds.value_or(
+      camctl::Aabb{osgCamCtl::toEigen(box._min), osgCamCtl::toEigen(box._max)});
+  const camctl::RoadmapEstimate estimate = camctl::RoadmapEstimate::of(region, options.settings);
+  char what[200];
+  std::snprintf(what, sizeof what, "the roadmap at Δx %g (%.3g grid cells, about %.3g spheres)",
+                options.settings.cellSize, estimate.cells, estimate.spheres);
+  camctl::cli::MemoryBudget::require(estimate.bytes, what, "choose a larger --dx");
+}
+
 int build(const RoadmapOptions& options) {
   // Reserved first: an unwritable output, or one that is the scene itself, is reported
   // before the (long) build.
   camctl::AtomicOutput output(options.output, "roadmap file");
   output.refuseInput(options.scene);
   const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
+  requireMemory(*scene, options);
   camctl::common::ProgressBar bar;
   camctl::RoadmapBuilder::Progress progress;
   if (bar.enabled())

@@ -5,6 +5,7 @@
 
 #include "camctl/Error.h"
 #include "common/CliApp.h"
+#include "common/MemoryBudget.h"
 #include "common/StereoArguments.h"
 #include "common/ValueParsers.h"
 #include "common/ViewArguments.h"
@@ -57,6 +58,7 @@ Definition::Definition(ViewOptions& options, TransitionOptions& path) {
       ->type_name("FILE");
   app.add_flag("--stats", options.stats,
                "print frame time statistics (mean, median, min ms and fps) on stdout");
+  camctl::cli::MemoryBudget::addOption(app);
   defineStereo();
 }
 

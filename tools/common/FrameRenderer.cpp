@@ -3,10 +3,18 @@
 #include <chrono>
 
 #include "camctl/Error.h"
+#include "common/MemoryBudget.h"
 
 namespace camctl::view {
 
 osgCamCtl::HeadlessContext::Options FrameRenderer::contextOptions(ImageSize size) {
+  // Color and depth buffers, llvmpipe's tiles, the read-back and its BGR copy: 1.4 GiB
+  // were measured at 8192x8192, about 22 bytes a pixel.
+  constexpr double kBytesPerPixel = 24.0;
+  cli::MemoryBudget::require(
+      kBytesPerPixel * size.width * size.height,
+      "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
+      "choose a smaller --size");
   // Only color is written out; skipping the depth read-back saves a glReadPixels a frame.
   return {size.width, size.height, 24, /*readDepth*/ false};
 }

@@ -1,9 +1,12 @@
 #include "common/ValueParsers.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <limits>
 #include <system_error>
 
 #include "camctl/Error.h"
@@ -96,6 +99,29 @@ std::pair<std::string, std::string> parseMakerModel(std::string_view option,
   if (slash == std::string_view::npos || slash == 0 || slash + 1 == text.size())
     badValue(option, text, "expected MAKER/MODEL");
   return {std::string(text.substr(0, slash)), std::string(text.substr(slash + 1))};
+}
+
+double parseByteSize(std::string_view option, std::string_view text) {
+  std::size_t unitStart = text.size();
+  while (unitStart > 0 && std::isalpha(static_cast<unsigned char>(text[unitStart - 1])))
+    --unitStart;
+  std::string unit(text.substr(unitStart));
+  std::transform(unit.begin(), unit.end(), unit.begin(),
+                 [](unsigned char c) { return std::toupper(c); });
+  static constexpr std::pair<std::string_view, double> kUnits[] = {
+      {"", 1.0},       {"B", 1.0},     {"K", 0x1p10},   {"KB", 0x1p10}, {"KIB", 0x1p10},
+      {"M", 0x1p20},   {"MB", 0x1p20}, {"MIB", 0x1p20}, {"G", 0x1p30},  {"GB", 0x1p30},
+      {"GIB", 0x1p30}, {"T", 0x1p40},  {"TB", 0x1p40},  {"TIB", 0x1p40}};
+  const auto found = std::find_if(std::begin(kUnits), std::end(kUnits),
+                                  [&](const auto& u) { return u.first == unit; });
+  if (found == std::end(kUnits) || unitStart == 0)
+    badValue(option, text, "expected a size such as 512M or 8G");
+  const double bytes =
+      parseNumber(option, text.substr(0, unitStart), 0.0, std::numeric_limits<double>::max()) *
+      found->second;
+  if (!(bytes >= 1.0) || !std::isfinite(bytes))
+    badValue(option, text, "expected a size such as 512M or 8G");
+  return bytes;
 }
 
 }  // namespace camctl::cli

@@ -31,6 +31,9 @@ std::string_view parseChoice(std::string_view option, std::string_view text,
 // "MAKER/MODEL", a camera of darktable's white-balance presets: split at the first '/',
 // both parts non-empty.
 std::pair<std::string, std::string> parseMakerModel(std::string_view option, std::string_view text);
+// A size in bytes: a number ≥ 1 with an optional binary unit K, M, G or T (also KB, KiB,
+// ...; any case), "8G" = 8 GiB. Returns bytes.
+double parseByteSize(std::string_view option, std::string_view text);
 
 }  // namespace camctl::cli
 

@@ -47,11 +47,18 @@ ColorField::ColorField(std::span<const ColorCorrespondence> correspondences,
     throw Error(message.str());
   }
   validateCorrespondences(correspondences, "color field");
-  if (settings.clusterRadius == 0.0) {
+  if (settings.maxReferences == 0) throw Error("color field: maxReferences must be at least 1");
+  _clusterRadius = settings.clusterRadius;
+  if (_clusterRadius == 0.0 && correspondences.size() <= settings.maxReferences) {
     _references.assign(correspondences.begin(), correspondences.end());
     for (std::size_t i = 0; i < correspondences.size(); ++i) _clusterOf.push_back(i);
   } else {
-    ReferenceClusters clusters = clusterReferences(correspondences, settings.clusterRadius);
+    if (_clusterRadius == 0.0) _clusterRadius = 0.5;
+    ReferenceClusters clusters = clusterReferences(correspondences, _clusterRadius);
+    while (clusters.references.size() > settings.maxReferences) {
+      _clusterRadius *= 2.0;  // a coarser sampling of the same colours
+      clusters = clusterReferences(correspondences, _clusterRadius);
+    }
     _references = std::move(clusters.references);
     _clusterOf = std::move(clusters.clusterOf);
   }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "camctl/Error.h"
+#include "camctl/planning/RoadmapEstimate.h"
 
 namespace camctl {
 namespace {
@@ -27,7 +28,7 @@ bool sameBox(const Aabb& a, const Aabb& b) {
 float RoadmapSettings::roughCellSize(const Aabb& bounds, std::size_t spheres) {
   const double volume = std::max(1e-9, static_cast<double>(bounds.size().prod()));
   return static_cast<float>(
-      std::cbrt(volume / (20.0 * static_cast<double>(std::max<std::size_t>(spheres, 1)))));
+      std::cbrt(volume / (RoadmapEstimate::kCellsPerSphere * static_cast<double>(std::max<std::size_t>(spheres, 1)))));
 }
 
 void RoadmapSettings::validate() const {

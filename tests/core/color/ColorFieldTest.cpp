@@ -109,6 +109,34 @@ TEST(ColorField, ClusteringMergesNearReferencesBeforeSolving) {
   EXPECT_LT((separate.apply({50.5, 0, 0}) - Vector3d(50.5, 0, 5)).norm(), 1e-6);
 }
 
+TEST(ColorField, LargeSetsAreMergedDownToMaxReferences) {
+  // 60 000 correspondences (a dense sampling, a long CSV): the radius doubles until at most
+  // maxReferences clusters remain, so Φ stays small; the shift they all agree on survives.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> l(5, 95), ab(-50, 50);
+  std::vector<ColorCorrespondence> many;
+  for (int i = 0; i < 60000; ++i) {
+    const Vector3d source(l(random), ab(random), ab(random));
+    many.push_back({source, source + Vector3d(2, -1, 3)});
+  }
+  for (const double radius : {1.0, 0.0}) {
+    ColorFieldSettings settings = settingsWith(RbfKernel(), radius);
+    settings.maxReferences = 300;
+    const ColorField field(many, settings);
+    EXPECT_LE(field.referenceCount(), 300u);
+    EXPECT_GT(field.referenceCount(), 300u / 8) << "merged far more than needed";
+    EXPECT_GT(field.clusterRadius(), radius);
+    EXPECT_EQ(field.clusterOf().size(), many.size());
+    EXPECT_LT((field.apply({50, 10, -10}) - Vector3d(52, 9, -7)).norm(), 1e-6);
+  }
+  // Within the cap nothing changes: the settings' radius is used.
+  const ColorField small(std::vector<ColorCorrespondence>(many.begin(), many.begin() + 50));
+  EXPECT_EQ(small.clusterRadius(), 1.0);
+  ColorFieldSettings none;
+  none.maxReferences = 0;
+  EXPECT_THROW(ColorField(many, none), camctl::Error);
+}
+
 TEST(ColorField, DuplicatedAndNearlyIdenticalReferencesDoNotBlowUp) {
   // With the clustering disabled, conflicting references at (nearly) the same source make
   // Φ singular to working precision (ch. 5 §2.1 "Discussion"); the rank-revealing solve

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "camctl/Error.h"
@@ -81,5 +82,41 @@ TEST(ReferenceClusters, RejectsBadInput) {
   } catch (const camctl::Error& error) {
     EXPECT_NE(std::string(error.what()).find("correspondence 1"), std::string::npos)
         << error.what();
+  }
+}
+
+TEST(ReferenceClusters, SpatialHashingGivesThePlainScansClusters) {
+  // The definition: each seed (the first unassigned source) takes every unassigned source
+  // within the radius, summed in input order. Checked against a plain O(n²) scan.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> l(0, 100), ab(-60, 60), shift(-3, 3);
+  std::vector<ColorCorrespondence> input;
+  for (int i = 0; i < 3000; ++i) {
+    const Vector3d source(l(random), ab(random) * 0.2, ab(random) * 0.2);  // dense: merges
+    input.push_back({source, source + Vector3d(shift(random), shift(random), shift(random))});
+  }
+  for (const double radius : {0.0, 0.7, 2.5, 9.0}) {
+    std::vector<std::size_t> plain(input.size(), SIZE_MAX);
+    std::vector<ColorCorrespondence> references;
+    for (std::size_t seed = 0; seed < input.size(); ++seed) {
+      if (plain[seed] != SIZE_MAX) continue;
+      Vector3d sourceSum = Vector3d::Zero(), vectorSum = Vector3d::Zero();
+      int members = 0;
+      for (std::size_t i = seed; i < input.size(); ++i)
+        if (plain[i] == SIZE_MAX && (input[i].source - input[seed].source).norm() <= radius) {
+          plain[i] = references.size();
+          sourceSum += input[i].source, vectorSum += input[i].vector(), ++members;
+        }
+      references.push_back(members == 1 ? input[seed]
+                                        : ColorCorrespondence{sourceSum / members,
+                                                              (sourceSum + vectorSum) / members});
+    }
+    const auto clusters = clusterReferences(input, radius);
+    EXPECT_EQ(clusters.clusterOf, plain) << radius;
+    ASSERT_EQ(clusters.references.size(), references.size()) << radius;
+    for (std::size_t c = 0; c < references.size(); ++c) {
+      EXPECT_EQ(clusters.references[c].source, references[c].source) << radius;
+      EXPECT_LT((clusters.references[c].target - references[c].target).norm(), 1e-9) << radius;
+    }
   }
 }

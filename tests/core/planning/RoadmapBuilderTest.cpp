@@ -11,6 +11,7 @@
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/Shapes.h"
+#include "camctl/planning/RoadmapEstimate.h"
 
 using camctl::CollisionScene;
 using camctl::OccupancyGrid;
@@ -133,6 +134,33 @@ TEST(RoadmapBuilder, DeterministicForASeedOnAnyThreadCount) {
   const auto reseeded = RoadmapBuilder(scene, settings).placeSpheres();
   EXPECT_FALSE(reseeded.size() == reference.sphereCount() &&
                std::equal(reseeded.begin(), reseeded.end(), reference.spheres().begin()));
+}
+
+TEST(RoadmapEstimate, BoundsWhatTheBuildTakesBeforeItAllocates) {
+  const CollisionScene scene(camctl::test::furnishedRoom());
+  RoadmapSettings settings = roomSettings();
+  for (const float dx : {1.0f, 0.5f}) {
+    settings.cellSize = dx;
+    const RoadmapBuilder builder(scene, settings);
+    const auto estimate = camctl::RoadmapEstimate::of(builder.region(), settings);
+    // The grid cells exactly; spheres and memory from above.
+    EXPECT_EQ(estimate.cells, static_cast<double>(builder.occupancy().cellCount())) << dx;
+    const camctl::Roadmap roadmap = builder.build();
+    EXPECT_GE(estimate.spheres, static_cast<double>(roadmap.sphereCount())) << dx;
+    EXPECT_GE(estimate.bytes, static_cast<double>(roadmap.memoryBytes())) << dx;
+    EXPECT_LE(estimate.visibilityPairs, 0.5 * estimate.spheres * estimate.spheres);
+  }
+  // Halving Δx: 8 times the cells, about 64 times the pairs.
+  settings.cellSize = 0.1f;
+  const auto fine = camctl::RoadmapEstimate::of(scene.bounds(), settings);
+  settings.cellSize = 0.05f;
+  const auto finer = camctl::RoadmapEstimate::of(scene.bounds(), settings);
+  EXPECT_NEAR(finer.cells / fine.cells, 8.0, 0.8);
+  EXPECT_NEAR(finer.visibilityPairs / fine.visibilityPairs, 64.0, 10.0);
+  // A short visibility distance keeps only the pairs within it.
+  settings.visibilityDistance = 0.1f;
+  EXPECT_LT(camctl::RoadmapEstimate::of(scene.bounds(), settings).visibilityPairs,
+            0.05 * finer.visibilityPairs);
 }
 
 TEST(RoadmapBuilder, FineRegionsGetSmallerSpheresFirst) {

@@ -264,7 +264,13 @@ TEST_F(CamctlRoadmap, BadBuildInputs) {
   expectRejected({"build", rooms(), "-o", file, "--dx", "0"}, "'--dx'");
   expectRejected({"build", rooms(), "-o", file, "--rmin", "2", "--rmax", "1"},
                  "r_min 2 exceeds r_max 1");
-  expectRejected({"build", rooms(), "-o", file, "--dx", "0.0001"}, "roadmap of scene");
+  // A Δx too fine for the memory budget: refused by its estimate before anything is
+  // allocated (camctl/planning/RoadmapEstimate.h).
+  expectRejected({"build", rooms(), "-o", file, "--dx", "0.0001"},
+                 "raise the limit with --max-memory");
+  expectRejected({"build", rooms(), "-o", file, "--dx", "0.5", "--max-memory", "64K"},
+                 "the roadmap at Δx 0.5");
+  expectRejected({"build", rooms(), "-o", file, "--max-memory", "lots"}, "'--max-memory'");
   expectRejected({"build", rooms(), "-o", (out() / "no" / "x.camroadmap").string()},
                  "does not exist");
   expectRejected({"build", rooms(), "-o", out().string()}, "is a directory");

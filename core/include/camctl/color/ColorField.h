@@ -29,6 +29,12 @@ struct ColorFieldSettings {
   // clustering: every correspondence becomes a reference, and exact duplicates are left
   // to the rank-revealing solve below (which gives them their mean target).
   double clusterRadius = 1.0;
+  // The most references Φ is built from: Φ is n×n doubles and its LU costs n³, so a large
+  // correspondence set (a dense image sampling, a 10⁶-line CSV) is merged further: while
+  // more clusters remain, the radius doubles (from 0.5 DE when clustering was off). 2048
+  // references are 32 MiB and about a second of solving; the thesis' sets have tens to
+  // hundreds. clusterRadius() reports the radius used.
+  std::size_t maxReferences = 2048;
   // Φ is solved by LU when its estimated condition number is below 1e6 (exact, and the
   // usual case). Otherwise a rank-revealing complete orthogonal decomposition takes over,
   // and this is its relative pivot threshold: directions of Φ whose pivot is below
@@ -88,6 +94,8 @@ class ColorField {
   std::span<const ColorCorrespondence> references() const { return _references; }
   // For each input correspondence, the index of the reference it was merged into.
   std::span<const std::size_t> clusterOf() const { return _clusterOf; }
+  // The cluster radius used: the settings', or the larger one maxReferences forced.
+  double clusterRadius() const { return _clusterRadius; }
   // RBF centers c_i and weight vectors w_i of eq. 7, index-aligned (what a shader needs,
   // Algorithm 2).
   std::span<const Eigen::Vector3d> centers() const { return _centers; }
@@ -105,6 +113,7 @@ class ColorField {
   RbfKernel _kernel;
   std::vector<ColorCorrespondence> _references;
   std::vector<std::size_t> _clusterOf;
+  double _clusterRadius = 0.0;
   std::vector<Eigen::Vector3d> _centers;
   std::vector<Eigen::Vector3d> _weights;
   std::size_t _rank = 0;
