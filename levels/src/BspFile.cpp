@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 #include <fstream>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +53,7 @@ struct Problem {
 };
 
 struct Checker {
-  std::ifstream in;
+  std::istream& in;
   std::int64_t size = 0;
   std::array<std::int64_t, BspFile::kLumps> offset{}, length{}, count{};
 
@@ -142,8 +143,13 @@ struct Checker {
 }  // namespace
 
 std::optional<std::string> BspFile::problem(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return problem(in);
+}
+
+std::optional<std::string> BspFile::problem(std::istream& in) {
   try {
-    Checker checker{std::ifstream(file, std::ios::binary)};
+    Checker checker{in};
     checker.header();
     checker.faces();
     checker.visibility();
@@ -159,7 +165,8 @@ void BspFile::validate(const std::filesystem::path& file) {
 
 std::string BspFile::entities(const std::filesystem::path& file, std::size_t maxBytes) {
   try {
-    Checker checker{std::ifstream(file, std::ios::binary)};
+    std::ifstream in(file, std::ios::binary);
+    Checker checker{in};
     checker.header();
     if (static_cast<std::uint64_t>(checker.length[Entities]) > maxBytes)
       checker.fail("its entities lump is too large");

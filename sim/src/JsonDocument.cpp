@@ -72,6 +72,17 @@ JsonDocument::JsonDocument(std::string text, std::string sourceName)
     message << _source << ":" << lineOfOffset(error.byte > 0 ? error.byte - 1 : 0) << ": "
             << (truncated ? "truncated JSON: " : "invalid JSON: ") << detail;
     throw Error(message.str());
+  } catch (const Json::out_of_range& error) {
+    // A number beyond the double range ("1e999", error 406): what() quotes it, which is
+    // how its line is found.
+    const std::string detail = error.what();
+    const std::size_t open = detail.find('\''), close = detail.rfind('\'');
+    const std::size_t at =
+        open < close ? _text.find(detail.substr(open + 1, close - open - 1)) : std::string::npos;
+    std::ostringstream message;
+    message << _source << ":" << lineOfOffset(at == std::string::npos ? 0 : at)
+            << ": invalid JSON: " << detail.substr(detail.find("] ") + 2);
+    throw Error(message.str());
   }
 }
 

@@ -10,6 +10,7 @@
 #include <array>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "OpenArenaTestSupport.h"
@@ -137,4 +138,54 @@ TEST(BspFile, RandomBytesAfterAValidHeaderAreRefused) {
     for (int i = 0; i < 200; ++i) bytes.push_back(static_cast<char>(random()));
     EXPECT_NE(errorOf(bytes), "<accepted>") << "trial " << trial;
   }
+}
+
+namespace {
+
+// What problem() says of `bytes` read from memory ("" when it passes).
+std::string streamProblem(const std::string& bytes) {
+  std::istringstream in(bytes);
+  return BspFile::problem(in).value_or("");
+}
+
+}  // namespace
+
+// The in-memory check says what the file check says, one damage class at a time.
+TEST(BspFile, StreamsNameEachDamageClass) {
+  EXPECT_EQ(streamProblem(validLevel().bytes()), "");
+  EXPECT_EQ(streamProblem(validLevel(2).bytes()), "");
+  EXPECT_EQ(streamProblem(""), "shorter than a .bsp header");
+  EXPECT_EQ(streamProblem(validLevel().bytes().substr(0, BspFile::kHeaderBytes - 1)),
+            "shorter than a .bsp header");
+  // Truncated after the header: every lump the directory names now lies outside.
+  EXPECT_EQ(streamProblem(validLevel().bytes().substr(0, BspFile::kHeaderBytes + 10)),
+            "its shaders lump lies outside the file");
+  EXPECT_EQ(streamProblem("IBSP" + std::string(BspFile::kHeaderBytes, '\0')),
+            "BSP version 0, not 46");
+  // Offsets and lengths: negative, past the end, or overflowing int32 when added.
+  EXPECT_EQ(streamProblem(withLump(13, -1, 104)), "its faces lump lies outside the file");
+  EXPECT_EQ(streamProblem(withLump(13, 0x7FFFFFFF, 0x7FFFFFFF)),
+            "its faces lump lies outside the file");
+  // Out-of-range indices and sizes in a face.
+  EXPECT_EQ(streamProblem(validLevel(1, 2, -1).bytes()), "face 0 names a missing shader");
+  EXPECT_EQ(streamProblem(validLevel(1, -1).bytes()), "face 0 indexes past its vertices");
+  EXPECT_EQ(streamProblem(validLevel(2, 2, 0, 1).bytes()), "face 0 is a patch of a bad size");
+  Level lightmap = validLevel();
+  std::string index;
+  put(index, -4);
+  lightmap.lumps[13].replace(28, 4, index);
+  EXPECT_EQ(streamProblem(lightmap.bytes()), "face 0 has a bad lightmap index -4");
+  Level meshVerts = validLevel();
+  std::string count;
+  put(count, 0x7FFFFFFF);  // n_meshverts far beyond the lump
+  meshVerts.lumps[13].replace(24, 4, count);
+  EXPECT_EQ(streamProblem(meshVerts.bytes()), "face 0 uses mesh vertices outside their lump");
+  // Visibility data: a header cut short, or vectors larger than the lump (no allocation).
+  Level shortVis = validLevel();
+  shortVis.lumps[16] = "1234";
+  EXPECT_EQ(streamProblem(shortVis.bytes()), "its visibility data is shorter than its header");
+  Level hugeVis = validLevel();
+  put(hugeVis.lumps[16], 0x7FFFFFFF);
+  put(hugeVis.lumps[16], 0x7FFFFFFF);
+  EXPECT_EQ(streamProblem(hugeVis.bytes()), "its visibility data runs past its lump");
 }

@@ -168,5 +168,77 @@ TEST(ChartReaders, MalformedPresetsThrowWithFileAndLine) {
               {"none.json:1", "wb_presets"});
 }
 
+// One case per corruption class of a CGATS file, each with the line and the problem.
+TEST(ChartReaders, HostileCgatsIsNamedByClass) {
+  const std::string head = "CTI3\nBEGIN_DATA_FORMAT\nID L\nEND_DATA_FORMAT\n";
+  // Empty or blank: not a CGATS file at all.
+  expectError([] { CgatsTable::parse("\n\n", "blank.cie"); },
+              {"blank.cie:", "empty file: not a CGATS file"});
+  // Truncated: the format block or a quoted string cut off.
+  expectError([] { CgatsTable::parse("CTI3\nBEGIN_DATA_FORMAT\nID L\n", "cut.cie"); },
+              {"cut.cie:2", "BEGIN_DATA_FORMAT without END_DATA_FORMAT"});
+  expectError([&] { CgatsTable::parse(head + "BEGIN_DATA\n1 \"A1\n", "quote.cie"); },
+              {"quote.cie:6", "unterminated quoted string"});
+  // Out of order: data before any format.
+  expectError([] { CgatsTable::parse("CTI3\nBEGIN_DATA\n1 2\nEND_DATA\n", "order.cie"); },
+              {"order.cie:2", "BEGIN_DATA before any BEGIN_DATA_FORMAT"});
+  expectError([&] { CgatsTable::parse(head, "nodata.cie"); },
+              {"nodata.cie:", "no BEGIN_DATA … END_DATA block"});
+  // Declared counts that disagree with the file (a huge one is only compared, never used).
+  expectError(
+      [&] {
+        CgatsTable::parse("CTI3\nNUMBER_OF_FIELDS 99999999999\n" + head.substr(5), "fields.cie");
+      },
+      {"fields.cie:5", "NUMBER_OF_FIELDS is 99999999999 but the data format names 2"});
+  expectError(
+      [&] {
+        CgatsTable::parse(head + "NUMBER_OF_SETS 18446744073709551615\nBEGIN_DATA\n1 2\nEND_DATA",
+                          "sets.cie");
+      },
+      {"sets.cie:5", "NUMBER_OF_SETS is 18446744073709551615 but the data block holds 1 rows"});
+  // Negative, overflowing or non-numeric counts.
+  for (const char* count : {"-1", "18446744073709551616", "2x", "1 2"}) {
+    expectError([&] { CgatsTable::parse("CTI3\nNUMBER_OF_SETS " + std::string(count), "n.cie"); },
+                {"n.cie:2", "NUMBER_OF_SETS needs one non-negative integer"});
+  }
+  // NaN, infinite and overflowing values are not numbers; unknown fields are named.
+  const CgatsTable table =
+      CgatsTable::parse(head + "BEGIN_DATA\n1 nan\n2 inf\n3 1e999\n4 -0.5\nEND_DATA\n", "v.cie");
+  for (std::size_t row = 0; row < 3; ++row)
+    expectError([&] { table.number(row, "L"); }, {"v.cie:", "L is \"", "not a finite number"});
+  expectError([&] { table.number(2, "L"); }, {"v.cie:8", "\"1e999\""});
+  EXPECT_EQ(table.number(3, "L"), -0.5);
+  expectError([&] { table.number(0, "LAB_L"); }, {"v.cie", "the data format has no field LAB_L"});
+}
+
+// One case per corruption class of wb_presets.json.
+TEST(ChartReaders, HostilePresetsAreNamedByClass) {
+  const auto presets = [](const std::string& channels) {
+    return "{\"version\": 1, \"wb_presets\": [{\"maker\": \"M\", \"models\": [{\"model\": \"X\",\n"
+           "\"presets\": [{\"name\": \"D\",\n\"channels\": " +
+           channels + "}]}]}]}";
+  };
+  EXPECT_EQ(WhiteBalancePresets::parse(presets("[2, 1, 1.5]"), "ok.json").all().size(), 1u);
+  expectError([] { WhiteBalancePresets::parse("", "empty.json"); },
+              {"empty.json:1", "truncated JSON"});
+  // A number beyond the double range: nlohmann's out_of_range, reported as bad JSON.
+  expectError([&] { WhiteBalancePresets::parse(presets("[1e999, 1, 1]"), "big.json"); },
+              {"big.json:3", "invalid JSON: number overflow parsing '1e999'"});
+  expectError([&] { WhiteBalancePresets::parse(presets("[0, 1, 1]"), "zero.json"); },
+              {"zero.json:3", "a white-balance multiplier must be a positive number"});
+  expectError([&] { WhiteBalancePresets::parse(presets("[1, \"1\", 1]"), "type.json"); },
+              {"type.json:3", "must be a positive number"});
+  expectError([&] { WhiteBalancePresets::parse(presets("\"2 1 1\""), "str.json"); },
+              {"str.json:3", "\"channels\" must be an array, not a string"});
+  expectError([&] { WhiteBalancePresets::parse(presets("[2, 1]"), "short.json"); },
+              {"short.json:3", "needs at least the R, G and B multipliers"});
+  expectError([] { WhiteBalancePresets::parse("[1, 2]", "array.json"); },
+              {"array.json:1", "the document must be an object"});
+  expectError([] { WhiteBalancePresets::parse("{\"wb_presets\": [7]}", "maker.json"); },
+              {"maker.json:1", "a maker entry must be an object"});
+  expectError([] { WhiteBalancePresets::parse("{\"wb_presets\": []}", "none.json"); },
+              {"none.json:1", "the file holds no presets"});
+}
+
 }  // namespace
 }  // namespace camctl

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <string_view>
 
 #include <opencv2/core.hpp>
 
@@ -10,41 +13,63 @@
 
 namespace camctl::common {
 
-CameraIntrinsics CameraIntrinsics::fromVerticalFov(double degrees, int width, int height) {
-  if (!(degrees > 0.0 && degrees < 180.0))
-    throw Error("field of view must lie in (0, 180) degrees, not " + std::to_string(degrees));
-  CameraIntrinsics k;
-  k.width = width;
-  k.height = height;
-  k.fy = 0.5 * height / std::tan(0.5 * degrees * std::numbers::pi / 180.0);
-  k.fx = k.fy;
-  k.cx = 0.5 * (width - 1);
-  k.cy = 0.5 * (height - 1);
-  return k;
+namespace {
+
+// The matrix of `node`, its declared size checked first: OpenCV's reader allocates rows ×
+// cols (or "sizes") elements before it counts the data, so a hostile file could ask for
+// gigabytes.
+cv::Mat readMatrix(const cv::FileNode& node, const std::string& what) {
+  const std::string wrong = what + "camera_matrix must be a 3x3 opencv-matrix";
+  if (!node.isMap() || !node["sizes"].empty()) throw Error(wrong);
+  const cv::FileNode rows = node["rows"], cols = node["cols"], type = node["dt"];
+  if (!rows.isInt() || !cols.isInt() || int(rows) != 3 || int(cols) != 3 || !type.isString())
+    throw Error(wrong);
+  cv::Mat matrix;
+  node >> matrix;
+  if (matrix.rows != 3 || matrix.cols != 3 || matrix.channels() != 1) throw Error(wrong);
+  return matrix;
 }
 
-CameraIntrinsics CameraIntrinsics::readOpenCv(const std::string& path, int width, int height) {
-  const std::string what = "intrinsics '" + path + "': ";
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) throw Error(what + "no such file");
+// image_width / image_height: absent (0) or a positive integer.
+int readSize(const cv::FileNode& node, const std::string& what) {
+  if (node.empty()) return 0;
+  if (!node.isInt() || int(node) <= 0) throw Error(what + " must be a positive integer");
+  return int(node);
+}
+
+// Input that OpenCV 4.6's parsers crash on (found by fuzz/camera_intrinsics_fuzzer): its
+// XML parser dereferences null when the text ends inside a tag ("<?xml version="), and
+// from memory the text ends at a NUL byte. A complete OpenCV XML file ends with its root's
+// closing tag.
+void refuseParserCrashes(std::string_view text, const std::string& what) {
+  if (text.find('\0') != std::string_view::npos) throw Error(what + "not a text file (NUL byte)");
+  constexpr std::string_view kSpace = " \t\r\n";
+  const std::size_t first = text.find_first_not_of(kSpace);
+  if (first == std::string_view::npos || text.substr(first, 5) != "<?xml") return;
+  const std::string_view end = "</opencv_storage>";
+  const std::string_view trimmed = text.substr(0, text.find_last_not_of(kSpace) + 1);
+  if (!trimmed.ends_with(end)) throw Error(what + "truncated XML: no closing </opencv_storage>");
+}
+
+// The intrinsics of FileStorage text (YAML/XML/JSON).
+CameraIntrinsics fromText(const std::string& text, const std::string& what, int width, int height) {
   cv::Mat matrix;
   int fileWidth = 0, fileHeight = 0;
   try {
-    cv::FileStorage storage(path, cv::FileStorage::READ);
+    cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened()) throw Error(what + "not an OpenCV YAML/XML/JSON file");
     for (const char* key : {"camera_matrix", "cameraMatrix", "K"}) {
       if (!storage[key].empty()) {
-        storage[key] >> matrix;
+        matrix = readMatrix(storage[key], what);
         break;
       }
     }
-    if (!storage["image_width"].empty()) storage["image_width"] >> fileWidth;
-    if (!storage["image_height"].empty()) storage["image_height"] >> fileHeight;
+    fileWidth = readSize(storage["image_width"], what + "image_width");
+    fileHeight = readSize(storage["image_height"], what + "image_height");
   } catch (const cv::Exception& e) {
     throw Error(what + "cannot parse it (" + e.err + ")");
   }
   if (matrix.empty()) throw Error(what + "no camera_matrix in it");
-  if (matrix.rows != 3 || matrix.cols != 3) throw Error(what + "camera_matrix must be 3x3");
   matrix.convertTo(matrix, CV_64F);
   CameraIntrinsics k;
   k.width = width;
@@ -65,6 +90,40 @@ CameraIntrinsics CameraIntrinsics::readOpenCv(const std::string& path, int width
     k.cy = (k.cy + 0.5) * sy - 0.5;
   }
   return k;
+}
+
+}  // namespace
+
+CameraIntrinsics CameraIntrinsics::fromVerticalFov(double degrees, int width, int height) {
+  if (!(degrees > 0.0 && degrees < 180.0))
+    throw Error("field of view must lie in (0, 180) degrees, not " + std::to_string(degrees));
+  CameraIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fy = 0.5 * height / std::tan(0.5 * degrees * std::numbers::pi / 180.0);
+  k.fx = k.fy;
+  k.cx = 0.5 * (width - 1);
+  k.cy = 0.5 * (height - 1);
+  return k;
+}
+
+CameraIntrinsics CameraIntrinsics::readOpenCv(const std::string& path, int width, int height) {
+  const std::string what = "intrinsics '" + path + "': ";
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw Error(what + "no such file");
+  // Read here and parsed from memory, so a file gets the checks of parseOpenCv.
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in || in.bad()) throw Error(what + "cannot read it");
+  return parseOpenCv(text.str(), path, width, height);
+}
+
+CameraIntrinsics CameraIntrinsics::parseOpenCv(const std::string& text, const std::string& name,
+                                               int width, int height) {
+  const std::string what = "intrinsics '" + name + "': ";
+  refuseParserCrashes(text, what);
+  return fromText(text, what, width, height);
 }
 
 Eigen::Matrix3d CameraIntrinsics::matrix() const {

@@ -21,6 +21,9 @@ struct CameraIntrinsics {
   // "cameraMatrix", "K") and optionally "image_width"/"image_height"; a matrix for another
   // image size is scaled to (width, height). Throws camctl::Error naming the file.
   static CameraIntrinsics readOpenCv(const std::string& path, int width, int height);
+  // The same from the file's text; `name` names it in errors.
+  static CameraIntrinsics parseOpenCv(const std::string& text, const std::string& name, int width,
+                                      int height);
 
   // The pixel of a point in camera coordinates (z > 0; the caller checks).
   Eigen::Vector2d project(const Eigen::Vector3d& camera) const {

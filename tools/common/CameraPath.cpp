@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <numbers>
 #include <string_view>
 #include <system_error>
@@ -89,7 +90,7 @@ CameraPath CameraPath::animation(osg::ref_ptr<osg::AnimationPath> animationPath)
 }
 
 osg::ref_ptr<osg::AnimationPath> CameraPath::readAnimationPath(const std::string& file) {
-  auto fail = [&](const std::string& why) -> camctl::Error {
+  auto fail = [&](const std::string& why) {
     return camctl::Error("cannot read camera path '" + file + "': " + why);
   };
   std::error_code error;
@@ -97,7 +98,14 @@ osg::ref_ptr<osg::AnimationPath> CameraPath::readAnimationPath(const std::string
   if (std::filesystem::is_directory(file, error)) throw fail("is a directory");
   std::ifstream in(file);
   if (!in) throw fail(std::strerror(errno));
+  return parseAnimationPath(in, file);
+}
 
+osg::ref_ptr<osg::AnimationPath> CameraPath::parseAnimationPath(std::istream& in,
+                                                                const std::string& name) {
+  auto fail = [&](const std::string& why) {
+    return camctl::Error("cannot read camera path '" + name + "': " + why);
+  };
   osg::ref_ptr<osg::AnimationPath> path = new osg::AnimationPath;
   std::string line;
   double previousTime = 0.0;
@@ -117,8 +125,11 @@ osg::ref_ptr<osg::AnimationPath> CameraPath::readAnimationPath(const std::string
     if (!path->empty() && v[0] <= previousTime)
       throw fail(where + "time " + std::string(fields[0]) + " does not increase");
     osg::Quat rotation(v[4], v[5], v[6], v[7]);
-    if (rotation.length() < 1e-9) throw fail(where + "the rotation quaternion is zero");
-    rotation /= rotation.length();
+    const double length = rotation.length();
+    if (length < 1e-9) throw fail(where + "the rotation quaternion is zero");
+    // Components near DBL_MAX overflow the length (normalizing would give NaN).
+    if (!std::isfinite(length)) throw fail(where + "the rotation quaternion is too large");
+    rotation /= length;
     path->insert(v[0], osg::AnimationPath::ControlPoint(osg::Vec3d(v[1], v[2], v[3]), rotation));
     previousTime = v[0];
   }

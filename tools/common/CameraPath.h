@@ -3,6 +3,7 @@
 // sampled evenly over its duration, or an orbit around the scene's bounding sphere.
 // Frames are addressed by index so that the same path gives the same pictures however
 // fast they are rendered.
+#include <iosfwd>
 #include <string>
 
 #include <osg/AnimationPath>
@@ -38,6 +39,9 @@ class CameraPath {
   // silently drops a last line without a newline. Blank lines and '#' comments are
   // skipped; times must increase. Throws camctl::Error("cannot read camera path ...").
   static osg::ref_ptr<osg::AnimationPath> readAnimationPath(const std::string& file);
+  // The same from a stream; `name` names it in errors.
+  static osg::ref_ptr<osg::AnimationPath> parseAnimationPath(std::istream& in,
+                                                             const std::string& name);
 
   static constexpr double kOrbitElevation = 20.0;  // degrees above the center
 

@@ -94,17 +94,24 @@ bool insideCard(const Eigen::Vector2d& p, const Eigen::Vector2d& size) {
   return std::abs(p.x()) <= 0.5 * size.x() + 1e-9 && std::abs(p.y()) <= 0.5 * size.y() + 1e-9;
 }
 
-Json parseFile(const std::string& path) {
+std::string readFile(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw Error("card '" + path + "': no such file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("card '" + path + "': cannot open it");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error("card '" + path + "': read error");
+  return text.str();
+}
+
+Json parseJson(std::string_view text, const std::string& path) {
   try {
-    return Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    // "[json.exception.parse_error.101] parse error at line 1, column 12: ..." without
-    // the library's tag.
+    return Json::parse(text);
+  } catch (const Json::exception& e) {
+    // "[json.exception.parse_error.101] parse error at line 1, column 12: ..." (or
+    // out_of_range.406 for a number like 1e999) without the library's tag.
     const std::string what = e.what();
     const std::size_t tag = what.find("] ");
     throw Error("card '" + path + "': " + (tag == std::string::npos ? what : what.substr(tag + 2)));
@@ -189,7 +196,11 @@ MarkerCard::MarkerCard(std::string image, const Eigen::Vector2d& size, double pi
       _samples(std::move(samples)) {}
 
 MarkerCard MarkerCard::load(const std::string& path) {
-  const Json document = parseFile(path);
+  return parse(readFile(path), path);
+}
+
+MarkerCard MarkerCard::parse(std::string_view text, const std::string& path) {
+  const Json document = parseJson(text, path);
   const Reader reader(path);
   if (!document.is_object()) reader.fail("", "the document must be a JSON object");
   MarkerCard card;

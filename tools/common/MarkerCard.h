@@ -11,6 +11,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,6 +45,9 @@ class MarkerCard {
   // a missing or malformed file, a wrong format or version, an unknown tag family, tags or
   // samples outside the card, duplicate ids, or fewer than four samples.
   static MarkerCard load(const std::string& path);
+  // load() of card.json text already in memory; `path` names it in errors and locates the
+  // image.
+  static MarkerCard parse(std::string_view text, const std::string& path);
   // card.json text: one tag or sample per line, sizes with 3 decimals, positions 4, sRGB 3.
   std::string toJson() const;
   // Writes toJson() to `path` atomically (common/OutputFiles.h).

@@ -208,8 +208,18 @@ class CubeParser {
               << domainMax.transpose() << ") in every channel";
       fail(message.str());
     }
+    // Fail before allocating: a 20-byte file may declare a 256³ table (200 MB).
+    const std::size_t nodes = static_cast<std::size_t>(size) * size * size;
+    if (nodes > (_text.size() + 1) / kShortestLine) {
+      fail("truncated: LUT_3D_SIZE " + std::to_string(size) + " needs " + std::to_string(nodes) +
+               " table lines, more than the " + std::to_string(_text.size()) +
+               " bytes of the text hold",
+           /*withLine=*/false);
+    }
     return ColorLut3d(size, domainMin, domainMax);
   }
+
+  static constexpr std::size_t kShortestLine = 6;  // "0 0 0\n"
 
   std::string_view _text;
   std::string_view _sourceName;

@@ -206,7 +206,7 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
         !(occluders && segmentMeetsOccluder(start.position, end.position, *occluders)))
       relax(startNode, endNode, s, (end.position - start.position).norm());
   while (!open.empty()) {
-    const auto [f, node] = open.top();
+    const std::uint32_t node = open.top().second;  // no binding: clang 14 cannot capture one
     open.pop();
     if (closed[node]) continue;
     closed[node] = true;

@@ -185,3 +185,25 @@ TEST(CubeFile, ReportsUnreadableAndMalformedFilesByPath) {
   EXPECT_THROW(camctl::readCubeFile(directory), camctl::Error);  // a directory
   EXPECT_EQ(readText(truncated), "LUT_3D_SIZE 2\n0 0 0\n");
 }
+
+// A 256³ table is 200 MB: a short text that declares one fails before allocating it.
+TEST(CubeFile, HugeDeclaredSizeFailsBeforeAllocating) {
+  for (const std::string& text :
+       {std::string("LUT_3D_SIZE 256\n0 0 0\n"), std::string("LUT_3D_SIZE 256\n")}) {
+    try {
+      camctl::parseCube(text, "huge.cube");
+      ADD_FAILURE() << text;
+    } catch (const camctl::Error& error) {
+      EXPECT_EQ(std::string(error.what()),
+                "malformed .cube file huge.cube: truncated: LUT_3D_SIZE 256 needs 16777216 table "
+                "lines, more than the " +
+                    std::to_string(text.size()) + " bytes of the text hold");
+    }
+  }
+  // The bound is the shortest possible table: exactly that many bytes still parse.
+  EXPECT_EQ(camctl::parseCube(smallCube(), "small.cube").size(), 2);
+  EXPECT_EQ(
+      camctl::parseCube("LUT_3D_SIZE 2\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0")
+          .size(),
+      2);
+}

@@ -60,6 +60,16 @@ void patchChecksum(std::vector<std::uint8_t>& bytes) {
     bytes[bytes.size() - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
 }
 
+// Where the sphere count lies in an encoded roadmap: after the 20-byte header, the settings
+// (66 bytes and 28 per fine region) and the 96 bytes of fingerprint and statistics.
+std::size_t sphereCountOffset(const Roadmap& roadmap) {
+  return 20 + 66 + 28 * roadmap.info().settings.fineRegions.size() + 96;
+}
+
+void putU32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
+}
+
 }  // namespace
 
 TEST(RoadmapFile, Crc32MatchesTheStandardCheckValue) {
@@ -184,4 +194,63 @@ TEST(RoadmapFile, MissingOrUnwritablePathsThrow) {
     entries += e.path().filename() != "taken.camroadmap";
   EXPECT_EQ(entries, 0u);
   fs::remove_all(dir);
+}
+
+// One case per corruption class, each with its exact message.
+TEST(RoadmapFile, EachCorruptionClassIsNamed) {
+  const std::string file = "roadmap file 'x.camroadmap': ";
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(smallRoadmap());
+  EXPECT_EQ(errorOf({}), file + "truncated: the file is empty");
+  EXPECT_EQ(errorOf(std::span(bytes).first(12)), file + "truncated: 12 bytes, not even a header");
+  std::vector<std::uint8_t> magic = bytes;
+  magic[7] = 'X';
+  EXPECT_EQ(errorOf(magic), file + "not a camctl roadmap file (wrong magic)");
+  // A declared size beyond the file, or short of it.
+  std::vector<std::uint8_t> huge = bytes;
+  putU32(huge, 12, 0xFFFFFFFFu);
+  putU32(huge, 16, 0xFFFFFFFFu);
+  EXPECT_EQ(errorOf(huge),
+            file + "truncated: " + std::to_string(bytes.size()) + " of 18446744073709551615 bytes");
+  std::vector<std::uint8_t> shorter = bytes;
+  putU32(shorter, 12, static_cast<std::uint32_t>(bytes.size() - 1));
+  EXPECT_EQ(errorOf(shorter), file + "corrupted: " + std::to_string(bytes.size()) +
+                                  " bytes where the header says " +
+                                  std::to_string(bytes.size() - 1));
+}
+
+// Behind a valid checksum: counts larger than the file fail before anything is allocated;
+// bad flags, NaN settings and trailing bytes are named.
+TEST(RoadmapFile, HostileContentBehindAValidChecksumIsNamed) {
+  const std::string file = "roadmap file 'x.camroadmap': ";
+  const Roadmap& roadmap = smallRoadmap();
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
+  const std::size_t spheresAt = sphereCountOffset(roadmap);
+  ASSERT_EQ(bytes[spheresAt], roadmap.sphereCount() & 0xFF) << "layout changed";
+  const std::size_t left = bytes.size() - 4 - spheresAt - 4;  // after the count
+  std::vector<std::uint8_t> spheres = bytes;
+  putU32(spheres, spheresAt, 0xFFFFFFFFu);
+  patchChecksum(spheres);
+  EXPECT_EQ(errorOf(spheres), file + "corrupted: sphere count 4294967295 exceeds the remaining " +
+                                  std::to_string(left) + " bytes");
+  std::vector<std::uint8_t> fine = bytes;
+  putU32(fine, 20 + 37, 0x10000000u);  // the fine region count, after cell sizes and bounds
+  patchChecksum(fine);
+  EXPECT_NE(errorOf(fine).find(file + "corrupted: fine region count 268435456 exceeds"),
+            std::string::npos)
+      << errorOf(fine);
+  std::vector<std::uint8_t> flag = bytes;
+  flag[20 + 12] = 7;  // the bounds flag
+  patchChecksum(flag);
+  EXPECT_EQ(errorOf(flag), file + "corrupted: bad bounds flag");
+  std::vector<std::uint8_t> nan = bytes;
+  putU32(nan, 20, 0x7FC00000u);  // cellSize = NaN
+  patchChecksum(nan);
+  EXPECT_EQ(errorOf(nan).rfind(file + "corrupted: invalid build settings (", 0), 0u)
+      << errorOf(nan);
+  // Bytes after the last table, with size and checksum made consistent.
+  std::vector<std::uint8_t> longer = bytes;
+  longer.insert(longer.end() - 4, {1, 2, 3});
+  putU32(longer, 12, static_cast<std::uint32_t>(longer.size()));
+  patchChecksum(longer);
+  EXPECT_EQ(errorOf(longer), file + "corrupted: 3 unread bytes");
 }

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "camctl/Error.h"
 
@@ -99,4 +101,41 @@ TEST(CameraPath, FixedRejectsDegenerateCameras) {
   const CameraPath fixed = CameraPath::fixed({{0, -5, 0}, {0, 0, 0}, {0, 0, 1}});
   expectNear(eyeOf(fixed.viewMatrix(3, 10)), osg::Vec3d(0, -5, 0));
   expectNear(forwardOf(fixed.viewMatrix(3, 10)), osg::Vec3d(0, 1, 0));
+}
+
+namespace {
+
+std::string pathError(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    CameraPath::parseAnimationPath(in, "p.path");
+  } catch (const camctl::Error& e) {
+    return e.what();
+  }
+  return "<accepted>";
+}
+
+}  // namespace
+
+// One case per corruption class of a recorded path, read from memory.
+TEST(CameraPath, HostilePathsAreNamedByClass) {
+  const std::string file = "cannot read camera path 'p.path': ";
+  EXPECT_EQ(pathError(""), file + "no control points");
+  EXPECT_EQ(pathError("# only a comment\n\n"), file + "no control points");
+  const std::string expected = "expected 8 numbers 'time x y z qx qy qz qw'";
+  EXPECT_EQ(pathError("0 0 0 0 0 0 0 1\n1 0 0 0 0 0"), file + "line 2: " + expected);  // truncated
+  EXPECT_EQ(pathError("0 0 0 0 0 0 0 1 9\n"), file + "line 1: " + expected);
+  for (const char* number : {"nan", "inf", "-inf", "1e999", "0x10", "1,5"})
+    EXPECT_EQ(pathError(std::string("0 0 0 0 0 0 0 ") + number + "\n"),
+              file + "line 1: " + expected)
+        << number;
+  EXPECT_EQ(pathError("1 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n"),
+            file + "line 2: time 1 does not increase");
+  EXPECT_EQ(pathError("1 0 0 0 0 0 0 1\n-5 0 0 0 0 0 0 1\n"),
+            file + "line 2: time -5 does not increase");
+  EXPECT_EQ(pathError("0 0 0 0 0 0 0 0\n"), file + "line 1: the rotation quaternion is zero");
+  // Huge components: finite, but their length overflows (normalizing would give NaN).
+  EXPECT_EQ(pathError("0 0 0 0 1e300 1e300 0 1\n"),
+            file + "line 1: the rotation quaternion is too large");
+  EXPECT_EQ(pathError("0 1 2 3 0 0 0 2"), "<accepted>");  // no final newline needed
 }

@@ -13,6 +13,7 @@
 // BspSpawnPoints reads the entities through it; SceneLoader checks every .bsp first.
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 
@@ -28,6 +29,8 @@ class BspFile {
 
   // What is wrong with `file` ("its faces lump lies outside the file"), or nothing.
   static std::optional<std::string> problem(const std::filesystem::path& file);
+  // The same checks on a whole .bsp in a stream (read from memory or an archive).
+  static std::optional<std::string> problem(std::istream& in);
   // problem() as camctl::Error("cannot read level 'FILE': WHY").
   static void validate(const std::filesystem::path& file);
   // The entity lump's text, after the header and every lump's bounds checked out; throws
