@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include <opencv2/core.hpp>
@@ -68,6 +69,10 @@ CameraIntrinsics fromText(const std::string& text, const std::string& what, int 
     fileHeight = readSize(storage["image_height"], what + "image_height");
   } catch (const cv::Exception& e) {
     throw Error(what + "cannot parse it (" + e.err + ")");
+  } catch (const std::logic_error& e) {
+    // OpenCV's parser also lets std::string's errors out (fuzzing: a length_error on a
+    // second YAML header).
+    throw Error(what + "cannot parse it (" + e.what() + ")");
   }
   if (matrix.empty()) throw Error(what + "no camera_matrix in it");
   matrix.convertTo(matrix, CV_64F);

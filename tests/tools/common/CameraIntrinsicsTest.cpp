@@ -54,6 +54,21 @@ TEST(CameraIntrinsics, EmptyAndTruncatedTextAreNamed) {
   EXPECT_EQ(errorOf("%YAML:1.0\n---\nfocal: 5\n"), kFile + "no camera_matrix in it");
 }
 
+// Inputs OpenCV 4.6's parsers crash or throw std::string errors on (found by fuzzing).
+TEST(CameraIntrinsics, InputThatBreaksOpenCvIsRefused) {
+  EXPECT_EQ(errorOf("<?xml version="), kFile + "truncated XML: no closing </opencv_storage>");
+  EXPECT_EQ(errorOf("  <?xml version=\"1.0\"?>\n<opencv_storage>\n<a b=\n"),
+            kFile + "truncated XML: no closing </opencv_storage>");
+  EXPECT_EQ(errorOf(yaml() + std::string(1, '\0') + "x"), kFile + "not a text file (NUL byte)");
+  // An empty key in a map: std::length_error inside OpenCV.
+  const std::string emptyKey =
+      errorOf("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   :1\n");
+  EXPECT_EQ(emptyKey.rfind(kFile + "cannot parse it (", 0), 0u) << emptyKey;
+  // A complete XML file still parses.
+  EXPECT_EQ(errorOf("<?xml version=\"1.0\"?>\n<opencv_storage>\n</opencv_storage>\n"),
+            kFile + "no camera_matrix in it");
+}
+
 TEST(CameraIntrinsics, HugeDeclaredMatrixFailsBeforeAllocating) {
   // OpenCV would allocate rows × cols doubles (here 80 GB) before counting the data.
   EXPECT_EQ(errorOf(yaml("rows: 100000\n   cols: 100000\n   dt: d", "[ 1. ]")),
