@@ -5,6 +5,7 @@ project(camctl VERSION 0.1.0 LANGUAGES CXX)
 option(CAMCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CAMCTL_BUILD_BENCH "Build the benchmarks" ON)
 option(CAMCTL_BUILD_TOOLS "Build the command-line tools" ON)
+option(CAMCTL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; sanitizes the build)" OFF)
 # Shared by default: the osgDB wrapper plugin and the applications must share one copy of
 # the node kit (its classes and their serializers are registered once per process).
 option(BUILD_SHARED_LIBS "Build camctl_core and osgCamCtl as shared libraries" ON)
@@ -45,6 +46,9 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # PkgConfig::LIBZIP
 add_library(camctl_warnings INTERFACE)
 target_compile_options(camctl_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+if(CAMCTL_BUILD_FUZZERS)
+  include(fuzz/FuzzFlags.cmake)  # before the libraries: they are instrumented too
+endif()
 add_subdirectory(core)
 # Simulation and data sets for benches, tests and media generators (not installed).
 add_subdirectory(sim)
@@ -70,6 +74,9 @@ if(CAMCTL_BUILD_TESTS)
 endif()
 if(CAMCTL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(CAMCTL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Exported package: find_package(camctl) gives camctl::camctl_core, camctl::osgCamCtl and

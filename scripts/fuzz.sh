@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The fuzz stage of CI (#17): builds the libFuzzer targets of fuzz/ with clang into
+# build-fuzz/ (only the libraries the readers need), replays every committed corpus
+# (ctest), then fuzzes each reader for SECONDS (default 20) on a copy of its corpus, so the
+# committed one stays as it is. Fails on any crash, UB, leak, timeout or OOM, naming the
+# target and the input that caused it.
+# Usage: scripts/fuzz.sh [SECONDS]   (needs clang and libclang-rt-dev: see fuzz/README.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+build=build-fuzz
+jobs=${CAMCTL_FUZZ_JOBS:-$(nproc)}
+
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
+  "${launcher[@]}" -DCAMCTL_BUILD_FUZZERS=ON -DCAMCTL_BUILD_TESTS=OFF \
+  -DCAMCTL_BUILD_BENCH=OFF -DCAMCTL_BUILD_TOOLS=OFF >/dev/null
+ninja -C "$build" -j"$jobs" camctl_fuzzers
+
+# Every committed input, once: yesterday's crashes stay fixed.
+ctest --test-dir "$build/fuzz" --output-on-failure -j"$jobs"
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=()
+while read -r target maxlen; do
+  corpus="$work/$target/corpus" artifacts="$work/$target/artifacts/"
+  mkdir -p "$corpus" "$artifacts"
+  cp -r "fuzz/corpus/$target/." "$corpus/"
+  echo "== $target: ${seconds}s, inputs up to $maxlen bytes"
+  if ! "$build/bin/$target" "$corpus" -max_total_time="$seconds" -max_len="$maxlen" \
+      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$artifacts" \
+      >"$work/$target/log" 2>&1; then
+    tail -n 60 "$work/$target/log"
+    # Keep the crashing inputs where CI can collect them (the work folder is removed).
+    mkdir -p "$build/fuzz-artifacts/$target"
+    cp "$artifacts"* "$build/fuzz-artifacts/$target/" 2>/dev/null || true
+    for input in "$build/fuzz-artifacts/$target"/*; do
+      [ -e "$input" ] && echo "FAILED $target: input $input"
+    done
+    failed+=("$target")
+  else
+    grep -E '^stat::(number_of_executed_units|new_units_added)' "$work/$target/log" || true
+  fi
+done <"$build/fuzz/fuzzers.txt"
+
+if ((${#failed[@]})); then
+  echo "fuzzing failed: ${failed[*]}" >&2
+  exit 1
+fi
+echo "fuzzing passed: every target ran ${seconds}s without a finding"
