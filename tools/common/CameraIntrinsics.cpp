@@ -1,5 +1,6 @@
 #include "common/CameraIntrinsics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,13 +39,27 @@ int readSize(const cv::FileNode& node, const std::string& what) {
   return int(node);
 }
 
-// Input that OpenCV 4.6's parsers crash on (found by fuzz/camera_intrinsics_fuzzer): its
-// XML parser dereferences null when the text ends inside a tag ("<?xml version="), and
-// from memory the text ends at a NUL byte. A complete OpenCV XML file ends with its root's
-// closing tag.
+constexpr std::string_view kSpace = " \t\r\n";
+
+// OpenCV 4.6's YAML parser loops forever on some content after a "---" document marker
+// on its line ("--- --0\nx\n "); OpenCV writes the marker alone.
+void refuseYamlMarkerContent(std::string_view text, const std::string& what) {
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view line = text.substr(at, end - at);
+    if (line.starts_with("---") && line.find_first_not_of(kSpace, 3) != std::string_view::npos)
+      throw Error(what + "content after a YAML '---' marker on its line is not supported");
+    at = end + 1;
+  }
+}
+
+// Input that OpenCV 4.6's parsers crash or hang on (found by fuzz/camera_intrinsics_fuzzer):
+// its XML parser dereferences null when the text ends inside a tag ("<?xml version="),
+// from memory the text ends at a NUL byte, and the YAML marker above. A complete OpenCV
+// XML file ends with its root's closing tag.
 void refuseParserCrashes(std::string_view text, const std::string& what) {
   if (text.find('\0') != std::string_view::npos) throw Error(what + "not a text file (NUL byte)");
-  constexpr std::string_view kSpace = " \t\r\n";
+  refuseYamlMarkerContent(text, what);
   const std::size_t first = text.find_first_not_of(kSpace);
   if (first == std::string_view::npos || text.substr(first, 5) != "<?xml") return;
   const std::string_view end = "</opencv_storage>";

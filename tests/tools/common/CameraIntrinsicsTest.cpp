@@ -60,6 +60,10 @@ TEST(CameraIntrinsics, InputThatBreaksOpenCvIsRefused) {
   EXPECT_EQ(errorOf("  <?xml version=\"1.0\"?>\n<opencv_storage>\n<a b=\n"),
             kFile + "truncated XML: no closing </opencv_storage>");
   EXPECT_EQ(errorOf(yaml() + std::string(1, '\0') + "x"), kFile + "not a text file (NUL byte)");
+  // Content after the document marker: OpenCV's YAML parser would loop forever.
+  EXPECT_EQ(errorOf("%YAML:1.0\n--- --0\nx\n "),
+            kFile + "content after a YAML '---' marker on its line is not supported");
+  EXPECT_EQ(errorOf("%YAML:1.0\n---  \r\nfocal: 5\n"), kFile + "no camera_matrix in it");
   // An empty key in a map: std::length_error inside OpenCV.
   const std::string emptyKey =
       errorOf("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   :1\n");
