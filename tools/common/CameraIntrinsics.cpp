@@ -41,25 +41,33 @@ int readSize(const cv::FileNode& node, const std::string& what) {
 
 constexpr std::string_view kSpace = " \t\r\n";
 
-// OpenCV 4.6's YAML parser loops forever on some content after a "---" document marker
-// on its line ("--- --0\nx\n "); OpenCV writes the marker alone.
-void refuseYamlMarkerContent(std::string_view text, const std::string& what) {
-  for (std::size_t at = 0; at < text.size();) {
+// OpenCV 4.6's YAML parser loops forever on some lines that start with a dash but are no
+// sequence item, negative number or lone "---" marker ("--- --0\nx\n ", " L:0\n--\n-");
+// OpenCV never writes such lines.
+void refuseOddDashLines(std::string_view text, const std::string& what) {
+  int number = 1;
+  for (std::size_t at = 0; at < text.size(); ++number) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
-    const std::string_view line = text.substr(at, end - at);
-    if (line.starts_with("---") && line.find_first_not_of(kSpace, 3) != std::string_view::npos)
-      throw Error(what + "content after a YAML '---' marker on its line is not supported");
+    std::string_view line = text.substr(at, end - at);
     at = end + 1;
+    line.remove_prefix(std::min(line.find_first_not_of(" \t"), line.size()));
+    if (line.empty() || line[0] != '-' || line.size() == 1) continue;
+    const char next = line[1];
+    const bool marker = line.starts_with("---") && line.find_first_not_of(kSpace, 3) == line.npos;
+    if (!marker && next != ' ' && next != '\t' && next != '\r' && next != '.' &&
+        !(next >= '0' && next <= '9'))
+      throw Error(what + "line " + std::to_string(number) + " starts with '" +
+                  std::string(line.substr(0, 2)) + "': not OpenCV YAML");
   }
 }
 
 // Input that OpenCV 4.6's parsers crash or hang on (found by fuzz/camera_intrinsics_fuzzer):
 // its XML parser dereferences null when the text ends inside a tag ("<?xml version="),
-// from memory the text ends at a NUL byte, and the YAML marker above. A complete OpenCV
+// from memory the text ends at a NUL byte, and the YAML lines above. A complete OpenCV
 // XML file ends with its root's closing tag.
 void refuseParserCrashes(std::string_view text, const std::string& what) {
   if (text.find('\0') != std::string_view::npos) throw Error(what + "not a text file (NUL byte)");
-  refuseYamlMarkerContent(text, what);
+  refuseOddDashLines(text, what);
   const std::size_t first = text.find_first_not_of(kSpace);
   if (first == std::string_view::npos || text.substr(first, 5) != "<?xml") return;
   const std::string_view end = "</opencv_storage>";

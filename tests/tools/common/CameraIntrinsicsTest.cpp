@@ -60,10 +60,16 @@ TEST(CameraIntrinsics, InputThatBreaksOpenCvIsRefused) {
   EXPECT_EQ(errorOf("  <?xml version=\"1.0\"?>\n<opencv_storage>\n<a b=\n"),
             kFile + "truncated XML: no closing </opencv_storage>");
   EXPECT_EQ(errorOf(yaml() + std::string(1, '\0') + "x"), kFile + "not a text file (NUL byte)");
-  // Content after the document marker: OpenCV's YAML parser would loop forever.
+  // Lines starting with a dash that OpenCV's YAML parser would loop forever on.
   EXPECT_EQ(errorOf("%YAML:1.0\n--- --0\nx\n "),
-            kFile + "content after a YAML '---' marker on its line is not supported");
-  EXPECT_EQ(errorOf("%YAML:1.0\n---  \r\nfocal: 5\n"), kFile + "no camera_matrix in it");
+            kFile + "line 2 starts with '--': not OpenCV YAML");
+  EXPECT_EQ(errorOf("%YAML:1.\n L:0\n--\n-"), kFile + "line 3 starts with '--': not OpenCV YAML");
+  EXPECT_EQ(errorOf("%YAML:1.0\n---\nK:\n  -x\n"),
+            kFile + "line 4 starts with '-x': not OpenCV YAML");
+  // What OpenCV writes passes: the lone marker, sequence items, wrapped negative numbers.
+  EXPECT_EQ(errorOf("%YAML:1.0\n---  \r\nfocal: 5\nlist:\n  - 1\n  -\n    a: 2\n"
+                    "data: [ 1.,\n   -2., -.5 ]\n"),
+            kFile + "no camera_matrix in it");
   // An empty key in a map: std::length_error inside OpenCV.
   const std::string emptyKey =
       errorOf("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   :1\n");
