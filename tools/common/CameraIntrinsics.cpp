@@ -41,35 +41,40 @@ int readSize(const cv::FileNode& node, const std::string& what) {
 
 constexpr std::string_view kSpace = " \t\r\n";
 
-// OpenCV 4.6's YAML parser loops forever on some lines that start with a dash but are no
-// sequence item, negative number or lone "---" marker ("--- --0\nx\n ", " L:0\n--\n-");
-// OpenCV never writes such lines.
-void refuseOddDashLines(std::string_view text, const std::string& what) {
+// OpenCV 4.6's YAML parser loops forever (found by fuzzing) on content after a "---"
+// marker on its line ("--- --0\nx\n ") and on a top level indented and later dedented
+// (" t: d\n-0\n-0"); OpenCV writes the marker alone and top-level keys in column 1.
+void refuseYamlThatHangs(std::string_view text, const std::string& what) {
+  bool first = true;
   int number = 1;
   for (std::size_t at = 0; at < text.size(); ++number) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
-    std::string_view line = text.substr(at, end - at);
+    const std::string_view line = text.substr(at, end - at);
     at = end + 1;
-    line.remove_prefix(std::min(line.find_first_not_of(" \t"), line.size()));
-    if (line.empty() || line[0] != '-' || line.size() == 1) continue;
-    const char next = line[1];
-    const bool marker = line.starts_with("---") && line.find_first_not_of(kSpace, 3) == line.npos;
-    if (!marker && next != ' ' && next != '\t' && next != '\r' && next != '.' &&
-        !(next >= '0' && next <= '9'))
-      throw Error(what + "line " + std::to_string(number) + " starts with '" +
-                  std::string(line.substr(0, 2)) + "': not OpenCV YAML");
+    const std::size_t content = line.find_first_not_of(kSpace);
+    if (content == line.npos || line[content] == '#' || line[content] == '%') continue;
+    const std::string where = what + "line " + std::to_string(number) + ": ";
+    if (line.starts_with("---")) {
+      if (line.find_first_not_of(kSpace, 3) != line.npos)
+        throw Error(where + "content after the YAML '---' marker is not supported");
+      continue;
+    }
+    if (first && content > 0)
+      throw Error(where + "YAML keys of the top level must start in column 1");
+    first = false;
   }
 }
 
 // Input that OpenCV 4.6's parsers crash or hang on (found by fuzz/camera_intrinsics_fuzzer):
 // its XML parser dereferences null when the text ends inside a tag ("<?xml version="),
-// from memory the text ends at a NUL byte, and the YAML lines above. A complete OpenCV
+// from memory the text ends at a NUL byte, and the YAML above. A complete OpenCV
 // XML file ends with its root's closing tag.
 void refuseParserCrashes(std::string_view text, const std::string& what) {
   if (text.find('\0') != std::string_view::npos) throw Error(what + "not a text file (NUL byte)");
-  refuseOddDashLines(text, what);
   const std::size_t first = text.find_first_not_of(kSpace);
-  if (first == std::string_view::npos || text.substr(first, 5) != "<?xml") return;
+  if (first == std::string_view::npos) return;
+  if (text[first] != '<' && text[first] != '{') return refuseYamlThatHangs(text, what);
+  if (text.substr(first, 5) != "<?xml") return;
   const std::string_view end = "</opencv_storage>";
   const std::string_view trimmed = text.substr(0, text.find_last_not_of(kSpace) + 1);
   if (!trimmed.ends_with(end)) throw Error(what + "truncated XML: no closing </opencv_storage>");

@@ -60,13 +60,15 @@ TEST(CameraIntrinsics, InputThatBreaksOpenCvIsRefused) {
   EXPECT_EQ(errorOf("  <?xml version=\"1.0\"?>\n<opencv_storage>\n<a b=\n"),
             kFile + "truncated XML: no closing </opencv_storage>");
   EXPECT_EQ(errorOf(yaml() + std::string(1, '\0') + "x"), kFile + "not a text file (NUL byte)");
-  // Lines starting with a dash that OpenCV's YAML parser would loop forever on.
+  // YAML that OpenCV's parser loops forever on: content after the marker, an indented top
+  // level dedented later.
   EXPECT_EQ(errorOf("%YAML:1.0\n--- --0\nx\n "),
-            kFile + "line 2 starts with '--': not OpenCV YAML");
-  EXPECT_EQ(errorOf("%YAML:1.\n L:0\n--\n-"), kFile + "line 3 starts with '--': not OpenCV YAML");
-  EXPECT_EQ(errorOf("%YAML:1.0\n---\nK:\n  -x\n"),
-            kFile + "line 4 starts with '-x': not OpenCV YAML");
-  // What OpenCV writes passes: the lone marker, sequence items, wrapped negative numbers.
+            kFile + "line 2: content after the YAML '---' marker is not supported");
+  const std::string indented = ": YAML keys of the top level must start in column 1";
+  EXPECT_EQ(errorOf("%YAML:1.\n L:0\n--\n-"), kFile + "line 2" + indented);
+  EXPECT_EQ(errorOf("%YAML:1.0\n---\n# c\n\n s: 3\ni-\n-"), kFile + "line 5" + indented);
+  EXPECT_EQ(errorOf("%YAML:1.0\n---\n t: d\n-0\n-0"), kFile + "line 3" + indented);
+  // What OpenCV writes passes: the lone marker, sequences, wrapped negative numbers.
   EXPECT_EQ(errorOf("%YAML:1.0\n---  \r\nfocal: 5\nlist:\n  - 1\n  -\n    a: 2\n"
                     "data: [ 1.,\n   -2., -.5 ]\n"),
             kFile + "no camera_matrix in it");
