@@ -245,6 +245,13 @@ bool DynamicPlanner::waitForPlans(std::size_t plans, std::chrono::milliseconds t
   return _planned.wait_for(lock, timeout, [&] { return _status.plans >= plans; });
 }
 
+bool DynamicPlanner::waitUntilIdle(std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(_mutex);
+  // The negation of the thread's wake-up condition in run(), while it is not searching.
+  return _planned.wait_for(
+      lock, timeout, [&] { return _stop || (!_searching && !(_started && _replan && !_pending)); });
+}
+
 void DynamicPlanner::run() {
   DynamicOccluders occluders(_planner.coarsePlanner().freeRoadmap(),
                              _planner.coarsePlanner().settings().cameraRadius);
@@ -254,6 +261,7 @@ void DynamicPlanner::run() {
     _wake.wait(lock, [&] { return _stop || (_started && _replan && !_pending); });
     if (_stop) return;
     _replan = false;
+    _searching = true;
     // Eq. 6: branch off the current path d = t·v·α ahead of the camera.
     const std::shared_ptr<const TransitionPath> base = _path;
     const std::uint64_t generation = _generation;
@@ -321,6 +329,7 @@ void DynamicPlanner::run() {
     const double cpuMs = threadCpuMs() - cpu0;
 
     lock.lock();
+    _searching = false;
     ++_status.plans;
     _status.lastPlanMs = 1e3 * lastSeconds;
     _status.totalPlanCpuMs += cpuMs;

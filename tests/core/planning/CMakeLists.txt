@@ -9,4 +9,4 @@ camctl_add_test(test_core_planning
           OcclusionMapTest.cpp TransitionPlannerTest.cpp RiskPredictorTest.cpp
           DynamicOccludersTest.cpp DynamicPlannerTest.cpp
           OccluderTest.cpp OccluderMapsTest.cpp ViewpointFinderTest.cpp
-  LIBS camctl_core Threads::Threads)
+  LIBS camctl_core camctl_test_support Threads::Threads)

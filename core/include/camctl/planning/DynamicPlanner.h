@@ -117,6 +117,13 @@ class DynamicPlanner {
 
   // Blocks until `plans` searches have finished or the timeout passed; true if they have.
   bool waitForPlans(std::size_t plans, std::chrono::milliseconds timeout) const;
+  // Blocks until the planning thread has caught up with every request made so far: no
+  // search running and none due (a new path waiting for the camera at its switch point
+  // counts as caught up: only advance() brings the camera there). True if it has, false
+  // after `timeout`. Frame loops that must not depend on the machine's speed (tests,
+  // replays, offline renders) call it after each frame to run the planner in lock step;
+  // a real-time loop never waits for the thread (Fig. 7).
+  bool waitUntilIdle(std::chrono::milliseconds timeout) const;
 
   const TransitionPlanner& transitionPlanner() const { return _planner; }
 
@@ -157,6 +164,7 @@ class DynamicPlanner {
   mutable std::mutex _mutex;
   mutable std::condition_variable _wake, _planned;
   bool _stop = false, _started = false, _replan = false;
+  bool _searching = false;  // the thread works on a request (outside the lock)
   Eigen::Vector3f _camera = Eigen::Vector3f::Zero(), _end = Eigen::Vector3f::Zero(),
                   _focus = Eigen::Vector3f::Zero();
   Eigen::Vector3f _plannedEnd = Eigen::Vector3f::Zero(), _plannedFocus = Eigen::Vector3f::Zero();
