@@ -15,9 +15,12 @@ namespace camctl_test {
 inline constexpr std::chrono::seconds kPlannerDeadline{30};
 
 // Success once `planner` has caught up (null: no planner built yet, nothing to wait for);
-// a failure naming the planner's state after kPlannerDeadline.
+// a failure naming the planner's state after kPlannerDeadline. Use it with ASSERT_TRUE: once
+// the test has a fatal failure it returns at once, so a frame loop that goes on (in a lambda)
+// reports the stuck planner once instead of waiting again every frame.
 inline ::testing::AssertionResult plannerCaughtUp(const camctl::DynamicPlanner* planner) {
-  if (!planner || planner->waitUntilIdle(kPlannerDeadline)) return ::testing::AssertionSuccess();
+  if (!planner || ::testing::Test::HasFatalFailure() || planner->waitUntilIdle(kPlannerDeadline))
+    return ::testing::AssertionSuccess();
   const camctl::DynamicPlanner::Status status = planner->status();
   return ::testing::AssertionFailure()
          << "the planning thread did not catch up within " << kPlannerDeadline.count() << " s ("

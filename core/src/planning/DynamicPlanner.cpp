@@ -63,13 +63,18 @@ void DynamicPlanner::StoppableMaps::setOccluders(std::span<const Occluder> occlu
 }
 
 DynamicPlanner::~DynamicPlanner() {
+  requestStop();
+  _thread.join();
+}
+
+void DynamicPlanner::requestStop() {
   _stopRequested = true;
   {
     std::lock_guard lock(_mutex);
     _stop = true;
   }
   _wake.notify_all();
-  _thread.join();
+  _planned.notify_all();  // waitUntilIdle() returns: nothing more will be planned
 }
 
 void DynamicPlanner::start(const Eigen::Vector3f& camera, const Eigen::Vector3f& end,
@@ -247,9 +252,9 @@ bool DynamicPlanner::waitForPlans(std::size_t plans, std::chrono::milliseconds t
 
 bool DynamicPlanner::waitUntilIdle(std::chrono::milliseconds timeout) const {
   std::unique_lock lock(_mutex);
-  // The negation of the thread's wake-up condition in run(), while it is not searching.
+  // Not searching, and (unless stopped) the thread's wake-up condition in run() is false.
   return _planned.wait_for(
-      lock, timeout, [&] { return _stop || (!_searching && !(_started && _replan && !_pending)); });
+      lock, timeout, [&] { return !_searching && (_stop || !(_started && _replan && !_pending)); });
 }
 
 void DynamicPlanner::run() {
@@ -321,7 +326,10 @@ void DynamicPlanner::run() {
       else
         path = std::make_shared<TransitionPath>(std::move(plan.path));
     } catch (const StoppableMaps::Stopped&) {
-      return;  // asked to stop mid-search: the result is abandoned
+      lock.lock();  // asked to stop mid-search: the result is abandoned
+      _searching = false;
+      _planned.notify_all();
+      return;
     } catch (const std::exception& e) {
       error = e.what();
     }

@@ -6,11 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include <condition_variable>
 #include <limits>
 #include <memory>
-#include <mutex>
 
+#include "GatedMaps.h"
 #include "PlannerLockStep.h"
 #include "PlanningScenes.h"
 #include "camctl/Error.h"
@@ -34,47 +33,6 @@ DynamicPlanner::Settings speed(float v) {
   s.maxSpeed = v;
   return s;
 }
-
-// Ray-cast maps of the hall behind a gate the test opens and closes: a closed gate holds
-// the planning thread inside its search, as a slow GPU would.
-class GatedMaps : public OcclusionMapSource {
- public:
-  explicit GatedMaps(const CollisionScene& scene) : _inner(scene) {}
-  OcclusionMap render(const OcclusionMapView& view) override {
-    wait();
-    return _inner.render(view);
-  }
-  std::optional<OcclusionMap::Pixel> pixel(const OcclusionMapView& view, int x, int y) override {
-    wait();
-    return _inner.pixel(view, x, y);
-  }
-  void setOpen(bool open) {
-    {
-      std::lock_guard lock(_mutex);
-      _open = open;
-    }
-    _changed.notify_all();
-  }
-  // Whether the planning thread is waiting at the closed gate (within `timeout`).
-  bool waiting(std::chrono::milliseconds timeout) {
-    std::unique_lock lock(_mutex);
-    return _changed.wait_for(lock, timeout, [&] { return _waiting > 0; });
-  }
-
- private:
-  void wait() {
-    std::unique_lock lock(_mutex);
-    ++_waiting;
-    _changed.notify_all();
-    _changed.wait(lock, [&] { return _open; });
-    --_waiting;
-  }
-  RayCastOcclusionMapSource _inner;
-  std::mutex _mutex;
-  std::condition_variable _changed;
-  bool _open = true;
-  int _waiting = 0;
-};
 
 }  // namespace
 
@@ -128,7 +86,8 @@ TEST(DynamicPlanner, SwitchesSmoothlyToPathsForMovedTargets) {
 // waits for the replanned path and then flies it to the new end.
 TEST(DynamicPlanner, ALateSearchForANewEndIsNotAnArrival) {
   const CollisionScene scene(test::dividedHall());
-  GatedMaps maps(scene);
+  RayCastOcclusionMapSource rays(scene);
+  camctl_test::GatedMaps maps(rays);
   // A low v of eq. 6 keeps the switch point d = t·v·α near the camera however long the
   // first search took on a loaded machine: the held search is late for certain.
   DynamicPlanner planner(hall(), PlannerSettings{}, &maps, speed(0.05f));
@@ -171,7 +130,8 @@ TEST(DynamicPlanner, ALateSearchForANewEndIsNotAnArrival) {
 TEST(DynamicPlanner, WaitUntilIdleReturnsOnceTheThreadHasCaughtUp) {
   using namespace std::chrono_literals;
   const CollisionScene scene(test::dividedHall());
-  GatedMaps maps(scene);
+  RayCastOcclusionMapSource rays(scene);
+  camctl_test::GatedMaps maps(rays);
   DynamicPlanner planner(hall(), PlannerSettings{}, &maps, speed(5));
   EXPECT_TRUE(planner.waitUntilIdle(0ms)) << "nothing requested yet";
   planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});

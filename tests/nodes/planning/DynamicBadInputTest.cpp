@@ -2,13 +2,13 @@
 // real DynamicPlanner and a real occlusion-map source: occluders larger than the level,
 // occluders that block every route (no path is reported and the camera stays still instead
 // of passing through), an end that leaves the roadmap, and a planner thread asked to stop
-// in the middle of a search.
+// in the middle of a search. Frames run in lock step with the planning thread
+// (PlannerLockStep.h), or the thread is held at a gated map source: no real-time sleeps.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <thread>
-
 #include "DynamicScenes.h"
+#include "GatedMaps.h"
+#include "PlannerLockStep.h"
 #include "camctl/planning/DynamicPlanner.h"
 #include "camctl/planning/Occluder.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
@@ -16,9 +16,10 @@
 using camctl::DynamicPlanner;
 using camctl::PlannerSettings;
 using camctl::Sphere;
+using camctl_test::kPlannerDeadline;
+using camctl_test::plannerCaughtUp;
 using dynamic_test::hall;
 using Eigen::Vector3f;
-using namespace std::chrono_literals;
 
 namespace {
 
@@ -34,30 +35,17 @@ PlannerSettings withRadius(float r) {
   return s;
 }
 
-// Advances `frames` frames of `step` with the planning thread running in between.
+// Advances `frames` frames of `step`, each once the planning thread has caught up.
 std::vector<Vector3f> fly(DynamicPlanner& planner, int frames, float step) {
   std::vector<Vector3f> trail;
   for (int i = 0; i < frames; ++i) {
+    const ::testing::AssertionResult caughtUp = plannerCaughtUp(&planner);
+    EXPECT_TRUE(caughtUp) << "frame " << i;
+    if (!caughtUp) break;
     trail.push_back(planner.advance(step));
-    std::this_thread::sleep_for(2ms);
   }
   return trail;
 }
-
-// Occlusion maps by ray casting, slowed down and counted, to catch the planner mid-search.
-class SlowMaps : public camctl::OcclusionMapSource {
- public:
-  explicit SlowMaps(const camctl::CollisionScene& scene) : _maps(scene) {}
-  camctl::OcclusionMap render(const camctl::OcclusionMapView& view) override {
-    ++entered;
-    std::this_thread::sleep_for(30ms);
-    return _maps.render(view);
-  }
-  std::atomic<int> entered{0};
-
- private:
-  camctl::RayCastOcclusionMapSource _maps;
-};
 
 }  // namespace
 
@@ -66,8 +54,10 @@ TEST(DynamicBadInput, OccluderLargerThanTheLevelKeepsTheCameraStill) {
   const Vector3f start(2, 4, 2);
   planner.setOccluders({Sphere{{12, 6, 2}, 1000.0f}});
   planner.start(start, {22, 4, 2}, {12, 10, 2});
-  ASSERT_TRUE(planner.waitForPlans(1, 30s));
-  for (const Vector3f& p : fly(planner, 60, 0.1f)) EXPECT_EQ(p, start);
+  ASSERT_TRUE(planner.waitForPlans(1, kPlannerDeadline));
+  const std::vector<Vector3f> trail = fly(planner, 60, 0.1f);
+  EXPECT_EQ(trail.size(), 60u);
+  for (const Vector3f& p : trail) EXPECT_EQ(p, start);
   const DynamicPlanner::Status status = planner.status();
   EXPECT_TRUE(status.blocked);
   EXPECT_FALSE(status.arrived);
@@ -82,20 +72,23 @@ TEST(DynamicBadInput, OccludersBlockingEveryRouteReportNoPathAndHoldUntilOneOpen
   const Vector3f start(12, 10, 2), end(12, 3, 2);
   planner.setOccluders({west, east});
   planner.start(start, end, {12, 2, 1});
-  ASSERT_TRUE(planner.waitForPlans(1, 30s));
-  for (const Vector3f& p : fly(planner, 45, 0.13f)) EXPECT_EQ(p, start) << "no passing through";
+  ASSERT_TRUE(planner.waitForPlans(1, kPlannerDeadline));
+  const std::vector<Vector3f> trail = fly(planner, 45, 0.13f);
+  EXPECT_EQ(trail.size(), 45u);
+  for (const Vector3f& p : trail) EXPECT_EQ(p, start) << "no passing through";
   EXPECT_TRUE(planner.status().blocked);
   EXPECT_FALSE(planner.status().arrived);
 
   // The east end opens: the camera goes round it, never entering the west occluder.
   const std::size_t plans = planner.status().plans;
   planner.setOccluders({west});
-  ASSERT_TRUE(planner.waitForPlans(plans + 1, 30s));
   Vector3f last = start;
   for (int i = 0; i < 600 && !planner.status().arrived; ++i) {
+    ASSERT_TRUE(plannerCaughtUp(&planner)) << "frame " << i;
     last = planner.advance(0.13f);
     EXPECT_GT((last - west.center).norm(), west.radius + 0.2f - 1e-3f) << last.transpose();
   }
+  EXPECT_GT(planner.status().plans, plans);
   EXPECT_TRUE(planner.status().arrived);
   EXPECT_FALSE(planner.status().blocked);
   EXPECT_LT((last - end).norm(), 1e-2f);
@@ -103,37 +96,52 @@ TEST(DynamicBadInput, OccludersBlockingEveryRouteReportNoPathAndHoldUntilOneOpen
 
 TEST(DynamicBadInput, AnOccluderMovingOntoThePathHoldsTheCamera) {
   // The camera flies a path planned before the ball rolled onto it: it stops in front of
-  // the ball instead of entering it, and replans from where it stands.
+  // the ball instead of entering it, and replans from where it stands. The search for the
+  // ball is held at the map gate (a focus behind the wall needs maps) until the camera
+  // has reached the ball on the old path.
   PlannerSettings settings = withRadius(0.2f);
   settings.alpha = 0.0f;
-  DynamicPlanner planner(hall().roadmap, settings, nullptr, speed(4));
+  camctl::RayCastOcclusionMapSource rays(*hall().scene);
+  camctl_test::GatedMaps maps(rays);
+  DynamicPlanner planner(hall().roadmap, settings, &maps, speed(4));
   planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});
-  ASSERT_TRUE(planner.waitForPlans(1, 30s));
+  ASSERT_TRUE(planner.waitForPlans(1, kPlannerDeadline));
+  maps.setOpen(false);
   const Sphere ball{{6, 4, 2}, 1.0f};
   planner.setOccluders({ball});
-  bool heldBeforeTheBall = false;
+  ASSERT_TRUE(maps.waiting(kPlannerDeadline)) << "the search for the ball asks for maps";
+  const auto outside = [&](const Vector3f& p) {
+    return (p - ball.center).norm() > ball.radius + 0.2f - 1e-3f;
+  };
+  Vector3f p = planner.advance(0.0f);
+  for (int i = 0; i < 100 && planner.status().holds == 0; ++i) {
+    p = planner.advance(0.1f);
+    EXPECT_TRUE(outside(p)) << p.transpose();
+  }
+  EXPECT_GT(planner.status().holds, 0u) << "held in front of the ball";
+  EXPECT_LT(p.x(), ball.center.x());
+  EXPECT_EQ(planner.status().switches, 0u);
+  maps.setOpen(true);
   for (int i = 0; i < 800 && !planner.status().arrived; ++i) {
-    const Vector3f p = planner.advance(0.1f);
-    EXPECT_GT((p - ball.center).norm(), ball.radius + 0.2f - 1e-3f) << p.transpose();
-    heldBeforeTheBall = heldBeforeTheBall || planner.status().holds > 0;
-    std::this_thread::sleep_for(1ms);
+    ASSERT_TRUE(plannerCaughtUp(&planner)) << "frame " << i;
+    p = planner.advance(0.1f);
+    EXPECT_TRUE(outside(p)) << p.transpose();
   }
   EXPECT_TRUE(planner.status().arrived);
-  // Without waiting for the thread the camera reaches the ball on the old path first.
-  EXPECT_TRUE(heldBeforeTheBall || planner.status().switches > 0);
+  EXPECT_GT(planner.status().switches, 0u) << "onto the replanned path round the ball";
 }
 
 TEST(DynamicBadInput, EndLeavingTheRoadmapIsSnappedAndTheCameraStaysInside) {
   DynamicPlanner planner(hall().roadmap, withRadius(0.2f), nullptr, speed(4));
   planner.start({2, 4, 2}, {12, 4, 2}, {12, 10, 2});
-  ASSERT_TRUE(planner.waitForPlans(1, 30s));
+  ASSERT_TRUE(planner.waitForPlans(1, kPlannerDeadline));
   fly(planner, 10, 0.1f);
   planner.setTargets({60, 4, 2}, {80, 10, 2});  // far outside the hall
   Vector3f last;
   for (int i = 0; i < 900 && !planner.status().arrived; ++i) {
+    ASSERT_TRUE(plannerCaughtUp(&planner)) << "frame " << i;
     last = planner.advance(0.1f);
     EXPECT_TRUE(planner.transitionPlanner().inside(last)) << last.transpose();
-    if (i % 4 == 0) std::this_thread::sleep_for(1ms);
   }
   const DynamicPlanner::Status status = planner.status();
   EXPECT_TRUE(status.arrived);
@@ -146,23 +154,26 @@ TEST(DynamicBadInput, EndLeavingTheRoadmapIsSnappedAndTheCameraStaysInside) {
 TEST(DynamicBadInput, PlannerAskedToStopMidSearchAbandonsIt) {
   // A focus behind the wall leaves many spheres partly visible: one search needs several
   // occlusion maps.
-  SlowMaps reference(*hall().scene);
+  camctl::RayCastOcclusionMapSource rays(*hall().scene);
+  camctl_test::GatedMaps reference(rays);
   {
     DynamicPlanner planner(hall().roadmap, withRadius(0.2f), &reference, speed(4));
     planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});
-    ASSERT_TRUE(planner.waitForPlans(1, 60s));
+    ASSERT_TRUE(planner.waitForPlans(1, kPlannerDeadline));
   }
-  ASSERT_GE(reference.entered.load(), 3) << "a full search renders several maps";
+  ASSERT_GE(reference.calls(), 3) << "a full search asks for several maps";
 
-  SlowMaps maps(*hall().scene);
-  std::size_t plans = 0;
+  camctl_test::GatedMaps maps(rays);
+  maps.setOpen(false);
   {
     DynamicPlanner planner(hall().roadmap, withRadius(0.2f), &maps, speed(4));
     planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});
-    while (maps.entered.load() == 0) std::this_thread::sleep_for(1ms);
-    // Destroyed while the first map renders: the search stops after it.
-    plans = planner.status().plans;
+    ASSERT_TRUE(maps.waiting(kPlannerDeadline));
+    // Asked to stop while the first map is on its way: the search stops after it.
+    planner.requestStop();
+    maps.setOpen(true);
+    EXPECT_TRUE(planner.waitUntilIdle(kPlannerDeadline)) << "the thread left the search";
+    EXPECT_EQ(planner.status().plans, 0u);
   }
-  EXPECT_EQ(plans, 0u);
-  EXPECT_EQ(maps.entered.load(), 1);
+  EXPECT_EQ(maps.calls(), 1);
 }

@@ -8,11 +8,14 @@
 //    the ray-cast camera held to the same speed (the teleporting ray-cast camera jumps).
 //  - Fig. 20: target switching flies to the new target until it is in sight.
 // (The height-band town transition of Fig. 13/15 is SceneTransitionsTest.cpp.)
+// Frames run in lock step with the planning thread (scenarios/LockStep.h,
+// PlannerLockStep.h), not on real-time sleeps as bench_dynamic does.
 #include <gtest/gtest.h>
 
 #include <iostream>
 
 #include "DynamicScenes.h"
+#include "PlannerLockStep.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/SpectatorManipulator.h"
 #include "scenarios/CrossingScenario.h"
@@ -30,6 +33,14 @@ using Eigen::Vector3f;
 
 namespace {
 
+// The scenario in lock step with the planner: the same outcome on a loaded machine.
+template <typename Spec>
+Spec lockStepped(Spec spec) {
+  spec.pace = 0.0;
+  spec.lockStep = true;
+  return spec;
+}
+
 void print(const char* scenario, const ScenarioResult& r) {
   for (const CameraRecord& c : r.cameras)
     std::cout << "[ figures  ] " << scenario << " / " << c.name << ": hidden " << c.occluded << "/"
@@ -45,7 +56,7 @@ TEST(DynamicScenarios, BulletBlocksAreCrossedWithoutCollision) {
   // Straight (α = 0) through six blocks south of the wall.
   CrossingSpec spec = camctl::scenarios::blockCrossing(6, 7);
   spec.speed = 4.0f;
-  const ScenarioResult r = camctl::scenarios::runCrossing(hall(), spec);
+  const ScenarioResult r = camctl::scenarios::runCrossing(hall(), lockStepped(spec));
   print("blocks", r);
   ASSERT_TRUE(r.error.empty()) << r.error;
   ASSERT_EQ(r.cameras.size(), 2u);
@@ -71,13 +82,13 @@ TEST(DynamicScenarios, DoorClosingMidTransitionGivesTheOtherWay) {
   CrossingSpec openDoor = spec;
   openDoor.door.reset();
   openDoor.baseline = false;
-  const ScenarioResult open = camctl::scenarios::runCrossing(hall(), openDoor);
+  const ScenarioResult open = camctl::scenarios::runCrossing(hall(), lockStepped(openDoor));
   ASSERT_TRUE(open.arrived);
   float minX = 1e9f;
   for (const Vector3f& p : open.trail) minX = std::min(minX, p.x());
   EXPECT_LT(minX, 6.0f) << "the open way is round the west end";
 
-  const ScenarioResult r = camctl::scenarios::runCrossing(hall(), spec);
+  const ScenarioResult r = camctl::scenarios::runCrossing(hall(), lockStepped(spec));
   print("door", r);
   ASSERT_TRUE(r.error.empty()) << r.error;
   const CameraRecord& dynamic = r.cameras[0];
@@ -104,7 +115,7 @@ TEST(DynamicScenarios, FollowCameraDashingRoundCornersAndUpPlatforms) {
   spec.route = camctl::scenarios::dashRoute();
   spec.avatarSpeed = 5.0;
   spec.cameraSpeed = 8.0;
-  const ScenarioResult r = camctl::scenarios::runDash(platformHall(), spec);
+  const ScenarioResult r = camctl::scenarios::runDash(platformHall(), lockStepped(spec));
   print("dash", r);
   ASSERT_TRUE(r.error.empty()) << r.error;
   const CameraRecord &follow = r.cameras[0], &rayCast = r.cameras[1], &limited = r.cameras[2];
@@ -145,7 +156,7 @@ TEST(DynamicScenarios, TargetSwitchingReachesVisibilityOfTheNewTarget) {
     EXPECT_GE(level.scene->distance(eye), 0.2f - 1e-3f);
     if (switchedAt >= 0 && i > switchedAt + 3 && !level.scene->anyHit(eye, north.at(time)))
       visibleAt = i;
-    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    ASSERT_TRUE(camctl_test::plannerCaughtUp(m->getDynamicPlanner())) << "frame " << i;
   }
   ASSERT_GE(visibleAt, 0) << "the new target never came into view";
   std::cout << "[ figures  ] switch: new target in sight " << (visibleAt - switchedAt) * frame

@@ -3,25 +3,26 @@
 // the camera, driven by a headless osgViewer, still moves continuously at no more than its
 // maximum speed, never enters the geometry and keeps the avatar in sight most of the time.
 // Risk prediction turns the heading toward the hidden side before the avatar turns the
-// corner. Bad input throws camctl::Error.
+// corner. Bad input throws camctl::Error. Frames run in lock step with the planning thread
+// (PlannerLockStep.h): what the camera does does not depend on the machine's load.
 #include "osgCamCtl/FollowManipulator.h"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <thread>
 
 #include <osgGA/GUIActionAdapter>
 #include <osgGA/GUIEventAdapter>
 
 #include "FollowScenes.h"
+#include "PlannerLockStep.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/HeadlessContext.h"
 
 using namespace follow_test;
+using camctl_test::plannerCaughtUp;
 using osgCamCtl::FollowManipulator;
 
 namespace {
@@ -34,12 +35,6 @@ osg::ref_ptr<FollowManipulator> makeFollow() {
       follow_test::cameraInHall<FollowManipulator>(kMaxSpeed, kRadius);
   m->setJumpThreshold(0.8);
   return m;
-}
-
-// Real time passes between frames, as in an application at frame rate, so the planning
-// thread (ch. 3 §3.1) can deliver its paths; the simulation time is the frame count.
-void pace() {
-  std::this_thread::sleep_for(std::chrono::milliseconds(3));
 }
 
 // Along the south wall east, up the east wall north, along the north side west: at each
@@ -81,7 +76,7 @@ TEST(FollowManipulator, BridgesTheRayCastJumpsWithoutCollisionsOrCameraJumps) {
     avatar.moveTo(time);
     context.makeCurrent();
     context.viewer().frame(time);
-    pace();
+    ASSERT_TRUE(plannerCaughtUp(m->getDynamicPlanner())) << "frame " << i;
     ASSERT_TRUE(m->getLastError().empty()) << m->getLastError();
     const osg::Vec3d eye = m->getEye();
     // The viewer took the manipulator's view.
@@ -136,7 +131,7 @@ TEST(FollowManipulator, StaysBehindAWalkingAvatarAndLooksAtIt) {
   for (int i = 0; i * kFrame < avatar.duration(); ++i) {
     avatar.moveTo(i * kFrame);
     m->advance(i * kFrame);
-    pace();
+    ASSERT_TRUE(plannerCaughtUp(m->getDynamicPlanner())) << "frame " << i;
     if (i < 30) continue;  // the camera swung round behind the avatar from its first heading
     const osg::Vec3d target = avatar.at(i * kFrame);
     EXPECT_NEAR(m->getHeading().x(), 1.0, 1e-6);
@@ -175,7 +170,7 @@ TEST(FollowManipulator, RiskPredictionTurnsTheHeadingTowardTheHiddenSideBeforeTh
     for (int i = 0; avatar.at(i * kFrame).x() < 17.0; ++i) {  // before the corner
       avatar.moveTo(i * kFrame);
       m->advance(i * kFrame);
-      pace();
+      ASSERT_TRUE(plannerCaughtUp(m->getDynamicPlanner()));
       *minHeadingY = std::min(*minHeadingY, m->getHeading().y());
       if (m->getRisk()) {
         *found = true;
@@ -274,7 +269,7 @@ TEST(FollowManipulator, WithoutATrackedNodeTheKeyboardDrivesItsAvatar) {
   const auto frames = [&](int count) {
     for (int i = 0; i < count; ++i) {
       m->advance(time += kFrame);
-      pace();
+      ASSERT_TRUE(plannerCaughtUp(m->getDynamicPlanner()));
       const osg::Vec3d eye = m->getEye();
       ASSERT_GE(hall().scene->distance({float(eye.x()), float(eye.y()), float(eye.z())}),
                 kRadius - 1e-3f);
@@ -342,11 +337,11 @@ TEST(FollowManipulator, SwitchedInItKeepsTheViewUntilTheAvatarIsDriven) {
   double maxStep = 0.0;
   for (int i = 0; i < 60; ++i) {
     m->advance(time += kFrame);
-    pace();
+    ASSERT_TRUE(plannerCaughtUp(m->getDynamicPlanner())) << "frame " << i;
     maxStep = std::max(maxStep, (m->getEye() - last).length());
     last = m->getEye();
   }
   key(*m, 'w', false);
-  EXPECT_GT((m->getEye() - eye).length(), 0.5);           // it follows now
+  EXPECT_GT((m->getEye() - eye).length(), 0.5);          // it follows now
   EXPECT_LE(maxStep, m->getMaxSpeed() * kFrame + 1e-6);  // without a jump
 }

@@ -7,11 +7,10 @@
 #include <osg/Group>
 #include <osg/MatrixTransform>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
-#include <thread>
 
+#include "PlannerLockStep.h"
 #include "TransitionScenes.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/Shapes.h"
@@ -115,8 +114,7 @@ TEST(NodeOccluder, TransitionManipulatorFliesPastACrate) {
     box.setPose(osgCamCtl::worldPose(*node));  // what an application does every frame
     m->setOccluders(std::vector<Occluder>{box});
     m->advance(time);
-    // Real time passes between frames, as in an application: the planner thread plans.
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ASSERT_TRUE(camctl_test::plannerCaughtUp(m->getDynamicPlanner())) << "frame " << frame;
     const Vector3f eye = osgCamCtl::toEigen(osg::Vec3f(m->getEye()));
     closest = std::min(closest, (eye - bound.center).norm());
   }

@@ -1,6 +1,7 @@
 // SpectatorManipulator (thesis ch. 3 §4.3, Fig. 20): switching between two players on
 // either side of the divided hall's wall gives a continuous, collision-free flight round
 // the wall that ends behind the new target, looking at it, while that target keeps moving.
+// Frames run in lock step with the planning thread (PlannerLockStep.h).
 #include "osgCamCtl/SpectatorManipulator.h"
 
 #include <gtest/gtest.h>
@@ -8,12 +9,11 @@
 #include <osgGA/EventQueue>
 #include <osgGA/GUIActionAdapter>
 
-#include <chrono>
 #include <iostream>
 #include <limits>
-#include <thread>
 
 #include "FollowScenes.h"
+#include "PlannerLockStep.h"
 #include "camctl/Error.h"
 
 using namespace follow_test;
@@ -54,7 +54,7 @@ TEST(SpectatorManipulator, SwitchingFliesContinuouslyToTheNewMovingTarget) {
     south.moveTo(time);
     north.moveTo(time);
     m->advance(time);
-    std::this_thread::sleep_for(std::chrono::milliseconds(3));  // the planner's real time
+    ASSERT_TRUE(camctl_test::plannerCaughtUp(m->getDynamicPlanner())) << "frame " << i;
     if (i > 0) maxStep = std::max(maxStep, (m->getEye() - previous).length());
     previous = m->getEye();
     minClearance = std::min(minClearance, follow_test::clearance(m->getEye()));

@@ -15,9 +15,11 @@
 #include <cmath>
 
 #include "../../core/planning/PlanningScenes.h"
+#include "PlannerLockStep.h"
 #include "TriangleGeode.h"
 #include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/RoadmapNode.h"
+#include "osgCamCtl/TransitionManipulator.h"
 
 namespace transition_test {
 
@@ -42,11 +44,15 @@ inline osg::Vec4d clipOf(const osg::Vec3d& p, const osg::Matrixd& view,
 }
 
 // A viewer rendering the hall through a headless context, frames at 30 Hz simulation time.
+// A TransitionManipulator's dynamic planner runs in lock step with the frames
+// (PlannerLockStep.h): each frame waits until it has caught up.
 class Flight {
  public:
   // `scene`: the hall unless given (e.g. an empty group: nothing to pick).
   explicit Flight(osgGA::CameraManipulator* manipulator, osg::Node* scene = nullptr)
-      : _context(48, 48), _root(new osg::Group) {
+      : _context(48, 48),
+        _root(new osg::Group),
+        _transition(dynamic_cast<osgCamCtl::TransitionManipulator*>(manipulator)) {
     _root->addChild(scene ? scene : hall().node.get());
     _context.setSceneData(_root.get());
     _context.camera()->setProjectionMatrixAsPerspective(70.0, 1.0, 0.05, 100.0);
@@ -58,6 +64,7 @@ class Flight {
     _time += kFrame;
     _context.makeCurrent();
     _context.viewer().frame(_time);
+    catchUp();
   }
   osg::Group* root() { return _root.get(); }
   osgCamCtl::HeadlessContext& context() { return _context; }
@@ -71,8 +78,15 @@ class Flight {
   }
 
  private:
+  void catchUp() {
+    if (!_transition) return;
+    ASSERT_TRUE(camctl_test::plannerCaughtUp(_transition->getDynamicPlanner()))
+        << "at t = " << _time << " s";
+  }
+
   osgCamCtl::HeadlessContext _context;
   osg::ref_ptr<osg::Group> _root;
+  osgCamCtl::TransitionManipulator* _transition;  // null: another manipulator
   double _time = 0.0;
 };
 

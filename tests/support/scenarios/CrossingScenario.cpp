@@ -8,6 +8,7 @@
 #include "camctl/planning/DynamicPlanner.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/TransitionPlanner.h"
+#include "scenarios/LockStep.h"
 #include "scenarios/ShapeDistance.h"
 #include "scenarios/ThreadCpuTime.h"
 
@@ -118,6 +119,10 @@ ScenarioResult runCrossing(const Level& level, const CrossingSpec& spec) {
     const DynamicPlanner::Status status = planner.status();
     if (status.arrived && (!s.baseline || frames * maxStep >= once.length())) break;
     if (s.pace > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(s.pace));
+    if (s.lockStep) {
+      result.error = catchUp(&planner, frames);
+      if (!result.error.empty()) return result;
+    }
   }
   const DynamicPlanner::Status status = planner.status();
   result.cameras.push_back(dyn);

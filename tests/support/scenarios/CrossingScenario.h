@@ -1,7 +1,8 @@
 #pragma once
 // A DynamicPlanner transition past moving occluders (thesis ch. 3 §3.1–3.2, Fig. 16, 17),
 // frame by frame with a fixed simulation step and real time passing between frames (so the
-// planning thread runs while the camera moves), against the same transition planned once.
+// planning thread runs while the camera moves; tests run in lock step instead), against the
+// same transition planned once.
 // The planner gets the blocks as Bullet boxes (camctl::Occluder at the bodies' world
 // transforms): their bounding spheres for the roadmap side of §3.2, the exact boxes for the
 // ray-cast occlusion maps of its refinement ("Extended Path Smoothing"); CrossingSpec::maps
@@ -42,7 +43,9 @@ struct CrossingSpec {
   double frame = 1.0 / 30.0;
   double maxSeconds = 30.0;  // simulation time limit
   double pace = 0.003;       // wall seconds slept per frame (the planner thread runs)
-  bool baseline = true;      // also fly the path planned once, blind to the occluders
+  // Each frame waits until the planner caught up (scenarios/LockStep.h): deterministic.
+  bool lockStep = false;
+  bool baseline = true;  // also fly the path planned once, blind to the occluders
 };
 
 // Cameras: "dynamic planner" and "planned once (blind)" (the initial path without

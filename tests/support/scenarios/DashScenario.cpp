@@ -9,6 +9,7 @@
 #include "camctl/planning/DynamicPlanner.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/FollowManipulator.h"
+#include "scenarios/LockStep.h"
 #include "scenarios/RouteAvatar.h"
 #include "scenarios/ThreadCpuTime.h"
 
@@ -88,6 +89,10 @@ ScenarioResult runDash(const Level& level, const DashSpec& spec) {
                 level.scene->distance(chase), spec.cameraRadius, maxStep);
     previous = eye, previousRay = ray, previousLimited = chase;
     if (spec.pace > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(spec.pace));
+    if (spec.lockStep) {
+      result.error = catchUp(follow->getDynamicPlanner(), i);
+      if (!result.error.empty()) break;
+    }
   }
   result.cameras = {ours, rayCast, limited};
   addPlannerFigures(result, *follow, mainCpu);

@@ -73,8 +73,7 @@ class DynamicPlanner {
   // `maps` (may be null) must outlive the planner and may be called from the planning thread.
   DynamicPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings planning,
                  OcclusionMapSource* maps, Settings settings);
-  // Stops the thread. An ongoing search is abandoned at its next occlusion map (the map
-  // being rendered finishes first); an A* search without maps runs to its end.
+  // Stops the thread (requestStop(), then waits for it).
   ~DynamicPlanner();
   DynamicPlanner(const DynamicPlanner&) = delete;
   DynamicPlanner& operator=(const DynamicPlanner&) = delete;
@@ -83,6 +82,11 @@ class DynamicPlanner {
   // camctl::Error for non-finite points.
   void start(const Eigen::Vector3f& camera, const Eigen::Vector3f& end,
              const Eigen::Vector3f& focus);
+  // Asks the thread to stop without waiting for it: an ongoing search is abandoned at its
+  // next occlusion map (the map being rendered finishes first; an A* search without maps
+  // runs to its end) and no new one starts. advance() keeps flying the current path. Lets
+  // a program (or a test holding the thread at a slow map) shut several planners down at once.
+  void requestStop();
   // Takes over a camera already flying `path` (e.g. a synchronously planned transition
   // whose focus started to move), `travelled` along it: the camera keeps flying it and the
   // next search branches off at the switch point ahead (Fig. 7), so the handover is seamless.
@@ -122,7 +126,8 @@ class DynamicPlanner {
   // counts as caught up: only advance() brings the camera there). True if it has, false
   // after `timeout`. Frame loops that must not depend on the machine's speed (tests,
   // replays, offline renders) call it after each frame to run the planner in lock step;
-  // a real-time loop never waits for the thread (Fig. 7).
+  // a real-time loop never waits for the thread (Fig. 7). After requestStop(): true once
+  // the thread has left its search.
   bool waitUntilIdle(std::chrono::milliseconds timeout) const;
 
   const TransitionPlanner& transitionPlanner() const { return _planner; }
