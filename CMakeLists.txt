@@ -5,6 +5,10 @@ project(camctl VERSION 0.1.0 LANGUAGES CXX)
 option(CAMCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CAMCTL_BUILD_BENCH "Build the benchmarks" ON)
 option(CAMCTL_BUILD_TOOLS "Build the command-line tools" ON)
+# Tests fail where their data sets or tools are missing (OpenArena maps, python3-skimage's
+# photos, the AprilTag photos of scripts/install-deps.sh, tools or plugins not built); ON
+# turns those failures into skips, for developers without the Debian packages.
+option(CAMCTL_OPTIONAL_TEST_DATA "Skip, instead of failing, tests whose data or tools are missing" OFF)
 # Shared by default: the osgDB wrapper plugin and the applications must share one copy of
 # the node kit (its classes and their serializers are registered once per process).
 option(BUILD_SHARED_LIBS "Build camctl_core and osgCamCtl as shared libraries" ON)

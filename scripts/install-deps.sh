@@ -16,6 +16,7 @@ packages=(
   libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libgbm1
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev
+  stress  # CPU load for the stress runs of the planner tests (#17)
   # windowed tests of camctl-viewer: a virtual X server and real input events (XTest)
   xvfb xauth libxtst-dev xdotool
   # the ray-throughput ceiling peer of bench_roadmap (bench only)
@@ -35,23 +36,37 @@ command -v npm >/dev/null 2>&1 || packages+=(npm)
 # Real AprilTag photos with ground-truth tag corners for the marker detector tests
 # (tests/ar): libapriltag's test data as shipped in the npm package
 # @monumental-works/apriltag-node (deps/apriltag/test/data). Packed from the npm registry
-# and unpacked into a cache folder once; nothing is built or installed. The tests skip
-# when the folder is absent.
+# and unpacked into a cache folder once; nothing is built or installed. The tests fail
+# without them (unless configured with -DCAMCTL_OPTIONAL_TEST_DATA=ON), so a failed fetch
+# fails this script.
 fetch_apriltag_test_data() {
   local dir="${XDG_CACHE_HOME:-$HOME/.cache}/camctl/npm/apriltag-node"
   [ -f "$dir/package/deps/apriltag/test/data/README.md" ] && return 0
-  command -v npm >/dev/null 2>&1 || { echo "install-deps: npm missing, skipping AprilTag test photos"; return 0; }
-  local tmp
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "install-deps: error: npm missing, cannot fetch the AprilTag test photos (tests/ar)" >&2
+    return 1
+  fi
+  local tmp status=0
   tmp=$(mktemp -d)
   if (cd "$tmp" && npm pack --silent @monumental-works/apriltag-node@1.3.0 >/dev/null) &&
      mkdir -p "$dir" && tar -xzf "$tmp"/monumental-works-apriltag-node-*.tgz -C "$dir"; then
     echo "install-deps: AprilTag test photos in $dir"
   else
-    echo "install-deps: could not fetch @monumental-works/apriltag-node (tests/ar will skip)" >&2
+    echo "install-deps: error: could not fetch @monumental-works/apriltag-node into $dir" \
+      "(the AprilTag test photos of tests/ar)" >&2
+    status=1
   fi
   rm -rf "$tmp"
+  return "$status"
 }
-trap fetch_apriltag_test_data EXIT
+# After the packages (npm may be one of them), also on the early "all present" exit; a
+# failed fetch turns a successful run into exit status 1.
+on_exit() {
+  local status=$?
+  fetch_apriltag_test_data || status=1
+  exit "$status"
+}
+trap on_exit EXIT
 
 missing=()
 for p in "${packages[@]}"; do

@@ -14,7 +14,8 @@ endfunction()
 
 # camctl_test_runs_tool(test tool MACRO): `test` runs the program `tool` as a process, built
 # first, and finds it through the compile definition MACRO (its path). Without the tools
-# (CAMCTL_BUILD_TOOLS=OFF) MACRO stays undefined and those cases skip.
+# (CAMCTL_BUILD_TOOLS=OFF) MACRO stays undefined and those cases fail, or skip where
+# CAMCTL_OPTIONAL_TEST_DATA is ON (RequiredTestData.h).
 function(camctl_test_runs_tool test tool macro)
   if(TARGET ${tool})
     target_compile_definitions(${test} PRIVATE ${macro}="$<TARGET_FILE:${tool}>")
@@ -23,13 +24,19 @@ function(camctl_test_runs_tool test tool macro)
 endfunction()
 
 # tests/support: header-only helpers shared by the suites. camctl_test_support: running
-# the tools as processes (ToolProcess.h), file helpers (TestFiles.h). camctl_test_plugins
+# the tools as processes (ToolProcess.h), file helpers (TestFiles.h), lock-step planner
+# frames (PlannerLockStep.h, GatedMaps.h). camctl_test_data: for suites that need data
+# sets or tools from outside (RequiredTestData.h), with CAMCTL_OPTIONAL_TEST_DATA. camctl_test_plugins
 # adds this build's osgDB plugins, built first and found through CAMCTL_OSG_LIBRARY_DIR,
 # for the serializer and plugin tests (SerializerTest.h).
 add_library(camctl_test_support INTERFACE)
 target_include_directories(camctl_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+add_library(camctl_test_data INTERFACE)
+target_link_libraries(camctl_test_data INTERFACE camctl_test_support)
+target_compile_definitions(camctl_test_data INTERFACE
+  CAMCTL_OPTIONAL_TEST_DATA=$<BOOL:${CAMCTL_OPTIONAL_TEST_DATA}>)
 add_library(camctl_test_plugins INTERFACE)
-target_link_libraries(camctl_test_plugins INTERFACE camctl_test_support)
+target_link_libraries(camctl_test_plugins INTERFACE camctl_test_data)
 if(TARGET osgdb_serializers_osgcamctl)
   add_dependencies(camctl_test_plugins osgdb_serializers_osgcamctl osgdb_camroadmap)
   target_compile_definitions(camctl_test_plugins INTERFACE
@@ -38,7 +45,7 @@ endif()
 
 # Real photographs: the CC0 images of Debian's python3-skimage (skimage/data/*.png), found
 # here at configure time for the color tests (nodes/color, plugin, tools/camctl-balance);
-# tests that need them are skipped when the package is absent.
+# tests that need them fail when the package is absent (RequiredTestData.h).
 set(CAMCTL_SKIMAGE_DATA_DIR "")
 find_program(CAMCTL_DPKG dpkg)
 if(CAMCTL_DPKG)

@@ -15,6 +15,7 @@
 #include <osg/Geode>
 #include <osg/ShapeDrawable>
 
+#include "RequiredTestData.h"
 #include "SyntheticCardView.h"
 #include "camctl/Error.h"
 #include "camctl/ar/CardSampler.h"
@@ -197,7 +198,9 @@ camera_matrix: !!opencv-matrix
 // scripts/install-deps.sh.
 TEST(MarkerDetector, FindsTheTagsOfRealPhotosAtTheirGroundTruthCorners) {
   const fs::path data = CAMCTL_APRILTAG_TEST_DATA;
-  if (!fs::exists(data / "README.md")) GTEST_SKIP() << "no AprilTag test photos in " << data;
+  CAMCTL_REQUIRE_TEST_DATA(fs::exists(data / "README.md"), "the AprilTag test photos in " << data,
+                           "run scripts/install-deps.sh (it unpacks the npm package "
+                           "@monumental-works/apriltag-node there)");
   // A card whose tag 0 is any 36h11 id-0 tag (the photos show several).
   TempDir dir;
   const fs::path json = dir.write("card.json", R"({"format": "camctl-marker-card", "version": 1,

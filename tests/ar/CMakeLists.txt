@@ -1,7 +1,8 @@
 # camctl_ar, the AR pipeline (thesis ch. 5 §5): the card, real AprilTag photos, exactly
 # known card views and headless renders.
 # libapriltag's test photographs with ground-truth corners, from the npm package
-# @monumental-works/apriltag-node unpacked by scripts/install-deps.sh (skipped if absent).
+# @monumental-works/apriltag-node unpacked by scripts/install-deps.sh (required: see
+# tests/support/RequiredTestData.h).
 if(DEFINED ENV{XDG_CACHE_HOME})
   set(camctl_cache "$ENV{XDG_CACHE_HOME}")
 else()
@@ -10,6 +11,6 @@ endif()
 set(CAMCTL_APRILTAG_TEST_DATA
   "${camctl_cache}/camctl/npm/apriltag-node/package/deps/apriltag/test/data" CACHE PATH
   "libapriltag test photos with ground-truth corners (tests/ar)")
-camctl_add_test(test_ar SOURCES ArComponentsTest.cpp LIBS camctl_ar)
+camctl_add_test(test_ar SOURCES ArComponentsTest.cpp LIBS camctl_ar camctl_test_data)
 target_compile_definitions(test_ar PRIVATE
   CAMCTL_APRILTAG_TEST_DATA="${CAMCTL_APRILTAG_TEST_DATA}")

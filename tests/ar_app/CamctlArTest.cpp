@@ -20,6 +20,7 @@
 #include <osgDB/WriteFile>
 
 #include "../ar/SyntheticCardView.h"
+#include "RequiredTestData.h"
 #include "ToolProcess.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
@@ -196,7 +197,8 @@ TEST_F(CamctlAr, SideBySideShowsNoneAffineAndRbf) {
 
 TEST_F(CamctlAr, SampleVideoWithGroundTruth) {
 #ifndef CAMCTL_MAKE_SAMPLE_VIDEO
-  GTEST_SKIP() << "camctl-make-sample-video is not built";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-sample-video",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 #else
   const fs::path video = _root / "sample.mp4";
   const ToolResult made = Process(CAMCTL_MAKE_SAMPLE_VIDEO,

@@ -3,5 +3,5 @@
 # OpenArenaLevel::load handing out the mended level).
 camctl_add_test(test_levels SOURCES OpenArenaLevelTest.cpp BspRepairTest.cpp BspSpawnPointsTest.cpp
   BspFileTest.cpp
-  LIBS camctl_levels camctl_test_support)
+  LIBS camctl_levels camctl_test_data)
 camctl_test_runs_tool(test_levels camctl-openarena CAMCTL_OPENARENA_TOOL)

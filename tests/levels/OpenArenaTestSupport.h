@@ -1,6 +1,6 @@
 #pragma once
-// What the OpenArena suites share: a temporary cache folder, the skip without the package
-// data, and what a .bsp says about itself read straight from its lumps.
+// What the OpenArena suites share: a temporary cache folder, the package data they require,
+// and what a .bsp says about itself read straight from its lumps.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "RequiredTestData.h"
 #include "TestFiles.h"
 
 namespace openarena_test {
@@ -28,13 +29,13 @@ inline const fs::path kPackageData = "/usr/share/games/openarena/baseoa";
 
 using camctl_test::TempFolder;
 
-// The package data is a declared dependency; without it these tests say so and skip.
-#define REQUIRE_OPENARENA_DATA()                                          \
-  do {                                                                    \
-    if (!fs::is_directory(kPackageData))                                  \
-      GTEST_SKIP() << "no OpenArena data in " << kPackageData             \
-                   << " (install openarena-data and openarena-081-maps)"; \
-  } while (false)
+// The package data is a declared dependency (RequiredTestData.h): without it these tests
+// fail, or skip in an optional-data build.
+#define REQUIRE_OPENARENA_DATA()                                             \
+  CAMCTL_REQUIRE_TEST_DATA(fs::is_directory(kPackageData),                   \
+                           "the OpenArena data folder " << kPackageData,     \
+                           "install the Debian packages openarena-data and " \
+                           "openarena-081-maps (scripts/install-deps.sh)")
 
 // What a Quake 3 .bsp says about itself, read straight from its lumps (header: "IBSP",
 // version 46, 17 (offset, length) pairs).

@@ -22,6 +22,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "RequiredTestData.h"
+
 namespace camctl_test {
 
 #ifdef CAMCTL_OSG_LIBRARY_DIR
@@ -40,9 +42,9 @@ inline void useBuildPlugins() {
 #endif
 }
 
-// A fixture (on ::testing::Test or TestWithParam<…>) whose tests skip where the plugin is
-// not built; path(ext) is the scratch file <temp>/<stem><pid><ext>, removed when the test
-// ends.
+// A fixture (on ::testing::Test or TestWithParam<…>) whose tests require the plugin
+// (RequiredTestData.h: they fail without it unless test data is optional); path(ext) is the scratch
+// file <temp>/<stem><pid><ext>, removed when the test ends.
 template <typename Base = ::testing::Test>
 class SerializerTest : public Base {
  protected:
@@ -50,7 +52,8 @@ class SerializerTest : public Base {
       : _base(std::filesystem::temp_directory_path() / (stem + std::to_string(::getpid()))) {}
 
   void SetUp() override {
-    if (!kBuildPlugins) GTEST_SKIP() << "the serializer plugin is not built";
+    CAMCTL_REQUIRE_TEST_DATA(kBuildPlugins, "the serializer plugin osgdb_serializers_osgcamctl",
+                             "build it (the plugin/ folder of this project)");
     useBuildPlugins();
   }
   void TearDown() override {

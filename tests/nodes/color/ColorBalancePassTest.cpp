@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "ColorTestSupport.h"
+#include "RequiredTestData.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorLut3d.h"
 #include "camctl/color/DeltaE.h"
@@ -271,7 +272,7 @@ TEST(ColorBalancePass, DefaultLutModeStaysWithinHalfADeltaE2000OfTheField) {
             << " (the field's own 8-bit rounding: " << floor << "), max " << maxLevels
             << " level(s) off the rounded field" << std::endl;
   EXPECT_LE(worst, 0.5);
-  EXPECT_GT(worst, 0.0);  // really the pass's output, not the input or a copy of the field
+  EXPECT_GT(worst, 0.0);           // really the pass's output, not the input or a copy of the field
   EXPECT_LE(worst8, floor + 0.1);  // measured: equal
 
   const camctl::ColorLut3d lut = ColorBalancePass::bakeLut(field, 65);
@@ -442,7 +443,8 @@ TEST(ColorBalancePass, CopiesKeepTheirSettings) {
 
 TEST(ColorBalancePass, RealPhotographMatchesTheCpuField) {
   const std::filesystem::path data = skimageData();
-  if (data.empty()) GTEST_SKIP() << "python3-skimage (CC0 test photographs) is not installed";
+  CAMCTL_REQUIRE_TEST_DATA(!data.empty(), "python3-skimage's CC0 test photographs",
+                           color_test::kSkimageProvider);
   const cv::Mat photo = cv::imread((data / "coffee.png").string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(photo.empty());
   HeadlessContext context(photo.cols, photo.rows);

@@ -155,6 +155,10 @@ inline Agreement compare(const std::vector<Rgb8>& a, const std::vector<Rgb8>& b)
   return agreement;
 }
 
+// Where the photographs come from, for the message when they are missing.
+inline constexpr const char* kSkimageProvider =
+    "install the Debian package python3-skimage (scripts/install-deps.sh)";
+
 // The folder of python3-skimage's CC0 photographs, or "" when the package is absent.
 inline std::filesystem::path skimageData() {
   std::error_code error;

@@ -16,4 +16,4 @@ camctl_add_test(test_nodes_planning
           FollowManipulatorTest.cpp SpectatorManipulatorTest.cpp
           SceneTransitionsTest.cpp OcclusionRasterizerTest.cpp
           DynamicScenariosTest.cpp DynamicBadInputTest.cpp
-  LIBS osgCamCtl camctl_levels camctl_scenarios camctl_test_support Threads::Threads)
+  LIBS osgCamCtl camctl_levels camctl_scenarios camctl_test_data Threads::Threads)

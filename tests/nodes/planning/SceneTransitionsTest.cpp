@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <random>
 
+#include "RequiredTestData.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/PlanningPenalty.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
@@ -156,12 +158,14 @@ TEST(TownTransitions, RandomTransitionsKeepTheGuarantees) {
 }
 
 TEST(OpenArenaTransitions, RandomTransitionsKeepTheGuarantees) {
-  osg::ref_ptr<osg::Node> level;
-  try {
-    level = osgCamCtl::OpenArenaLevel().load("oa_dm1");
-  } catch (const std::exception& e) {
-    GTEST_SKIP() << "OpenArena maps not installed: " << e.what();
-  }
+  // Only the package's absence may skip (in an optional-data build); any error of the
+  // loader with the data present fails the test.
+  const std::filesystem::path data = osgCamCtl::OpenArenaLevel::defaultDataDir();
+  CAMCTL_REQUIRE_TEST_DATA(std::filesystem::is_directory(data),
+                           "the OpenArena data folder " << data,
+                           "install the Debian packages openarena-data and openarena-081-maps "
+                           "(scripts/install-deps.sh) or set CAMCTL_OPENARENA_DIR");
+  const osg::ref_ptr<osg::Node> level = osgCamCtl::OpenArenaLevel().load("oa_dm1");
   const RoadmapSettings settings{.cellSize = 1.25f,
                                  .minRadius = 0.4f,
                                  .maxRadius = 3.0f,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../../nodes/color/ColorTestSupport.h"
+#include "RequiredTestData.h"
 #include "ToolProcess.h"
 #include "camctl-balance/Balancer.h"
 #include "camctl/color/AffineColorMap.h"
@@ -71,7 +72,8 @@ class CamctlBalance : public ::testing::Test {
  protected:
   void SetUp() override {
     _data = color_test::skimageData();
-    if (_data.empty()) GTEST_SKIP() << "python3-skimage (CC0 test photographs) is not installed";
+    CAMCTL_REQUIRE_TEST_DATA(!_data.empty(), "python3-skimage's CC0 test photographs",
+                             color_test::kSkimageProvider);
     _dir = fs::temp_directory_path() /
            ("camctl_balance_test_" + std::to_string(::getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());

@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ArMediaTestSupport.h"
+#include "RequiredTestData.h"
 #include "camctl/Error.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
@@ -50,7 +51,8 @@ Eigen::Vector3d blockMean(const cv::Mat& rgb, cv::Point centre, int size) {
 
 TEST(MarkerCard, ToolReproducesCommittedCardOnEveryRun) {
 #ifndef CAMCTL_MAKE_MARKER_CARD
-  GTEST_SKIP() << "camctl-make-marker-card not built (CAMCTL_BUILD_TOOLS=OFF)";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-marker-card",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 #else
   TempFolder dir("ar-media-card");
   for (const char* run_ : {"first", "second"}) {
@@ -205,7 +207,8 @@ TEST(MarkerCard, SamplesSitOnFlatColorAwayFromEdgesAndFeatures) {
 
 TEST(MarkerCard, BadInputIsOneLineAndExit2WithNoFileLeft) {
 #ifndef CAMCTL_MAKE_MARKER_CARD
-  GTEST_SKIP() << "camctl-make-marker-card not built (CAMCTL_BUILD_TOOLS=OFF)";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-marker-card",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 #else
   TempFolder dir("ar-media-card-bad");
   const fs::path out = dir.path() / "out";

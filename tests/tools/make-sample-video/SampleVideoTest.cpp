@@ -13,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "../make-marker-card/ArMediaTestSupport.h"
+#include "RequiredTestData.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/sim/CameraColorModel.h"
@@ -401,6 +402,7 @@ TEST(SampleVideo, BadInputIsOneLineAndExit2WithNoFileLeft) {
 
 #else
 TEST(SampleVideo, NotBuilt) {
-  GTEST_SKIP() << "camctl-make-sample-video not built";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-sample-video",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 }
 #endif

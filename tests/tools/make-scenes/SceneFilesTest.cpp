@@ -19,6 +19,7 @@
 #include <osg/NodeVisitor>
 #include <osg/PrimitiveSet>
 
+#include "RequiredTestData.h"
 #include "SceneTestSupport.h"
 #include "TestFiles.h"
 #include "ToolProcess.h"
@@ -56,7 +57,8 @@ camctl_test::ToolResult makeScenes(const std::vector<std::string>& args, const f
 
 TEST(SceneFiles, ToolReproducesCommittedScenesOnEveryRun) {
 #ifndef CAMCTL_MAKE_SCENES
-  GTEST_SKIP() << "camctl-make-scenes not built (CAMCTL_BUILD_TOOLS=OFF)";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-scenes",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 #else
   TempFolder first("scenes-first"), second("scenes-second");
   for (const TempFolder* dir : {&first, &second}) {
@@ -83,7 +85,8 @@ TEST(SceneFiles, ToolReproducesCommittedScenesOnEveryRun) {
 
 TEST(SceneFiles, UnwritableOutDirIsOneLineAndExitStatus2) {
 #ifndef CAMCTL_MAKE_SCENES
-  GTEST_SKIP() << "camctl-make-scenes not built (CAMCTL_BUILD_TOOLS=OFF)";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-scenes",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 #else
   TempFolder dir("scenes-bad");
   // A directory below a regular file cannot be created, whoever runs the test (even root).
