@@ -134,15 +134,21 @@ TEST(DynamicPlanner, WaitUntilIdleReturnsOnceTheThreadHasCaughtUp) {
   camctl_test::GatedMaps maps(rays);
   DynamicPlanner planner(hall(), PlannerSettings{}, &maps, speed(5));
   EXPECT_TRUE(planner.waitUntilIdle(0ms)) << "nothing requested yet";
+  // Every search below needs occlusion maps (a focus behind the wall): the closed gate holds
+  // the thread in it for as long as the checks take.
+  maps.setOpen(false);
   planner.start({2, 4, 2}, {22, 4, 2}, {12, 10, 2});
   EXPECT_FALSE(planner.waitUntilIdle(0ms)) << "the initial search is due";
+  ASSERT_TRUE(maps.waiting(kPlannerDeadline));
+  EXPECT_FALSE(planner.waitUntilIdle(20ms)) << "the initial search is running";
+  maps.setOpen(true);
   ASSERT_TRUE(plannerCaughtUp(&planner));
   EXPECT_EQ(planner.status().plans, 1u);
   ASSERT_NE(planner.path(), nullptr);
   planner.advance(0.0f);
 
   maps.setOpen(false);
-  planner.setTargets({22, 2.5f, 2}, {12, 10, 2});  // needs occlusion maps (see above)
+  planner.setTargets({22, 2.5f, 2}, {12, 10, 2});
   EXPECT_FALSE(planner.waitUntilIdle(0ms)) << "a search is due";
   ASSERT_TRUE(maps.waiting(kPlannerDeadline));
   EXPECT_FALSE(planner.waitUntilIdle(20ms)) << "a search is running";
