@@ -63,13 +63,18 @@ void DynamicPlanner::StoppableMaps::setOccluders(std::span<const Occluder> occlu
 }
 
 DynamicPlanner::~DynamicPlanner() {
+  requestStop();
+  _thread.join();
+}
+
+void DynamicPlanner::requestStop() {
   _stopRequested = true;
   {
     std::lock_guard lock(_mutex);
     _stop = true;
   }
   _wake.notify_all();
-  _thread.join();
+  _planned.notify_all();  // waitUntilIdle() returns: nothing more will be planned
 }
 
 void DynamicPlanner::start(const Eigen::Vector3f& camera, const Eigen::Vector3f& end,
@@ -245,6 +250,13 @@ bool DynamicPlanner::waitForPlans(std::size_t plans, std::chrono::milliseconds t
   return _planned.wait_for(lock, timeout, [&] { return _status.plans >= plans; });
 }
 
+bool DynamicPlanner::waitUntilIdle(std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(_mutex);
+  // Not searching, and (unless stopped) the thread's wake-up condition in run() is false.
+  return _planned.wait_for(
+      lock, timeout, [&] { return !_searching && (_stop || !(_started && _replan && !_pending)); });
+}
+
 void DynamicPlanner::run() {
   DynamicOccluders occluders(_planner.coarsePlanner().freeRoadmap(),
                              _planner.coarsePlanner().settings().cameraRadius);
@@ -254,6 +266,7 @@ void DynamicPlanner::run() {
     _wake.wait(lock, [&] { return _stop || (_started && _replan && !_pending); });
     if (_stop) return;
     _replan = false;
+    _searching = true;
     // Eq. 6: branch off the current path d = t·v·α ahead of the camera.
     const std::shared_ptr<const TransitionPath> base = _path;
     const std::uint64_t generation = _generation;
@@ -313,7 +326,10 @@ void DynamicPlanner::run() {
       else
         path = std::make_shared<TransitionPath>(std::move(plan.path));
     } catch (const StoppableMaps::Stopped&) {
-      return;  // asked to stop mid-search: the result is abandoned
+      lock.lock();  // asked to stop mid-search: the result is abandoned
+      _searching = false;
+      _planned.notify_all();
+      return;
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -321,6 +337,7 @@ void DynamicPlanner::run() {
     const double cpuMs = threadCpuMs() - cpu0;
 
     lock.lock();
+    _searching = false;
     ++_status.plans;
     _status.lastPlanMs = 1e3 * lastSeconds;
     _status.totalPlanCpuMs += cpuMs;

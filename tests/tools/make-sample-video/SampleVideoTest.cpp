@@ -14,6 +14,7 @@
 
 #include "../make-marker-card/ArMediaTestSupport.h"
 #include "FileSizeLimit.h"
+#include "RequiredTestData.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/sim/CameraColorModel.h"
@@ -419,6 +420,7 @@ TEST(SampleVideo, FullDiskIsAnErrorAndLeavesNothing) {
 
 #else
 TEST(SampleVideo, NotBuilt) {
-  GTEST_SKIP() << "camctl-make-sample-video not built";
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-sample-video",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
 }
 #endif

@@ -73,8 +73,7 @@ class DynamicPlanner {
   // `maps` (may be null) must outlive the planner and may be called from the planning thread.
   DynamicPlanner(std::shared_ptr<const Roadmap> roadmap, PlannerSettings planning,
                  OcclusionMapSource* maps, Settings settings);
-  // Stops the thread. An ongoing search is abandoned at its next occlusion map (the map
-  // being rendered finishes first); an A* search without maps runs to its end.
+  // Stops the thread (requestStop(), then waits for it).
   ~DynamicPlanner();
   DynamicPlanner(const DynamicPlanner&) = delete;
   DynamicPlanner& operator=(const DynamicPlanner&) = delete;
@@ -83,6 +82,11 @@ class DynamicPlanner {
   // camctl::Error for non-finite points.
   void start(const Eigen::Vector3f& camera, const Eigen::Vector3f& end,
              const Eigen::Vector3f& focus);
+  // Asks the thread to stop without waiting for it: an ongoing search is abandoned at its
+  // next occlusion map (the map being rendered finishes first; an A* search without maps
+  // runs to its end) and no new one starts. advance() keeps flying the current path. Lets
+  // a program (or a test holding the thread at a slow map) shut several planners down at once.
+  void requestStop();
   // Takes over a camera already flying `path` (e.g. a synchronously planned transition
   // whose focus started to move), `travelled` along it: the camera keeps flying it and the
   // next search branches off at the switch point ahead (Fig. 7), so the handover is seamless.
@@ -117,6 +121,14 @@ class DynamicPlanner {
 
   // Blocks until `plans` searches have finished or the timeout passed; true if they have.
   bool waitForPlans(std::size_t plans, std::chrono::milliseconds timeout) const;
+  // Blocks until the planning thread has caught up with every request made so far: no
+  // search running and none due (a new path waiting for the camera at its switch point
+  // counts as caught up: only advance() brings the camera there). True if it has, false
+  // after `timeout`. Frame loops that must not depend on the machine's speed (tests,
+  // replays, offline renders) call it after each frame to run the planner in lock step;
+  // a real-time loop never waits for the thread (Fig. 7). After requestStop(): true once
+  // the thread has left its search.
+  bool waitUntilIdle(std::chrono::milliseconds timeout) const;
 
   const TransitionPlanner& transitionPlanner() const { return _planner; }
 
@@ -157,6 +169,7 @@ class DynamicPlanner {
   mutable std::mutex _mutex;
   mutable std::condition_variable _wake, _planned;
   bool _stop = false, _started = false, _replan = false;
+  bool _searching = false;  // the thread works on a request (outside the lock)
   Eigen::Vector3f _camera = Eigen::Vector3f::Zero(), _end = Eigen::Vector3f::Zero(),
                   _focus = Eigen::Vector3f::Zero();
   Eigen::Vector3f _plannedEnd = Eigen::Vector3f::Zero(), _plannedFocus = Eigen::Vector3f::Zero();
