@@ -10,6 +10,12 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 build=build-fuzz
 jobs=${CAMCTL_FUZZ_JOBS:-$(nproc)}
+# A fixed seed makes a run repeatable: the same binary and corpus mutate the same way, so a
+# finding in CI reproduces anywhere. CAMCTL_FUZZ_SEED=0 lets libFuzzer pick one.
+# With the seed, a cap on the inputs tried keeps a CI run inside what was fuzzed before
+# (faster machines stop at the cap, slower ones at SECONDS); CAMCTL_FUZZ_RUNS=-1: no cap.
+seed=${CAMCTL_FUZZ_SEED:-1}
+runs=${CAMCTL_FUZZ_RUNS:-200000}
 
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
@@ -30,7 +36,7 @@ while read -r target maxlen; do
   cp -r "fuzz/corpus/$target/." "$corpus/"
   echo "== $target: ${seconds}s, inputs up to $maxlen bytes"
   if ! "$build/bin/$target" "$corpus" -max_total_time="$seconds" -max_len="$maxlen" \
-      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$artifacts" \
+      -rss_limit_mb=2048 -timeout=10 -seed="$seed" -runs="$runs" -print_final_stats=1 -artifact_prefix="$artifacts" \
       >"$work/$target/log" 2>&1; then
     tail -n 60 "$work/$target/log"
     # Keep the crashing inputs where CI can collect them (the work folder is removed).

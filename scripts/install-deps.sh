@@ -17,6 +17,9 @@ packages=(
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev
   stress  # CPU load for the stress runs of the planner tests (#17)
+  # the sanitizer and fuzz stages of scripts/test.sh: clang 14 with libFuzzer and the
+  # ASan/UBSan/TSan runtimes
+  clang libclang-rt-14-dev
   # windowed tests of camctl-viewer: a virtual X server and real input events (XTest)
   xvfb xauth libxtst-dev xdotool
   # the ray-throughput ceiling peer of bench_roadmap (bench only)

@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds camctl and runs the whole test suite (what CI runs).
+# What CI runs (README "Reliability"): installs the dependencies, builds camctl (Release),
+# runs the whole test suite, then the sanitizer stages: libFuzzer with ASan and UBSan on
+# every file reader (scripts/fuzz.sh, 20 s a target) and ThreadSanitizer on the planner's
+# threads (scripts/tsan.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+scripts/fuzz.sh 20
+scripts/tsan.sh

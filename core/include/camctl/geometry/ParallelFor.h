@@ -15,6 +15,22 @@
 
 namespace camctl {
 
+// ThreadSanitizer sees only instrumented code, and Debian's libtbb is not: its scheduler's
+// synchronization is invisible and its own benign races (the partitioner's steal flag) are
+// reported. A TSan build (scripts/tsan.sh) therefore runs every parallelFor on the calling
+// thread and checks the project's own threads (the dynamic planner's) instead.
+#if defined(__SANITIZE_THREAD__)
+inline constexpr bool kSerialParallelFor = true;
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+inline constexpr bool kSerialParallelFor = true;
+#else
+inline constexpr bool kSerialParallelFor = false;
+#endif
+#else
+inline constexpr bool kSerialParallelFor = false;
+#endif
+
 // The number of workers a parallelFor with `threads` uses (0: TBB's default).
 inline unsigned resolveThreadCount(unsigned threads) {
   return threads != 0 ? threads
@@ -23,7 +39,7 @@ inline unsigned resolveThreadCount(unsigned threads) {
 
 template <typename Body>
 void parallelFor(std::size_t count, unsigned threads, Body&& body, std::size_t chunk = 256) {
-  if (threads == 1 || count <= chunk) {
+  if (kSerialParallelFor || threads == 1 || count <= chunk) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
