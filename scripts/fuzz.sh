@@ -55,4 +55,4 @@ if ((${#failed[@]})); then
   echo "fuzzing failed: ${failed[*]}" >&2
   exit 1
 fi
-echo "fuzzing passed: every target ran ${seconds}s without a finding"
+echo "fuzzing passed: no finding in any target (${seconds} s or ${runs} inputs each, seed ${seed})"

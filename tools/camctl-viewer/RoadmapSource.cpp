@@ -1,7 +1,10 @@
 #include "RoadmapSource.h"
 
+#include <cstdio>
 #include <memory>
 
+#include "camctl/planning/RoadmapEstimate.h"
+#include "common/MemoryBudget.h"
 #include "common/ProgressBar.h"
 #include "osgCamCtl/SceneCollision.h"
 
@@ -21,10 +24,17 @@ osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::build(osg::Node& scene,
                                                           std::optional<float> cellSize) {
   camctl::RoadmapSettings settings;
   // The box of the triangles alone (no Bullet scene: the build makes the one it needs).
+  const camctl::Aabb bounds = osgCamCtl::SceneCollision::triangles(scene).bounds();
   settings.cellSize =
-      cellSize ? *cellSize
-               : camctl::RoadmapSettings::roughCellSize(
-                     osgCamCtl::SceneCollision::triangles(scene).bounds(), kDefaultSpheres);
+      cellSize ? *cellSize : camctl::RoadmapSettings::roughCellSize(bounds, kDefaultSpheres);
+  // A --dx too fine for the memory budget is refused before the build allocates.
+  if (!bounds.empty()) {
+    const camctl::RoadmapEstimate estimate = camctl::RoadmapEstimate::of(bounds, settings);
+    char what[160];
+    std::snprintf(what, sizeof what, "the roadmap at Δx %g (about %.3g spheres)", settings.cellSize,
+                  estimate.spheres);
+    cli::MemoryBudget::require(estimate.bytes, what, "choose a larger --dx");
+  }
   common::ProgressBar bar;
   return osgCamCtl::RoadmapNode::build(
       scene, settings,

@@ -2,6 +2,7 @@
 
 #include "camctl/Error.h"
 #include "common/CliApp.h"
+#include "common/MemoryBudget.h"
 #include "common/ValueParsers.h"
 #include "common/ViewArguments.h"
 
@@ -88,6 +89,7 @@ void Definition::defineKit(ViewerOptions& options) {
       },
       "grid spacing Δx of the roadmap built at start-up (default: from the scene's size)")
       ->type_name("X");
+  camctl::cli::MemoryBudget::addOption(app);
   cubeOption = CliApp::addText(app, "--balance", options.cubeFile,
                                "color balance toward a 3D LUT (F4 toggles it)")
                    ->type_name("FILE.cube");

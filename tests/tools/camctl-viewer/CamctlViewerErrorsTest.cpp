@@ -125,4 +125,17 @@ TEST_F(CamctlViewerErrors, BadCubeFile) {
               "look.cube", "");
 }
 
+TEST_F(CamctlViewerErrors, RoadmapTooLargeForTheMemoryBudget) {
+  // The roadmap built at start-up is estimated first: a Δx far too fine is refused at once,
+  // and the viewer goes on without the kit's cameras, saying why in one line.
+  const ToolResult run = runViewer(headless({camctl_test::townModel(), "--dx", "0.001"}));
+  EXPECT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(run.errLines().size(), 1u) << run.err;
+  EXPECT_EQ(run.errLines()[0].rfind("camctl-viewer: warning: no roadmap", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find("the roadmap at Δx 0.001"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("--max-memory"), std::string::npos) << run.err;
+  expectError(runViewer(headless({camctl_test::townModel(), "--max-memory", "-3"})),
+              "'--max-memory'", "bad value '-3'");
+}
+
 }  // namespace
