@@ -19,7 +19,6 @@
 #include "RoadmapReport.h"
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
-#include "camctl/planning/RoadmapEstimate.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "common/CameraPath.h"
 #include "common/FrameRenderer.h"
@@ -54,11 +53,7 @@ void requireMemory(osg::Node& scene, const RoadmapOptions& options) {
   if (!box.valid()) return;  // no geometry: the builder says so
   const camctl::Aabb region = options.settings.bounds.value_or(
       camctl::Aabb{osgCamCtl::toEigen(box._min), osgCamCtl::toEigen(box._max)});
-  const camctl::RoadmapEstimate estimate = camctl::RoadmapEstimate::of(region, options.settings);
-  char what[200];
-  std::snprintf(what, sizeof what, "the roadmap at Δx %g (%.3g grid cells, about %.3g spheres)",
-                options.settings.cellSize, estimate.cells, estimate.spheres);
-  camctl::cli::MemoryBudget::require(estimate.bytes, what, "choose a larger --dx");
+  camctl::cli::MemoryBudget::requireRoadmap(region, options.settings);
 }
 
 int build(const RoadmapOptions& options) {

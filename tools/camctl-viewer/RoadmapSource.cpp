@@ -1,9 +1,7 @@
 #include "RoadmapSource.h"
 
-#include <cstdio>
 #include <memory>
 
-#include "camctl/planning/RoadmapEstimate.h"
 #include "common/MemoryBudget.h"
 #include "common/ProgressBar.h"
 #include "osgCamCtl/SceneCollision.h"
@@ -28,13 +26,7 @@ osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::build(osg::Node& scene,
   settings.cellSize =
       cellSize ? *cellSize : camctl::RoadmapSettings::roughCellSize(bounds, kDefaultSpheres);
   // A --dx too fine for the memory budget is refused before the build allocates.
-  if (!bounds.empty()) {
-    const camctl::RoadmapEstimate estimate = camctl::RoadmapEstimate::of(bounds, settings);
-    char what[160];
-    std::snprintf(what, sizeof what, "the roadmap at Δx %g (about %.3g spheres)", settings.cellSize,
-                  estimate.spheres);
-    cli::MemoryBudget::require(estimate.bytes, what, "choose a larger --dx");
-  }
+  if (!bounds.empty()) cli::MemoryBudget::requireRoadmap(bounds, settings);
   common::ProgressBar bar;
   return osgCamCtl::RoadmapNode::build(
       scene, settings,

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "camctl/Error.h"
+#include "camctl/planning/RoadmapEstimate.h"
 #include "common/CliApp.h"
 
 namespace camctl::cli {
@@ -48,6 +49,15 @@ void MemoryBudget::require(double bytes, std::string_view what, std::string_view
   throw camctl::Error(std::string(what) + " would need about " + format(bytes) +
                       ", more than the memory limit of " + format(limit()) + "; " +
                       std::string(advice) + " or raise the limit with --max-memory");
+}
+
+void MemoryBudget::requireRoadmap(const camctl::Aabb& region,
+                                  const camctl::RoadmapSettings& settings) {
+  const camctl::RoadmapEstimate estimate = camctl::RoadmapEstimate::of(region, settings);
+  char what[200];
+  std::snprintf(what, sizeof what, "the roadmap at Δx %g (%.3g grid cells, about %.3g spheres)",
+                settings.cellSize, estimate.cells, estimate.spheres);
+  require(estimate.bytes, what, "choose a larger --dx");
 }
 
 void MemoryBudget::addOption(CLI::App& app) {

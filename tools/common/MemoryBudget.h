@@ -9,6 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "camctl/geometry/Aabb.h"
+#include "camctl/planning/RoadmapSettings.h"
+
 namespace CLI {
 class App;
 }
@@ -25,6 +28,10 @@ class MemoryBudget {
   // Throws camctl::Error("WHAT would need about X, more than the memory limit of Y; raise
   // it with --max-memory or OPTION") when `bytes` exceeds the limit.
   static void require(double bytes, std::string_view what, std::string_view advice);
+
+  // require() for a roadmap build of `region` with `settings` (camctl::RoadmapEstimate):
+  // "the roadmap at Δx D (N grid cells, about M spheres) would need about ...".
+  static void requireRoadmap(const camctl::Aabb& region, const camctl::RoadmapSettings& settings);
 
   // "1.4 GiB", "310 MiB".
   static std::string format(double bytes);
