@@ -6,6 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
+
 #include "camctl/Error.h"
 #include "osgCamCtl/levels/BspFile.h"
 #include "osgCamCtl/levels/OpenArenaLevel.h"
@@ -86,6 +89,15 @@ std::vector<BspSpawnPoint> BspSpawnPoints::parseEntities(std::string_view text,
 
 std::vector<BspSpawnPoint> BspSpawnPoints::read(const std::filesystem::path& file) {
   return parseEntities(BspFile::entities(file, kMaxEntityBytes), file.string());
+}
+
+std::optional<BspSpawnPoint> BspSpawnPoints::firstOf(const std::vector<std::string>& models) {
+  for (const std::string& model : models) {
+    if (osgDB::getLowerCaseFileExtension(model) != "bsp") continue;
+    const std::vector<BspSpawnPoint> spawns = read(osgDB::findDataFile(model));
+    if (!spawns.empty()) return spawns.front();
+  }
+  return std::nullopt;
 }
 
 }  // namespace osgCamCtl

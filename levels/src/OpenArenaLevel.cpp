@@ -14,12 +14,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <mutex>
 #include <system_error>
 
 #include "Pk3Archive.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/levels/BspRepair.h"
+#include "osgCamCtl/levels/BspTextureLookup.h"
 
 namespace osgCamCtl {
 namespace fs = std::filesystem;
@@ -105,33 +105,6 @@ const char* environment(const char* name) {
   const char* value = std::getenv(name);
   return value && *value ? value : nullptr;
 }
-
-// OSG's Quake 3 reader (osgdb_bsp, Q3BSPReader) reads each texture with
-// osgDB::readRefImageFile(name) and no Options, so a database path on the Options given
-// to the .bsp read never reaches those look-ups; the only path list they search is the
-// Registry's data file path list. This puts the cache root at its front for the duration
-// of one read and takes it off again; reads through this class are serialized. (Other
-// threads reading files through osgDB at that moment would see the extra entry.)
-class ScopedDataPath {
- public:
-  explicit ScopedDataPath(const std::string& dir) : _lock(mutex()), _dir(dir) {
-    osgDB::Registry::instance()->getDataFilePathList().push_front(_dir);
-  }
-  ~ScopedDataPath() {
-    auto& list = osgDB::Registry::instance()->getDataFilePathList();
-    if (auto it = std::find(list.begin(), list.end(), _dir); it != list.end()) list.erase(it);
-  }
-  ScopedDataPath(const ScopedDataPath&) = delete;
-  ScopedDataPath& operator=(const ScopedDataPath&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> _lock;
-  std::string _dir;
-};
 
 }  // namespace
 
@@ -286,7 +259,8 @@ osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name)
   options->getDatabasePathList().push_front(unpacked.root.string());
   osg::ref_ptr<osg::Node> bsp;
   {
-    ScopedDataPath texturePath(unpacked.root.string());  // see ScopedDataPath
+    // Textures from the cache root, by the extension that exists (BspTextureLookup).
+    BspTextureLookup textures(unpacked.bsp);
     bsp = osgDB::readRefNodeFile(unpacked.bsp.string(), options.get());
   }
   if (!bsp) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "TransitionShot.h"
 #include "ViewOptions.h"
@@ -20,6 +21,7 @@
 #include "common/RunTool.h"
 #include "common/SceneLoader.h"
 #include "common/StereoView.h"
+#include "osgCamCtl/levels/BspSpawnPoints.h"
 
 using namespace camctl::view;
 
@@ -52,7 +54,12 @@ CameraPath cameraPath(const ViewOptions& options, const osg::BoundingSphere& bou
   if (!options.pathFile.empty())
     return CameraPath::animation(CameraPath::readAnimationPath(options.pathFile));
   if (options.orbit) return CameraPath::orbit(bound, fovy, aspect);
-  const LookAt defaults = CameraPath::home(bound, fovy, aspect);
+  LookAt defaults = CameraPath::home(bound, fovy, aspect);
+  // A Quake 3 level is seen as its first player sees it, not from outside its shell.
+  if (!options.eye && !options.center)
+    if (const std::optional<osgCamCtl::BspSpawnPoint> spawn =
+            osgCamCtl::BspSpawnPoints::firstOf(options.models))
+      defaults = {spawn->eye(), spawn->eye() + spawn->lookDirection(), osg::Vec3d(0, 0, 1)};
   return CameraPath::fixed({options.eye.value_or(defaults.eye),
                             options.center.value_or(defaults.center),
                             options.up.value_or(defaults.up)});

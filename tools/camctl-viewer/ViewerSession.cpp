@@ -116,16 +116,10 @@ void ViewerSession::setStartView(osgGA::KeySwitchMatrixManipulator& cameras) con
 }
 
 void ViewerSession::startAtSpawnPoint(osgGA::KeySwitchMatrixManipulator& cameras) const {
-  for (const std::string& model : _options.models) {
-    if (osgDB::getLowerCaseFileExtension(model) != "bsp") continue;
-    const std::vector<osgCamCtl::BspSpawnPoint> spawns =
-        osgCamCtl::BspSpawnPoints::read(osgDB::findDataFile(model));
-    if (spawns.empty()) continue;
-    // A Quake 3 level opens where its first player starts, looking where the player looks.
-    const osgCamCtl::BspSpawnPoint& spawn = spawns.front();
-    cameras.setHomePosition(spawn.eye(), spawn.eye() + spawn.lookDirection(), {0, 0, 1});
-    return;
-  }
+  // A Quake 3 level opens where its first player starts, looking where the player looks.
+  if (const std::optional<osgCamCtl::BspSpawnPoint> spawn =
+          osgCamCtl::BspSpawnPoints::firstOf(_options.models))
+    cameras.setHomePosition(spawn->eye(), spawn->eye() + spawn->lookDirection(), {0, 0, 1});
 }
 
 int ViewerSession::run() {

@@ -1,5 +1,6 @@
 #include "common/SceneLoader.h"
 
+#include <osg/Notify>
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
 #include <osgDB/ReaderWriter>
@@ -15,6 +16,7 @@
 #include "camctl/Error.h"
 #include "osgCamCtl/levels/BspFile.h"
 #include "osgCamCtl/levels/BspRepair.h"
+#include "osgCamCtl/levels/BspTextureLookup.h"
 
 namespace camctl::view {
 
@@ -40,10 +42,19 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
     fail(file, "no osgDB plugin reads '." + extension + "' files");
 
   // OSG's bsp plugin trusts the file's lump directory: a damaged level is refused first.
-  if (extension == "bsp")
+  // Its textures are found from the level's root, by the extension that exists.
+  std::optional<osgCamCtl::BspTextureLookup> textures;
+  if (extension == "bsp") {
     if (const std::optional<std::string> why = osgCamCtl::BspFile::problem(found)) fail(file, *why);
+    textures.emplace(found);
+  }
   osgDB::ReaderWriter::ReadResult result =
       osgDB::Registry::instance()->readNode(found, osgDB::Registry::instance()->getOptions());
+  if (textures) {
+    const std::string missing = textures->missingSummary();
+    textures.reset();
+    if (!missing.empty()) OSG_WARN << "warning: level '" << file << "': " << missing << std::endl;
+  }
   if (!result.validNode()) {
     std::string why = "not a valid '." + extension + "' file";
     if (!result.message().empty()) why += " (" + result.message() + ")";

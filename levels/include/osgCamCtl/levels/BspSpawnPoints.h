@@ -10,6 +10,8 @@
 // Quake units in metres (1 unit = 0.0254 m, OpenArenaLevel::kMetresPerUnit) with y negated;
 // the eye is the player's view height above the origin.
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -37,6 +39,9 @@ class BspSpawnPoints {
   // The spawn points of a .bsp file, in the order of its entity lump (none: empty).
   // Throws camctl::Error naming the file for an unreadable or malformed one.
   static std::vector<BspSpawnPoint> read(const std::filesystem::path& file);
+  // The first spawn point of the first .bsp among `models` (names as osgDB's data file
+  // path finds them), where a viewer opens a level; none without a .bsp or a spawn point.
+  static std::optional<BspSpawnPoint> firstOf(const std::vector<std::string>& models);
   // The same from the entity lump's text; `name` names it in errors.
   static std::vector<BspSpawnPoint> parseEntities(std::string_view text, std::string_view name);
 };
