@@ -53,6 +53,7 @@ if(CAMCTL_SANITIZE)
   add_compile_options(-fsanitize=${CAMCTL_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${CAMCTL_SANITIZE})
+  set(CAMCTL_SANITIZER_LINK_FLAGS "-fsanitize=${CAMCTL_SANITIZE}")
 endif()
 
 # Warnings for the project's own code only (third-party headers are SYSTEM).

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# The fuzz stage of CI (#17): builds the libFuzzer targets of fuzz/ with clang into
-# build-fuzz/ (only the libraries the readers need), replays every committed corpus
-# (ctest), then fuzzes each reader for SECONDS (default 20) on a copy of its corpus, so the
-# committed one stays as it is. Fails on any crash, UB, leak, timeout or OOM, naming the
+# The fuzz stage of CI (#17): builds the libFuzzer targets of fuzz/ in the sanitizer build
+# build-asan/ (scripts/configure-asan.sh; after scripts/asan.sh they are built already),
+# replays every committed corpus (ctest), then fuzzes each reader for SECONDS (default 20)
+# on a copy of its corpus, so the committed one stays as it is. Fails on any crash, UB, leak, timeout or OOM, naming the
 # target and the input that caused it.
 # Usage: scripts/fuzz.sh [SECONDS]   (needs clang and libclang-rt-dev: see fuzz/README.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
-build=build-fuzz
+build=build-asan
 jobs=${CAMCTL_FUZZ_JOBS:-$(nproc)}
 # A fixed seed makes a run repeatable: the same binary and corpus mutate the same way, so a
 # finding in CI reproduces anywhere. CAMCTL_FUZZ_SEED=0 lets libFuzzer pick one.
@@ -17,12 +17,9 @@ jobs=${CAMCTL_FUZZ_JOBS:-$(nproc)}
 seed=${CAMCTL_FUZZ_SEED:-1}
 runs=${CAMCTL_FUZZ_RUNS:-200000}
 
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
-  "${launcher[@]}" -DCAMCTL_BUILD_FUZZERS=ON -DCAMCTL_BUILD_TESTS=OFF \
-  -DCAMCTL_BUILD_BENCH=OFF -DCAMCTL_BUILD_TOOLS=OFF >/dev/null
+scripts/configure-asan.sh
 ninja -C "$build" -j"$jobs" camctl_fuzzers
+source scripts/sanitizer-options.sh
 
 # Every committed input, once: yesterday's crashes stay fixed.
 ctest --test-dir "$build/fuzz" --output-on-failure -j"$jobs"
