@@ -1,6 +1,7 @@
 #include "osgCamCtl/levels/BspFile.h"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <istream>
@@ -45,6 +46,13 @@ std::int32_t little(const unsigned char* p) {
   return static_cast<std::int32_t>(
       static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
       static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+float littleFloat(const unsigned char* p) {
+  const std::uint32_t bits = static_cast<std::uint32_t>(little(p));
+  float value;
+  std::memcpy(&value, &bits, sizeof(value));
+  return value;
 }
 
 // What is wrong with the file; the public calls word it for their callers.
@@ -123,6 +131,74 @@ struct Checker {
     }
   }
 
+  // [first, first + count) inside a lump of `records` records.
+  static bool inRange(std::int32_t first, std::int32_t count, std::int64_t records) {
+    return first >= 0 && count >= 0 && std::int64_t{first} + count <= records;
+  }
+
+  // Planes: finite, with a normal that is not zero (brush clipping divides by it).
+  void planes() {
+    const std::vector<unsigned char> planes = read(Planes);
+    for (std::int64_t i = 0; i < count[Planes]; ++i) {
+      const unsigned char* p = planes.data() + i * kRecordBytes[Planes];
+      double squared = 0;
+      for (int k = 0; k < 4; ++k) {
+        const float v = littleFloat(p + 4 * k);
+        if (!std::isfinite(v) || std::abs(v) > BspFile::kMaxCoordinate)
+          fail("plane " + std::to_string(i) + " is not finite");
+        if (k < 3) squared += double{v} * v;
+      }
+      if (squared < 0.25 || squared > 4.0)
+        fail("plane " + std::to_string(i) + " has no unit normal");
+    }
+  }
+
+  // Brushes, their sides, the leaves' brush lists, the nodes' planes and the models: every
+  // index in range, and no brush with more sides than a compiler writes (a brush's polygons
+  // cost sides² clips, so this bounds the work a crafted file can ask for).
+  void brushes() {
+    const std::vector<unsigned char> brushes = read(Brushes), sides = read(BrushSides);
+    for (std::int64_t i = 0; i < count[Brushes]; ++i) {
+      const unsigned char* b = brushes.data() + i * kRecordBytes[Brushes];
+      const std::int32_t first = little(b), n = little(b + 4), shader = little(b + 8);
+      const std::string what = "brush " + std::to_string(i);
+      if (!inRange(first, n, count[BrushSides])) fail(what + " uses sides outside their lump");
+      if (n > BspFile::kMaxBrushSides) fail(what + " has too many sides");
+      if (shader < 0 || shader >= count[Shaders]) fail(what + " names a missing shader");
+    }
+    for (std::int64_t i = 0; i < count[BrushSides]; ++i) {
+      const unsigned char* s = sides.data() + i * kRecordBytes[BrushSides];
+      const std::int32_t plane = little(s), shader = little(s + 4);
+      const std::string what = "brush side " + std::to_string(i);
+      if (plane < 0 || plane >= count[Planes]) fail(what + " names a missing plane");
+      if (shader < 0 || shader >= count[Shaders]) fail(what + " names a missing shader");
+    }
+    const std::vector<unsigned char> leafBrushes = read(LeafBrushes);
+    for (std::int64_t i = 0; i < count[LeafBrushes]; ++i) {
+      const std::int32_t brush = little(leafBrushes.data() + 4 * i);
+      if (brush < 0 || brush >= count[Brushes])
+        fail("leaf brush " + std::to_string(i) + " names a missing brush");
+    }
+    const std::vector<unsigned char> nodes = read(Nodes);
+    for (std::int64_t i = 0; i < count[Nodes]; ++i) {
+      const std::int32_t plane = little(nodes.data() + i * kRecordBytes[Nodes]);
+      if (plane < 0 || plane >= count[Planes])
+        fail("node " + std::to_string(i) + " names a missing plane");
+    }
+  }
+
+  void models() {
+    const std::vector<unsigned char> models = read(Models);
+    for (std::int64_t i = 0; i < count[Models]; ++i) {
+      const unsigned char* m = models.data() + i * kRecordBytes[Models];
+      const std::string what = "model " + std::to_string(i);
+      if (!inRange(little(m + 24), little(m + 28), count[Faces]))
+        fail(what + " uses faces outside their lump");
+      if (!inRange(little(m + 32), little(m + 36), count[Brushes]))
+        fail(what + " uses brushes outside their lump");
+    }
+  }
+
   void visibility() {
     if (length[VisData] == 0) return;
     if (length[VisData] < 8) fail("its visibility data is shorter than its header");
@@ -152,6 +228,9 @@ std::optional<std::string> BspFile::problem(std::istream& in) {
     Checker checker{in};
     checker.header();
     checker.faces();
+    checker.planes();
+    checker.brushes();
+    checker.models();
     checker.visibility();
   } catch (const Problem& problem) {
     return problem.why;

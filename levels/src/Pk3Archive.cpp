@@ -86,6 +86,31 @@ std::size_t Pk3Archive::extract(const std::function<bool(const std::string&)>& w
   return written;
 }
 
+std::string Pk3Archive::read(const std::string& name, std::size_t maxBytes) const {
+  const std::string failure = "cannot read " + name + " from the pk3 archive " + quoted(_path);
+  zip_stat_t stat;
+  zip_stat_init(&stat);
+  if (zip_stat(_archive, name.c_str(), 0, &stat) != 0 || !(stat.valid & ZIP_STAT_SIZE))
+    throw camctl::Error(failure + ": " + zip_strerror(_archive));
+  if (stat.size > maxBytes)
+    throw camctl::Error(failure + ": larger than " + std::to_string(maxBytes) + " bytes");
+  std::unique_ptr<zip_file_t, int (*)(zip_file_t*)> member(zip_fopen_index(_archive, stat.index, 0),
+                                                           zip_fclose);
+  if (!member) throw camctl::Error(failure + ": " + zip_strerror(_archive));
+  std::string bytes(static_cast<std::size_t>(stat.size), '\0');
+  std::size_t filled = 0;
+  while (filled < bytes.size()) {
+    const zip_int64_t n = zip_fread(member.get(), bytes.data() + filled, bytes.size() - filled);
+    if (n < 0) throw camctl::Error(failure + ": " + zip_file_strerror(member.get()));
+    if (n == 0) throw camctl::Error(failure + ": shorter than its directory says");
+    filled += static_cast<std::size_t>(n);
+  }
+  char probe;  // reading to the end makes libzip check the member's CRC
+  if (zip_fread(member.get(), &probe, 1) < 0)
+    throw camctl::Error(failure + ": " + zip_file_strerror(member.get()));
+  return bytes;
+}
+
 void Pk3Archive::extractMember(unsigned long long index, const std::string& name,
                                const fs::path& file) const {
   const std::string failure = "cannot unpack " + name + " from the pk3 archive " + quoted(_path);

@@ -27,6 +27,8 @@ class Pk3Archive {
   // that would leave `destination` (absolute, or with a ".." part) are skipped.
   std::size_t extract(const std::function<bool(const std::string&)>& wanted,
                       const std::filesystem::path& destination) const;
+  // The bytes of member `name`; throws if it is missing, corrupt or larger than `maxBytes`.
+  std::string read(const std::string& name, std::size_t maxBytes) const;
 
  private:
   void extractMember(unsigned long long index, const std::string& name,

@@ -9,6 +9,9 @@
 //    its records, record counts bounded;
 //  - the faces' references in range: shader, vertices and mesh vertices
 //    (and the mesh vertices' offsets into the face's vertices), face types 1–4, patch sizes;
+//  - the planes finite with unit normals; the brushes' sides, the brush sides' planes and
+//    shaders, the leaves' brushes, the nodes' planes and the models' faces and brushes in
+//    range, no brush with more than kMaxBrushSides sides;
 //  - the visibility data inside its lump.
 // BspSpawnPoints reads the entities through it; SceneLoader checks every .bsp first.
 #include <cstdint>
@@ -26,6 +29,10 @@ class BspFile {
   static constexpr std::size_t kHeaderBytes = 8 + 8 * kLumps;
   // Far above any shipped level; a count beyond it is taken as damage.
   static constexpr std::int64_t kMaxRecords = 1 << 24;
+  // q3map2 writes at most 1024 sides a brush (MAX_BUILD_SIDES); more is damage.
+  static constexpr std::int32_t kMaxBrushSides = 1024;
+  // Quake 3's world is ±65536 units (MAX_WORLD_COORD); plane distances beyond it are damage.
+  static constexpr float kMaxCoordinate = 1 << 20;
 
   // What is wrong with `file` ("its faces lump lies outside the file"), or nothing.
   static std::optional<std::string> problem(const std::filesystem::path& file);
