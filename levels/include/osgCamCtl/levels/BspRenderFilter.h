@@ -1,0 +1,38 @@
+#pragma once
+// Hides what Quake 3 does not draw in the node OSG's bsp plugin (Q3BSPReader) returns: the
+// plugin makes one drawable per face whatever its shader, so clip, trigger, hint and nodraw
+// surfaces, and faces whose texture it found no image for (it draws those white, polygons as
+// wireframes), show up as white boxes. Their drawables get node mask 0: culling and
+// SceneCollision (whose traversal mask meets no bit of 0) skip them.
+//
+// The plugin's drawables are matched to the .bsp's faces by the order it builds them in
+// (OSG 3.6 Q3BSPReader::convertFromBSP, one Geode): every mesh face (type 3) in file order,
+// then every polygon face (type 1), then each patch (type 2) as one drawable per 3 × 3 piece;
+// billboards make none. BspRepair keeps that order, so the filter works before or after it.
+// Sky faces: the plugin has no image for a sky shader (its skyParms name a box in env/),
+// so they come out untextured and are hidden too: the camera's clear colour stands in for the
+// sky; a sky box is not drawn.
+//
+//   osg::ref_ptr<osg::Node> level = SceneLoader::loadOne(bsp);   // or OpenArenaLevel::load
+//   BspRenderFilter::apply(*level, BspLevelGeometry::read(bsp));
+#include <osg/Node>
+
+#include "osgCamCtl/levels/BspLevelGeometry.h"
+
+namespace osgCamCtl {
+
+class BspRenderFilter {
+ public:
+  struct Report {
+    unsigned drawables = 0;   // the plugin's, matched to faces
+    unsigned undrawn = 0;     // hidden: nodraw, hint, skip, clip or trigger shaders
+    unsigned untextured = 0;  // hidden: no image for the face's texture (sky included)
+    unsigned sky = 0;         // of the hidden, faces of a sky shader
+    unsigned hidden() const { return undrawn + untextured; }
+  };
+  // Throws camctl::Error if `level` holds no Geode with the drawables the plugin makes for
+  // `geometry`'s level (another file, or a node not from the plugin). Idempotent.
+  static Report apply(osg::Node& level, const BspLevelGeometry& geometry);
+};
+
+}  // namespace osgCamCtl
