@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "Pk3Archive.h"
@@ -78,6 +79,7 @@ class Tokenizer {
 
   // The next token; with sameLine, none past the end of the current line.
   std::optional<std::string> next(bool sameLine) {
+    if (_pushed) return std::exchange(_pushed, std::nullopt);
     if (!skipBlanks(sameLine)) return std::nullopt;
     const char c = _text[_at];
     if (c == '{' || c == '}') return std::string(1, _text[_at++]);
@@ -95,10 +97,8 @@ class Tokenizer {
     return token;
   }
 
-  void skipLine() {
-    while (next(true)) {
-    }
-  }
+  // Gives `token` back: the next next() returns it.
+  void pushBack(std::string token) { _pushed = std::move(token); }
 
  private:
   void append(std::string& token, char c) {
@@ -138,7 +138,24 @@ class Tokenizer {
 
   std::string_view _text;
   std::size_t _at = 0;
+  std::optional<std::string> _pushed;
 };
+
+bool isKeyword(const std::string& token) {
+  const std::string word = lower(token);
+  return token == "{" || token == "}" || word == "surfaceparm" || word == "skyparms" ||
+         word == "blendfunc" || word == "alphafunc";
+}
+
+// The arguments of a keyword this parser does not need: the rest of its line, as Quake skips
+// them, but a keyword or brace on the same line (one-line shaders) is read after all.
+void skipArguments(Tokenizer& tokens) {
+  while (std::optional<std::string> token = tokens.next(true))
+    if (isKeyword(*token)) {
+      tokens.pushBack(std::move(*token));
+      return;
+    }
+}
 
 void applySurfaceParm(ShaderScript& shader, const std::string& parm) {
   for (const SurfaceParm& p : kSurfaceParms)
@@ -148,10 +165,15 @@ void applySurfaceParm(ShaderScript& shader, const std::string& parm) {
     }
 }
 
-// blendFunc's argument words: opaque only as GL_ONE GL_ZERO (the default).
-bool blends(const std::string& first, const std::optional<std::string>& second) {
-  if (first == "add" || first == "filter" || first == "blend") return true;
-  return !(first == "gl_one" && second && lower(*second) == "gl_zero");
+// blendFunc's arguments: a shorthand (add, filter, blend) or a source and destination
+// factor; opaque only as GL_ONE GL_ZERO (the default).
+bool blends(Tokenizer& tokens) {
+  const std::optional<std::string> first = tokens.next(true);
+  if (!first) return false;
+  const std::string source = lower(*first);
+  if (source == "add" || source == "filter" || source == "blend") return true;
+  const std::optional<std::string> second = tokens.next(true);
+  return !(source == "gl_one" && second && lower(*second) == "gl_zero");
 }
 
 // The body of one shader after its opening brace; false if the text ended inside it.
@@ -175,13 +197,13 @@ bool parseBody(Tokenizer& tokens, ShaderScript& shader) {
     } else if (depth == 1 && keyword == "skyparms") {
       if (const std::optional<std::string> box = tokens.next(true); box && *box != "-")
         shader.skyBox = *box;
-    } else if (depth == 2 && keyword == "blendfunc" && stage == 1) {
-      if (const std::optional<std::string> first = tokens.next(true))
-        shader.blended = blends(lower(*first), tokens.next(true));
+    } else if (depth == 2 && keyword == "blendfunc") {
+      const bool blended = blends(tokens);
+      if (stage == 1) shader.blended = blended;  // later stages blend onto the first
     } else if (depth == 2 && keyword == "alphafunc") {
       shader.alphaTested = true;
     }
-    tokens.skipLine();  // the rest of a keyword's line are its arguments
+    skipArguments(tokens);
   }
   return true;
 }

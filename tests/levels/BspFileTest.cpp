@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -188,4 +190,71 @@ TEST(BspFile, StreamsNameEachDamageClass) {
   put(hugeVis.lumps[16], 0x7FFFFFFF);
   put(hugeVis.lumps[16], 0x7FFFFFFF);
   EXPECT_EQ(streamProblem(hugeVis.bytes()), "its visibility data runs past its lump");
+}
+
+namespace {
+
+// validLevel() with a plane, a brush of one side, a model, a node and a leaf brush: each
+// argument is the index the record holds.
+Level brushLevel(std::int32_t sidePlane = 0, std::int32_t brushFirstSide = 0,
+                 std::int32_t brushSides = 1, std::int32_t modelFirstBrush = 0,
+                 std::int32_t modelFaces = 1, float planeX = 1.0f) {
+  Level level = validLevel();
+  auto putFloat = [](std::string& bytes, float v) {
+    std::int32_t bits;
+    std::memcpy(&bits, &v, sizeof(bits));
+    put(bytes, bits);
+  };
+  for (float v : {planeX, 0.0f, 0.0f, 64.0f}) putFloat(level.lumps[2], v);
+  for (std::int32_t v : {brushFirstSide, brushSides, 0}) put(level.lumps[8], v);
+  for (std::int32_t v : {sidePlane, 0}) put(level.lumps[9], v);
+  level.lumps[7] = std::string(24, '\0');
+  for (std::int32_t v : {0, modelFaces, modelFirstBrush, 1}) put(level.lumps[7], v);
+  put(level.lumps[6], 0);  // a leaf brush
+  std::string node;        // plane, children, mins, maxs
+  for (std::int32_t v : {0, -1, -1, 0, 0, 0, 0, 0, 0}) put(node, v);
+  level.lumps[3] = node;
+  return level;
+}
+
+}  // namespace
+
+// The brush lumps (#18): every index a brush, brush side, leaf brush, node or model holds
+// is in range, planes are finite, brushes have a bounded number of sides.
+TEST(BspFile, BrushLumpsAreCheckedIndexByIndex) {
+  EXPECT_EQ(streamProblem(brushLevel().bytes()), "");
+  EXPECT_EQ(streamProblem(brushLevel(1).bytes()), "brush side 0 names a missing plane");
+  EXPECT_EQ(streamProblem(brushLevel(-1).bytes()), "brush side 0 names a missing plane");
+  EXPECT_EQ(streamProblem(brushLevel(0, 1).bytes()), "brush 0 uses sides outside their lump");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0, -1).bytes()), "brush 0 uses sides outside their lump");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0x7FFFFFFF, 0x7FFFFFFF).bytes()),
+            "brush 0 uses sides outside their lump");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0, 1, 1).bytes()),
+            "model 0 uses brushes outside their lump");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0, 1, 0, 2).bytes()),
+            "model 0 uses faces outside their lump");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0, 1, 0, 1, std::nanf("")).bytes()),
+            "plane 0 is not finite");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0, 1, 0, 1, 1e30f).bytes()), "plane 0 is not finite");
+  EXPECT_EQ(streamProblem(brushLevel(0, 0, 1, 0, 1, 0.0f).bytes()), "plane 0 has no unit normal");
+  Level shader = brushLevel();
+  std::string bad;
+  put(bad, 7);
+  shader.lumps[8].replace(8, 4, bad);
+  EXPECT_EQ(streamProblem(shader.bytes()), "brush 0 names a missing shader");
+  Level sideShader = brushLevel();
+  sideShader.lumps[9].replace(4, 4, bad);
+  EXPECT_EQ(streamProblem(sideShader.bytes()), "brush side 0 names a missing shader");
+  Level leaf = brushLevel();
+  leaf.lumps[6] = bad;
+  EXPECT_EQ(streamProblem(leaf.bytes()), "leaf brush 0 names a missing brush");
+  Level node = brushLevel();
+  node.lumps[3].replace(0, 4, bad);
+  EXPECT_EQ(streamProblem(node.bytes()), "node 0 names a missing plane");
+  // More sides than any compiler writes: bounded work for the polygons, refused.
+  Level many = brushLevel(0, 0, BspFile::kMaxBrushSides + 1);
+  for (int i = 0; i < BspFile::kMaxBrushSides; ++i) many.lumps[9] += many.lumps[9].substr(0, 8);
+  EXPECT_EQ(streamProblem(many.bytes()), "brush 0 has too many sides");
+  // Through the file: camctl::Error naming it.
+  EXPECT_NE(errorOf(brushLevel(5).bytes()).find("names a missing plane"), std::string::npos);
 }

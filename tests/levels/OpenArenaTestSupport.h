@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -37,11 +38,20 @@ using camctl_test::TempFolder;
                            "install the Debian packages openarena-data and " \
                            "openarena-081-maps (scripts/install-deps.sh)")
 
+// Where tests that only read maps unpack them: $CAMCTL_CACHE_DIR when set (shared between
+// runs), else one temporary folder for the whole test process.
+inline fs::path sharedLevelCache() {
+  static const std::unique_ptr<TempFolder> temporary =
+      std::getenv("CAMCTL_CACHE_DIR") ? nullptr : std::make_unique<TempFolder>("levels");
+  return temporary ? temporary->path() : fs::path(std::getenv("CAMCTL_CACHE_DIR"));
+}
+
 // What a Quake 3 .bsp says about itself, read straight from its lumps (header: "IBSP",
 // version 46, 17 (offset, length) pairs).
 struct RawBsp {
-  osg::BoundingBox vertexBounds;  // lump 10, 44-byte vertices: Quake units
-  std::size_t triangles = 0;      // lump 13, 104-byte faces: what the drawn faces make
+  osg::BoundingBox vertexBounds;             // lump 10, 44-byte vertices: Quake units
+  std::size_t triangles = 0;                 // lump 13, 104-byte faces: what the drawn faces make
+  std::vector<std::uint32_t> brushContents;  // lump 8's brushes: their shader's content flags
 };
 
 inline RawBsp readRawBsp(const fs::path& bsp) {
@@ -61,6 +71,14 @@ inline RawBsp readRawBsp(const fs::path& bsp) {
     float p[3];
     std::memcpy(p, data.data() + at, sizeof(p));
     raw.vertexBounds.expandBy(p[0], p[1], p[2]);
+  }
+  // Brush: first side, side count, shader; shader: name[64], surface and content flags.
+  const auto [shaders, shadersSize] = lump(1);
+  const auto [brushes, brushesSize] = lump(8);
+  for (std::int32_t at = brushes; at + 12 <= brushes + brushesSize; at += 12) {
+    const std::int32_t shader = readInt(at + 8);
+    if (shader >= 0 && shader < shadersSize / 72)
+      raw.brushContents.push_back(static_cast<std::uint32_t>(readInt(shaders + 72 * shader + 68)));
   }
   // Face: ..., type at +8, vertex count at +16, mesh index count at +24, patch size at +96.
   // Polygons are fans, meshes triangle lists, patches 3x3 pieces of 8x8x2 triangles each
