@@ -1,6 +1,7 @@
 #include "osgCamCtl/levels/BspRenderFilter.h"
 
 #include <osg/Geode>
+#include <osg/Geometry>
 #include <osg/NodeVisitor>
 #include <osg/Texture>
 
@@ -43,6 +44,27 @@ bool textured(const osg::Drawable& drawable) {
   return texture && texture->getImage(0);
 }
 
+// The plugin draws a polygon face as a triangle fan over its vertices; q3map2's merged (meta)
+// surfaces are not fans of their vertices, so the fan covers holes and misses parts. The
+// face's mesh vertices are its true triangles: they replace the fan. False if already done.
+bool triangulate(osg::Drawable& drawable, const BspLumps& lumps, const BspLumps::Face& face) {
+  auto* geometry = drawable.asGeometry();
+  if (!geometry || geometry->getNumPrimitiveSets() != 1 || face.meshVertCount < 3) return false;
+  const auto* fan = dynamic_cast<const osg::DrawArrays*>(geometry->getPrimitiveSet(0));
+  if (!fan || fan->getMode() != osg::PrimitiveSet::TRIANGLE_FAN ||
+      fan->getFirst() != face.firstVertex || fan->getCount() != face.vertexCount)
+    return false;
+  osg::ref_ptr<osg::DrawElementsUInt> triangles =
+      new osg::DrawElementsUInt(osg::PrimitiveSet::TRIANGLES);
+  for (int k = 0; k + 2 < face.meshVertCount; k += 3)
+    for (int corner = 0; corner < 3; ++corner)
+      triangles->push_back(static_cast<unsigned>(
+          face.firstVertex +
+          lumps.meshVerts[static_cast<std::size_t>(face.firstMeshVert + k + corner)]));
+  geometry->setPrimitiveSet(0, triangles.get());
+  return true;
+}
+
 }  // namespace
 
 BspRenderFilter::Report BspRenderFilter::apply(osg::Node& level, const BspLevelGeometry& geometry) {
@@ -61,6 +83,8 @@ BspRenderFilter::Report BspRenderFilter::apply(osg::Node& level, const BspLevelG
   for (unsigned i = 0; i < plugin->getNumDrawables(); ++i) {
     osg::Drawable* drawable = plugin->getDrawable(i);
     const BspLumps::Face& face = geometry.lumps().faces[static_cast<std::size_t>(faces[i])];
+    if (face.type == BspLumps::Polygon && triangulate(*drawable, geometry.lumps(), face))
+      ++report.triangulated;
     const BspLevelGeometry::Shader& shader = geometry.shader(face.shader);
     const bool clipOrTrigger = !(shader.contents & Q3Contents::Solid) &&
                                (shader.contents & (Q3Contents::PlayerClip | Q3Contents::Trigger));

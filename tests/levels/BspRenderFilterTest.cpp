@@ -1,7 +1,8 @@
 // BspRenderFilter on oa_dm1 as OpenArenaLevel::load gives it (textured, repaired): the
 // drawables of faces Quake 3 does not draw and those the plugin found no image for (its white
 // boxes and wireframes) get node mask 0; every drawable left has its texture; a second pass
-// changes nothing; a node that is not the plugin's for this level is refused.
+// changes nothing; the polygon faces are drawn with their own triangles, not the plugin's
+// fans; a node that is not the plugin's for this level is refused.
 #include "osgCamCtl/levels/BspRenderFilter.h"
 
 #include <gtest/gtest.h>
@@ -10,10 +11,12 @@
 #include <osg/NodeVisitor>
 #include <osg/Texture>
 
+#include <cmath>
 #include <iostream>
 
 #include "OpenArenaTestSupport.h"
 #include "camctl/Error.h"
+#include "camctl/geometry/CollisionScene.h"
 #include "osgCamCtl/SceneCollision.h"
 #include "osgCamCtl/levels/OpenArenaLevel.h"
 
@@ -41,6 +44,24 @@ struct DrawableCensus : osg::NodeVisitor {
   }
 };
 
+// How many of 200 rays from each seed (plugin frame, mirrored into the level's) first meet
+// `level`'s triangles where they meet `faces`, within 2 cm.
+int agreement(const osg::Node& level, const camctl::CollisionScene& faces,
+              const std::vector<Eigen::Vector3f>& seeds) {
+  const camctl::CollisionScene scene(osgCamCtl::SceneCollision::triangles(level));
+  int agree = 0;
+  for (const Eigen::Vector3f& seed : seeds)
+    for (int i = 0; i < 200; ++i) {
+      const double z = 1.0 - 2.0 * (i + 0.5) / 200, r = std::sqrt(1.0 - z * z), a = 2.39996 * i;
+      const Eigen::Vector3f from(seed.x(), -seed.y(), seed.z() + 0.66f);
+      const Eigen::Vector3f to =
+          from + 60.0f * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z).cast<float>();
+      const camctl::RayHit x = scene.closestHit(from, to), y = faces.closestHit(from, to);
+      agree += std::abs((x.hit ? x.fraction : 1.0f) - (y.hit ? y.fraction : 1.0f)) * 60.0f < 0.02f;
+    }
+  return agree;
+}
+
 }  // namespace
 
 TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
@@ -51,9 +72,12 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   options.dataDir = kPackageData;
   const BspLevelGeometry geometry = BspLevelGeometry::read(arena.unpack("oa_dm1").bsp, options);
 
+  options.frame = BspLevelGeometry::Frame::Level;  // as OpenArenaLevel::load gives it
+  const camctl::CollisionScene faces(
+      BspLevelGeometry::read(arena.unpack("oa_dm1").bsp, options).drawnFaces());
+  const int agreeBefore = agreement(*level, faces, geometry.seeds());
   DrawableCensus before;
   level->accept(before);
-  const std::size_t trianglesBefore = osgCamCtl::SceneCollision::triangles(*level).triangleCount();
   const BspRenderFilter::Report report = BspRenderFilter::apply(*level, geometry);
   DrawableCensus after;
   level->accept(after);
@@ -68,7 +92,15 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   EXPECT_EQ(after.hidden, report.hidden());
   EXPECT_GE(report.hidden(), before.visibleUntextured);
   EXPECT_EQ(after.visible + after.hidden, before.visible);
-  EXPECT_LT(osgCamCtl::SceneCollision::triangles(*level).triangleCount(), trianglesBefore);
+
+  // The polygon faces' fans became their mesh triangles: rays from the seeds meet the
+  // level's triangles where they meet the .bsp's own face triangles, but for hidden faces.
+  EXPECT_GT(report.triangulated, 100u);
+  const int agreeAfter = agreement(*level, faces, geometry.seeds());
+  std::cout << "rays meeting the .bsp's faces where the plugin's triangles are: " << agreeBefore
+            << " before, " << agreeAfter << " after, of " << geometry.seeds().size() * 200 << "\n";
+  EXPECT_GT(agreeAfter, agreeBefore);
+  EXPECT_GT(agreeAfter, static_cast<int>(geometry.seeds().size() * 200 * 97 / 100));
 
   const BspRenderFilter::Report again = BspRenderFilter::apply(*level, geometry);
   EXPECT_EQ(again.hidden(), report.hidden());

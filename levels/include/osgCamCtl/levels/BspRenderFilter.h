@@ -9,6 +9,11 @@
 // (OSG 3.6 Q3BSPReader::convertFromBSP, one Geode): every mesh face (type 3) in file order,
 // then every polygon face (type 1), then each patch (type 2) as one drawable per 3 × 3 piece;
 // billboards make none. BspRepair keeps that order, so the filter works before or after it.
+// It also mends the plugin's triangles of polygon faces: it draws each as a triangle fan
+// over the face's vertices, right for convex polygons only; q3map2's merged (meta) surfaces
+// are not, and their fans cover holes and miss floors (on oa_dm1 about a fifth of the rays
+// cast from the spawn points meet such a wrong triangle or pass a missing one). The face's
+// mesh vertices, its true triangles, replace the fan.
 // Sky faces: the plugin has no image for a sky shader (its skyParms name a box in env/),
 // so they come out untextured and are hidden too: the camera's clear colour stands in for the
 // sky; a sky box is not drawn.
@@ -24,10 +29,11 @@ namespace osgCamCtl {
 class BspRenderFilter {
  public:
   struct Report {
-    unsigned drawables = 0;   // the plugin's, matched to faces
-    unsigned undrawn = 0;     // hidden: nodraw, hint, skip, clip or trigger shaders
-    unsigned untextured = 0;  // hidden: no image for the face's texture (sky included)
-    unsigned sky = 0;         // of the hidden, faces of a sky shader
+    unsigned drawables = 0;     // the plugin's, matched to faces
+    unsigned undrawn = 0;       // hidden: nodraw, hint, skip, clip or trigger shaders
+    unsigned untextured = 0;    // hidden: no image for the face's texture (sky included)
+    unsigned sky = 0;           // of the hidden, faces of a sky shader
+    unsigned triangulated = 0;  // polygon faces whose fan became their mesh triangles
     unsigned hidden() const { return undrawn + untextured; }
   };
   // Throws camctl::Error if `level` holds no Geode with the drawables the plugin makes for
