@@ -43,6 +43,9 @@ camctl_add_fuzzer(camera_path_fuzzer MAX_LEN 4096
 camctl_add_fuzzer(camera_intrinsics_fuzzer MAX_LEN 4096
   SOURCES ${src}/tools/common/CameraIntrinsics.cpp LIBS opencv_core)
 camctl_add_fuzzer(bsp_file_fuzzer MAX_LEN 16384 SOURCES ${src}/levels/src/BspFile.cpp)
+camctl_add_fuzzer(shader_scripts_fuzzer MAX_LEN 4096
+  SOURCES ${src}/levels/src/ShaderScripts.cpp ${src}/levels/src/Pk3Archive.cpp
+  LIBS PkgConfig::LIBZIP)
 
 foreach(target correspondence_files_fuzzer marker_card_fuzzer camera_path_fuzzer
                camera_intrinsics_fuzzer)
@@ -53,6 +56,7 @@ endforeach()
 target_include_directories(cgats_table_fuzzer PRIVATE ${src}/sim/include)
 target_include_directories(white_balance_presets_fuzzer PRIVATE ${src}/sim/include ${src}/sim/src)
 target_include_directories(bsp_file_fuzzer PRIVATE ${src}/levels/include)
+target_include_directories(shader_scripts_fuzzer PRIVATE ${src}/levels/include ${src}/levels/src)
 
 # The generator of the binary seeds (roadmap, .bsp); not run by the build.
 add_executable(make_fuzz_seeds make_fuzz_seeds.cpp)
