@@ -12,12 +12,14 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <numbers>
 
 #include "OpenArenaTestSupport.h"
+#include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/SceneCollision.h"
@@ -293,4 +295,40 @@ TEST(BspLevelGeometry, SeedsLieInTheFreeSpaceInEitherFrame) {
   EXPECT_NEAR(a.x(), b.x(), 1e-4);
   EXPECT_NEAR(a.z(), b.z(), 1e-4);
   EXPECT_NEAR(-plugin.collision().bounds().max.y(), b.y(), 1e-4);
+}
+
+// Every level of the packages: brushes, patches and seeds read, and its spawn points stand
+// clear of the brush collision.
+TEST(BspLevelGeometry, EveryOpenArenaLevelReads) {
+  REQUIRE_OPENARENA_DATA();
+  const osgCamCtl::OpenArenaLevel levels(sharedLevelCache(), kPackageData);
+  for (const std::string& name : levels.mapNames()) {
+    const BspLevelGeometry geometry =
+        BspLevelGeometry::read(levels.unpack(name).bsp, packageOptions());
+    EXPECT_GT(geometry.brushCount(Volume::Solid), 20u) << name;
+    EXPECT_GT(geometry.collision().triangleCount(), 200u) << name;
+    EXPECT_GT(geometry.occluders().triangleCount(), 200u) << name;
+    ASSERT_GT(geometry.spawnSeeds(), 0u) << name;
+    const camctl::CollisionScene collision(geometry.collision());
+    std::size_t clear = 0;
+    for (std::size_t i = 0; i < geometry.spawnSeeds(); ++i)
+      clear += collision.distance(geometry.seeds()[i] + Eigen::Vector3f(0, 0, 0.66f)) > 0.2f;
+    EXPECT_GE(clear * 10, geometry.spawnSeeds() * 9) << name << ": spawn eyes inside a brush";
+  }
+}
+
+TEST(BspLevelGeometry, ADamagedLevelIsAnErrorNamingIt) {
+  TempFolder folder;
+  const fs::path file = folder.path() / "broken.bsp";
+  std::string bytes = "IBSP";
+  bytes += std::string("\x2e\0\0\0", 4);
+  bytes += std::string(17 * 8, '\x7f');  // every lump far outside the file
+  std::ofstream(file, std::ios::binary) << bytes;
+  try {
+    BspLevelGeometry::read(file, packageOptions());
+    ADD_FAILURE() << "accepted";
+  } catch (const camctl::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lies outside the file"), std::string::npos) << e.what();
+  }
 }
