@@ -56,6 +56,7 @@ std::filesystem::path BspLevelGeometry::defaultDataDir() {
 BspLevelGeometry BspLevelGeometry::read(const std::filesystem::path& bsp, const Options& options) {
   BspLevelGeometry geometry;
   geometry._options = options;
+  geometry._file = bsp;
   geometry._lumps = BspLumps::read(bsp);
   geometry._scripts = ShaderScripts::forLevel(bsp, options.dataDir);
   for (const BspLumps::Shader& shader : geometry._lumps.shaders)

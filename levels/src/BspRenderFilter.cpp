@@ -1,9 +1,17 @@
 #include "osgCamCtl/levels/BspRenderFilter.h"
 
+#include <osg/AlphaFunc>
+#include <osg/BlendFunc>
+#include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/NodeVisitor>
-#include <osg/Texture>
+#include <osg/PolygonMode>
+#include <osg/Texture2D>
+#include <osgDB/ReadFile>
+
+#include <filesystem>
+#include <map>
 
 #include <string>
 #include <vector>
@@ -65,6 +73,65 @@ bool triangulate(osg::Drawable& drawable, const BspLumps& lumps, const BspLumps:
   return true;
 }
 
+// The textures of shaders whose name is no image but whose script draws one (beams, flames,
+// terrain blends, windows), read once per filter from the level's folder (…/maps/x.bsp →
+// …/): the image as written, else with Quake's other extension (.tga, then .jpg).
+class ScriptTextures {
+ public:
+  ScriptTextures(const std::filesystem::path& root, const ShaderScripts& scripts)
+      : _root(root), _scripts(scripts) {}
+
+  osg::Texture2D* texture(const std::string& shader) {
+    const auto [it, added] = _textures.try_emplace(shader);
+    if (added) it->second = load(shader);
+    return it->second.get();
+  }
+
+ private:
+  osg::ref_ptr<osg::Texture2D> load(const std::string& shader) const {
+    const ShaderScript* script = _scripts.find(shader);
+    if (!script || script->image.empty()) return nullptr;
+    const std::filesystem::path written = _root / script->image;
+    std::filesystem::path stem = written;
+    stem.replace_extension();
+    for (const std::filesystem::path& file :
+         {written, std::filesystem::path(stem.string() + ".tga"),
+          std::filesystem::path(stem.string() + ".jpg")}) {
+      std::error_code error;
+      if (!std::filesystem::is_regular_file(file, error)) continue;
+      if (osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(file.string())) {
+        osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image.get());
+        texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
+        texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
+        return texture;
+      }
+    }
+    return nullptr;
+  }
+
+  std::filesystem::path _root;
+  const ShaderScripts& _scripts;
+  std::map<std::string, osg::ref_ptr<osg::Texture2D>> _textures;
+};
+
+// Draws `drawable` with its script's image, blended as the script's stage blends: additive
+// beams and flames, alpha-tested grates; the plugin's wireframe for untextured polygons goes.
+// Unlit: the plugin binds no lightmap to faces it had no texture for.
+void retexture(osg::Drawable& drawable, osg::Texture2D* texture, const ShaderScript& script,
+               bool opaque) {
+  osg::StateSet* state = drawable.getOrCreateStateSet();
+  state->setTextureAttributeAndModes(0, texture, osg::StateAttribute::ON);
+  state->removeAttribute(osg::StateAttribute::POLYGONMODE);
+  if (script.alphaTested)
+    state->setAttributeAndModes(new osg::AlphaFunc(osg::AlphaFunc::GEQUAL, 0.5f));
+  if (opaque) return;
+  state->setAttributeAndModes(script.additive
+                                  ? new osg::BlendFunc(GL_ONE, GL_ONE)
+                                  : new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  state->setAttribute(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));  // no depth writes
+  state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+}
+
 }  // namespace
 
 BspRenderFilter::Report BspRenderFilter::apply(osg::Node& level, const BspLevelGeometry& geometry) {
@@ -78,6 +145,7 @@ BspRenderFilter::Report BspRenderFilter::apply(osg::Node& level, const BspLevelG
     throw camctl::Error(
         "cannot filter the level's drawables: no node of " + std::to_string(faces.size()) +
         " drawables, as OSG's bsp plugin makes for this level, in '" + level.getName() + "'");
+  ScriptTextures textures(geometry.file().parent_path().parent_path(), geometry.scripts());
   Report report;
   report.drawables = static_cast<unsigned>(faces.size());
   for (unsigned i = 0; i < plugin->getNumDrawables(); ++i) {
@@ -91,6 +159,14 @@ BspRenderFilter::Report BspRenderFilter::apply(osg::Node& level, const BspLevelG
     if (!shader.drawn() || clipOrTrigger) {
       ++report.undrawn;
     } else if (!textured(*drawable)) {
+      const std::string& name =
+          geometry.lumps().shaders[static_cast<std::size_t>(face.shader)].name;
+      osg::Texture2D* texture = shader.surface & Q3Surface::Sky ? nullptr : textures.texture(name);
+      if (texture) {
+        retexture(*drawable, texture, *geometry.scripts().find(name), shader.opaque);
+        ++report.retextured;
+        continue;
+      }
       ++report.untextured;
       if (shader.surface & Q3Surface::Sky) ++report.sky;
     } else {

@@ -144,7 +144,8 @@ class Tokenizer {
 bool isKeyword(const std::string& token) {
   const std::string word = lower(token);
   return token == "{" || token == "}" || word == "surfaceparm" || word == "skyparms" ||
-         word == "blendfunc" || word == "alphafunc";
+         word == "blendfunc" || word == "alphafunc" || word == "map" || word == "clampmap" ||
+         word == "animmap" || word == "qer_editorimage";
 }
 
 // The arguments of a keyword this parser does not need: the rest of its line, as Quake skips
@@ -167,21 +168,31 @@ void applySurfaceParm(ShaderScript& shader, const std::string& parm) {
 
 // blendFunc's arguments: a shorthand (add, filter, blend) or a source and destination
 // factor; opaque only as GL_ONE GL_ZERO (the default).
-bool blends(Tokenizer& tokens) {
+struct Blend {
+  bool blends = false, adds = false;
+};
+Blend blends(Tokenizer& tokens) {
   const std::optional<std::string> first = tokens.next(true);
-  if (!first) return false;
+  if (!first) return {};
   const std::string source = lower(*first);
-  if (source == "add" || source == "filter" || source == "blend") return true;
+  if (source == "add") return {true, true};
+  if (source == "filter" || source == "blend") return {true, false};
   const std::optional<std::string> second = tokens.next(true);
-  return !(source == "gl_one" && second && lower(*second) == "gl_zero");
+  const std::string destination = second ? lower(*second) : "";
+  return {!(source == "gl_one" && destination == "gl_zero"),
+          source == "gl_one" && destination == "gl_one"};
 }
 
 // The body of one shader after its opening brace; false if the text ended inside it.
 bool parseBody(Tokenizer& tokens, ShaderScript& shader) {
-  int depth = 1, stage = 0;
+  int depth = 1, stage = 0, imageStage = 0;
+  std::string editorImage;
   while (depth > 0) {
     const std::optional<std::string> token = tokens.next(false);
-    if (!token) return false;
+    if (!token) {
+      if (shader.image.empty()) shader.image = editorImage;
+      return false;
+    }
     if (*token == "{") {
       if (++depth == 2) ++stage;
       continue;
@@ -197,14 +208,25 @@ bool parseBody(Tokenizer& tokens, ShaderScript& shader) {
     } else if (depth == 1 && keyword == "skyparms") {
       if (const std::optional<std::string> box = tokens.next(true); box && *box != "-")
         shader.skyBox = *box;
+    } else if (depth == 1 && keyword == "qer_editorimage") {
+      if (std::optional<std::string> image = tokens.next(true)) editorImage = std::move(*image);
+    } else if (depth == 2 && (keyword == "map" || keyword == "clampmap" || keyword == "animmap")) {
+      if (keyword == "animmap") tokens.next(true);  // its frequency, then the frames
+      std::optional<std::string> image = tokens.next(true);
+      if (image && !image->starts_with("$") && shader.image.empty()) {
+        shader.image = std::move(*image);
+        imageStage = stage;
+      }
     } else if (depth == 2 && keyword == "blendfunc") {
-      const bool blended = blends(tokens);
-      if (stage == 1) shader.blended = blended;  // later stages blend onto the first
+      const Blend blend = blends(tokens);
+      if (stage == 1) shader.blended = blend.blends;  // later stages blend onto the first
+      if (stage == imageStage) shader.additive = blend.adds;
     } else if (depth == 2 && keyword == "alphafunc") {
       shader.alphaTested = true;
     }
     skipArguments(tokens);
   }
+  if (shader.image.empty()) shader.image = editorImage;
   return true;
 }
 

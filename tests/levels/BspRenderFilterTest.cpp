@@ -1,6 +1,7 @@
-// BspRenderFilter on oa_dm1 as OpenArenaLevel::load gives it (textured, repaired): the
-// drawables of faces Quake 3 does not draw and those the plugin found no image for (its white
-// boxes and wireframes) get node mask 0; every drawable left has its texture; a second pass
+// BspRenderFilter on oa_dm1 and islanddm as OpenArenaLevel::load gives them: the faces the
+// plugin found no image for (its white boxes and wireframes) are drawn with their shader
+// script's image, or, without one (sky), get node mask 0; every drawable left has its
+// texture; a second pass
 // changes nothing; the polygon faces are drawn with their own triangles, not the plugin's
 // fans; a node that is not the plugin's for this level is refused.
 #include "osgCamCtl/levels/BspRenderFilter.h"
@@ -90,7 +91,10 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   EXPECT_GT(before.visibleUntextured, 0u);  // the plugin's white boxes are there
   EXPECT_EQ(after.visibleUntextured, 0u);   // and gone
   EXPECT_EQ(after.hidden, report.hidden());
-  EXPECT_GE(report.hidden(), before.visibleUntextured);
+  // Each white box is either hidden or drawn with its shader script's image: on oa_dm1 all
+  // have one (the window mkc_evil_e3window, the beams, the flames, the portal).
+  EXPECT_EQ(report.untextured + report.retextured, before.visibleUntextured);
+  EXPECT_GE(report.retextured, 30u);
   EXPECT_EQ(after.visible + after.hidden, before.visible);
 
   // The polygon faces' fans became their mesh triangles: rays from the seeds meet the
@@ -107,6 +111,20 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   DrawableCensus twice;
   level->accept(twice);
   EXPECT_EQ(twice.hidden, after.hidden);
+
+  // islanddm: its terrain is drawn by blend shaders, no face has an image of its own name.
+  osg::ref_ptr<osg::MatrixTransform> island = arena.load("islanddm");
+  const BspRenderFilter::Report terrain = BspRenderFilter::apply(
+      *island, BspLevelGeometry::read(arena.unpack("islanddm").bsp, options));
+  std::cout << "islanddm: " << terrain.drawables << " drawables, " << terrain.retextured
+            << " drawn with their script's image, " << terrain.hidden() << " hidden ("
+            << terrain.sky << " sky)\n";
+  EXPECT_GT(terrain.retextured, terrain.drawables / 2);
+  EXPECT_LT(terrain.hidden(), terrain.drawables / 10);
+  EXPECT_GT(terrain.sky, 0u);  // its sky faces have no image: hidden, the clear colour shows
+  DrawableCensus islandCensus;
+  island->accept(islandCensus);
+  EXPECT_EQ(islandCensus.visibleUntextured, 0u);
 
   // Another level's node is refused with a message.
   osg::ref_ptr<osg::Group> empty = new osg::Group;

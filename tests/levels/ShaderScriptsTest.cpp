@@ -65,6 +65,21 @@ textures/test/opaqueblend { { map a.tga blendfunc gl_one gl_zero } }
   EXPECT_EQ(sky->skyBox, "env/test/sky");
   EXPECT_TRUE(sky->opaque());
   EXPECT_TRUE(scripts.find("textures/test/opaqueblend")->opaque());
+  // The image each draws: the first stage map past $lightmap, with its stage's blend.
+  EXPECT_EQ(water->image, "textures/test/water.tga");
+  EXPECT_FALSE(water->additive);
+  EXPECT_EQ(wall->image, "textures/test/wall.tga");
+  EXPECT_EQ(scripts.find("textures/test/grate")->image, "textures/test/grate.tga");
+  EXPECT_EQ(sky->image, "");
+  ShaderScripts images;
+  images.parse(R"(beam { qer_editorimage e.jpg { map b.jpg blendFunc GL_ONE GL_ONE } }
+flame { { animMap 10 f1.tga f2.tga blendfunc add } }
+editor { qer_editorimage textures/e.tga { map $lightmap } })");
+  EXPECT_EQ(images.find("beam")->image, "b.jpg");
+  EXPECT_TRUE(images.find("beam")->additive);
+  EXPECT_EQ(images.find("flame")->image, "f1.tga");
+  EXPECT_TRUE(images.find("flame")->additive);
+  EXPECT_EQ(images.find("editor")->image, "textures/e.tga");
   EXPECT_EQ(scripts.find("textures/test/missing"), nullptr);
   // A later definition replaces an earlier one.
   scripts.parse("textures/test/wall { surfaceparm nodraw }");

@@ -83,6 +83,7 @@ class BspLevelGeometry {
   const std::vector<Eigen::Vector3f>& seeds() const { return _seeds; }
   std::size_t spawnSeeds() const { return _spawnSeeds; }  // seeds()[0, spawnSeeds()) spawns
 
+  const std::filesystem::path& file() const { return _file; }
   const BspLumps& lumps() const { return _lumps; }
   const Options& options() const { return _options; }
   const Shader& shader(int index) const { return _shaders[static_cast<std::size_t>(index)]; }
@@ -102,6 +103,7 @@ class BspLevelGeometry {
   void addTriangle(camctl::TriangleSoup& soup, const std::array<Eigen::Vector3f, 3>& quake);
 
   Options _options;
+  std::filesystem::path _file;
   BspLumps _lumps;
   ShaderScripts _scripts;
   std::vector<Shader> _shaders;

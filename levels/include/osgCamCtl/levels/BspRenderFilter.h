@@ -4,6 +4,11 @@
 // surfaces, and faces whose texture it found no image for (it draws those white, polygons as
 // wireframes), show up as white boxes. Their drawables get node mask 0: culling and
 // SceneCollision (whose traversal mask meets no bit of 0) skip them.
+// A face without an image of its shader's name whose shader script draws one (a beam, a
+// flame, a terrain blend, a window: ShaderScript::image, found in the level's folder
+// …/maps/x.bsp → …/) is drawn with that image instead, blended as the script says
+// (additive, alpha-blended or alpha-tested; unlit, as the plugin binds it no lightmap):
+// hiding those would leave holes (islanddm's terrain is 600 such faces).
 //
 // The plugin's drawables are matched to the .bsp's faces by the order it builds them in
 // (OSG 3.6 Q3BSPReader::convertFromBSP, one Geode): every mesh face (type 3) in file order,
@@ -32,6 +37,7 @@ class BspRenderFilter {
     unsigned drawables = 0;     // the plugin's, matched to faces
     unsigned undrawn = 0;       // hidden: nodraw, hint, skip, clip or trigger shaders
     unsigned untextured = 0;    // hidden: no image for the face's texture (sky included)
+    unsigned retextured = 0;    // drawn with their shader script's image instead
     unsigned sky = 0;           // of the hidden, faces of a sky shader
     unsigned triangulated = 0;  // polygon faces whose fan became their mesh triangles
     unsigned hidden() const { return undrawn + untextured; }

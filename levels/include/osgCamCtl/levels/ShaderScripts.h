@@ -29,6 +29,10 @@ struct ShaderScript {
   bool blended = false;      // its first stage blends with what lies behind
   bool alphaTested = false;  // a stage has holes (alphaFunc)
   std::string skyBox;        // skyParms' far box ("env/xxx"), empty when none
+  // The image it draws: the first stage map (clampMap, animMap's first frame) that is not
+  // $lightmap or $whiteimage, else qer_editorimage; as written (Quake tries .tga, then .jpg).
+  std::string image;
+  bool additive = false;  // that image's stage adds (blendFunc add, GL_ONE GL_ONE)
   bool opaque() const {
     return !(contentFlags & Q3Contents::Translucent) && !blended && !alphaTested;
   }
