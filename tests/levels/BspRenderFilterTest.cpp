@@ -12,13 +12,16 @@
 #include <osg/NodeVisitor>
 #include <osg/Texture>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
 #include "OpenArenaTestSupport.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
+#include "osgCamCtl/HeadlessContext.h"
 #include "osgCamCtl/SceneCollision.h"
+#include "osgCamCtl/levels/BspSpawnPoints.h"
 #include "osgCamCtl/levels/OpenArenaLevel.h"
 
 using namespace openarena_test;
@@ -129,4 +132,51 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   // Another level's node is refused with a message.
   osg::ref_ptr<osg::Group> empty = new osg::Group;
   EXPECT_THROW(BspRenderFilter::apply(*empty, geometry), camctl::Error);
+}
+
+namespace {
+
+// Pixels of a headless render of `level` (level frame) from `spawn` that are bright grey:
+// what the plugin's untextured faces look like (white, lightmapped).
+int whitePixels(osg::Node* level, const osgCamCtl::BspSpawnPoint& spawn) {
+  osgCamCtl::HeadlessContext context(160, 120);
+  context.setSceneData(level);
+  context.camera()->setClearColor({0, 0, 0, 1});
+  context.camera()->setProjectionMatrixAsPerspective(90.0, 160.0 / 120.0, 0.05, 500.0);
+  const osg::Vec3d mirror(1, -1, 1);  // the spawn points are in the plugin's frame
+  const osg::Vec3d eye = osg::componentMultiply(spawn.eye(), mirror);
+  const osg::Vec3d look = osg::componentMultiply(spawn.lookDirection(), mirror);
+  context.camera()->setViewMatrixAsLookAt(eye, eye + look, {0, 0, 1});
+  context.frame();
+  const osg::Image* color = context.color();
+  int white = 0;
+  for (int y = 0; y < color->t(); ++y)
+    for (int x = 0; x < color->s(); ++x) {
+      const unsigned char* p = color->data(x, y);
+      const int low = std::min({p[0], p[1], p[2]}), high = std::max({p[0], p[1], p[2]});
+      white += low > 120 && high - low < 10;  // bright grey: white, times a lightmap
+    }
+  return white;
+}
+
+}  // namespace
+
+// islanddm rendered from its spawn points: the plugin's white terrain becomes textured.
+TEST(BspRenderFilter, TheWhiteTerrainOfIslanddmRendersTextured) {
+  REQUIRE_OPENARENA_DATA();
+  const osgCamCtl::OpenArenaLevel arena(sharedLevelCache(), kPackageData);
+  const fs::path bsp = arena.unpack("islanddm").bsp;
+  const std::vector<osgCamCtl::BspSpawnPoint> spawns = osgCamCtl::BspSpawnPoints::read(bsp);
+  ASSERT_GE(spawns.size(), 3u);
+  osg::ref_ptr<osg::MatrixTransform> level = arena.load("islanddm");
+  int before = 0, after = 0;
+  for (std::size_t i = 0; i < 3; ++i) before += whitePixels(level.get(), spawns[i]);
+  BspLevelGeometry::Options options;
+  options.dataDir = kPackageData;
+  BspRenderFilter::apply(*level, BspLevelGeometry::read(bsp, options));
+  for (std::size_t i = 0; i < 3; ++i) after += whitePixels(level.get(), spawns[i]);
+  std::cout << "bright grey pixels from three spawn points: " << before << " before, " << after
+            << " after, of " << 3 * 160 * 120 << "\n";
+  EXPECT_GT(before, 3 * 160 * 120 / 10);  // the white terrain fills the view
+  EXPECT_LT(after, before / 10);
 }
