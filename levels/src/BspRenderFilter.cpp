@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "SkyBoxState.h"
 #include "camctl/Error.h"
 #include "osgCamCtl/levels/Q3Flags.h"
 
@@ -114,6 +115,25 @@ class ScriptTextures {
   std::map<std::string, osg::ref_ptr<osg::Texture2D>> _textures;
 };
 
+// The sky box state of each sky shader whose skyParms name a far box with all six images.
+class SkyBoxes {
+ public:
+  SkyBoxes(const std::filesystem::path& root, const ShaderScripts& scripts)
+      : _root(root), _scripts(scripts) {}
+  osg::StateSet* state(const std::string& shader) {
+    const auto [it, added] = _states.try_emplace(shader);
+    const ShaderScript* script = _scripts.find(shader);
+    if (added && script && !script->skyBox.empty())
+      it->second = detail::SkyBoxState::create(_root, script->skyBox);
+    return it->second.get();
+  }
+
+ private:
+  std::filesystem::path _root;
+  const ShaderScripts& _scripts;
+  std::map<std::string, osg::ref_ptr<osg::StateSet>> _states;
+};
+
 // Draws `drawable` with its script's image, blended as the script's stage blends: additive
 // beams and flames, alpha-tested grates; the plugin's wireframe for untextured polygons goes.
 // Unlit: the plugin binds no lightmap to faces it had no texture for.
@@ -145,34 +165,37 @@ BspRenderFilter::Report BspRenderFilter::apply(osg::Node& level, const BspLevelG
     throw camctl::Error(
         "cannot filter the level's drawables: no node of " + std::to_string(faces.size()) +
         " drawables, as OSG's bsp plugin makes for this level, in '" + level.getName() + "'");
-  ScriptTextures textures(geometry.file().parent_path().parent_path(), geometry.scripts());
+  const std::filesystem::path root = geometry.file().parent_path().parent_path();
+  ScriptTextures textures(root, geometry.scripts());
+  SkyBoxes skies(root, geometry.scripts());
   Report report;
   report.drawables = static_cast<unsigned>(faces.size());
   for (unsigned i = 0; i < plugin->getNumDrawables(); ++i) {
-    osg::Drawable* drawable = plugin->getDrawable(i);
+    osg::Drawable& drawable = *plugin->getDrawable(i);
     const BspLumps::Face& face = geometry.lumps().faces[static_cast<std::size_t>(faces[i])];
-    if (face.type == BspLumps::Polygon && triangulate(*drawable, geometry.lumps(), face))
+    if (face.type == BspLumps::Polygon && triangulate(drawable, geometry.lumps(), face))
       ++report.triangulated;
     const BspLevelGeometry::Shader& shader = geometry.shader(face.shader);
+    const std::string& name = geometry.lumps().shaders[static_cast<std::size_t>(face.shader)].name;
     const bool clipOrTrigger = !(shader.contents & Q3Contents::Solid) &&
                                (shader.contents & (Q3Contents::PlayerClip | Q3Contents::Trigger));
+    osg::StateSet* sky = shader.surface & Q3Surface::Sky ? skies.state(name) : nullptr;
+    osg::Texture2D* texture = nullptr;
     if (!shader.drawn() || clipOrTrigger) {
       ++report.undrawn;
-    } else if (!textured(*drawable)) {
-      const std::string& name =
-          geometry.lumps().shaders[static_cast<std::size_t>(face.shader)].name;
-      osg::Texture2D* texture = shader.surface & Q3Surface::Sky ? nullptr : textures.texture(name);
-      if (texture) {
-        retexture(*drawable, texture, *geometry.scripts().find(name), shader.opaque);
-        ++report.retextured;
-        continue;
-      }
-      ++report.untextured;
-      if (shader.surface & Q3Surface::Sky) ++report.sky;
-    } else {
+      drawable.setNodeMask(0);
+    } else if (sky) {  // whether or not the plugin found an image of the shader's name
+      drawable.setStateSet(sky);
+      ++report.sky;
+    } else if (textured(drawable)) {
       continue;
+    } else if (!(shader.surface & Q3Surface::Sky) && (texture = textures.texture(name))) {
+      retexture(drawable, texture, *geometry.scripts().find(name), shader.opaque);
+      ++report.retextured;
+    } else {
+      ++report.untextured;
+      drawable.setNodeMask(0);
     }
-    drawable->setNodeMask(0);
   }
   return report;
 }

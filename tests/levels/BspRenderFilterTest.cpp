@@ -1,7 +1,7 @@
 // BspRenderFilter on oa_dm1 and islanddm as OpenArenaLevel::load gives them: the faces the
 // plugin found no image for (its white boxes and wireframes) are drawn with their shader
-// script's image, or, without one (sky), get node mask 0; every drawable left has its
-// texture; a second pass
+// script's image, or, without one, get node mask 0; islanddm's sky faces show its sky box;
+// every drawable left has its texture; a second pass
 // changes nothing; the polygon faces are drawn with their own triangles, not the plugin's
 // fans; a node that is not the plugin's for this level is refused.
 #include "osgCamCtl/levels/BspRenderFilter.h"
@@ -124,7 +124,7 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
             << terrain.sky << " sky)\n";
   EXPECT_GT(terrain.retextured, terrain.drawables / 2);
   EXPECT_LT(terrain.hidden(), terrain.drawables / 10);
-  EXPECT_GT(terrain.sky, 0u);  // its sky faces have no image: hidden, the clear colour shows
+  EXPECT_GT(terrain.sky, 0u);  // its sky faces show its sky box
   DrawableCensus islandCensus;
   island->accept(islandCensus);
   EXPECT_EQ(islandCensus.visibleUntextured, 0u);
@@ -179,4 +179,60 @@ TEST(BspRenderFilter, TheWhiteTerrainOfIslanddmRendersTextured) {
             << " after, of " << 3 * 160 * 120 << "\n";
   EXPECT_GT(before, 3 * 160 * 120 / 10);  // the white terrain fills the view
   EXPECT_LT(after, before / 10);
+}
+
+namespace {
+
+// Renders islanddm from its first spawn point looking up 22° in four directions; counts the
+// pixels of the clear colour (magenta) and the bluish ones.
+struct SkyView {
+  int clear = 0, blue = 0, total = 0;
+};
+SkyView lookUp(osg::Node* level, const osgCamCtl::BspSpawnPoint& spawn) {
+  osgCamCtl::HeadlessContext context(160, 120);
+  context.setSceneData(level);
+  context.camera()->setClearColor({1, 0, 1, 1});
+  context.camera()->setProjectionMatrixAsPerspective(90.0, 160.0 / 120.0, 0.05, 500.0);
+  const osg::Vec3d eye = osg::componentMultiply(spawn.eye(), osg::Vec3d(1, -1, 1));
+  SkyView view;
+  for (int k = 0; k < 4; ++k) {
+    const double yaw = k * osg::PI / 2;
+    context.camera()->setViewMatrixAsLookAt(
+        eye, eye + osg::Vec3d(std::cos(yaw), std::sin(yaw), 0.4), {0, 0, 1});
+    context.frame();
+    const osg::Image* color = context.color();
+    for (int y = color->t() / 2; y < color->t(); ++y)  // the upper half (rows bottom-up)
+      for (int x = 0; x < color->s(); ++x) {
+        const unsigned char* p = color->data(x, y);
+        view.clear += p[0] > 250 && p[1] < 5 && p[2] > 250;
+        view.blue += p[2] > p[0] + 20 && p[2] > p[1];
+        ++view.total;
+      }
+  }
+  return view;
+}
+
+}  // namespace
+
+// islanddm's sky shader names a far box (env/sky1/sky001): its sky faces show it.
+TEST(BspRenderFilter, TheSkyOfIslanddmShowsItsBox) {
+  REQUIRE_OPENARENA_DATA();
+  const osgCamCtl::OpenArenaLevel arena(sharedLevelCache(), kPackageData);
+  const fs::path bsp = arena.unpack("islanddm").bsp;
+  const std::vector<osgCamCtl::BspSpawnPoint> spawns = osgCamCtl::BspSpawnPoints::read(bsp);
+  ASSERT_FALSE(spawns.empty());
+  osg::ref_ptr<osg::MatrixTransform> level = arena.load("islanddm");
+  const SkyView before = lookUp(level.get(), spawns[0]);
+  BspLevelGeometry::Options options;
+  options.dataDir = kPackageData;
+  const BspRenderFilter::Report report =
+      BspRenderFilter::apply(*level, BspLevelGeometry::read(bsp, options));
+  const SkyView after = lookUp(level.get(), spawns[0]);
+  std::cout << "looking up: " << before.clear << " clear, " << before.blue
+            << " blue pixels before, " << after.clear << " clear, " << after.blue
+            << " blue after, of " << after.total << "\n";
+  EXPECT_GT(report.sky, 0u);
+  EXPECT_GT(before.clear, before.total / 5);  // the plugin's sky: wireframes on nothing
+  EXPECT_LT(after.clear, after.total / 100);  // the box fills it
+  EXPECT_GT(after.blue, after.total / 3);     // a blue sky with clouds
 }

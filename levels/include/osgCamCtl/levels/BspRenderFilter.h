@@ -19,9 +19,9 @@
 // are not, and their fans cover holes and miss floors (on oa_dm1 about a fifth of the rays
 // cast from the spawn points meet such a wrong triangle or pass a missing one). The face's
 // mesh vertices, its true triangles, replace the fan.
-// Sky faces: the plugin has no image for a sky shader (its skyParms name a box in env/),
-// so they come out untextured and are hidden too: the camera's clear colour stands in for the
-// sky; a sky box is not drawn.
+// Sky faces: the plugin has no image for a sky shader; its skyParms name a far box in env/
+// (six images), which the faces then show, looked up by view direction as Quake 3 does. A
+// sky shader without a box (cloud layers only) is hidden: the clear colour stands in for it.
 //
 //   osg::ref_ptr<osg::Node> level = SceneLoader::loadOne(bsp);   // or OpenArenaLevel::load
 //   BspRenderFilter::apply(*level, BspLevelGeometry::read(bsp));
@@ -38,7 +38,7 @@ class BspRenderFilter {
     unsigned undrawn = 0;       // hidden: nodraw, hint, skip, clip or trigger shaders
     unsigned untextured = 0;    // hidden: no image for the face's texture (sky included)
     unsigned retextured = 0;    // drawn with their shader script's image instead
-    unsigned sky = 0;           // of the hidden, faces of a sky shader
+    unsigned sky = 0;           // sky faces drawn with their shader's sky box
     unsigned triangulated = 0;  // polygon faces whose fan became their mesh triangles
     unsigned hidden() const { return undrawn + untextured; }
   };
