@@ -1,7 +1,10 @@
 #pragma once
-// A Quake 3 level's geometry for the planner (thesis ch. 3: the roadmap needs the free space
-// a camera may fly through and the surfaces that block its view), read from the .bsp's own
-// semantics instead of OSG's render triangles. OSG's bsp plugin still provides the textured,
+// A Quake 3 level's geometry for the planner, read from the .bsp's own semantics instead of
+// OSG's render triangles: the visibility-aware roadmap (thesis ch. 3 §2.1) marks the grid
+// cells that intersect scene geometry as occupied and sizes its spheres by the distance to
+// it — that is collision(); it estimates each pair's visibility probability by the share of
+// rays that reach the other sphere before hitting an obstacle — that is occluders(); and it
+// fills the free space from a seed — seeds(). OSG's bsp plugin still provides the textured,
 // lightmapped geometry to draw (BspRenderFilter hides what Quake 3 does not draw); this
 // class replaces it for collision and visibility:
 //
