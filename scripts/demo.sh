@@ -19,11 +19,9 @@ done
 
 echo "== OpenArena level oa_dm1 -> $out/"
 bsp=$("$bin/camctl-openarena" unpack oa_dm1 --cache .cache/openarena)
-# The bsp plugin looks textures up as textures/...: the unpacked root goes on OSG's file path.
-export OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")"
-"$bin/camctl-view" "$bsp" --size 1280x720 --orbit --frames 8 --out "$out/oa_dm1.png" 2>/dev/null
-"$bin/camctl-view" "$bsp" --size 640x360 --orbit --frames 60 --out "$out/oa_dm1_orbit.mp4" 2>/dev/null
-unset OSG_FILE_PATH
+# As the first player sees the level (its spawn point), and an orbit around it from outside.
+"$bin/camctl-view" "$bsp" --size 1280x720 --out "$out/oa_dm1.png"
+"$bin/camctl-view" "$bsp" --size 640x360 --orbit --frames 60 --out "$out/oa_dm1_orbit.mp4"
 
 echo "== visibility transition in the town (ch. 3, Fig. 15 top) -> $out/"
 # From a street crossing to the square, looking at the well: the planner flies over the
@@ -34,14 +32,14 @@ echo "== visibility transition in the town (ch. 3, Fig. 15 top) -> $out/"
   --out "$out/town_transition.mp4" --overview "$out/town_transition.png"
 
 echo "== visibility transition in OpenArena oa_dm1 -> $out/"
-# Between two of the level's spawn points (info_player_deathmatch origins, Quake units
-# x 0.0254 m, y negated as OSG's bsp plugin loads it), looking at a third.
-export OSG_FILE_PATH="$(dirname "$(dirname "$bsp")")"
-"$bin/camctl-roadmap" build "$bsp" -o "$out/oa_dm1.camroadmap" --dx 1 2>"$out/oa_dm1_roadmap.log"
+# A game camera's shot (camctl-openarena shot): from the first spawn point to the farthest
+# one that sees an item, looking at it. The roadmap is built from the level's brushes, its
+# free space kept connected to the spawn points (the void outside the level dropped).
+read -r start end focus < <("$bin/camctl-openarena" shot oa_dm1 --cache .cache/openarena)
+"$bin/camctl-roadmap" build "$bsp" -o "$out/oa_dm1.camroadmap" 2>"$out/oa_dm1_roadmap.log"
 "$bin/camctl-view" "$bsp" --roadmap "$out/oa_dm1.camroadmap" \
-  --transition -16.66,-24.79,1.4 14.63,-19.1,1.4 2.64,-35.36,1.2 --camera-radius 0.15 \
+  --transition "$start" "$end" "$focus" --camera-radius 0.15 \
   --size 640x360 --out "$out/oa_dm1_transition.mp4" --overview "$out/oa_dm1_transition.png" 2>"$out/oa_dm1_transition.log"
-unset OSG_FILE_PATH
 
 echo "== benchmarks -> $out/bench.md"
 scripts/bench.sh | tee "$out/bench.md"

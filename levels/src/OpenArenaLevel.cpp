@@ -18,6 +18,8 @@
 
 #include "Pk3Archive.h"
 #include "camctl/Error.h"
+#include "osgCamCtl/levels/BspLevelGeometry.h"
+#include "osgCamCtl/levels/BspRenderFilter.h"
 #include "osgCamCtl/levels/BspRepair.h"
 #include "osgCamCtl/levels/BspTextureLookup.h"
 
@@ -271,6 +273,8 @@ osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name)
   }
 
   BspRepair::apply(*bsp);
+  // Only what Quake 3 draws, skies and shader-script surfaces with their images.
+  BspRenderFilter::apply(*bsp, BspLevelGeometry::read(unpacked.bsp, {.dataDir = _dataDir}));
 
   // Units: Quake units are inches (kMetresPerUnit). OSG's Q3BSPReader already multiplies
   // every vertex by 0.0254 and negates y, which mirrors the level; scaling y by -1 undoes

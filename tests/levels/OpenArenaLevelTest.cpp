@@ -13,12 +13,14 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -27,6 +29,9 @@
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "osgCamCtl/SceneCollision.h"
+#include "osgCamCtl/levels/BspLevelGeometry.h"
+#include "osgCamCtl/levels/BspLevelShot.h"
+#include "osgCamCtl/levels/BspSpawnPoints.h"
 
 using camctl_test::ToolResult;
 using namespace openarena_test;
@@ -440,6 +445,42 @@ TEST(OpenArenaTool, ListsAndUnpacks) {
       runTool({"unpack", "oa_dm1", "--cache", blocked.string()}, scratch.path());
   EXPECT_EQ(unpackBlocked.status, 2);
   EXPECT_NE(unpackBlocked.err.find(blocked.string()), std::string::npos) << unpackBlocked.err;
+}
+
+// The demo's level shot: between two spawn points, ending with its focus in view.
+TEST(OpenArenaTool, ShotEndsWithItsFocusInView) {
+  REQUIRE_OPENARENA_DATA();
+  TempFolder scratch;
+  ScopedEnv data("CAMCTL_OPENARENA_DIR", kPackageData.string());
+  const ToolResult shot =
+      runTool({"shot", "oa_dm1", "--cache", (scratch.path() / "cache").string()}, scratch.path());
+  ASSERT_EQ(shot.status, 0) << shot.err;
+  std::istringstream words(shot.out);
+  std::vector<Eigen::Vector3f> points;
+  for (std::string word; words >> word;) {
+    Eigen::Vector3f p;
+    ASSERT_EQ(std::sscanf(word.c_str(), "%f,%f,%f", &p.x(), &p.y(), &p.z()), 3) << word;
+    points.push_back(p);
+  }
+  ASSERT_EQ(points.size(), 3u) << shot.out;
+  const Eigen::Vector3f start = points[0], end = points[1], focus = points[2];
+  // In the frame camctl-view loads the .bsp in: the spawn points' eyes, the focus seen
+  // from the end through the level's opaque surfaces, both in free space.
+  const fs::path bsp = OpenArenaLevel(scratch.path() / "cache", kPackageData).unpack("oa_dm1").bsp;
+  const osgCamCtl::BspLevelGeometry level = osgCamCtl::BspLevelGeometry::read(bsp);
+  const std::vector<osgCamCtl::BspSpawnPoint> spawns = osgCamCtl::BspSpawnPoints::read(bsp);
+  auto isSpawnEye = [&](const Eigen::Vector3f& p) {
+    return std::any_of(spawns.begin(), spawns.end(), [&](const osgCamCtl::BspSpawnPoint& s) {
+      return (p - s.eye().cast<float>()).norm() < 0.01f;  // printed to the millimetre
+    });
+  };
+  EXPECT_TRUE(isSpawnEye(start));
+  EXPECT_TRUE(isSpawnEye(end));
+  EXPECT_GE((end - start).norm(), osgCamCtl::BspLevelShot::kMinFlight);
+  const camctl::CollisionScene occluders(level.occluders()), collision(level.collision());
+  EXPECT_FALSE(occluders.anyHit(end, focus));
+  EXPECT_GE((focus - end).norm(), osgCamCtl::BspLevelShot::kMinFocus);
+  for (const Eigen::Vector3f& p : points) EXPECT_GT(collision.distance(p), 0.05f);
 }
 
 TEST(OpenArenaTool, ErrorsAreOneLineAndExitTwo) {

@@ -15,6 +15,8 @@
 
 #include "camctl/Error.h"
 #include "osgCamCtl/levels/BspFile.h"
+#include "osgCamCtl/levels/BspLevelGeometry.h"
+#include "osgCamCtl/levels/BspRenderFilter.h"
 #include "osgCamCtl/levels/BspRepair.h"
 #include "osgCamCtl/levels/BspTextureLookup.h"
 
@@ -62,6 +64,10 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
   }
   osg::ref_ptr<osg::Node> node = result.getNode();
   osgCamCtl::BspRepair::applyIfBsp(found, *node);  // curved surfaces, lighting
+  // What Quake 3 does not draw (clip, trigger, nodraw, untextured faces) is hidden; skies
+  // and shader-script surfaces get their images.
+  if (extension == "bsp")
+    osgCamCtl::BspRenderFilter::apply(*node, osgCamCtl::BspLevelGeometry::read(found));
   // Some readers return an empty group for text they do not understand; an empty model
   // would only give a picture of the background and a meaningless home position.
   if (!node->getBound().valid()) fail(file, "contains nothing to draw");

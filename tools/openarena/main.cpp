@@ -3,6 +3,7 @@
 //   camctl-openarena list                          map names, one a line
 //   camctl-openarena unpack MAP [--cache DIR]      unpacks MAP, prints the .bsp's path
 //   camctl-openarena export MAP OUT [--cache DIR]  writes the level in metres (e.g. OUT.osgb)
+//   camctl-openarena shot MAP [--cache DIR]        prints START END FOCUS of a game shot
 //
 // Errors: one line on stderr, exit 2.
 #include <sys/stat.h>
@@ -24,8 +25,11 @@
 
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
+#include "camctl/geometry/CollisionScene.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
+#include "osgCamCtl/levels/BspLevelGeometry.h"
+#include "osgCamCtl/levels/BspLevelShot.h"
 #include "osgCamCtl/levels/OpenArenaLevel.h"
 
 namespace fs = std::filesystem;
@@ -47,6 +51,25 @@ void writeAtomically(const osg::Node& node, const fs::path& out) {
   output.commit();
 }
 
+std::string point(const Eigen::Vector3f& p) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "%.3f,%.3f,%.3f", p.x(), p.y(), p.z());
+  return text;
+}
+
+// BspLevelShot in the bsp plugin's frame: the values of camctl-view's --transition.
+void printShot(const osgCamCtl::OpenArenaLevel& arena, const std::string& map) {
+  const osgCamCtl::BspLevelGeometry level =
+      osgCamCtl::BspLevelGeometry::read(arena.unpack(map).bsp, {.dataDir = arena.dataDir()});
+  const camctl::CollisionScene occluders(level.occluders());
+  const std::optional<osgCamCtl::BspLevelShot> shot =
+      osgCamCtl::BspLevelShot::choose(level, occluders);
+  if (!shot)
+    throw camctl::Error("map '" + map +
+                        "' has no shot: fewer than two spawn points apart, or none sees an item");
+  std::cout << point(shot->start) << ' ' << point(shot->end) << ' ' << point(shot->focus) << '\n';
+}
+
 int runCommand(int argc, char** argv) {
   std::vector<std::string> positional;
   std::string cache;
@@ -63,7 +86,11 @@ int runCommand(int argc, char** argv) {
        "its textures are found with OSG_FILE_PATH set to the folder above maps/"},
       {"export",
        "export MAP OUT.osgb: writes MAP in metres (Quake units as inches) with its "
-       "images embedded"}};
+       "images embedded"},
+      {"shot",
+       "shot MAP: prints START END FOCUS (x,y,z in metres, the .bsp as camctl-view loads it) "
+       "of a game camera's transition: from the first spawn point to the farthest one that "
+       "sees an item or another spawn point, looking at it"}};
   for (const auto& [name, description] : commands) {
     CLI::App* command = app.add_subcommand(name, description);
     camctl::cli::CliApp::applyConventions(*command);
@@ -80,9 +107,9 @@ int runCommand(int argc, char** argv) {
     for (const std::string& argument : app.remaining())
       if (!argument.starts_with("-"))
         throw camctl::Error("unknown command '" + argument +
-                            "': list, unpack or export (see --help)");
+                            "': list, unpack, export or shot (see --help)");
     app.rejectExtras();
-    throw camctl::Error("missing command: list, unpack or export (see --help)");
+    throw camctl::Error("missing command: list, unpack, export or shot (see --help)");
   }
   app.rejectExtras();
   const std::string command = given.front()->get_name();
@@ -104,6 +131,9 @@ int runCommand(int argc, char** argv) {
     expect(3, "export MAP OUT.osgb [--cache DIR]");
     const osgCamCtl::OpenArenaLevel arena(cache);
     writeAtomically(*arena.load(positional[1]), positional[2]);
+  } else if (command == "shot") {
+    expect(2, "shot MAP [--cache DIR]");
+    printShot(osgCamCtl::OpenArenaLevel(cache), positional[1]);
   }
   return 0;
 }

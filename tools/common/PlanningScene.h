@@ -1,0 +1,32 @@
+#pragma once
+// What the planner sees of the models a tool was given (thesis ch. 3 §2.1: the roadmap's
+// free space and the surfaces that hide the focus): collision triangles, occluder
+// triangles and the points a flood fill keeps the free space connected to.
+//  - A Quake 3 level alone (one .bsp): its brushes and opaque faces (BspLevelGeometry, in
+//    the bsp plugin's frame, as SceneLoader loads it) and its spawn and item origins, so
+//    invisible clip brushes stay solid, water and triggers do not, and the void outside
+//    the sealed level is dropped.
+//  - Anything else: the scene's render triangles (SceneCollision) for both, no seeds.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <osg/Node>
+
+#include "camctl/geometry/CollisionScene.h"
+#include "camctl/geometry/TriangleSoup.h"
+
+namespace camctl::common {
+
+struct PlanningScene {
+  std::shared_ptr<const camctl::CollisionScene> collision;
+  TriangleSoup occluders;
+  std::vector<Eigen::Vector3f> seeds;
+  bool level = false;  // from a .bsp's own geometry
+
+  // `scene`: the models as SceneLoader::load returned them.
+  static PlanningScene of(const std::vector<std::string>& models, const osg::Node& scene);
+};
+
+}  // namespace camctl::common
