@@ -20,10 +20,9 @@ namespace {
 
 std::vector<Eigen::Vector3d> colorChecker() {
   std::vector<Eigen::Vector3d> labs;
-  for (const ChartPatch& p :
-       ColorChart::read("/usr/share/color/argyll/ref/ColorChecker.cie").patches()) {
-    labs.push_back(p.labD65);
-  }
+  // Named: a range-for over a temporary's patches() would read a destroyed chart.
+  const ColorChart chart = ColorChart::read("/usr/share/color/argyll/ref/ColorChecker.cie");
+  for (const ChartPatch& p : chart.patches()) labs.push_back(p.labD65);
   return labs;
 }
 

@@ -68,7 +68,9 @@ class OcclusionMapRenderer : public osg::Node, public camctl::OcclusionMapSource
   META_Node(osgCamCtl, OcclusionMapRenderer);
 
   // --- settings ----------------------------------------------------------------------
-  // The occluders (world coordinates: the subgraph is drawn with absolute matrices).
+  // The occluders (world coordinates: the subgraph is drawn with absolute matrices). Held
+  // by reference: a scene that contains this node is a reference cycle, so set it to null
+  // before letting both go.
   void setScene(osg::Node* scene);
   osg::Node* getScene() const { return _scene.get(); }
   void setMode(Mode mode) { _mode = mode; }

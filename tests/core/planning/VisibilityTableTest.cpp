@@ -126,7 +126,19 @@ TEST(VisibilityTable, DeterministicSymmetricAndGridIndependent) {
     options.threads = threads;
     EXPECT_EQ(VisibilityTable::compute(spheres, scene, &grid, options), serial) << threads;
   }
-  EXPECT_EQ(VisibilityTable::compute(spheres, scene, nullptr, options), serial);
+  // Without the grid every ray is a Bullet ray test; with it, rays through occupied cells
+  // are decided by our segment–triangle test. The two agree except on rays that graze a
+  // triangle's edge, which the compiler's rounding decides (gcc -O3 and clang -O1 differ):
+  // at most a ray or two of a pair's N, on a few pairs.
+  const VisibilityTable bullet = VisibilityTable::compute(spheres, scene, nullptr, options);
+  std::size_t differing = 0;
+  for (std::uint32_t i = 0; i < spheres.size(); ++i)
+    for (std::uint32_t j = 0; j < spheres.size(); ++j) {
+      const float d = std::abs(bullet.probability(i, j) - serial.probability(i, j));
+      differing += d > 0.0f;
+      EXPECT_LE(d, 2.0f / static_cast<float>(options.rays) + 1.0f / 255.0f) << i << ", " << j;
+    }
+  EXPECT_LE(differing, spheres.size() * spheres.size() / 200) << differing << " pairs differ";
 
   std::size_t partial = 0;
   for (std::uint32_t i = 0; i < spheres.size(); ++i)

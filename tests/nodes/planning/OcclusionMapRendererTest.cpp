@@ -278,7 +278,8 @@ TEST(OcclusionMapRenderer, QueuedRequestsAreRenderedByTheDrawingThread) {
     EXPECT_GE(compare(maps[i], cpu.render(views[i])).inside, 0.95) << "view " << i;
   }
   queued->shutdown();
-  context.frame();  // nothing left to do, nothing breaks
+  queued->setScene(nullptr);  // root holds the renderer, which held root: not a leak
+  context.frame();            // nothing left to do, nothing breaks
 }
 
 TEST(OcclusionMapRenderer, ShutdownFailsWaitingRequestsInsteadOfHanging) {

@@ -50,7 +50,8 @@ class CamctlRoadmap : public ::testing::Test {
     ASSERT_TRUE(osgDB::writeNodeFile(*roadmap_test::oneBox(), (scenes() / "box.osgt").string()));
     ASSERT_TRUE(
         osgDB::writeNodeFile(*roadmap_test::linesOnly(), (scenes() / "lines.osgt").string()));
-    ASSERT_TRUE(osgDB::writeNodeFile(*new osg::Group, (scenes() / "empty.osgt").string()));
+    const osg::ref_ptr<osg::Group> empty = new osg::Group;
+    ASSERT_TRUE(osgDB::writeNodeFile(*empty, (scenes() / "empty.osgt").string()));
     std::ofstream(scenes() / "scene.xyz") << "not a scene format\n";
     // The roadmap the info and render tests read: of the scene as the tool loads it
     // (the .osgt, whose text numbers fix the triangle fingerprint).
