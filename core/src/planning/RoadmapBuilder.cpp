@@ -10,6 +10,7 @@
 
 #include "camctl/Error.h"
 #include "camctl/geometry/ParallelFor.h"
+#include "camctl/planning/SeedFill.h"
 
 namespace camctl {
 namespace {
@@ -180,8 +181,9 @@ class GridPlacement {
 
 }  // namespace
 
-RoadmapBuilder::RoadmapBuilder(const CollisionScene& scene, RoadmapSettings settings)
-    : _scene(scene), _settings(std::move(settings)) {
+RoadmapBuilder::RoadmapBuilder(const CollisionScene& scene, RoadmapSettings settings,
+                               const CollisionScene* occluders)
+    : _scene(scene), _occluders(occluders ? occluders : &scene), _settings(std::move(settings)) {
   _settings.validate();
   if (_scene.triangles().empty())
     throw Error("roadmap: the scene has no triangles (empty geometry)");
@@ -240,9 +242,21 @@ std::vector<Sphere> RoadmapBuilder::placeSpheres(RoadmapBuildInfo* info) const {
   return spheres;
 }
 
+std::vector<Sphere> RoadmapBuilder::keepSeeded(std::vector<Sphere> spheres,
+                                               RoadmapBuildInfo* info) const {
+  SeedFill::Result fill =
+      SeedFill::apply(std::move(spheres), _settings.seeds, _settings.seedReach());
+  if (info) {
+    info->droppedSpheres = fill.dropped;
+    info->droppedVolumeShare = fill.droppedVolumeShare;
+    info->unreachedSeeds = std::move(fill.unreachedSeeds);
+  }
+  return std::move(fill.kept);
+}
+
 OccupancyGrid RoadmapBuilder::visibilityGrid() const {
   const bool lists = _settings.rayCaster == VisibilityRayCaster::Grid;
-  OccupancyGrid grid = OccupancyGrid::build(_scene.triangles(), _region, _settings.cellSize,
+  OccupancyGrid grid = OccupancyGrid::build(_occluders->triangles(), _region, _settings.cellSize,
                                             _settings.threads, lists);
   // Dense geometry (many triangles per occupied cell) makes each crossed cell expensive:
   // halve the visibility grid's cells (up to 4 times finer than Δx) while that is so.
@@ -250,7 +264,7 @@ OccupancyGrid RoadmapBuilder::visibilityGrid() const {
     const double perCell = static_cast<double>(grid.triangleReferences()) /
                            static_cast<double>(std::max<std::size_t>(1, grid.occupiedCount()));
     if (perCell <= 40.0 || grid.cellCount() * 8 > (std::size_t{1} << 24)) break;
-    grid = OccupancyGrid::build(_scene.triangles(), _region, _settings.cellSize / refine,
+    grid = OccupancyGrid::build(_occluders->triangles(), _region, _settings.cellSize / refine,
                                 _settings.threads, lists);
   }
   return grid;
@@ -270,7 +284,7 @@ VisibilityTable RoadmapBuilder::computeVisibility(std::span<const Sphere> sphere
   std::function<void(float)> report;
   if (_progress) report = [&](float f) { _progress("visibility", f); };
   VisibilityTable table =
-      VisibilityTable::compute(spheres, _scene, &grid, options, &statistics, report);
+      VisibilityTable::compute(spheres, *_occluders, &grid, options, &statistics, report);
   if (info) {
     info->visibilityDistance = options.maxDistance;
     info->visibilityPairs = statistics.pairs;
@@ -288,7 +302,8 @@ Roadmap RoadmapBuilder::build() const {
   info.settings = _settings;
   info.sceneFingerprint = _scene.triangles().fingerprint();
   info.sceneTriangles = _scene.triangles().triangleCount();
-  std::vector<Sphere> spheres = placeSpheres(&info);
+  if (_occluders != &_scene) info.occluderFingerprint = _occluders->triangles().fingerprint();
+  std::vector<Sphere> spheres = keepSeeded(placeSpheres(&info), &info);
   VisibilityTable visibility = computeVisibility(spheres, &info);
   return Roadmap(std::move(spheres), std::move(visibility), std::move(info));
 }

@@ -118,9 +118,11 @@ void writeSettings(Writer& w, const RoadmapSettings& s) {
   w.u8(static_cast<std::uint8_t>(s.rayCaster));
   w.u64(s.seed);
   w.u32(s.threads);
+  w.u32(static_cast<std::uint32_t>(s.seeds.size()));
+  for (const Eigen::Vector3f& p : s.seeds) w.vec3(p);
 }
 
-RoadmapSettings readSettings(Reader& r) {
+RoadmapSettings readSettings(Reader& r, std::uint32_t version) {
   RoadmapSettings s;
   s.cellSize = r.f32();
   s.minRadius = r.f32();
@@ -146,12 +148,34 @@ RoadmapSettings readSettings(Reader& r) {
   s.rayCaster = static_cast<VisibilityRayCaster>(r.u8());
   s.seed = r.u64();
   s.threads = r.u32();
+  if (version >= 2) {
+    const std::uint32_t seeds = r.u32();
+    r.need(seeds, 3 * 4, "seed point");
+    for (std::uint32_t i = 0; i < seeds; ++i) s.seeds.push_back(r.vec3());
+  }
   try {
     s.validate();
   } catch (const Error& e) {
     r.fail(std::string("corrupted: invalid build settings (") + e.what() + ")");
   }
   return s;
+}
+
+void readSeedFill(Reader& r, RoadmapBuildInfo& info) {
+  info.droppedSpheres = r.u64();
+  info.droppedVolumeShare = r.f64();
+  if (!(info.droppedVolumeShare >= 0.0 && info.droppedVolumeShare <= 1.0))
+    r.fail("corrupted: dropped volume share outside [0, 1]");
+  const std::uint32_t unreached = r.u32();
+  r.need(unreached, 4, "unreached seed");
+  for (std::uint32_t i = 0; i < unreached; ++i) {
+    const std::uint32_t k = r.u32();
+    if (k >= info.settings.seeds.size())
+      r.fail("corrupted: unreached seed " + std::to_string(k) + " of " +
+             std::to_string(info.settings.seeds.size()) + " seeds");
+    info.unreachedSeeds.push_back(k);
+  }
+  info.occluderFingerprint = r.u64();
 }
 
 std::string hex(std::uint64_t v) {
@@ -189,6 +213,11 @@ std::vector<std::uint8_t> RoadmapFile::encode(const Roadmap& roadmap) {
   w.u64(info.rays);
   w.u64(info.raysWithoutBullet);
   w.u64(info.bulletQueries);
+  w.u64(info.droppedSpheres);
+  w.f64(info.droppedVolumeShare);
+  w.u32(static_cast<std::uint32_t>(info.unreachedSeeds.size()));
+  for (const std::uint32_t k : info.unreachedSeeds) w.u32(k);
+  w.u64(info.occluderFingerprint);
 
   w.u32(static_cast<std::uint32_t>(roadmap.sphereCount()));
   for (const Sphere& s : roadmap.spheres()) {
@@ -224,9 +253,10 @@ Roadmap RoadmapFile::decode(std::span<const std::uint8_t> bytes, const std::stri
     header.fail("truncated: " + std::to_string(bytes.size()) + " bytes, not even a header");
   header.skip(sizeof(kMagic));
   const std::uint32_t version = header.u32();
-  if (version != kFormatVersion)
+  if (version < kOldestReadableVersion || version > kFormatVersion)
     header.fail("format version " + std::to_string(version) +
-                " is not supported (this build reads version " + std::to_string(kFormatVersion) +
+                " is not supported (this build reads versions " +
+                std::to_string(kOldestReadableVersion) + " to " + std::to_string(kFormatVersion) +
                 ")");
   const std::uint64_t declared = header.u64();
   if (bytes.size() < declared)
@@ -243,7 +273,7 @@ Roadmap RoadmapFile::decode(std::span<const std::uint8_t> bytes, const std::stri
   Reader r(bytes.first(body), name);
   r.skip(kHeaderBytes);
   RoadmapBuildInfo info;
-  info.settings = readSettings(r);
+  info.settings = readSettings(r, version);
   info.sceneFingerprint = r.u64();
   info.sceneTriangles = r.u64();
   for (int k = 0; k < 3; ++k) info.gridResolution[k] = r.i32();
@@ -256,6 +286,7 @@ Roadmap RoadmapFile::decode(std::span<const std::uint8_t> bytes, const std::stri
   info.rays = r.u64();
   info.raysWithoutBullet = r.u64();
   info.bulletQueries = r.u64();
+  if (version >= 2) readSeedFill(r, info);
 
   const std::uint32_t sphereCount = r.u32();
   r.need(sphereCount, 16, "sphere");
@@ -323,6 +354,16 @@ std::vector<std::uint8_t> readAll(const std::filesystem::path& path) {
 }
 
 }  // namespace
+
+std::uint32_t RoadmapFile::versionOf(const std::filesystem::path& path) {
+  const std::vector<std::uint8_t> bytes = readAll(path);
+  const std::string name = path.string();
+  Reader r(bytes, name);
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+    r.fail("not a camctl roadmap file (wrong magic or truncated header)");
+  r.skip(sizeof(kMagic));
+  return r.u32();
+}
 
 Roadmap RoadmapFile::read(const std::filesystem::path& path) {
   return decode(readAll(path), path.string());

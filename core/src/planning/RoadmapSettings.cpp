@@ -28,7 +28,8 @@ bool sameBox(const Aabb& a, const Aabb& b) {
 float RoadmapSettings::roughCellSize(const Aabb& bounds, std::size_t spheres) {
   const double volume = std::max(1e-9, static_cast<double>(bounds.size().prod()));
   return static_cast<float>(
-      std::cbrt(volume / (RoadmapEstimate::kCellsPerSphere * static_cast<double>(std::max<std::size_t>(spheres, 1)))));
+      std::cbrt(volume / (RoadmapEstimate::kCellsPerSphere *
+                          static_cast<double>(std::max<std::size_t>(spheres, 1)))));
 }
 
 void RoadmapSettings::validate() const {
@@ -51,6 +52,8 @@ void RoadmapSettings::validate() const {
     require(std::isfinite(region.cellSize) && region.cellSize > 0.0f,
             name + " cell size must be a positive number, got " + std::to_string(region.cellSize));
   }
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    require(seeds[i].allFinite(), "seed point " + std::to_string(i + 1) + " must be finite");
   require(visibilityRays >= 1 && visibilityRays <= 65536,
           "visibility rays must lie in [1, 65536], got " + std::to_string(visibilityRays));
   require(earlyOutRays <= visibilityRays, "early-out rays (" + std::to_string(earlyOutRays) +
@@ -71,10 +74,10 @@ bool RoadmapSettings::operator==(const RoadmapSettings& o) const {
     if (!sameBox(fineRegions[i].box, o.fineRegions[i].box) ||
         fineRegions[i].cellSize != o.fineRegions[i].cellSize)
       return false;
-  return cellSize == o.cellSize && minRadius == o.minRadius && maxRadius == o.maxRadius &&
-         visibilityRays == o.visibilityRays && earlyOutRays == o.earlyOutRays &&
-         visibilityDistance == o.visibilityDistance && rayCaster == o.rayCaster && seed == o.seed &&
-         threads == o.threads;
+  return seeds == o.seeds && cellSize == o.cellSize && minRadius == o.minRadius &&
+         maxRadius == o.maxRadius && visibilityRays == o.visibilityRays &&
+         earlyOutRays == o.earlyOutRays && visibilityDistance == o.visibilityDistance &&
+         rayCaster == o.rayCaster && seed == o.seed && threads == o.threads;
 }
 
 }  // namespace camctl

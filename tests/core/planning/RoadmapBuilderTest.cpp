@@ -248,3 +248,43 @@ TEST(RoadmapBuilder, ReportsProgressOnTheCallingThread) {
     }
   }
 }
+
+// A game level's collision and visibility geometry differ (issue #18): here the hall's
+// dividing wall is glass, in the collision scene but not among the occluders. The spheres
+// still avoid it (steps 1–3); the visibility (step 4) sees through it.
+TEST(RoadmapBuilder, SeparateOccludersDecideOnlyTheVisibility) {
+  const CollisionScene hall(camctl::test::dividedHall());
+  camctl::TriangleSoup shell;
+  camctl::addBox(shell, {0, 0, 0}, {24, 12, 4});
+  const CollisionScene glass(std::move(shell));
+  RoadmapSettings settings = camctl::test::coarseSettings();
+  settings.cellSize = 0.8f;
+  settings.visibilityRays = 16;
+  const camctl::Roadmap solid = RoadmapBuilder(hall, settings).build();
+  const RoadmapBuilder seeThrough(hall, settings, &glass);
+  EXPECT_EQ(&seeThrough.occluders(), &glass);
+  const camctl::Roadmap clear = seeThrough.build();
+  ASSERT_EQ(clear.sphereCount(), solid.sphereCount());
+  EXPECT_TRUE(std::equal(clear.spheres().begin(), clear.spheres().end(), solid.spheres().begin()));
+  EXPECT_EQ(solid.info().occluderFingerprint, 0u);
+  EXPECT_EQ(clear.info().occluderFingerprint, glass.triangles().fingerprint());
+  // North of the wall to the middle of the south side: hidden through the wall, seen
+  // through the glass.
+  const auto north = solid.sphereAt({12, 10, 2});
+  const auto south = solid.sphereAt({12, 4, 2});
+  ASSERT_TRUE(north && south);
+  EXPECT_LT(solid.visibility().probability(*north, *south), 0.2f);
+  EXPECT_GT(clear.visibility().probability(*north, *south), 0.8f);
+  // The other way round: an invisible clip brush (collision only) in the open hall.
+  camctl::TriangleSoup clipped;
+  camctl::addBox(clipped, {0, 0, 0}, {24, 12, 4});
+  camctl::addBox(clipped, {10, 2, 0}, {14, 6, 4});
+  const CollisionScene clip(std::move(clipped));
+  settings.seeds = {Vector3f(2, 2, 2)};  // the brush's closed inside is dropped
+  const camctl::Roadmap brush = RoadmapBuilder(clip, settings, &glass).build();
+  for (const Sphere& s : brush.spheres())
+    EXPECT_FALSE(s.contains({12, 4, 2})) << s.center.transpose();
+  const auto west = brush.sphereAt({8, 4, 2}), east = brush.sphereAt({16, 4, 2});
+  ASSERT_TRUE(west && east);
+  EXPECT_GT(brush.visibility().probability(*west, *east), 0.8f);
+}

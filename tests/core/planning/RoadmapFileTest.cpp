@@ -9,6 +9,7 @@
 #include "PlanningScenes.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/geometry/Shapes.h"
 #include "camctl/planning/RoadmapBuilder.h"
 
 namespace fs = std::filesystem;
@@ -60,10 +61,13 @@ void patchChecksum(std::vector<std::uint8_t>& bytes) {
     bytes[bytes.size() - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
 }
 
-// Where the sphere count lies in an encoded roadmap: after the 20-byte header, the settings
-// (66 bytes and 28 per fine region) and the 96 bytes of fingerprint and statistics.
+// Where the sphere count lies in an encoded (version 2) roadmap: after the 20-byte header,
+// the settings (70 bytes, 28 per fine region and 12 per seed) and the 124 bytes of
+// fingerprint and statistics (4 more per unreached seed).
 std::size_t sphereCountOffset(const Roadmap& roadmap) {
-  return 20 + 66 + 28 * roadmap.info().settings.fineRegions.size() + 96;
+  const camctl::RoadmapBuildInfo& info = roadmap.info();
+  return 20 + 70 + 28 * info.settings.fineRegions.size() + 12 * info.settings.seeds.size() + 124 +
+         4 * info.unreachedSeeds.size();
 }
 
 void putU32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) {
@@ -160,11 +164,15 @@ TEST(RoadmapFile, WrongMagicVersionAndSceneAreNamed) {
   std::vector<std::uint8_t> magic = bytes;
   magic[0] = 'X';
   EXPECT_NE(errorOf(magic).find("magic"), std::string::npos);
-  std::vector<std::uint8_t> version = bytes;
-  version[8] = 2;
-  patchChecksum(version);
-  EXPECT_NE(errorOf(version).find("version 2"), std::string::npos) << errorOf(version);
-  EXPECT_NE(errorOf(version).find("x.camroadmap"), std::string::npos);
+  for (const std::uint8_t unknown : {0, 3}) {
+    std::vector<std::uint8_t> version = bytes;
+    version[8] = unknown;
+    patchChecksum(version);
+    EXPECT_NE(errorOf(version).find("version " + std::to_string(unknown) + " is not supported"),
+              std::string::npos)
+        << errorOf(version);
+    EXPECT_NE(errorOf(version).find("x.camroadmap"), std::string::npos);
+  }
 
   camctl::TriangleSoup other = camctl::test::furnishedRoom();
   other.addTriangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
@@ -253,4 +261,83 @@ TEST(RoadmapFile, HostileContentBehindAValidChecksumIsNamed) {
   putU32(longer, 12, static_cast<std::uint32_t>(longer.size()));
   patchChecksum(longer);
   EXPECT_EQ(errorOf(longer), file + "corrupted: 3 unread bytes");
+}
+
+// Seeds, the seed fill's figures and the occluder fingerprint survive the file (version 2).
+TEST(RoadmapFile, RoundTripKeepsSeedsAndDroppedSpheres) {
+  const camctl::CollisionScene scene(camctl::test::twoSealedRooms());
+  camctl::TriangleSoup shell;
+  camctl::addBox(shell, {0, 0, 0}, {6, 6, 3});
+  const camctl::CollisionScene occluders(std::move(shell));
+  camctl::RoadmapSettings settings = camctl::test::coarseSettings();
+  settings.cellSize = 0.75f;
+  settings.visibilityRays = 4;
+  settings.earlyOutRays = 4;
+  settings.bounds = camctl::Aabb{Eigen::Vector3f(-2, -2, -2), Eigen::Vector3f(16, 8, 5)};
+  settings.seeds = {Eigen::Vector3f(3, 3, 1.5f), Eigen::Vector3f(50, 50, 50)};
+  const Roadmap roadmap = camctl::RoadmapBuilder(scene, settings, &occluders).build();
+  ASSERT_GT(roadmap.info().droppedSpheres, 0u);
+  ASSERT_EQ(roadmap.info().unreachedSeeds.size(), 1u);
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
+  EXPECT_EQ(bytes[8], RoadmapFile::kFormatVersion);
+  const Roadmap back = RoadmapFile::decode(bytes, "seeded.camroadmap", &scene.triangles());
+  EXPECT_EQ(back, roadmap);
+  EXPECT_EQ(back.info().settings.seeds, settings.seeds);
+  EXPECT_EQ(back.info().droppedSpheres, roadmap.info().droppedSpheres);
+  EXPECT_EQ(back.info().droppedVolumeShare, roadmap.info().droppedVolumeShare);
+  EXPECT_EQ(back.info().unreachedSeeds, std::vector<std::uint32_t>{1});
+  EXPECT_EQ(back.info().occluderFingerprint, occluders.triangles().fingerprint());
+  // The sphere count sits where the layout says.
+  std::uint32_t count = 0;
+  for (int k = 0; k < 4; ++k)
+    count |= static_cast<std::uint32_t>(bytes[sphereCountOffset(roadmap) + k]) << (8 * k);
+  EXPECT_EQ(count, roadmap.sphereCount());
+  // An unreached seed index beyond the seeds is corruption.
+  std::vector<std::uint8_t> bad = bytes;
+  putU32(bad, sphereCountOffset(roadmap) - 12, 7);
+  patchChecksum(bad);
+  EXPECT_NE(errorOf(bad).find("unreached seed 7"), std::string::npos) << errorOf(bad);
+}
+
+// The version 1 layout of a roadmap without seeds (the layout the version 1 writer of
+// git history wrote): no seed count after the settings, no seed fill and occluder fields
+// after the statistics.
+std::vector<std::uint8_t> versionOne(const Roadmap& roadmap) {
+  EXPECT_TRUE(roadmap.info().settings.seeds.empty());
+  std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
+  const std::size_t spheresAt = sphereCountOffset(roadmap);
+  bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(spheresAt - 28),
+              bytes.begin() + static_cast<std::ptrdiff_t>(spheresAt));
+  const std::size_t seedsAt = 20 + 66 + 28 * roadmap.info().settings.fineRegions.size();
+  bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(seedsAt),
+              bytes.begin() + static_cast<std::ptrdiff_t>(seedsAt + 4));
+  putU32(bytes, 8, 1);
+  for (int k = 0; k < 8; ++k) bytes[12 + k] = static_cast<std::uint8_t>(bytes.size() >> (8 * k));
+  patchChecksum(bytes);
+  return bytes;
+}
+
+// Version 1 files (before seeds) still read: no seeds, nothing dropped; rewritten, they
+// are version 2. The fuzz corpus' room.camroadmap is the version 1 writer's own output (of
+// an empty roadmap); versionOne() gives one with spheres, fine regions and visibility.
+TEST(RoadmapFile, VersionOneFilesStillRead) {
+  const fs::path file =
+      fs::path(CAMCTL_SOURCE_DIR) / "tests/core/planning/data/room-format-v1.camroadmap";
+  EXPECT_EQ(RoadmapFile::versionOf(file), 1u);
+  const Roadmap empty = RoadmapFile::read(file);
+  EXPECT_EQ(empty.sphereCount(), 0u);
+  EXPECT_TRUE(empty.info().settings.seeds.empty());
+  EXPECT_EQ(empty.info().droppedSpheres, 0u);
+
+  const Roadmap& roadmap = smallRoadmap();
+  const std::vector<std::uint8_t> bytes = versionOne(roadmap);
+  EXPECT_EQ(bytes.size() + 32, RoadmapFile::encode(roadmap).size());
+  const camctl::TriangleSoup room = camctl::test::furnishedRoom();
+  const Roadmap old = RoadmapFile::decode(bytes, "old.camroadmap", &room);
+  EXPECT_EQ(old, roadmap);
+  EXPECT_EQ(old.info().droppedSpheres, 0u);
+  EXPECT_EQ(old.info().occluderFingerprint, 0u);
+  const std::vector<std::uint8_t> again = RoadmapFile::encode(old);
+  EXPECT_EQ(again[8], 2u);
+  EXPECT_EQ(RoadmapFile::decode(again, "again.camroadmap"), roadmap);
 }

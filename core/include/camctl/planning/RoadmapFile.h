@@ -4,7 +4,10 @@
 //
 // Layout (all little-endian):
 //   magic "CAMCTLRM" (8 bytes) · format version u32 · total file size u64 ·
-//   build settings · scene fingerprint u64 and triangle count u64 · build statistics ·
+//   build settings (v2: then the seed points, u32 count, 3 × f32 each) · scene fingerprint
+//   u64 and triangle count u64 · build statistics (v2: then the seed fill's dropped spheres
+//   u64, dropped volume share f64, unreached seeds u32 count + u32 each, and the occluder
+//   fingerprint u64) ·
 //   spheres (u32 count, 4 × f32 each) · visibility table (sphere count, distance, layout,
 //   the 8-bit values and, for the sparse layout, the row starts and columns) ·
 //   CRC-32 (IEEE) of all preceding bytes.
@@ -12,7 +15,7 @@
 //
 // Writing goes to a temporary file in the same folder that is renamed onto the target, so
 // a failed or interrupted write leaves no partial file. Reading checks everything: a
-// truncated, corrupted (checksum), foreign (magic), newer/older (version) or inconsistent
+// truncated, corrupted (checksum), foreign (magic), newer (version) or inconsistent
 // file, or one built for another scene, throws camctl::Error naming the file and the
 // problem; counts are checked against the bytes present before anything is allocated.
 #include <cstdint>
@@ -28,7 +31,10 @@ namespace camctl {
 
 class RoadmapFile {
  public:
-  static constexpr std::uint32_t kFormatVersion = 1;
+  // Written: version 2 (seeds, issue #18). Read: 1 and 2; a version 1 file reads as a
+  // roadmap without seeds (nothing dropped, visibility against the collision scene).
+  static constexpr std::uint32_t kFormatVersion = 2;
+  static constexpr std::uint32_t kOldestReadableVersion = 1;
   static constexpr char kMagic[8] = {'C', 'A', 'M', 'C', 'T', 'L', 'R', 'M'};
   static constexpr const char* kExtension = ".camroadmap";
 
@@ -41,6 +47,8 @@ class RoadmapFile {
   static std::vector<std::uint8_t> encode(const Roadmap& roadmap);
   static Roadmap decode(std::span<const std::uint8_t> bytes, const std::string& name,
                         const TriangleSoup* scene = nullptr);
+  // The format version a file declares (after checking the magic), for reports.
+  static std::uint32_t versionOf(const std::filesystem::path& path);
 };
 
 // CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320), the file checksum.

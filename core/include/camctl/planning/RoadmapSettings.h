@@ -1,9 +1,12 @@
 #pragma once
 // The parameters of the visibility-aware roadmap (thesis ch. 3 §2.1): a value type with
 // defaults, so `camctl::RoadmapSettings{.cellSize = 0.5f}` is a complete description.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "camctl/geometry/Aabb.h"
 
@@ -37,6 +40,11 @@ struct RoadmapSettings {
   std::optional<Aabb> bounds{};
   // Finer grids, processed first and in this order, before the coarse grid.
   std::vector<FineRegion> fineRegions{};
+  // Points of the space the camera may visit (e.g. a level's spawn points), scene units.
+  // Empty: every sphere is kept. Otherwise the roadmap keeps only the spheres connected
+  // through portals to a seed's sphere, so the void round a sealed level and the inside of
+  // thick walls are dropped before the visibility table (issue #18; see seedReach()).
+  std::vector<Eigen::Vector3f> seeds{};
 
   // Visibility (ch. 3 §2.1 "Adding Visibility Information").
   std::uint32_t visibilityRays = 32;  // N, Monte Carlo rays per sphere pair
@@ -52,6 +60,12 @@ struct RoadmapSettings {
   unsigned threads = 0;    // 0: all hardware threads; the result does not depend on it
 
   float effectiveMaxRadius() const { return maxRadius > 0.0f ? maxRadius : 4.0f * cellSize; }
+  // A seed in no sphere (on a floor, in a cell that touches a wall) starts from the sphere
+  // whose surface is nearest, if that surface lies within max(2·Δx, r_max) of it. Why 2·Δx:
+  // a free point next to geometry lies in an occupied cell, but a free cell centre is
+  // within about 1.7·Δx of it and every free cell centre lies in a sphere (r_min
+  // permitting); a seed farther from every sphere lies in solid or outside the region.
+  float seedReach() const { return std::max(2.0f * cellSize, effectiveMaxRadius()); }
 
   // Throws camctl::Error naming the first bad parameter (Δx ≤ 0, r_min > r_max, NaN, ...).
   void validate() const;
