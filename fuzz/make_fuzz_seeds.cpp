@@ -51,8 +51,8 @@ void roadmapSeeds(const fs::path& dir) {
   flipped[flipped.size() / 2] ^= 0x40;  // checksum mismatch
   save(dir / "flipped-byte.camroadmap", flipped);
   std::string version = file;
-  version[8] = 2;
-  save(dir / "version-2.camroadmap", version);
+  version[8] = 99;  // versions 1 and 2 read
+  save(dir / "version-99.camroadmap", version);
 }
 
 void cubeSeeds(const fs::path& dir) {

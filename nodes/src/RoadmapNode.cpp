@@ -130,6 +130,7 @@ RoadmapNode::RoadmapNode(const RoadmapNode& other, const osg::CopyOp& copyop)
     : osg::Group(other, copyop),
       _roadmap(other._roadmap),
       _collision(other._collision),
+      _occluders(other._occluders),
       _fileName(other._fileName),
       _embedRoadmap(other._embedRoadmap),
       _visualization(other._visualization),
@@ -147,13 +148,41 @@ RoadmapNode::~RoadmapNode() = default;
 osg::ref_ptr<RoadmapNode> RoadmapNode::build(osg::Node& scene,
                                              const camctl::RoadmapSettings& settings,
                                              camctl::RoadmapBuilder::Progress progress) {
-  auto collision = std::make_shared<const camctl::CollisionScene>(SceneCollision::triangles(scene));
-  camctl::RoadmapBuilder builder(*collision, settings);
+  return build(std::make_shared<const camctl::CollisionScene>(SceneCollision::triangles(scene)),
+               settings, std::move(progress));
+}
+
+osg::ref_ptr<RoadmapNode> RoadmapNode::build(camctl::TriangleSoup collision,
+                                             camctl::TriangleSoup occluders,
+                                             const camctl::RoadmapSettings& settings,
+                                             camctl::RoadmapBuilder::Progress progress) {
+  return build(std::make_shared<const camctl::CollisionScene>(std::move(collision)), settings,
+               std::move(progress),
+               std::make_shared<const camctl::CollisionScene>(std::move(occluders)));
+}
+
+osg::ref_ptr<RoadmapNode> RoadmapNode::build(
+    std::shared_ptr<const camctl::CollisionScene> collision,
+    const camctl::RoadmapSettings& settings, camctl::RoadmapBuilder::Progress progress,
+    std::shared_ptr<const camctl::CollisionScene> occluders) {
+  if (!collision) throw camctl::Error("roadmap: no collision scene");
+  camctl::RoadmapBuilder builder(*collision, settings, occluders.get());
   builder.setProgress(std::move(progress));
   osg::ref_ptr<RoadmapNode> node =
       new RoadmapNode(std::make_shared<const camctl::Roadmap>(builder.build()));
   node->setCollision(std::move(collision));
+  node->setOccluders(std::move(occluders));
   return node;
+}
+
+osg::ref_ptr<RoadmapNode> RoadmapNode::buildForSpheres(osg::Node& scene,
+                                                       const camctl::RoadmapSettings& settings,
+                                                       std::size_t spheres,
+                                                       camctl::RoadmapBuilder::Progress progress) {
+  auto collision = std::make_shared<const camctl::CollisionScene>(SceneCollision::triangles(scene));
+  camctl::RoadmapSettings chosen = settings;
+  chosen.cellSize = camctl::RoadmapBudget::cellSize(*collision, settings, spheres);
+  return build(std::move(collision), chosen, std::move(progress));
 }
 
 bool RoadmapNode::attachCollision(const osg::Node& scene) {

@@ -40,7 +40,9 @@
 #include <osg/ref_ptr>
 
 #include "camctl/geometry/CollisionScene.h"
+#include "camctl/geometry/TriangleSoup.h"
 #include "camctl/planning/Roadmap.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapSettings.h"
 
@@ -68,6 +70,26 @@ class RoadmapNode : public osg::Group {
   // camctl::Error for bad settings or a scene without triangles.
   static osg::ref_ptr<RoadmapNode> build(osg::Node& scene, const camctl::RoadmapSettings& settings,
                                          camctl::RoadmapBuilder::Progress progress = {});
+  // The same from triangles: `collision` bounds the camera (steps 1–3 of ch. 3 §2.1),
+  // `occluders` block the view (step 4), e.g. a game level whose invisible clip brushes
+  // are solid and whose glass is not (levels/). getCollision() is the collision scene,
+  // getOccluders() the occluder scene.
+  static osg::ref_ptr<RoadmapNode> build(camctl::TriangleSoup collision,
+                                         camctl::TriangleSoup occluders,
+                                         const camctl::RoadmapSettings& settings,
+                                         camctl::RoadmapBuilder::Progress progress = {});
+  // The same from a collision scene already built (e.g. one camctl::RoadmapBudget has
+  // measured); `occluders` null: the collision scene.
+  static osg::ref_ptr<RoadmapNode> build(
+      std::shared_ptr<const camctl::CollisionScene> collision,
+      const camctl::RoadmapSettings& settings, camctl::RoadmapBuilder::Progress progress = {},
+      std::shared_ptr<const camctl::CollisionScene> occluders = nullptr);
+  // build() with the Δx camctl::RoadmapBudget chooses for about `spheres` spheres (the
+  // settings' cellSize is ignored), the rule camctl-roadmap uses without --dx.
+  static osg::ref_ptr<RoadmapNode> buildForSpheres(
+      osg::Node& scene, const camctl::RoadmapSettings& settings,
+      std::size_t spheres = camctl::RoadmapBudget::kDefaultSpheres,
+      camctl::RoadmapBuilder::Progress progress = {});
 
   // --- the roadmap -----------------------------------------------------------------------
   const std::shared_ptr<const camctl::Roadmap>& getRoadmap() const { return _roadmap; }
@@ -81,6 +103,14 @@ class RoadmapNode : public osg::Group {
   const std::shared_ptr<const camctl::CollisionScene>& getCollision() const { return _collision; }
   void setCollision(std::shared_ptr<const camctl::CollisionScene> collision) {
     _collision = std::move(collision);
+  }
+  // The scene the visibility was computed against: a separate occluder scene given to
+  // build(), else getCollision().
+  std::shared_ptr<const camctl::CollisionScene> getOccluders() const {
+    return _occluders ? _occluders : _collision;
+  }
+  void setOccluders(std::shared_ptr<const camctl::CollisionScene> occluders) {
+    _occluders = std::move(occluders);
   }
   // For a roadmap read from a file: finds the part of `scene` it was built from (`scene`
   // itself, else a descendant, breadth first, at most kMaxCollisionDepth levels down and
@@ -166,6 +196,7 @@ class RoadmapNode : public osg::Group {
 
   std::shared_ptr<const camctl::Roadmap> _roadmap;
   std::shared_ptr<const camctl::CollisionScene> _collision;
+  std::shared_ptr<const camctl::CollisionScene> _occluders;  // null: _collision
   std::string _fileName;
   bool _embedRoadmap = false;
 

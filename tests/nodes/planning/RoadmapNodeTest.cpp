@@ -350,3 +350,43 @@ TEST(RoadmapNodeRender, VisualizationShowsVisibilityColorsAndNoneDrawsNothing) {
   EXPECT_GT(grey.other, 100);
   EXPECT_EQ(grey.red + grey.green + grey.blue, 0);
 }
+
+// Separate collision and occluder triangles (issue #18): the spheres avoid the collision
+// scene, the visibility sees through what is not an occluder; both scenes are kept.
+TEST(RoadmapNode, BuildsFromCollisionAndOccluderTriangles) {
+  osg::ref_ptr<osg::Node> scene = roadmap_test::twoRooms();
+  const camctl::TriangleSoup collision = osgCamCtl::SceneCollision::triangles(*scene);
+  camctl::TriangleSoup floor;  // the dividing wall is glass: only the floor occludes
+  for (std::size_t i = 0; i < collision.triangleCount(); ++i) {
+    const auto t = collision.triangle(i);
+    if (std::max({t[0].z(), t[1].z(), t[2].z()}) < 0.01f) floor.addTriangle(t[0], t[1], t[2]);
+  }
+  ASSERT_GT(floor.triangleCount(), 0u);
+  const camctl::RoadmapSettings settings = roadmap_test::coarse();
+  osg::ref_ptr<RoadmapNode> solid = RoadmapNode::build(*scene, settings);
+  osg::ref_ptr<RoadmapNode> glass = RoadmapNode::build(collision, floor, settings);
+  ASSERT_TRUE(glass->getCollision() && glass->getOccluders());
+  EXPECT_EQ(glass->getCollision()->triangles().fingerprint(), collision.fingerprint());
+  EXPECT_EQ(glass->getOccluders()->triangles().fingerprint(), floor.fingerprint());
+  EXPECT_EQ(solid->getOccluders(), solid->getCollision());
+  EXPECT_EQ(glass->getRoadmap()->sphereCount(), solid->getRoadmap()->sphereCount());
+  // Two points in different rooms off the doorway's line of sight.
+  const camctl::Roadmap& a = *solid->getRoadmap();
+  const camctl::Roadmap& b = *glass->getRoadmap();
+  const auto left = a.sphereAt({2, 1.5f, 1.5f}), right = a.sphereAt({10, 1.5f, 1.5f});
+  ASSERT_TRUE(left && right);
+  EXPECT_LT(a.visibility().probability(*left, *right), 0.3f);
+  EXPECT_GT(b.visibility().probability(*left, *right), 0.7f);
+}
+
+// The sphere budget rule of camctl-roadmap, through the node.
+TEST(RoadmapNode, BuildsForASphereBudget) {
+  osg::ref_ptr<osg::Node> scene = roadmap_test::twoRooms();
+  camctl::RoadmapSettings settings = roadmap_test::coarse();
+  osg::ref_ptr<RoadmapNode> node = RoadmapNode::buildForSpheres(*scene, settings, 400);
+  const std::size_t n = node->getRoadmap()->sphereCount();
+  EXPECT_GT(n, 400u * 7 / 10);
+  EXPECT_LT(n, 400u * 13 / 10);
+  EXPECT_NE(node->getRoadmap()->info().settings.cellSize, settings.cellSize);
+  EXPECT_THROW(RoadmapNode::buildForSpheres(*scene, settings, 0), camctl::Error);
+}
