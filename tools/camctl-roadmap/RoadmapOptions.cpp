@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "camctl/Error.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "common/CliApp.h"
 #include "common/MemoryBudget.h"
 #include "common/ValueParsers.h"
@@ -92,8 +93,9 @@ struct Definition {
                           "§2.1), prints a roadmap file's Table 1 figures, renders it."};
   CLI::App *build, *info, *render;
   std::string scene, roadmapFile, secondScene, output, infoOutput;
-  std::string dx, rmin, rmax, rays, earlyOut, visDistance, threads, seed, rayCaster, bounds;
-  std::vector<std::string> fineBoxes;
+  std::string dx, spheres, rmin, rmax, rays, earlyOut, visDistance, threads, seed, rayCaster,
+      bounds;
+  std::vector<std::string> fineBoxes, seedPoints;
   std::string focus, size, eye, center, up, show, opacity;
   bool wireframe = false;
 
@@ -131,7 +133,18 @@ Definition::Definition() {
 void Definition::defineBuild() {
   camctl::cli::CliApp::addText(*build, "-o,--out", output, "the roadmap file to write")
       ->type_name("FILE.camroadmap");
-  build->add_option("--dx", dx, "grid spacing Δx (default 1)")->type_name("X");
+  build->add_option("--dx", dx, "grid spacing Δx (default: chosen for --spheres)")->type_name("X");
+  build
+      ->add_option("--spheres", spheres,
+                   "without --dx: Δx for about N spheres, from the scene's free volume and up "
+                   "to 3 sphere placements (default 3000)")
+      ->type_name("N");
+  build
+      ->add_option("--seed-point", seedPoints,
+                   "keep only the free space connected to this point (e.g. a spawn point); "
+                   "repeatable")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->type_name("x,y,z");
   build->add_option("--rmin", rmin, "smallest sphere radius (default 0)")->type_name("R");
   build->add_option("--rmax", rmax, "largest sphere radius (default 4·Δx)")->type_name("R");
   build->add_option("--rays", rays, "Monte Carlo rays per sphere pair (default 32)")
@@ -236,6 +249,19 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
   if (command == "build") {
     const CLI::App& b = *d.build;
     if (b.count("--dx")) dx = positive("--dx", d.dx, "Δx");
+    if (b.count("--spheres")) {
+      if (dx)
+        fail(
+            "options '--dx' and '--spheres' exclude each other (--dx sets Δx, --spheres picks it)");
+      options.sphereBudget =
+          static_cast<std::size_t>(parseInteger("--spheres", d.spheres, 1, 100'000'000));
+    } else if (!dx) {
+      options.sphereBudget = camctl::RoadmapBudget::kDefaultSpheres;
+    }
+    for (const std::string& text : d.seedPoints) {
+      const osg::Vec3d p = camctl::cli::parseVector("--seed-point", text);
+      options.settings.seeds.emplace_back(float(p.x()), float(p.y()), float(p.z()));
+    }
     if (b.count("--rmin")) rmin = nonNegative("--rmin", d.rmin, "r_min");
     if (b.count("--rmax")) rmax = nonNegative("--rmax", d.rmax, "r_max (0: 4·Δx)");
     if (b.count("--rays"))
@@ -322,16 +348,41 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
   } else {
     s.earlyOutRays = std::min(s.earlyOutRays, s.visibilityRays);
   }
-  if (s.minRadius > s.effectiveMaxRadius())
+  // With a sphere budget Δx (so the default r_max) is known only once the scene is loaded.
+  if ((!options.sphereBudget || rmax > 0.0f) && s.minRadius > s.effectiveMaxRadius())
     fail(std::string("option '--rmin': r_min ")
              .append(number(s.minRadius))
              .append(" exceeds r_max ")
              .append(number(s.effectiveMaxRadius()))
              .append(rmax > 0.0f ? " (--rmax)" : " (the default 4·Δx; set --rmax)"));
-  for (const auto& [box, cellSize] : fineBoxes)
+  for (const auto& [box, cellSize] : fineBoxes) {
+    if (!cellSize) options.halfCellFineBoxes.push_back(s.fineRegions.size());
     s.fineRegions.push_back({box, cellSize.value_or(0.5f * s.cellSize)});
-  s.validate();
+  }
+  if (options.sphereBudget)
+    options.budgetSettings().validate();
+  else
+    s.validate();
   return options;
+}
+
+camctl::RoadmapSettings RoadmapOptions::budgetSettings() const {
+  camctl::RoadmapSettings s = settings;
+  s.fineRegions.clear();
+  for (std::size_t i = 0; i < settings.fineRegions.size(); ++i)
+    if (std::find(halfCellFineBoxes.begin(), halfCellFineBoxes.end(), i) == halfCellFineBoxes.end())
+      s.fineRegions.push_back(settings.fineRegions[i]);
+  // A stand-in Δx that satisfies r_min ≤ r_max, for validation before the search.
+  if (s.maxRadius == 0.0f) s.cellSize = std::max(s.cellSize, s.minRadius / 4.0f);
+  return s;
+}
+
+camctl::RoadmapSettings RoadmapOptions::settingsAt(float cellSize) const {
+  camctl::RoadmapSettings s = settings;
+  s.cellSize = cellSize;
+  for (const std::size_t i : halfCellFineBoxes) s.fineRegions[i].cellSize = 0.5f * cellSize;
+  s.validate();
+  return s;
 }
 
 }  // namespace camctl::roadmap

@@ -2,6 +2,7 @@
 // The command line of camctl-roadmap (CLI11 subcommands build, info, render), parsed into a
 // plain struct and validated completely before any scene is loaded, so a bad argument
 // costs nothing and is reported as one camctl::Error naming the option.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,8 +24,20 @@ struct RoadmapOptions {
   std::string roadmapFile;
   std::string output;
 
-  // build
+  // build. Without --dx, settings.cellSize is chosen for about `sphereBudget` spheres
+  // (camctl::RoadmapBudget; --spheres, default 3000) once the scene is loaded; --dx and
+  // --spheres together are an error (one sets Δx, the other picks it).
   camctl::RoadmapSettings settings;
+  std::optional<std::size_t> sphereBudget;
+  // The fine boxes given without their own Δx (indices into settings.fineRegions): Δx/2 of
+  // the coarse grid. With a sphere budget they are resolved by settingsAt() and not
+  // counted by the budget search (their Δx follows the coarse one).
+  std::vector<std::size_t> halfCellFineBoxes;
+
+  // The settings without the fine boxes that follow Δx: what the budget search measures.
+  camctl::RoadmapSettings budgetSettings() const;
+  // The settings at coarse spacing `cellSize`, every fine box resolved; validated.
+  camctl::RoadmapSettings settingsAt(float cellSize) const;
 
   // render
   std::optional<osg::Vec3d> focus;

@@ -51,6 +51,18 @@ void RoadmapReport::printTable1(std::ostream& out, const camctl::Roadmap& roadma
           format("%.2f", info.visibilitySeconds) + ")");
   row(out, "Memory [MB]",
       format("%.2f", static_cast<double>(roadmap.memoryBytes()) / (1024.0 * 1024.0)));
+  if (!info.settings.seeds.empty()) printSeedFill(out, info);
+}
+
+// Issue #18: what the flood fill from the seed points dropped.
+void RoadmapReport::printSeedFill(std::ostream& out, const camctl::RoadmapBuildInfo& info) {
+  row(out, "Dropped by seed points",
+      std::to_string(info.droppedSpheres) + " spheres (" +
+          format("%.1f%%", 100.0 * info.droppedVolumeShare) + " of the sphere volume)");
+  std::string unreached;
+  for (const std::uint32_t k : info.unreachedSeeds)
+    unreached += (unreached.empty() ? "" : "; ") + vector3(info.settings.seeds[k]);
+  if (!unreached.empty()) row(out, "Unreached seed points", unreached);
 }
 
 void RoadmapReport::printSettings(std::ostream& out, const camctl::Roadmap& roadmap) {
@@ -65,6 +77,14 @@ void RoadmapReport::printSettings(std::ostream& out, const camctl::Roadmap& road
           ")");
   row(out, "Ray caster", s.rayCaster == camctl::VisibilityRayCaster::Grid ? "grid" : "bullet");
   row(out, "Seed", std::to_string(s.seed));
+  std::string seeds;
+  for (const Eigen::Vector3f& p : s.seeds) seeds += (seeds.empty() ? "" : "; ") + vector3(p);
+  row(out, "Seed points", seeds.empty() ? std::string("none (all free space kept)") : seeds);
+  char occluders[48];
+  std::snprintf(occluders, sizeof occluders, "separate scene %016" PRIx64,
+                info.occluderFingerprint);
+  row(out, "Visibility occluders",
+      info.occluderFingerprint ? std::string(occluders) : std::string("the collision scene"));
   row(out, "Region",
       s.bounds ? vector3(s.bounds->min) + " .. " + vector3(s.bounds->max)
                : std::string("scene bounding box"));

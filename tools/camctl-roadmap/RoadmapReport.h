@@ -11,9 +11,13 @@ namespace camctl::roadmap {
 
 class RoadmapReport {
  public:
-  // The Table 1 figures.
+  // The Table 1 figures; with seed points, what their flood fill dropped (printSeedFill).
   static void printTable1(std::ostream& out, const camctl::Roadmap& roadmap);
-  // The build settings (Δx, radii, rays, distance, seed, region, fine boxes) and the
+  // "Dropped by seed points  N spheres (S% of the sphere volume)" and the seed points that
+  // reached no sphere, if any (issue #18).
+  static void printSeedFill(std::ostream& out, const camctl::RoadmapBuildInfo& info);
+  // The build settings (Δx, radii, rays, distance, seed, seed points, occluders, region,
+  // fine boxes) and the
   // visibility statistics (pairs, rays, share decided by the grid, early-out pairs).
   static void printSettings(std::ostream& out, const camctl::Roadmap& roadmap);
 };

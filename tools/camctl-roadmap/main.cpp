@@ -2,7 +2,6 @@
 // (thesis ch. 3 §2.1, Fig. 2, Table 1); see RoadmapOptions::usage().
 
 #include <opencv2/core/utils/logger.hpp>
-#include <osg/ComputeBoundsVisitor>
 #include <osg/Group>
 #include <osg/Notify>
 
@@ -19,6 +18,7 @@
 #include "RoadmapReport.h"
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "common/CameraPath.h"
 #include "common/FrameRenderer.h"
@@ -46,14 +46,32 @@ void quietLibraries() {
 
 // Refuses a Δx whose grid, spheres and visibility pairs would not fit the memory budget,
 // before anything is allocated (camctl/planning/RoadmapEstimate.h).
-void requireMemory(osg::Node& scene, const RoadmapOptions& options) {
-  osg::ComputeBoundsVisitor bounds;
-  scene.accept(bounds);
-  const osg::BoundingBox& box = bounds.getBoundingBox();
-  if (!box.valid()) return;  // no geometry: the builder says so
-  const camctl::Aabb region = options.settings.bounds.value_or(
-      camctl::Aabb{osgCamCtl::toEigen(box._min), osgCamCtl::toEigen(box._max)});
-  camctl::cli::MemoryBudget::requireRoadmap(region, options.settings);
+void requireMemory(const camctl::CollisionScene& scene, const camctl::RoadmapSettings& settings) {
+  if (scene.triangles().empty()) return;  // no geometry: the builder says so
+  camctl::cli::MemoryBudget::requireRoadmap(settings.bounds.value_or(scene.bounds()), settings);
+}
+
+// The settings to build with: the command line's, or with the Δx camctl::RoadmapBudget
+// picks for --spheres (each grid of the search passes the memory check first).
+camctl::RoadmapSettings chooseSettings(const camctl::CollisionScene& scene,
+                                       const RoadmapOptions& options,
+                                       camctl::common::ProgressBar& bar) {
+  if (!options.sphereBudget) return options.settings;
+  const int grids = camctl::RoadmapBudget::kDefaultPasses + 1;
+  int grid = 0;
+  const camctl::RoadmapBudget::Choice choice = camctl::RoadmapBudget::choose(
+      scene, options.budgetSettings(), *options.sphereBudget, camctl::RoadmapBudget::kDefaultPasses,
+      [&](const camctl::RoadmapSettings& settings) {
+        requireMemory(scene, settings);
+        bar.update("Δx search", static_cast<float>(grid++) / static_cast<float>(grids));
+      });
+  bar.finish();
+  std::printf(
+      "Δx %g chosen for --spheres %zu (free share %.0f%%, %d placement passes: %zu spheres)\n",
+      choice.cellSize, *options.sphereBudget, 100.0 * choice.freeShare, choice.passes,
+      choice.placed);
+  std::fflush(stdout);
+  return options.settingsAt(choice.cellSize);
 }
 
 int build(const RoadmapOptions& options) {
@@ -62,21 +80,29 @@ int build(const RoadmapOptions& options) {
   camctl::AtomicOutput output(options.output, "roadmap file");
   output.refuseInput(options.scene);
   const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
-  requireMemory(*scene, options);
+  auto collision =
+      std::make_shared<const camctl::CollisionScene>(osgCamCtl::SceneCollision::triangles(*scene));
   camctl::common::ProgressBar bar;
   camctl::RoadmapBuilder::Progress progress;
   if (bar.enabled())
     progress = [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); };
-  osg::ref_ptr<osgCamCtl::RoadmapNode> node;
-  try {
-    node = osgCamCtl::RoadmapNode::build(*scene, options.settings, progress);
-  } catch (const camctl::Error& error) {
-    bar.finish();
-    throw camctl::Error(std::string("cannot build the roadmap of scene '")
-                            .append(options.scene)
-                            .append("': ")
-                            .append(error.what()));
-  }
+  // Errors of the search and the build name the scene; the memory refusal names its options.
+  auto naming = [&](auto work) {
+    try {
+      return work();
+    } catch (const camctl::Error& error) {
+      bar.finish();
+      throw camctl::Error(std::string("cannot build the roadmap of scene '")
+                              .append(options.scene)
+                              .append("': ")
+                              .append(error.what()));
+    }
+  };
+  const camctl::RoadmapSettings settings =
+      naming([&] { return chooseSettings(*collision, options, bar); });
+  requireMemory(*collision, settings);
+  const osg::ref_ptr<osgCamCtl::RoadmapNode> node =
+      naming([&] { return osgCamCtl::RoadmapNode::build(collision, settings, progress); });
   bar.finish();
   const std::vector<std::uint8_t> bytes = camctl::RoadmapFile::encode(*node->getRoadmap());
   output.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
@@ -91,7 +117,8 @@ int info(const RoadmapOptions& options) {
   std::error_code error;
   const auto bytes = fs::file_size(options.roadmapFile, error);
   std::cout << "roadmap file '" << options.roadmapFile << "' (format version "
-            << camctl::RoadmapFile::kFormatVersion << ", " << (error ? 0 : bytes) << " bytes)\n";
+            << camctl::RoadmapFile::versionOf(options.roadmapFile) << ", " << (error ? 0 : bytes)
+            << " bytes)\n";
   camctl::roadmap::RoadmapReport::printTable1(std::cout, roadmap);
   camctl::roadmap::RoadmapReport::printSettings(std::cout, roadmap);
   return 0;

@@ -24,9 +24,9 @@ using camctl::RoadmapSettings;
 namespace {
 
 // On these small axis-aligned scenes (a few hundred spheres) the count jumps by up to a
-// quarter between neighbouring Δx (walls on cell boundaries or not), so no Δx may be
-// closer; media/scenes at the default 3000 spheres do far better (docs/tools.md).
-constexpr double kTolerance = 0.3;
+// quarter between neighbouring Δx (walls on cell boundaries or not), so the nearest measured
+// Δx can be 15 % off (measured: −5 % to +15 %); media/scenes: docs/tools.md.
+constexpr double kTolerance = 0.2;
 
 std::size_t spheresAt(const CollisionScene& scene, RoadmapSettings settings, float dx) {
   settings.cellSize = dx;

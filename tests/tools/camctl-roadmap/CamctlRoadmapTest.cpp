@@ -205,7 +205,55 @@ TEST_F(CamctlRoadmap, InfoPrintsTable1AndSettings) {
   EXPECT_EQ(figure(result.out, "Visibility pairs")
                 .substr(0, std::to_string(roadmap.info().visibilityPairs).size()),
             std::to_string(roadmap.info().visibilityPairs));
-  EXPECT_NE(result.out.find("format version 1"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("format version 2"), std::string::npos) << result.out;
+  EXPECT_EQ(figure(result.out, "Seed points"), "none (all free space kept)");
+  EXPECT_EQ(figure(result.out, "Visibility occluders"), "the collision scene");
+  EXPECT_EQ(result.out.find("Dropped by seed points"), std::string::npos) << result.out;
+  // A version 1 file (before seed points) still reads.
+  const ToolResult old = run({"info", std::string(CAMCTL_SOURCE_DIR) +
+                                          "/tests/core/planning/data/room-format-v1.camroadmap"});
+  ASSERT_EQ(old.status, 0) << old.err;
+  EXPECT_NE(old.out.find("format version 1"), std::string::npos) << old.out;
+  EXPECT_EQ(figure(old.out, "Seed points"), "none (all free space kept)");
+}
+
+// Issue #18: without --dx, Δx is picked for --spheres; --seed-point keeps only the free space
+// connected to it (the closed box's inside, not the void of the larger --bounds round it),
+// and info reports what was dropped.
+TEST_F(CamctlRoadmap, BuildForASphereBudgetKeepsTheSeededSpace) {
+  const std::string file = (out() / "box.camroadmap").string();
+  const std::string box = (scenes() / "box.osgt").string();
+  const ToolResult result =
+      run({"build", box, "-o", file, "--spheres", "150", "--rays", "4", "--bounds",
+           "-2,-2,-2,8,8,5", "--seed-point", "3,3,1.5", "--seed-point=40,40,40"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_TRUE(result.err.empty()) << result.err;
+  EXPECT_NE(result.out.find("chosen for --spheres 150"), std::string::npos) << result.out;
+  const camctl::Roadmap roadmap = camctl::RoadmapFile::read(file);
+  const camctl::RoadmapBuildInfo& info = roadmap.info();
+  EXPECT_EQ(info.settings.seeds.size(), 2u);
+  EXPECT_EQ(info.unreachedSeeds, std::vector<std::uint32_t>{1});
+  EXPECT_GT(info.droppedSpheres, 0u);
+  // The budget counts the kept spheres.
+  EXPECT_GT(roadmap.sphereCount(), 150u * 7 / 10);
+  EXPECT_LT(roadmap.sphereCount(), 150u * 13 / 10);
+  for (const camctl::Sphere& s : roadmap.spheres()) {
+    EXPECT_TRUE((s.center.array() - s.radius >= 0.0f).all()) << s.center.transpose();
+    EXPECT_TRUE((s.center.array() + s.radius <= Eigen::Array3f(6, 6, 3)).all());
+  }
+  const ToolResult info2 = run({"info", file});
+  ASSERT_EQ(info2.status, 0) << info2.err;
+  EXPECT_EQ(figure(info2.out, "Seed points"), "3,3,1.5; 40,40,40");
+  EXPECT_EQ(figure(info2.out, "Dropped by seed points")
+                .rfind(std::to_string(info.droppedSpheres) + " spheres (", 0),
+            0u)
+      << info2.out;
+  EXPECT_EQ(figure(info2.out, "Unreached seed points"), "40,40,40");
+  // --dx still sets Δx (no budget search).
+  const ToolResult fixed = run({"build", box, "-o", file, "--dx", "0.75", "--rays", "4"});
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  EXPECT_EQ(fixed.out.find("chosen for"), std::string::npos);
+  EXPECT_EQ(camctl::RoadmapFile::read(file).info().settings.cellSize, 0.75f);
 }
 
 TEST_F(CamctlRoadmap, RenderDrawsTheVisualizationOverTheScene) {
@@ -262,6 +310,15 @@ TEST_F(CamctlRoadmap, BadBuildInputs) {
   expectRejected({"build", (scenes() / "lines.osgt").string(), "-o", file}, "no triangles");
   expectRejected({"build", (scenes() / "empty.osgt").string(), "-o", file}, "nothing to draw");
   expectRejected({"build", rooms(), "-o", file, "--dx", "0"}, "'--dx'");
+  expectRejected({"build", rooms(), "-o", file, "--spheres", "0"}, "option '--spheres'");
+  expectRejected({"build", rooms(), "-o", file, "--spheres", "many"}, "option '--spheres'");
+  expectRejected({"build", rooms(), "-o", file, "--spheres", "10", "--dx", "1"},
+                 "options '--dx' and '--spheres' exclude each other");
+  expectRejected({"build", rooms(), "-o", file, "--seed-point", "1,2"}, "option '--seed-point'");
+  expectRejected({"build", rooms(), "-o", file, "--seed-point", "nan,0,0"},
+                 "option '--seed-point'");
+  expectRejected({"build", rooms(), "-o", file, "--seed-point", "100,100,100", "--dx", "1"},
+                 "no seed point reaches the free space");
   expectRejected({"build", rooms(), "-o", file, "--rmin", "2", "--rmax", "1"},
                  "r_min 2 exceeds r_max 1");
   // A Δx too fine for the memory budget: refused by its estimate before anything is

@@ -4,6 +4,7 @@
 // binary for the errors that need files.)
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,9 +87,31 @@ TEST(RoadmapOptions, BuildOptionsReachTheSettings) {
   ASSERT_EQ(s.fineRegions.size(), 2u);
   EXPECT_EQ(s.fineRegions[0].cellSize, 0.125f);
   EXPECT_EQ(s.fineRegions[1].cellSize, 0.25f);  // default Δx / 2
-  // Defaults: the core's.
+  EXPECT_FALSE(o.sphereBudget.has_value());     // --dx given
+  // Defaults: the core's, Δx chosen for 3000 spheres.
   const RoadmapOptions d = parse({"build", "a.osgt", "-o", "a.camroadmap"});
   EXPECT_EQ(d.settings, camctl::RoadmapSettings{});
+  EXPECT_EQ(d.sphereBudget, std::optional<std::size_t>(3000));
+}
+
+TEST(RoadmapOptions, SphereBudgetAndSeedPoints) {
+  const RoadmapOptions o = parse({"build", "a.osgt", "-o", "a.camroadmap", "--spheres", "500",
+                                  "--seed-point", "1,2,3", "--seed-point=-4,5.5,6", "--fine-box",
+                                  "0,0,0,1,1,1", "--fine-box", "2,2,2,3,3,3,0.1"});
+  EXPECT_EQ(o.sphereBudget, std::optional<std::size_t>(500));
+  ASSERT_EQ(o.settings.seeds.size(), 2u);
+  EXPECT_EQ(o.settings.seeds[0], Eigen::Vector3f(1, 2, 3));
+  EXPECT_EQ(o.settings.seeds[1], Eigen::Vector3f(-4, 5.5f, 6));
+  // The fine box without its own Δx follows the chosen one and is not budgeted.
+  EXPECT_EQ(o.halfCellFineBoxes, std::vector<std::size_t>{0});
+  ASSERT_EQ(o.budgetSettings().fineRegions.size(), 1u);
+  EXPECT_EQ(o.budgetSettings().fineRegions[0].cellSize, 0.1f);
+  const camctl::RoadmapSettings at = o.settingsAt(0.4f);
+  EXPECT_EQ(at.cellSize, 0.4f);
+  ASSERT_EQ(at.fineRegions.size(), 2u);
+  EXPECT_EQ(at.fineRegions[0].cellSize, 0.2f);
+  EXPECT_EQ(at.fineRegions[1].cellSize, 0.1f);
+  EXPECT_EQ(at.seeds, o.settings.seeds);
 }
 
 TEST(RoadmapOptions, InfoAndRenderOptions) {
@@ -131,7 +154,15 @@ TEST(RoadmapOptions, BadBuildArguments) {
   EXPECT_REJECTED("option '--dx' needs a value", with({"--dx"}));
   EXPECT_REJECTED("option '--dx' needs a value", with({"--dx", "--rays", "4"}));
   EXPECT_REJECTED("r_min 2 exceeds r_max 1 (--rmax)", with({"--rmin", "2", "--rmax", "1"}));
-  EXPECT_REJECTED("r_min 5 exceeds r_max 4 (the default 4·Δx", with({"--rmin", "5"}));
+  EXPECT_REJECTED("r_min 5 exceeds r_max 4 (the default 4·Δx", with({"--dx", "1", "--rmin", "5"}));
+  EXPECT_REJECTED("option '--spheres': bad value '0'", with({"--spheres", "0"}));
+  EXPECT_REJECTED("option '--spheres'", with({"--spheres", "2.5"}));
+  EXPECT_REJECTED("option '--spheres' needs a value", with({"--spheres"}));
+  EXPECT_REJECTED("options '--dx' and '--spheres' exclude each other",
+                  with({"--spheres", "100", "--dx", "1"}));
+  EXPECT_REJECTED("option '--seed-point': bad value '1,2'", with({"--seed-point", "1,2"}));
+  EXPECT_REJECTED("option '--seed-point'", with({"--seed-point", "1,nan,2"}));
+  EXPECT_REJECTED("option '--seed-point'", with({"--seed-point", "1,2,3,4"}));
   EXPECT_REJECTED("option '--rmin'", with({"--rmin", "-1"}));
   EXPECT_REJECTED("option '--rays'", with({"--rays", "0"}));
   EXPECT_REJECTED("option '--early-out': 8 exceeds the rays per pair",

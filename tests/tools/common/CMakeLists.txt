@@ -4,5 +4,6 @@
 # hostile text; runTool's cleanup of output temporaries on signals.
 camctl_add_test(test_tools_common
   SOURCES ValueParsersTest.cpp CliAppTest.cpp CameraPathTest.cpp ImageIOTest.cpp RunToolTest.cpp
+          ProgressBarTest.cpp
           CorrespondenceFilesTest.cpp MarkerCardTest.cpp CameraIntrinsicsTest.cpp
   LIBS camctl_common camctl_test_support ${OpenCV_LIBS})

@@ -8,12 +8,16 @@
 //  1. the occupancy grid at Δx₀ (step 1 of ch. 3 §2.1, no distances) gives the free share
 //     f of the region; spheres only fill free space, so Δx₁ = Δx₀·∛f;
 //  2. up to `passes` sphere placements (steps 1–3 and the seed fill: no visibility, which
-//     is most of a build) at Δxₖ count nₖ spheres; N ∝ Δx⁻³, so Δxₖ₊₁ = Δxₖ·∛(nₖ/N). A pass
-//     within kTolerance of N ends the search.
-// The answer is the measured Δxₖ closest to N (the count is not smooth in Δx, so a
-// prediction can be off by more than a measured neighbour), and since the build is
-// deterministic a roadmap built at it has exactly Choice::placed spheres. Accuracy on the
-// sample scenes: see RoadmapBudgetTest (analytic scenes) and docs/tools.md (media/scenes).
+//     is most of a build; a placement is a few per cent of a build's time) at Δxₖ count nₖ
+//     spheres: the next Δx from N ∝ Δx⁻³ (Δxₖ₊₁ = Δxₖ·∛(nₖ/N)) until a Δx with too many
+//     and one with too few are known, then the secant of log n over log Δx between them
+//     (bisection where noise throws it outside); once the bracket has closed on a jump of
+//     the count (1 % of Δx), Δx ± 1.5 %, ± 3 %, ... of the best. A pass within kTolerance
+//     of N ends it.
+// The answer is the measured Δxₖ closest to N (the count is not smooth in Δx: walls on or
+// off cell boundaries move it by several per cent, tens on small axis-aligned scenes), so a
+// roadmap built at it has exactly Choice::placed spheres (the build is deterministic).
+// Accuracy: RoadmapBudgetTest (analytic scenes) and docs/tools.md (media/scenes).
 // Fine regions keep their own Δx and count with the rest.
 #include <cstddef>
 #include <functional>
@@ -26,8 +30,8 @@ namespace camctl {
 class RoadmapBudget {
  public:
   static constexpr std::size_t kDefaultSpheres = 3000;
-  static constexpr int kDefaultPasses = 3;
-  static constexpr double kTolerance = 0.05;  // |n/N − 1| that ends the search early
+  static constexpr int kDefaultPasses = 10;
+  static constexpr double kTolerance = 0.03;  // n within N·(1 ± 3 %) ends the search
 
   struct Choice {
     float cellSize = 0.0f;   // the Δx to build with
