@@ -1,6 +1,6 @@
 #pragma once
 // Scene handling shared by the planning benchmarks: scene files (or folders of them) to
-// triangles, the Δx that gives a roadmap of about N spheres, roadmaps cached on disk, and
+// triangles (the Δx for about N spheres is camctl::RoadmapBudget's), roadmaps cached on disk, and
 // the largest connected free part of a roadmap.
 #include <osgDB/ReadFile>
 
@@ -61,25 +61,6 @@ inline camctl::TriangleSoup loadSceneTriangles(const std::string& path, float sc
   }
   if (soup.empty()) throw camctl::Error("scene '" + path + "' has no triangles");
   return soup;
-}
-
-// Δx for about `target` spheres with `settings` otherwise: N grows like Δx^-3, so a few
-// secant steps in log space (sphere placements only, no visibility).
-inline float cellSizeForSpheres(const camctl::CollisionScene& scene,
-                                camctl::RoadmapSettings settings, std::size_t target) {
-  float dx = camctl::RoadmapSettings::roughCellSize(scene.bounds(), target);
-  float best = dx;
-  double bestError = 1e30;
-  for (int step = 0; step < 6; ++step) {
-    settings.cellSize = dx;
-    const std::size_t n = camctl::RoadmapBuilder(scene, settings).placeSpheres().size();
-    const double ratio = static_cast<double>(std::max<std::size_t>(n, 1)) / target;
-    const double error = std::abs(std::log(ratio));
-    if (error < bestError) bestError = error, best = dx;
-    if (error < 0.03) break;
-    dx *= static_cast<float>(std::cbrt(ratio));
-  }
-  return best;
 }
 
 // The roadmap of `scene` read from `cacheDir`/<scene stem>-<key>.camroadmap when that file is

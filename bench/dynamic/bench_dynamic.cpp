@@ -34,6 +34,7 @@
 
 #include "../common/BenchScenes.h"
 #include "../common/SceneBenchOptions.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
@@ -163,7 +164,7 @@ Level sceneLevel(const std::string& path, const Options& o) {
       path, *level.scene, o.cache, std::to_string(o.spheres),
       [&] {
         camctl::RoadmapSettings settings;
-        settings.cellSize = camctl::bench::cellSizeForSpheres(*level.scene, settings, o.spheres);
+        settings.cellSize = camctl::RoadmapBudget::cellSize(*level.scene, settings, o.spheres);
         return settings;
       },
       "bench_dynamic");

@@ -12,7 +12,7 @@
 // SCENE: any file osgDB reads (.osgt, .osgb, .obj, .bsp, ...), scaled by --scale (e.g.
 // 0.0254 for a raw Quake .bsp), or a folder (all .osgt/.osgb in it). No scene: a built-in
 // analytic town (boxes on a ground plane). --spheres N picks Δx per scene so that the
-// roadmap has about N spheres (a few sphere placements, not timed). --out writes the
+// roadmap has about N spheres (camctl::RoadmapBudget, as camctl-roadmap; not timed). --out writes the
 // last scene's roadmap file. --compare-bullet also computes the visibility table with
 // Bullet ray casts on the occupied stretches (the VisibilityRayCaster::Bullet setting) and
 // reports its time and how many pairs differ.
@@ -45,6 +45,7 @@
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/ParallelFor.h"
 #include "camctl/geometry/Shapes.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "camctl/planning/RoadmapBuilder.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/VisibilityEstimator.h"
@@ -164,7 +165,7 @@ camctl::RoadmapSettings settingsFor(const Options& o, float dx) {
 }
 
 float cellSizeFor(const camctl::CollisionScene& scene, const Options& o, std::size_t target) {
-  return camctl::bench::cellSizeForSpheres(scene, settingsFor(o, 1.0f), target);
+  return camctl::RoadmapBudget::cellSize(scene, settingsFor(o, 1.0f), target);
 }
 
 #if CAMCTL_HAVE_EMBREE

@@ -32,6 +32,7 @@
 #include "../common/BenchScenes.h"
 #include "../common/SceneBenchOptions.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "camctl/planning/RoadmapFile.h"
 #include "camctl/planning/TransitionPlanner.h"
 #include "camctl/planning/ViewpointFinder.h"
@@ -175,7 +176,7 @@ std::shared_ptr<const camctl::Roadmap> roadmapFor(const std::string& path,
         camctl::RoadmapSettings settings;
         settings.threads = o.threads;
         settings.cellSize =
-            o.dx > 0 ? o.dx : camctl::bench::cellSizeForSpheres(scene, settings, o.spheres);
+            o.dx > 0 ? o.dx : camctl::RoadmapBudget::cellSize(scene, settings, o.spheres);
         return settings;
       },
       "bench_transitions");
