@@ -111,7 +111,8 @@ Definition::Definition() {
       "the same.");
   build = app.add_subcommand("build",
                              "precompute the roadmap of SCENE and print its Table 1 figures; a "
-                             "progress bar goes to stderr when it is a terminal");
+                             "progress bar goes to stderr when it is a terminal, else a line "
+                             "every 5 s");
   info = app.add_subcommand("info", "print a roadmap file's Table 1 figures and build settings");
   render = app.add_subcommand("render",
                               "draw the roadmap over SCENE (the scene it was built for), colored "
@@ -137,7 +138,7 @@ void Definition::defineBuild() {
   build
       ->add_option("--spheres", spheres,
                    "without --dx: Δx for about N spheres, from the scene's free volume and up "
-                   "to 3 sphere placements (default 3000)")
+                   "to 10 sphere placements (default 3000; not with --dx)")
       ->type_name("N");
   build
       ->add_option("--seed-point", seedPoints,

@@ -34,8 +34,10 @@ void ProgressBar::log(const std::string& what, double fraction, double stageSeco
     std::fflush(_stream);
     return;
   }
+  // A stage that has just begun says nothing about its rate yet.
   std::string eta = "?";
-  if (fraction > 0.0) eta = clock(stageSeconds * (1.0 - fraction) / fraction);
+  if (fraction > 0.0 && stageSeconds >= 0.2)
+    eta = clock(stageSeconds * (1.0 - fraction) / fraction);
   std::fprintf(_stream, "%s %3d%% (elapsed %s, ETA %s)\n", what.c_str(),
                static_cast<int>(std::floor(fraction * 100.0)), clock(elapsed).c_str(), eta.c_str());
   std::fflush(_stream);

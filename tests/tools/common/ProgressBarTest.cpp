@@ -53,6 +53,8 @@ TEST(ProgressBar, OffATerminalPrintsAPlainLineEveryInterval) {
     text = contents(log);
     ASSERT_EQ(lines(text), 2u) << text;
     EXPECT_NE(text.find("\nvisibility  25% (elapsed 0:0"), std::string::npos) << text;
+    // The stage has just begun: no rate, no ETA yet.
+    EXPECT_NE(text.find(", ETA ?)\n"), std::string::npos) << text;
     EXPECT_EQ(text.find('\r'), std::string::npos);  // no terminal redraws
     EXPECT_EQ(text.find('['), std::string::npos);
   }
