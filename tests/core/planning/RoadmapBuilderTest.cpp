@@ -275,6 +275,11 @@ TEST(RoadmapBuilder, SeparateOccludersDecideOnlyTheVisibility) {
   ASSERT_TRUE(north && south);
   EXPECT_LT(solid.visibility().probability(*north, *south), 0.2f);
   EXPECT_GT(clear.visibility().probability(*north, *south), 0.8f);
+  // No occluders at all (everything see-through): every pair is visible.
+  const CollisionScene none{camctl::TriangleSoup{}};
+  const camctl::Roadmap open = RoadmapBuilder(hall, settings, &none).build();
+  EXPECT_EQ(open.visibility().nonZeroPairs(), open.info().visibilityPairs);
+  EXPECT_GT(open.info().visibilityPairs, 0u);
   // The other way round: an invisible clip brush (collision only) in the open hall.
   camctl::TriangleSoup clipped;
   camctl::addBox(clipped, {0, 0, 0}, {24, 12, 4});
