@@ -12,8 +12,8 @@
 // SCENE: any file osgDB reads (.osgt, .osgb, .obj, .bsp, ...), scaled by --scale (e.g.
 // 0.0254 for a raw Quake .bsp), or a folder (all .osgt/.osgb in it). No scene: a built-in
 // analytic town (boxes on a ground plane). --spheres N picks Δx per scene so that the
-// roadmap has about N spheres (camctl::RoadmapBudget, as camctl-roadmap; not timed). --out writes the
-// last scene's roadmap file. --compare-bullet also computes the visibility table with
+// roadmap has about N spheres (camctl::RoadmapBudget, as camctl-roadmap; not timed). --out
+// writes the last scene's roadmap file. --compare-bullet also computes the visibility table with
 // Bullet ray casts on the occupied stretches (the VisibilityRayCaster::Bullet setting) and
 // reports its time and how many pairs differ.
 //
