@@ -471,7 +471,8 @@ TEST(OpenArenaTool, ShotEndsWithItsFocusInView) {
   const std::vector<osgCamCtl::BspSpawnPoint> spawns = osgCamCtl::BspSpawnPoints::read(bsp);
   auto isSpawnEye = [&](const Eigen::Vector3f& p) {
     return std::any_of(spawns.begin(), spawns.end(), [&](const osgCamCtl::BspSpawnPoint& s) {
-      return (p - s.eye().cast<float>()).norm() < 0.01f;  // printed to the millimetre
+      const osg::Vec3d eye = s.eye();
+      return (p - Eigen::Vector3d(eye.x(), eye.y(), eye.z()).cast<float>()).norm() < 0.01f;
     });
   };
   EXPECT_TRUE(isSpawnEye(start));
