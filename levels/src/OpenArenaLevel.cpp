@@ -254,7 +254,8 @@ OpenArenaLevel::Unpacked OpenArenaLevel::unpack(const std::string& name) const {
   return result;
 }
 
-osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name) const {
+osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name,
+                                                        Surfaces surfaces) const {
   const Unpacked unpacked = unpack(name);
 
   osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
@@ -274,7 +275,8 @@ osg::ref_ptr<osg::MatrixTransform> OpenArenaLevel::load(const std::string& name)
 
   BspRepair::apply(*bsp);
   // Only what Quake 3 draws, skies and shader-script surfaces with their images.
-  BspRenderFilter::apply(*bsp, BspLevelGeometry::read(unpacked.bsp, {.dataDir = _dataDir}));
+  if (surfaces == Surfaces::AsQuake)
+    BspRenderFilter::apply(*bsp, BspLevelGeometry::read(unpacked.bsp, {.dataDir = _dataDir}));
 
   // Units: Quake units are inches (kMetresPerUnit). OSG's Q3BSPReader already multiplies
   // every vertex by 0.0254 and negates y, which mirrors the level; scaling y by -1 undoes

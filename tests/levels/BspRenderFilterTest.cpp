@@ -27,6 +27,7 @@
 using namespace openarena_test;
 using osgCamCtl::BspLevelGeometry;
 using osgCamCtl::BspRenderFilter;
+using osgCamCtl::OpenArenaLevel;
 
 namespace {
 
@@ -71,7 +72,8 @@ int agreement(const osg::Node& level, const camctl::CollisionScene& faces,
 TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   REQUIRE_OPENARENA_DATA();
   const osgCamCtl::OpenArenaLevel arena(sharedLevelCache(), kPackageData);
-  osg::ref_ptr<osg::MatrixTransform> level = arena.load("oa_dm1");
+  osg::ref_ptr<osg::MatrixTransform> level =
+      arena.load("oa_dm1", OpenArenaLevel::Surfaces::AsPlugin);
   BspLevelGeometry::Options options;
   options.dataDir = kPackageData;
   const BspLevelGeometry geometry = BspLevelGeometry::read(arena.unpack("oa_dm1").bsp, options);
@@ -116,7 +118,8 @@ TEST(BspRenderFilter, HidesTheWhiteBoxesOfOaDm1) {
   EXPECT_EQ(twice.hidden, after.hidden);
 
   // islanddm: its terrain is drawn by blend shaders, no face has an image of its own name.
-  osg::ref_ptr<osg::MatrixTransform> island = arena.load("islanddm");
+  osg::ref_ptr<osg::MatrixTransform> island =
+      arena.load("islanddm", OpenArenaLevel::Surfaces::AsPlugin);
   const BspRenderFilter::Report terrain = BspRenderFilter::apply(
       *island, BspLevelGeometry::read(arena.unpack("islanddm").bsp, options));
   std::cout << "islanddm: " << terrain.drawables << " drawables, " << terrain.retextured
@@ -168,7 +171,8 @@ TEST(BspRenderFilter, TheWhiteTerrainOfIslanddmRendersTextured) {
   const fs::path bsp = arena.unpack("islanddm").bsp;
   const std::vector<osgCamCtl::BspSpawnPoint> spawns = osgCamCtl::BspSpawnPoints::read(bsp);
   ASSERT_GE(spawns.size(), 3u);
-  osg::ref_ptr<osg::MatrixTransform> level = arena.load("islanddm");
+  osg::ref_ptr<osg::MatrixTransform> level =
+      arena.load("islanddm", OpenArenaLevel::Surfaces::AsPlugin);
   int before = 0, after = 0;
   for (std::size_t i = 0; i < 3; ++i) before += whitePixels(level.get(), spawns[i]);
   BspLevelGeometry::Options options;
@@ -221,7 +225,8 @@ TEST(BspRenderFilter, TheSkyOfIslanddmShowsItsBox) {
   const fs::path bsp = arena.unpack("islanddm").bsp;
   const std::vector<osgCamCtl::BspSpawnPoint> spawns = osgCamCtl::BspSpawnPoints::read(bsp);
   ASSERT_FALSE(spawns.empty());
-  osg::ref_ptr<osg::MatrixTransform> level = arena.load("islanddm");
+  osg::ref_ptr<osg::MatrixTransform> level =
+      arena.load("islanddm", OpenArenaLevel::Surfaces::AsPlugin);
   const SkyView before = lookUp(level.get(), spawns[0]);
   BspLevelGeometry::Options options;
   options.dataDir = kPackageData;

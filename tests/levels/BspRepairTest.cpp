@@ -118,7 +118,8 @@ TEST_F(BspRepairTest, MendsTheCurvedSurfacesOnce) {
   // The level's own loader hands out the mended level (in metres, mirrored back: the
   // triangles are the same ones).
   osg::ref_ptr<osg::Node> loaded =
-      osgCamCtl::OpenArenaLevel(cache.path(), kPackageData).load("oa_minia");
+      osgCamCtl::OpenArenaLevel(cache.path(), kPackageData)
+          .load("oa_minia", osgCamCtl::OpenArenaLevel::Surfaces::AsPlugin);
   ASSERT_TRUE(loaded);
   EXPECT_EQ(osgCamCtl::SceneCollision::triangles(*loaded).triangleCount(), mendedTriangles);
   EXPECT_EQ(total(BspRepair::apply(*loaded)), 0u);

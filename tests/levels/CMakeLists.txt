@@ -3,6 +3,6 @@
 # OpenArenaLevel::load handing out the mended level).
 camctl_add_test(test_levels SOURCES OpenArenaLevelTest.cpp BspRepairTest.cpp BspSpawnPointsTest.cpp
   BspFileTest.cpp BspLevelGeometryTest.cpp ShaderScriptsTest.cpp BspRenderFilterTest.cpp
-  BspTextureLookupTest.cpp
+  BspTextureLookupTest.cpp BspLevelRoadmapTest.cpp
   LIBS camctl_levels camctl_test_data)
 camctl_test_runs_tool(test_levels camctl-openarena CAMCTL_OPENARENA_TOOL)

@@ -194,7 +194,8 @@ TEST(OpenArenaLevel, SmallMapsLoadInMetres) {
   const OpenArenaLevel arena(cache.path(), kPackageData);
   for (const char* name : {"oa_dm1", "oa_ctf2", "q3dm6ish"}) {
     SCOPED_TRACE(name);
-    osg::ref_ptr<osg::MatrixTransform> level = arena.load(name);
+    osg::ref_ptr<osg::MatrixTransform> level =
+        arena.load(name, OpenArenaLevel::Surfaces::AsPlugin);  // every face
     ASSERT_TRUE(level);
     EXPECT_EQ(level->getName(), name);
 

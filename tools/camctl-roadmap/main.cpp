@@ -24,6 +24,7 @@
 #include "common/FrameRenderer.h"
 #include "common/FrameWriter.h"
 #include "common/MemoryBudget.h"
+#include "common/PlanningScene.h"
 #include "common/ProgressBar.h"
 #include "common/RunTool.h"
 #include "common/SceneLoader.h"
@@ -74,14 +75,20 @@ camctl::RoadmapSettings chooseSettings(const camctl::CollisionScene& scene,
   return options.settingsAt(choice.cellSize);
 }
 
-int build(const RoadmapOptions& options) {
+int build(RoadmapOptions options) {
   // Reserved first: an unwritable output, or one that is the scene itself, is reported
   // before the (long) build.
   camctl::AtomicOutput output(options.output, "roadmap file");
   output.refuseInput(options.scene);
   const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
-  auto collision =
-      std::make_shared<const camctl::CollisionScene>(osgCamCtl::SceneCollision::triangles(*scene));
+  // A Quake 3 level: its brushes, opaque faces, and its spawn and item origins as seeds
+  // unless --seed-point names others (common/PlanningScene).
+  const camctl::common::PlanningScene planning =
+      camctl::common::PlanningScene::of({options.scene}, *scene);
+  if (options.settings.seeds.empty()) options.settings.seeds = planning.seeds;
+  const std::shared_ptr<const camctl::CollisionScene>& collision = planning.collision;
+  auto occluders =
+      planning.level ? std::make_shared<const camctl::CollisionScene>(planning.occluders) : nullptr;
   camctl::common::ProgressBar bar;
   camctl::RoadmapBuilder::Progress progress;
   if (bar.enabled())
@@ -101,8 +108,8 @@ int build(const RoadmapOptions& options) {
   const camctl::RoadmapSettings settings =
       naming([&] { return chooseSettings(*collision, options, bar); });
   requireMemory(*collision, settings);
-  const osg::ref_ptr<osgCamCtl::RoadmapNode> node =
-      naming([&] { return osgCamCtl::RoadmapNode::build(collision, settings, progress); });
+  const osg::ref_ptr<osgCamCtl::RoadmapNode> node = naming(
+      [&] { return osgCamCtl::RoadmapNode::build(collision, settings, progress, occluders); });
   bar.finish();
   const std::vector<std::uint8_t> bytes = camctl::RoadmapFile::encode(*node->getRoadmap());
   output.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
@@ -128,7 +135,9 @@ int render(const RoadmapOptions& options) {
   // Cheap checks first: an unwritable output is reported before anything loads.
   camctl::view::FrameWriter writer(options.output, options.size, 1);
   const osg::ref_ptr<osg::Node> scene = camctl::view::SceneLoader::loadOne(options.scene);
-  const camctl::TriangleSoup triangles = osgCamCtl::SceneCollision::triangles(*scene);
+  const camctl::common::PlanningScene planning =
+      camctl::common::PlanningScene::of({options.scene}, *scene);
+  const camctl::TriangleSoup& triangles = planning.collision->triangles();
   // Also checks that the roadmap was built for this scene (triangle fingerprint).
   auto roadmap = std::make_shared<const camctl::Roadmap>(
       camctl::RoadmapFile::read(options.roadmapFile, triangles));

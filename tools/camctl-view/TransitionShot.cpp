@@ -12,7 +12,6 @@
 #include "camctl/planning/RoadmapFile.h"
 #include "osgCamCtl/EigenOsg.h"
 #include "osgCamCtl/MotionProfile.h"
-#include "osgCamCtl/SceneCollision.h"
 
 namespace camctl::view {
 
@@ -32,13 +31,16 @@ osg::Quat lookAtRotation(const osg::Vec3d& eye, const osg::Vec3d& focus) {
 
 }  // namespace
 
-TransitionShot::TransitionShot(osg::Node& scene, const TransitionOptions& options)
+TransitionShot::TransitionShot(const common::PlanningScene& scene, const TransitionOptions& options)
     : _focus(options.focus) {
-  const CollisionScene collision(osgCamCtl::SceneCollision::triangles(scene));
+  const CollisionScene& collision = *scene.collision;
   _roadmap =
       std::make_shared<Roadmap>(RoadmapFile::read(options.roadmapFile, collision.triangles()));
-  const OccupancyGrid grid = RoadmapBuilder(collision, _roadmap->info().settings).visibilityGrid();
-  RayCastOcclusionMapSource maps(collision, &grid);
+  // Occlusion maps (ch. 3 §3.2) see what blocks the view: a level's opaque faces.
+  const CollisionScene occluders(scene.occluders);
+  const OccupancyGrid grid =
+      RoadmapBuilder(collision, _roadmap->info().settings, &occluders).visibilityGrid();
+  RayCastOcclusionMapSource maps(occluders, &grid);
   PlannerSettings settings;
   settings.cameraRadius = static_cast<float>(options.cameraRadius);
   const TransitionPlanner planner(_roadmap, settings, &maps);

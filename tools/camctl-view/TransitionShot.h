@@ -12,6 +12,7 @@
 
 #include "ViewOptions.h"
 #include "camctl/planning/TransitionPlanner.h"
+#include "common/PlanningScene.h"
 #include "osgCamCtl/RoadmapNode.h"
 
 namespace camctl::view {
@@ -21,7 +22,7 @@ class TransitionShot {
   // Reads the roadmap (checked against the scene's triangles) and plans the transition,
   // refined with occlusion maps ray cast in the scene. Throws camctl::Error for a missing,
   // corrupt or foreign roadmap and for bad points.
-  TransitionShot(osg::Node& scene, const TransitionOptions& options);
+  TransitionShot(const common::PlanningScene& scene, const TransitionOptions& options);
 
   const camctl::TransitionPlan& plan() const { return _plan; }
   double duration() const { return _duration; }

@@ -18,6 +18,7 @@
 #include "common/FrameRenderer.h"
 #include "common/FrameStats.h"
 #include "common/FrameWriter.h"
+#include "common/PlanningScene.h"
 #include "common/RunTool.h"
 #include "common/SceneLoader.h"
 #include "common/StereoView.h"
@@ -85,7 +86,8 @@ int run(ViewOptions options) {
   if (options.transition) {
     // The transition's duration sets the frame count, so plan before the output opens.
     scene = SceneLoader::load(options.models);
-    shot = std::make_unique<TransitionShot>(*scene, *options.transition);
+    shot = std::make_unique<TransitionShot>(
+        camctl::common::PlanningScene::of(options.models, *scene), *options.transition);
     for (const std::string& warning : shot->plan().warnings)
       std::fprintf(stderr, "camctl-view: warning: %s\n", warning.c_str());
     if (shot->plan().status == camctl::PlanStatus::Partial)

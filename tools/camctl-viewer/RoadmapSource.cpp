@@ -2,35 +2,52 @@
 
 #include <memory>
 
+#include "camctl/Error.h"
+#include "camctl/planning/RoadmapBudget.h"
 #include "common/MemoryBudget.h"
 #include "common/ProgressBar.h"
-#include "osgCamCtl/SceneCollision.h"
 
 namespace camctl::viewer {
 
-osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::load(osg::Node& scene,
+namespace {
+
+std::shared_ptr<const CollisionScene> occluderScene(const common::PlanningScene& scene) {
+  return scene.level ? std::make_shared<const CollisionScene>(scene.occluders) : nullptr;
+}
+
+}  // namespace
+
+osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::load(const common::PlanningScene& scene,
                                                          const std::string& file) {
   osg::ref_ptr<osgCamCtl::RoadmapNode> node = new osgCamCtl::RoadmapNode;
   // With the collision set first, loadRoadmap() checks the file's fingerprint against it.
-  node->setCollision(
-      std::make_shared<const camctl::CollisionScene>(osgCamCtl::SceneCollision::triangles(scene)));
+  node->setCollision(scene.collision);
+  if (auto occluders = occluderScene(scene)) node->setOccluders(occluders);
   node->loadRoadmap(file);
   return node;
 }
 
-osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::build(osg::Node& scene,
+osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::build(const common::PlanningScene& scene,
                                                           std::optional<float> cellSize) {
-  camctl::RoadmapSettings settings;
-  // The box of the triangles alone (no Bullet scene: the build makes the one it needs).
-  const camctl::Aabb bounds = osgCamCtl::SceneCollision::triangles(scene).bounds();
-  settings.cellSize =
-      cellSize ? *cellSize : camctl::RoadmapSettings::roughCellSize(bounds, kDefaultSpheres);
+  const CollisionScene& collision = *scene.collision;
+  if (collision.triangles().empty())
+    throw camctl::Error("the scene has no triangles to build a roadmap of");
+  RoadmapSettings settings;
+  settings.seeds = scene.seeds;
   // A --dx too fine for the memory budget is refused before the build allocates.
-  if (!bounds.empty()) cli::MemoryBudget::requireRoadmap(bounds, settings);
+  const auto check = [&](const RoadmapSettings& s) {
+    cli::MemoryBudget::requireRoadmap(s.bounds.value_or(collision.bounds()), s);
+  };
+  settings.cellSize = cellSize ? *cellSize
+                               : RoadmapBudget::choose(collision, settings, kDefaultSpheres,
+                                                       RoadmapBudget::kDefaultPasses, check)
+                                     .cellSize;
+  check(settings);
   common::ProgressBar bar;
   return osgCamCtl::RoadmapNode::build(
-      scene, settings,
-      [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); });
+      scene.collision, settings,
+      [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); },
+      occluderScene(scene));
 }
 
 }  // namespace camctl::viewer

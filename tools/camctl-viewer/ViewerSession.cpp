@@ -18,6 +18,7 @@
 #include "WindowCapture.h"
 #include "camctl/Error.h"
 #include "common/FrameRenderer.h"
+#include "common/PlanningScene.h"
 #include "common/SceneLoader.h"
 #include "osgCamCtl/FollowManipulator.h"
 #include "osgCamCtl/levels/BspSpawnPoints.h"
@@ -58,12 +59,13 @@ void ViewerSession::load() {
   if (!_options.cameraPathFile.empty())
     _cameraPath = std::make_unique<CameraPathRecorder>(_options.cameraPathFile);
   osg::ref_ptr<osg::Group> models = view::SceneLoader::load(_options.models);
+  const common::PlanningScene planning = common::PlanningScene::of(_options.models, *models);
   osg::ref_ptr<osgCamCtl::RoadmapNode> roadmap;
   if (!_options.roadmapFile.empty()) {
-    roadmap = RoadmapSource::load(*models, _options.roadmapFile);
+    roadmap = RoadmapSource::load(planning, _options.roadmapFile);
   } else {
     try {
-      roadmap = RoadmapSource::build(*models, _options.cellSize);
+      roadmap = RoadmapSource::build(planning, _options.cellSize);
     } catch (const camctl::Error& error) {  // e.g. a model without triangles: still viewable
       std::fprintf(stderr, "camctl-viewer: warning: no roadmap, cameras 5-7 are off (%s)\n",
                    error.what());

@@ -52,10 +52,10 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
   }
   osgDB::ReaderWriter::ReadResult result =
       osgDB::Registry::instance()->readNode(found, osgDB::Registry::instance()->getOptions());
+  std::string missing;
   if (textures) {
-    const std::string missing = textures->missingSummary();
+    missing = textures->missingSummary();
     textures.reset();
-    if (!missing.empty()) OSG_WARN << "warning: level '" << file << "': " << missing << std::endl;
   }
   if (!result.validNode()) {
     std::string why = "not a valid '." + extension + "' file";
@@ -66,8 +66,14 @@ osg::ref_ptr<osg::Node> SceneLoader::loadOne(const std::string& file) {
   osgCamCtl::BspRepair::applyIfBsp(found, *node);  // curved surfaces, lighting
   // What Quake 3 does not draw (clip, trigger, nodraw, untextured faces) is hidden; skies
   // and shader-script surfaces get their images.
-  if (extension == "bsp")
-    osgCamCtl::BspRenderFilter::apply(*node, osgCamCtl::BspLevelGeometry::read(found));
+  // Faces left with no image at all are the one thing worth a line (a missing texture).
+  if (extension == "bsp") {
+    const osgCamCtl::BspRenderFilter::Report drawn =
+        osgCamCtl::BspRenderFilter::apply(*node, osgCamCtl::BspLevelGeometry::read(found));
+    if (drawn.untextured > 0 && !missing.empty())
+      OSG_WARN << "warning: level '" << file << "': " << drawn.untextured
+               << " faces are not drawn: " << missing << std::endl;
+  }
   // Some readers return an empty group for text they do not understand; an empty model
   // would only give a picture of the background and a meaningless home position.
   if (!node->getBound().valid()) fail(file, "contains nothing to draw");

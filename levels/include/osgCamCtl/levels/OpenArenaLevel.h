@@ -54,9 +54,15 @@ class OpenArenaLevel {
   // half-written cache and concurrent runs are safe.
   Unpacked unpack(const std::string& name) const;
 
+  // What load() draws: Quake 3's surfaces (BspRenderFilter: no clip, trigger or untextured
+  // boxes; skies and shader-script surfaces with their images), or every face as OSG's bsp
+  // plugin draws it (only BspRepair's mends; to compare with).
+  enum class Surfaces { AsQuake, AsPlugin };
+
   // unpack(), then reads the .bsp with its textures. The result is a MatrixTransform whose
   // coordinates are Quake's times kMetresPerUnit (right-handed, z up), named after the map.
-  osg::ref_ptr<osg::MatrixTransform> load(const std::string& name) const;
+  osg::ref_ptr<osg::MatrixTransform> load(const std::string& name,
+                                          Surfaces surfaces = Surfaces::AsQuake) const;
 
  private:
   struct Archive {
