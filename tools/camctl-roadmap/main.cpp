@@ -87,8 +87,6 @@ int build(RoadmapOptions options) {
       camctl::common::PlanningScene::of({options.scene}, *scene);
   if (options.settings.seeds.empty()) options.settings.seeds = planning.seeds;
   const std::shared_ptr<const camctl::CollisionScene>& collision = planning.collision;
-  auto occluders =
-      planning.level ? std::make_shared<const camctl::CollisionScene>(planning.occluders) : nullptr;
   camctl::common::ProgressBar bar;
   camctl::RoadmapBuilder::Progress progress;
   if (bar.enabled())
@@ -108,8 +106,9 @@ int build(RoadmapOptions options) {
   const camctl::RoadmapSettings settings =
       naming([&] { return chooseSettings(*collision, options, bar); });
   requireMemory(*collision, settings);
-  const osg::ref_ptr<osgCamCtl::RoadmapNode> node = naming(
-      [&] { return osgCamCtl::RoadmapNode::build(collision, settings, progress, occluders); });
+  const osg::ref_ptr<osgCamCtl::RoadmapNode> node = naming([&] {
+    return osgCamCtl::RoadmapNode::build(collision, settings, progress, planning.occluders);
+  });
   bar.finish();
   const std::vector<std::uint8_t> bytes = camctl::RoadmapFile::encode(*node->getRoadmap());
   output.write({reinterpret_cast<const char*>(bytes.data()), bytes.size()});

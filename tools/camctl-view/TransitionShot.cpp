@@ -37,7 +37,7 @@ TransitionShot::TransitionShot(const common::PlanningScene& scene, const Transit
   _roadmap =
       std::make_shared<Roadmap>(RoadmapFile::read(options.roadmapFile, collision.triangles()));
   // Occlusion maps (ch. 3 §3.2) see what blocks the view: a level's opaque faces.
-  const CollisionScene occluders(scene.occluders);
+  const CollisionScene& occluders = scene.occluderScene();
   const OccupancyGrid grid =
       RoadmapBuilder(collision, _roadmap->info().settings, &occluders).visibilityGrid();
   RayCastOcclusionMapSource maps(occluders, &grid);

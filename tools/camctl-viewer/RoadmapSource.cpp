@@ -9,20 +9,12 @@
 
 namespace camctl::viewer {
 
-namespace {
-
-std::shared_ptr<const CollisionScene> occluderScene(const common::PlanningScene& scene) {
-  return scene.level ? std::make_shared<const CollisionScene>(scene.occluders) : nullptr;
-}
-
-}  // namespace
-
 osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::load(const common::PlanningScene& scene,
                                                          const std::string& file) {
   osg::ref_ptr<osgCamCtl::RoadmapNode> node = new osgCamCtl::RoadmapNode;
   // With the collision set first, loadRoadmap() checks the file's fingerprint against it.
   node->setCollision(scene.collision);
-  if (auto occluders = occluderScene(scene)) node->setOccluders(occluders);
+  if (scene.occluders) node->setOccluders(scene.occluders);
   node->loadRoadmap(file);
   return node;
 }
@@ -47,7 +39,7 @@ osg::ref_ptr<osgCamCtl::RoadmapNode> RoadmapSource::build(const common::Planning
   return osgCamCtl::RoadmapNode::build(
       scene.collision, settings,
       [&bar](std::string_view stage, float fraction) { bar.update(stage, fraction); },
-      occluderScene(scene));
+      scene.occluders);
 }
 
 }  // namespace camctl::viewer

@@ -14,14 +14,12 @@ PlanningScene PlanningScene::of(const std::vector<std::string>& models, const os
     const osgCamCtl::BspLevelGeometry level =
         osgCamCtl::BspLevelGeometry::read(osgDB::findDataFile(models.front()));
     planning.collision = std::make_shared<const CollisionScene>(level.collision());
-    planning.occluders = level.occluders();
+    planning.occluders = std::make_shared<const CollisionScene>(level.occluders());
     planning.seeds = level.seeds();
-    planning.level = true;
     return planning;
   }
-  TriangleSoup triangles = osgCamCtl::SceneCollision::triangles(scene);
-  planning.occluders = triangles;
-  planning.collision = std::make_shared<const CollisionScene>(std::move(triangles));
+  planning.collision =
+      std::make_shared<const CollisionScene>(osgCamCtl::SceneCollision::triangles(scene));
   return planning;
 }
 

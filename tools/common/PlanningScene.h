@@ -15,15 +15,18 @@
 #include <osg/Node>
 
 #include "camctl/geometry/CollisionScene.h"
-#include "camctl/geometry/TriangleSoup.h"
 
 namespace camctl::common {
 
 struct PlanningScene {
   std::shared_ptr<const camctl::CollisionScene> collision;
-  TriangleSoup occluders;
+  // What blocks the view; null: the collision scene (everything but a level).
+  std::shared_ptr<const camctl::CollisionScene> occluders;
   std::vector<Eigen::Vector3f> seeds;
-  bool level = false;  // from a .bsp's own geometry
+
+  const camctl::CollisionScene& occluderScene() const {
+    return occluders ? *occluders : *collision;
+  }
 
   // `scene`: the models as SceneLoader::load returned them.
   static PlanningScene of(const std::vector<std::string>& models, const osg::Node& scene);
