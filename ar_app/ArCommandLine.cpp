@@ -21,7 +21,8 @@ constexpr const char* kFooter =
     "far.";
 
 void addInputs(CLI::App& app, ArOptions& o) {
-  app.add_option("--video", o.video, "input video (anything OpenCV/FFmpeg decodes)")
+  app.add_option("--video", o.video,
+                 "input video (anything FFmpeg decodes; its timestamps and audio are kept)")
       ->type_name("IN");
   app.add_option("--card", o.card,
                  "the marker card (media/marker/card.json): tags, size, color samples")
@@ -61,11 +62,29 @@ void addInputs(CLI::App& app, ArOptions& o) {
       ->type_name("DEG");
 }
 
+void addVideoEncoding(CLI::App& app, ArOptions& o) {
+  cli::CliApp::addValue(
+      app, "--codec",
+      [&o](const std::string& option, const std::string& text) {
+        o.codec = std::string(cli::parseChoice(option, text, {"h264", "mpeg4"}));
+      },
+      "h264: H.264 through libx264, yuv420p (default); mpeg4: MPEG-4 part 2 for old players")
+      ->type_name("CODEC");
+  cli::CliApp::addValue(app, "--crf", cli::CliApp::integer(o.crf, 0, 51),
+                        "h264: x264's constant rate factor, lower is better (default 20)")
+      ->type_name("N");
+  app.add_flag_callback(
+      "--no-audio", [&o] { o.audio = false; },
+      "drop the input's audio (by default copied unchanged; a container that cannot hold "
+      "its codec, e.g. PCM in .mp4, is an error: write .mkv, or use this)");
+}
+
 void addOutputs(CLI::App& app, ArOptions& o) {
   app.add_option("-o,--output", o.output,
-                 "output video (.mp4 or .avi, MPEG-4); written to a temporary name and renamed "
+                 "output video (.mp4, .mkv or .avi); written to a temporary name and renamed "
                  "when complete")
       ->type_name("OUT");
+  addVideoEncoding(app, o);
   cli::CliApp::addValue(
       app, "--balance",
       [&o](const std::string& option, const std::string& text) {
@@ -78,7 +97,8 @@ void addOutputs(CLI::App& app, ArOptions& o) {
       "baseline (App. A); none: unbalanced")
       ->type_name("MODE");
   app.add_flag("--side-by-side", o.sideBySide,
-               "output none | affine | rbf next to each other (each half size)");
+               "output a 2x2 grid of input | none / affine | rbf (each half size: the input's "
+               "size and aspect)");
   app.add_option("--diagnostics", o.diagnostics,
                  "per frame: detection, references, inliers, outliers, comebacks, stage ms")
       ->type_name("CSV");

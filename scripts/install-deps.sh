@@ -10,6 +10,9 @@ packages=(
   libopenscenegraph-dev openscenegraph libopenscenegraph161
   # collision, maths, video, markers
   libbullet-dev libeigen3-dev libopencv-dev libapriltag-dev
+  # video files (tools/common VideoFileReader/Writer: H.264, audio passthrough) and the
+  # ffmpeg CLI that makes the video tests' clips
+  libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libx264-dev ffmpeg
   # well-kept libraries instead of our own: JSON, command lines, parallel loops, pk3 zips
   nlohmann-json3-dev libcli11-dev libtbb-dev libzip-dev
   # headless GL: EGL + Mesa llvmpipe, desktop GL headers

@@ -69,8 +69,9 @@ ArPipeline::~ArPipeline() = default;
 
 cv::Size ArPipeline::outputSize() const {
   if (!_settings.sideBySide) return {_intrinsics.width, _intrinsics.height};
+  // A 2x2 grid of half-size panels: the input's size and aspect (each panel even-sized).
   const int w = (_intrinsics.width / 2) & ~1, h = (_intrinsics.height / 2) & ~1;
-  return {3 * w, h};
+  return {2 * w, 2 * h};
 }
 
 ObjectLayer ArPipeline::balancedLayer(const MarkerPose& pose, BalanceMode mode) {
@@ -165,7 +166,7 @@ FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
     return report;
   }
 
-  // none | affine | rbf, each at half size.
+  // input | none / affine | rbf, each at half size.
   start = Clock::now();
   ObjectLayer none, affine, rbf;
   if (_displayedPose) {
@@ -177,14 +178,18 @@ FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
   report.times.render = millisecondsSince(start);
   start = Clock::now();
   const cv::Size size = outputSize();
-  const cv::Size panelSize(size.width / 3, size.height);
+  const cv::Size panelSize(size.width / 2, size.height / 2);
   output.create(size, CV_8UC3);
-  const ObjectLayer* layers[3] = {&none, &affine, &rbf};
-  const char* names[3] = {"none", "affine", "rbf"};
-  for (int i = 0; i < 3; ++i) {
-    cv::Mat composited = frame.clone();
-    compositeLayer(composited, *layers[i]);
-    cv::Mat panel = output(cv::Rect(i * panelSize.width, 0, panelSize.width, panelSize.height));
+  const ObjectLayer* layers[4] = {nullptr, &none, &affine, &rbf};
+  const char* names[4] = {"input", "none", "affine", "rbf"};
+  for (int i = 0; i < 4; ++i) {
+    cv::Mat composited = frame;
+    if (layers[i]) {
+      composited = frame.clone();
+      compositeLayer(composited, *layers[i]);
+    }
+    cv::Mat panel = output(cv::Rect((i % 2) * panelSize.width, (i / 2) * panelSize.height,
+                                    panelSize.width, panelSize.height));
     cv::resize(composited, panel, panelSize, 0, 0, cv::INTER_AREA);
     label(panel, names[i]);
   }

@@ -10,7 +10,6 @@
 #include <thread>
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
@@ -19,6 +18,7 @@
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 #include "common/ProgressBar.h"
+#include "common/VideoFileReader.h"
 #include "common/VideoFileWriter.h"
 
 namespace camctl::ar {
@@ -63,6 +63,35 @@ std::string diagnosticsRow(const FrameReport& r) {
   return line;
 }
 
+// "  video: h264 crf 20 (from h264, 29.97 fps), 1 audio stream copied (47 packets), 1
+// corrupt input frame skipped".
+std::string videoSummary(const common::VideoFileReader& reader,
+                         const common::VideoFileWriter& writer,
+                         const common::VideoEncoding& encoding) {
+  char buffer[256];
+  const std::size_t audio = reader.copiedStreams().size();
+  std::snprintf(buffer, sizeof buffer, "  video: %s%s (from %s, %.2f fps)",
+                common::videoCodecName(encoding.codec),
+                encoding.codec == common::VideoCodec::H264
+                    ? (" crf " + std::to_string(encoding.crf)).c_str()
+                    : "",
+                reader.codecName().c_str(), reader.fps());
+  std::string text = buffer;
+  if (audio == 0)
+    text += ", no audio";
+  else if (writer.copiedPackets() == 0)
+    text += ", audio dropped";
+  else
+    text += ", " + std::to_string(audio) + " audio stream" + (audio > 1 ? "s" : "") + " copied (" +
+            std::to_string(writer.copiedPackets()) + " packets)";
+  if (reader.rotation() != 0)
+    text += ", rotation " + std::to_string(reader.rotation()) + " deg kept as metadata";
+  const long skipped = reader.skippedFrames();
+  text += ", " + std::to_string(skipped) + " corrupt input frame" + (skipped == 1 ? "" : "s") +
+          " skipped";
+  return text;
+}
+
 }  // namespace
 
 std::string RunSummary::text() const {
@@ -96,6 +125,7 @@ std::string RunSummary::text() const {
                 loopSeconds > 0.0 ? frames / loopSeconds : 0.0,
                 frames > 0 ? 1000.0 * loopCpuSeconds / frames : 0.0, loopCpuSeconds, loopSeconds);
   out << buffer;
+  out << video << "\n";
   return out.str();
 }
 
@@ -103,8 +133,8 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   const auto started = Clock::now();
   // Cheap checks first: an unwritable output is reported before anything loads.
   const std::string extension = lowerExtension(options.output);
-  if (extension != ".mp4" && extension != ".avi")
-    throw Error("cannot write output '" + options.output + "': use a .mp4 or .avi name");
+  if (extension != ".mp4" && extension != ".mkv" && extension != ".avi")
+    throw Error("cannot write output '" + options.output + "': use a .mp4, .mkv or .avi name");
   camctl::AtomicOutput output(options.output);
   for (const std::string& input : {options.video, options.card, options.model, options.intrinsics})
     if (!input.empty()) output.refuseInput(input);
@@ -118,24 +148,16 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   }
   const common::MarkerCard card = common::MarkerCard::load(options.card);
 
-  // The video: it must open and decode at least one frame.
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(options.video, error))
-    throw Error("video '" + options.video + "': no such file");
-  cv::VideoCapture capture;
-  try {
-    capture.open(options.video, cv::CAP_FFMPEG);
-  } catch (const cv::Exception&) {
-  }
-  cv::Mat frame;
-  if (!capture.isOpened() || !capture.read(frame) || frame.empty())
-    throw Error("video '" + options.video + "': cannot decode it (not a video, or corrupt)");
-  if (frame.type() != CV_8UC3)
-    throw Error("video '" + options.video + "': frames are not 8-bit color");
-  const int width = frame.cols, height = frame.rows;
-  double fps = capture.get(cv::CAP_PROP_FPS);
+  // The video (FFmpeg): it must open and decode at least one frame.
+  common::VideoFileReader reader(options.video);
+  common::VideoFrame first;
+  if (!reader.read(first))
+    throw Error("video '" + options.video + "': cannot decode it (no frame of its " +
+                reader.codecName() + " stream decodes)");
+  const int width = first.bgr.cols, height = first.bgr.rows;
+  double fps = reader.fps();
   if (!(fps > 0.0 && fps < 1000.0)) fps = 30.0;
-  const long frameCount = static_cast<long>(capture.get(cv::CAP_PROP_FRAME_COUNT));
+  const long frameCount = reader.frameCount();
 
   const common::CameraIntrinsics intrinsics =
       options.intrinsics.empty()
@@ -162,7 +184,16 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   ArPipeline pipeline(card, model.get(), intrinsics, settings);
 
   const cv::Size outputSize = pipeline.outputSize();
-  common::VideoFileWriter writer(output, fps, outputSize);
+  // Output frame i at input frame i's timestamp; the audio copied unchanged.
+  common::VideoWriterSettings video;
+  video.encoding.codec =
+      options.codec == "mpeg4" ? common::VideoCodec::Mpeg4 : common::VideoCodec::H264;
+  video.encoding.crf = options.crf;
+  video.fps = fps;
+  video.timeBaseNum = reader.timeBaseNum();
+  video.timeBaseDen = reader.timeBaseDen();
+  video.copyFrom = options.audio ? &reader : nullptr;
+  common::VideoFileWriter writer(output, outputSize, video);
 
   RunSummary summary;
   summary.output = options.output;
@@ -183,24 +214,36 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   // progress), which this thread reads only after joining it.
   struct Decoded {
     cv::Mat frame;
+    std::int64_t pts = 0;
     double decodeMs = 0.0;
   };
   struct Processed {
     cv::Mat composed;
+    std::int64_t pts = 0;
     FrameReport report;
   };
   BoundedQueue<Decoded> decoded(3);
   BoundedQueue<Processed> processed(3);
   const long readLimit = options.maxFrames > 0 ? options.maxFrames : -1;
-  std::thread decoder([&, first = std::move(frame)]() mutable {
-    Decoded item{std::move(first), 0.0};  // the first frame was decoded above
-    for (long read = 1;; ++read) {
-      if (!decoded.push(std::move(item))) return;  // the consumer stopped
-      if (readLimit > 0 && read >= readLimit) break;
-      const auto start = Clock::now();
-      cv::Mat next;
-      if (!capture.read(next) || next.empty()) break;
-      item = Decoded{std::move(next), millisecondsSince(start)};
+  std::exception_ptr decodeError;
+  std::thread decoder([&, first = std::move(first)]() mutable {
+    try {
+      Decoded item{std::move(first.bgr), first.pts, 0.0};  // the first frame was decoded above
+      for (long read = 1;; ++read) {
+        // The audio demuxed on the way to this frame (the muxer interleaves it by time).
+        writer.copy(reader.takeCopiedPackets());
+        if (!decoded.push(std::move(item))) return;  // the consumer stopped
+        if (readLimit > 0 && read >= readLimit) break;
+        const auto start = Clock::now();
+        common::VideoFrame next;
+        if (!reader.read(next)) {
+          writer.copy(reader.takeCopiedPackets());  // the audio after the last frame
+          break;
+        }
+        item = Decoded{std::move(next.bgr), next.pts, millisecondsSince(start)};
+      }
+    } catch (...) {
+      decodeError = std::current_exception();
     }
     decoded.close();
   });
@@ -212,7 +255,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
       while (std::optional<Processed> item = processed.pop()) {
         FrameReport& report = item->report;
         const auto start = Clock::now();
-        writer.write(item->composed);
+        writer.write(item->composed, item->pts);
         report.times.encode = millisecondsSince(start);
         if (diagnostics.is_open()) diagnostics << diagnosticsRow(report);
         ++summary.frames;
@@ -250,6 +293,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
         throw Error("video '" + options.video + "': frame " + std::to_string(index) +
                     " changes size or type");
       Processed out;
+      out.pts = item->pts;
       out.report = pipeline.process(current, out.composed);
       out.report.times.decode = item->decodeMs;
       if (!processed.push(std::move(out))) break;  // the encoder failed
@@ -265,6 +309,8 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   decoded.close();
   decoder.join();
   if (encodeError) std::rethrow_exception(encodeError);
+  if (decodeError) std::rethrow_exception(decodeError);
+  summary.video = videoSummary(reader, writer, video.encoding);
   summary.interrupted = interruptedHere;
   progress.clear();
   summary.loopSeconds = std::chrono::duration<double>(Clock::now() - loopStart).count();

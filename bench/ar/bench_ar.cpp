@@ -32,9 +32,9 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/videoio.hpp>
 #include <osg/Notify>
 
+#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 #include "camctl/ar/ArPipeline.h"
 #include "camctl/ar/ObjectRenderer.h"
@@ -47,6 +47,8 @@
 #include "common/RunTool.h"
 #include "common/ToyModel.h"
 #include "common/ValueParsers.h"
+#include "common/VideoFileReader.h"
+#include "common/VideoFileWriter.h"
 
 namespace fs = std::filesystem;
 using namespace camctl::ar;
@@ -171,10 +173,11 @@ int main(int argc, char** argv) {
     if (video.empty()) throw camctl::Error("missing VIDEO.mp4 (see --help)");
     const Truth truth = readTruth(video + ".truth.csv");
     const camctl::common::MarkerCard card = camctl::common::MarkerCard::load(cardPath);
-    cv::VideoCapture capture(video);
-    cv::Mat frame;
-    if (!capture.isOpened() || !capture.read(frame))
-      throw camctl::Error("video '" + video + "': cannot decode it");
+    // camctl-ar's own video I/O (FFmpeg through common/VideoFileReader and VideoFileWriter).
+    camctl::common::VideoFileReader reader(video);
+    camctl::common::VideoFrame decoded;
+    if (!reader.read(decoded)) throw camctl::Error("video '" + video + "': cannot decode it");
+    cv::Mat frame = decoded.bgr;
     camctl::common::CameraIntrinsics k;
     k.width = frame.cols;
     k.height = frame.rows;
@@ -195,11 +198,10 @@ int main(int argc, char** argv) {
     settings.tracker.anchorSmoothing = anchor;
     settings.tracker.hysteresis = hysteresis;
     ArPipeline pipeline(card, model.get(), k, settings);
-    const fs::path encoded =
-        fs::temp_directory_path() / ("bench_ar_" + std::to_string(getpid()) + ".mp4");
-    cv::VideoWriter writer(encoded.string(), cv::CAP_FFMPEG,
-                           cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
-                           pipeline.outputSize());
+    // Encoded as camctl-ar does by default (H.264) into a temporary that is never kept.
+    camctl::AtomicOutput encoded(fs::temp_directory_path() /
+                                 ("bench_ar_" + std::to_string(getpid()) + ".mp4"));
+    camctl::common::VideoFileWriter writer(encoded, 30.0, pipeline.outputSize());
     const camctl::CameraColorModel cameraModel;
     std::ofstream samplesOut;
     if (!samplesCsv.empty()) {
@@ -314,13 +316,11 @@ int main(int argc, char** argv) {
       }
       ++frames;
       start = Clock::now();
-      if (!capture.read(frame)) frame.release();
+      frame = reader.read(decoded) ? decoded.bgr : cv::Mat();
       decodeMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     }
-    writer.release();
+    writer.finish();
     const double cpuMs = 1000.0 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-    std::error_code error;
-    fs::remove(encoded, error);
 
     machineCheck();
     std::printf("video: %s, %d frames %dx%d, object %d frames, %zu object pixels evaluated\n\n",

@@ -3,7 +3,8 @@
 if(NOT TARGET camctl-ar)
   return()  # CAMCTL_BUILD_TOOLS=OFF
 endif()
-camctl_add_test(test_ar_app SOURCES CamctlArTest.cpp LIBS camctl_ar camctl_test_data)
+camctl_add_test(test_ar_app SOURCES CamctlArTest.cpp CamctlArVideoTest.cpp
+  LIBS camctl_ar camctl_test_data)
 camctl_test_runs_tool(test_ar_app camctl-ar CAMCTL_AR)
 # The end-to-end test on the simulated sample video runs the generator itself (a few small
 # frames), so it needs no separate fixture; without the generator it is skipped.

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <osgDB/WriteFile>
 
@@ -190,10 +191,20 @@ TEST_F(CamctlAr, SideBySideShowsNoneAffineAndRbf) {
       run({"--video", video.string(), "--card", card(), "--model", model().string(), "--fov=50",
            "--output", output.string(), "--side-by-side", "--balance", "affine"});
   ASSERT_EQ(result.status, 0) << result.err;
+  // A 2x2 grid of half-size panels: the input's size and aspect. The top-left panel is the
+  // input itself (no object), the bottom-right one (rbf) shows the object.
   cv::VideoCapture capture(output.string());
-  EXPECT_EQ(int(capture.get(cv::CAP_PROP_FRAME_WIDTH)), 3 * kWidth / 2);
-  EXPECT_EQ(int(capture.get(cv::CAP_PROP_FRAME_HEIGHT)), kHeight / 2);
+  EXPECT_EQ(int(capture.get(cv::CAP_PROP_FRAME_WIDTH)), kWidth);
+  EXPECT_EQ(int(capture.get(cv::CAP_PROP_FRAME_HEIGHT)), kHeight);
   EXPECT_EQ(frameCount(output), 4);
+  cv::Mat in = readFrame(video, 3), grid = readFrame(output, 3), half;
+  ASSERT_FALSE(in.empty() || grid.empty());
+  cv::resize(in, half, cv::Size(kWidth / 2, kHeight / 2), 0, 0, cv::INTER_AREA);
+  const cv::Rect below(0, kHeight / 4, kWidth / 2, kHeight / 4);  // under the label
+  const cv::Mat input = grid(cv::Rect(0, 0, kWidth / 2, kHeight / 2));
+  const cv::Mat rbf = grid(cv::Rect(kWidth / 2, kHeight / 2, kWidth / 2, kHeight / 2));
+  EXPECT_LT(cv::norm(input(below), half(below), cv::NORM_L1) / (3.0 * below.area()), 4.0);
+  EXPECT_GT(cv::norm(rbf(below), half(below), cv::NORM_INF), 80.0);
 }
 
 TEST_F(CamctlAr, SampleVideoWithGroundTruth) {
@@ -289,8 +300,8 @@ TEST_F(CamctlAr, InterruptFinalizesWhatWasWritten) {
 }
 
 TEST_F(CamctlAr, FullDiskIsAnErrorAndLeavesNothing) {
-  // Writes fail past 8 KiB, as on a full disk: OpenCV's writer does not notice, the
-  // check of the finished video does; neither the video nor its diagnostics are left.
+  // Writes fail past 8 KiB, as on a full disk: the checked writes of the video notice;
+  // neither the video nor its diagnostics are left.
   const fs::path video = makeVideo("clip.mp4", kFrames);
   const std::string o = (out() / "ar.mp4").string();
   const camctl_test::Command limited = camctl_test::withFileSizeLimit(
@@ -338,7 +349,7 @@ TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {
                      "cannot write output");
   expectOneLineError(
       run(args(video.string(), card(), model().string(), (out() / "ar.png").string())),
-      ".mp4 or .avi");
+      ".mp4, .mkv or .avi");
   // Bad options.
   auto bad = args(video.string(), card(), model().string(), o);
   bad.insert(bad.end(), {"--balance", "lut"});

@@ -53,7 +53,7 @@ struct FrameReport {
 
 struct ArPipelineSettings {
   BalanceMode balance = BalanceMode::Rbf;
-  bool sideBySide = false;  // none | affine | rbf panels
+  bool sideBySide = false;  // a 2x2 grid: input | none / affine | rbf, half size each
   int renderSize = 256;
   int lutSize = 0;  // > 0: the field baked into a lutSize³ LUT per frame (ObjectRenderer)
   int holdFrames = 5;

@@ -23,6 +23,7 @@ struct RunSummary {
   std::string output;
   int width = 0, height = 0;
   BalanceMode balance = BalanceMode::Rbf;
+  std::string video;  // the video line: codecs, audio copied, corrupt frames skipped
 };
 
 // Throws camctl::Error for bad input (the message names it). `interrupted` is polled
