@@ -54,7 +54,7 @@ Definition::Definition(ViewOptions& options, TransitionOptions& path) {
   CliApp::addText(
       app, "--out", options.output,
       "out.png: one image, with N > 1 frames the last one (default out.png); out_%04d.png: one "
-      "image per frame, numbered from 0; out.mp4: a video (.mp4 or .avi, MPEG-4 at 30 fps)")
+      "image per frame, numbered from 0; out.mp4: a video (.mp4, .mkv or .avi, H.264 at 30 fps)")
       ->type_name("FILE");
   app.add_flag("--stats", options.stats,
                "print frame time statistics (mean, median, min ms and fps) on stdout");

@@ -26,7 +26,7 @@ std::string lowerExtension(const std::string& name) {
 }
 
 bool isVideoExtension(const std::string& extension) {
-  return extension == ".mp4" || extension == ".avi";
+  return extension == ".mp4" || extension == ".mkv" || extension == ".avi";
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // Writes rendered frames as one image, one image per frame (a printf-style pattern such as
-// out_%04d.png) or a video (.mp4/.avi, MPEG-4 'mp4v' at 30 fps, common/VideoFileWriter: checked
+// out_%04d.png) or a video (.mp4/.mkv/.avi, H.264 at 30 fps, common/VideoFileWriter: checked
 // before the rename, so a full disk is an error, not a broken file).
 //
 // Atomic: every file is first written under a hidden temporary name in its final folder

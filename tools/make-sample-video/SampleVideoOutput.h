@@ -1,6 +1,6 @@
 #pragma once
 // The two outputs of camctl-make-sample-video, written atomically (camctl/AtomicOutput.h):
-// the video (MPEG-4 'mp4v', common/VideoFileWriter: verified before the rename) and its sidecar
+// the video (H.264, common/VideoFileWriter: checked writes) and its sidecar
 // `<video>.truth.csv`, each first under a hidden temporary name in the output folder and renamed
 // only by commit(). Without commit() — an error, an exception — both temporaries are removed: no
 // partial output is ever left. The temporaries are created by the constructor, so an

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     Options o;
     camctl::cli::CliApp app(
         "camctl-make-sample-video",
-        "writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv");
+        "writes OUT.mp4 (H.264, 30 fps) and its ground truth OUT.mp4.truth.csv");
     app.add_option("--card", o.card, "the marker card (card.json)")->type_name("CARD.json");
     app.add_option("-o,--out", o.out, "output video")->type_name("OUT.mp4");
     camctl::cli::CliApp::addValue(
