@@ -57,7 +57,8 @@ class CamctlArVideo : public ::testing::Test {
   fs::path logs() const { return _dir.path() / "logs"; }
   fs::path model() const { return file("toy.osgt"); }
 
-  // `frames` card views as card_00.png, card_01.png, ... (ffmpeg's image sequence input).
+  // `frames` card views as card_00.png, card_01.png, ...: ffmpeg's image sequence input
+  // (at 30 fps), which ends after the last one.
   std::vector<std::string> cardFrames(int frames) {
     const camctl::common::MarkerCard card =
         camctl::common::MarkerCard::load(camctl_test::cardJson());
@@ -68,8 +69,7 @@ class CamctlArVideo : public ::testing::Test {
       std::snprintf(name, sizeof name, "card_%02d.png", f);
       cv::imwrite(file(name).string(), camctl_test::renderCardView(card, k, pose));
     }
-    return {"-framerate",          "30", "-i", file("card_%02d.png").string(), "-frames:v",
-            std::to_string(frames)};
+    return {"-framerate", "30", "-i", file("card_%02d.png").string()};
   }
   void ffmpeg(std::vector<std::string> input, const std::vector<std::string>& rest) {
     input.insert(input.end(), rest.begin(), rest.end());
@@ -165,8 +165,9 @@ TEST_F(CamctlArVideo, ACorruptFrameIsSkippedAndCounted) {
   ffmpeg(cardFrames(12), {"-c:v", "mjpeg", "-q:v", "3", file("clip.avi").string()});
   // Destroy frame 6's JPEG data (the payload of the seventh '00dc' chunk).
   std::string bytes = camctl_test::readText(file("clip.avi"));
-  std::size_t at = std::string::npos;
-  for (int chunk = 0; chunk < 7; ++chunk) at = bytes.find("00dc", at + 1);
+  std::size_t at = bytes.find("movi");
+  for (int chunk = 0; chunk < 7 && at != std::string::npos; ++chunk)
+    at = bytes.find("00dc", at + 1);
   ASSERT_NE(at, std::string::npos);
   std::uint32_t size = 0;
   for (int i = 3; i >= 0; --i) size = size << 8 | static_cast<unsigned char>(bytes[at + 4 + i]);

@@ -33,10 +33,13 @@ class VideoFileReaderTest : public ::testing::Test {
     const camctl_test::ToolResult result = camctl_test::runFfmpeg(args, logs());
     ASSERT_EQ(result.status, 0) << result.err;
   }
-  // `frames` frames of ffmpeg's test pattern, 320x240 at 30 fps.
-  std::vector<std::string> testPattern(int frames) const {
-    return {
-        "-f", "lavfi", "-i", "testsrc=size=320x240:rate=30", "-frames:v", std::to_string(frames)};
+  // ffmpeg's test pattern, 320x240 at 30 fps, as the first input, `more` inputs, and
+  // `frames` frames of the pattern.
+  std::vector<std::string> testPattern(int frames, std::vector<std::string> more = {}) const {
+    std::vector<std::string> args{"-f", "lavfi", "-i", "testsrc=size=320x240:rate=30"};
+    args.insert(args.end(), more.begin(), more.end());
+    args.insert(args.end(), {"-frames:v", std::to_string(frames)});
+    return args;
   }
   std::string errorOf(const fs::path& video) {
     try {
@@ -82,10 +85,10 @@ TEST_F(VideoFileReaderTest, VariableFrameRateKeepsItsTimestamps) {
 }
 
 TEST_F(VideoFileReaderTest, KeepsTheAudioPacketsForCopying) {
-  std::vector<std::string> args = testPattern(45);
-  args.insert(args.end(), {"-f", "lavfi", "-i", "sine=frequency=440:sample_rate=44100", "-t", "1.5",
-                           "-c:v", "libx264", "-c:a", "aac", file("audio.mp4").string()});
-  ffmpeg(args);
+  // 1.5 s of both (a frame count would end the file before the audio is written).
+  ffmpeg({"-f", "lavfi", "-i", "testsrc=size=320x240:rate=30", "-f", "lavfi", "-i",
+          "sine=frequency=440:sample_rate=44100", "-t", "1.5", "-c:v", "libx264", "-c:a", "aac",
+          file("audio.mp4").string()});
   VideoFileReader reader(file("audio.mp4"));
   ASSERT_EQ(reader.copiedStreams().size(), 1u);
   std::size_t packets = 0;
@@ -106,8 +109,9 @@ TEST_F(VideoFileReaderTest, ACorruptFrameIsSkippedAndCounted) {
   ffmpeg(args);
   // Destroy frame 6's JPEG data (the payload of the seventh '00dc' chunk).
   std::string bytes = camctl_test::readText(file("clip.avi"));
-  std::size_t at = std::string::npos;
-  for (int chunk = 0; chunk < 7; ++chunk) at = bytes.find("00dc", at + 1);
+  std::size_t at = bytes.find("movi");
+  for (int chunk = 0; chunk < 7 && at != std::string::npos; ++chunk)
+    at = bytes.find("00dc", at + 1);
   ASSERT_NE(at, std::string::npos);
   std::uint32_t size = 0;
   for (int i = 3; i >= 0; --i) size = size << 8 | static_cast<unsigned char>(bytes[at + 4 + i]);
@@ -131,7 +135,9 @@ TEST_F(VideoFileReaderTest, ReadsTheRotationMetadata) {
   ffmpeg({"-i", file("plain.mp4").string(), "-c", "copy", "-metadata:s:v:0", "rotate=90",
           file("turned.mp4").string()});
   EXPECT_EQ(VideoFileReader(file("plain.mp4")).rotation(), 0);
-  EXPECT_EQ(VideoFileReader(file("turned.mp4")).rotation(), 90);
+  // FFmpeg 5.1's "rotate=90" tag is a display matrix turning 90° counterclockwise
+  // (ffprobe: rotation=90; ffmpeg's autorotate applies transpose=cclock): 270° clockwise.
+  EXPECT_EQ(VideoFileReader(file("turned.mp4")).rotation(), 270);
 }
 
 TEST_F(VideoFileReaderTest, BadFilesNameTheFileAndTheCodec) {
