@@ -12,7 +12,12 @@ SampleVideoOutput::SampleVideoOutput(const std::string& videoPath, int width, in
     : _video(videoPath), _truthFile(videoPath + ".truth.csv") {
   _truth.open(_truthFile.temporary(), std::ios::binary | std::ios::trunc);
   if (!_truth) _truthFile.fail("cannot open the truth sidecar");
-  _writer = std::make_unique<common::VideoFileWriter>(_video, kFps, cv::Size(width, height));
+  // Test data: H.264 near-lossless, so that what the truth describes survives the coding as
+  // it did with OpenCV's mp4v (a hand in one 7x7 sample window at 320x180 is lost at crf 12).
+  common::VideoEncoding encoding;
+  encoding.crf = kCrf;
+  _writer =
+      std::make_unique<common::VideoFileWriter>(_video, kFps, cv::Size(width, height), encoding);
 }
 
 SampleVideoOutput::~SampleVideoOutput() = default;

@@ -20,6 +20,7 @@ namespace camctl::samplevideo {
 class SampleVideoOutput {
  public:
   static constexpr double kFps = 30.0;
+  static constexpr int kCrf = 8;
 
   // Throws camctl::Error("cannot write output 'PATH': why").
   SampleVideoOutput(const std::string& videoPath, int width, int height);
