@@ -73,6 +73,15 @@ void addVideoEncoding(CLI::App& app, ArOptions& o) {
   cli::CliApp::addValue(app, "--crf", cli::CliApp::integer(o.crf, 0, 51),
                         "h264: x264's constant rate factor, lower is better (default 20)")
       ->type_name("N");
+  cli::CliApp::addValue(
+      app, "--preset",
+      [&o](const std::string& option, const std::string& text) {
+        o.preset = std::string(cli::parseChoice(
+            option, text, {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium"}));
+      },
+      "h264: x264's speed preset (default superfast: real time at 1080p on 2 cores; "
+      "veryfast or slower: smaller files)")
+      ->type_name("P");
   app.add_flag_callback(
       "--no-audio", [&o] { o.audio = false; },
       "drop the input's audio (by default copied unchanged; a container that cannot hold "

@@ -73,7 +73,7 @@ std::string videoSummary(const common::VideoFileReader& reader,
   std::snprintf(buffer, sizeof buffer, "  video: %s%s (from %s, %.2f fps)",
                 common::videoCodecName(encoding.codec),
                 encoding.codec == common::VideoCodec::H264
-                    ? (" crf " + std::to_string(encoding.crf)).c_str()
+                    ? (" " + encoding.preset + " crf " + std::to_string(encoding.crf)).c_str()
                     : "",
                 reader.codecName().c_str(), reader.fps());
   std::string text = buffer;
@@ -189,6 +189,7 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   video.encoding.codec =
       options.codec == "mpeg4" ? common::VideoCodec::Mpeg4 : common::VideoCodec::H264;
   video.encoding.crf = options.crf;
+  video.encoding.preset = options.preset;
   video.fps = fps;
   video.timeBaseNum = reader.timeBaseNum();
   video.timeBaseDen = reader.timeBaseDen();

@@ -10,5 +10,5 @@ if(CAMCTL_BUILD_TESTS)
     COMMAND bench_video --frames 3 --size 64x48 --presets veryfast)
   # The smoke run passes on its table, with numbers in it (not on the exit code alone).
   set_tests_properties(bench_video_smoke PROPERTIES PASS_REGULAR_EXPRESSION
-    "64x48 \\| mpeg4 q 3 \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|")
+    "64x48 \\| mpeg4 q 3 \\| [0-9.]+ \\([0-9.]+\\) \\| [0-9.]+ \\([0-9.]+\\) \\| [0-9.]+ \\|")
 endif()

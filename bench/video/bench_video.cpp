@@ -5,6 +5,7 @@
 // x264's own frame threads) and of read(), and the bit rate; a markdown table.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -35,8 +36,16 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// CPU time of all threads of the process (x264's and the decoder's threads included): the
+// cost on a loaded machine, where wall time also counts waiting for a core.
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 struct Row {
-  double encodeMs = 0, decodeMs = 0, megabitsPerSecond = 0;
+  double encodeMs = 0, decodeMs = 0, encodeCpuMs = 0, decodeCpuMs = 0, megabitsPerSecond = 0;
 };
 
 // Encodes `frames` scaled to `size` with `encoding`, then decodes the file.
@@ -47,27 +56,29 @@ Row measure(const std::vector<cv::Mat>& frames, cv::Size size, const VideoEncodi
   Row row;
   {
     camctl::common::VideoFileWriter writer(output, 30.0, size, encoding);
-    cv::Mat scaled;
-    for (const cv::Mat& frame : frames) {
-      cv::resize(frame, scaled, size, 0, 0, cv::INTER_LINEAR);  // not timed
-      const auto start = Clock::now();
-      writer.write(scaled);
-      row.encodeMs += msSince(start);
-    }
+    std::vector<cv::Mat> scaled(frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i)  // not timed
+      cv::resize(frames[i], scaled[i], size, 0, 0, cv::INTER_LINEAR);
+    const double cpuStart = cpuMs();
     const auto start = Clock::now();
+    for (const cv::Mat& frame : scaled) writer.write(frame);
     writer.finish();  // the frames x264 still holds
-    row.encodeMs += msSince(start);
+    row.encodeMs = msSince(start);
+    row.encodeCpuMs = cpuMs() - cpuStart;
   }
   const double seconds = frames.size() / 30.0;
   row.megabitsPerSecond = 8e-6 * double(fs::file_size(output.temporary())) / seconds;
   camctl::common::VideoFileReader reader(output.temporary());
   camctl::common::VideoFrame frame;
   int decoded = 0;
-  for (auto start = Clock::now(); reader.read(frame); start = Clock::now(), ++decoded)
-    row.decodeMs += msSince(start);
+  const double cpuStart = cpuMs();
+  const auto start = Clock::now();
+  while (reader.read(frame)) ++decoded;
+  row.decodeMs = msSince(start);
+  row.decodeCpuMs = cpuMs() - cpuStart;
   if (decoded != int(frames.size())) throw camctl::Error("decoded a different frame count");
-  row.encodeMs /= double(frames.size());
-  row.decodeMs /= double(frames.size());
+  for (double* ms : {&row.encodeMs, &row.decodeMs, &row.encodeCpuMs, &row.decodeCpuMs})
+    *ms /= double(frames.size());
   return row;
 }
 
@@ -102,22 +113,25 @@ int main(int argc, char** argv) {
     if (frames.empty()) throw camctl::Error("video '" + video + "': no frame decodes");
     std::printf("%zu frames of %s (%dx%d), %u CPU cores\n\n", frames.size(), video.c_str(),
                 frames[0].cols, frames[0].rows, std::thread::hardware_concurrency());
-    std::printf("| size | codec | encode ms/frame | decode ms/frame | Mbit/s at 30 fps |\n");
-    std::printf("|---|---|---:|---:|---:|\n");
+    std::printf(
+        "| size | codec | encode ms/frame (CPU ms) | decode ms/frame (CPU ms) | Mbit/s at 30 "
+        "fps |\n|---|---|---:|---:|---:|\n");
     for (const camctl::view::ImageSize& s : sizes) {
       const cv::Size size(s.width, s.height);
       for (const std::string& preset : presets) {
         VideoEncoding h264;
         h264.preset = preset;
         const Row row = measure(frames, size, h264);
-        std::printf("| %dx%d | h264 %s crf %d | %.2f | %.2f | %.2f |\n", size.width, size.height,
-                    preset.c_str(), h264.crf, row.encodeMs, row.decodeMs, row.megabitsPerSecond);
+        std::printf("| %dx%d | h264 %s crf %d | %.2f (%.2f) | %.2f (%.2f) | %.2f |\n", size.width,
+                    size.height, preset.c_str(), h264.crf, row.encodeMs, row.encodeCpuMs,
+                    row.decodeMs, row.decodeCpuMs, row.megabitsPerSecond);
       }
       VideoEncoding mpeg4;
       mpeg4.codec = VideoCodec::Mpeg4;
       const Row row = measure(frames, size, mpeg4);
-      std::printf("| %dx%d | mpeg4 q %d | %.2f | %.2f | %.2f |\n", size.width, size.height,
-                  mpeg4.mpeg4Quality, row.encodeMs, row.decodeMs, row.megabitsPerSecond);
+      std::printf("| %dx%d | mpeg4 q %d | %.2f (%.2f) | %.2f (%.2f) | %.2f |\n", size.width,
+                  size.height, mpeg4.mpeg4Quality, row.encodeMs, row.encodeCpuMs, row.decodeMs,
+                  row.decodeCpuMs, row.megabitsPerSecond);
     }
     return 0;
   });

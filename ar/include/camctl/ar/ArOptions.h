@@ -31,10 +31,11 @@ struct ArOptions {
   double anchorSmoothing = 0.3;
   double outlierHysteresis = 0.5;
   bool progress = true;  // progress bar (only on a terminal)
-  // The output video (common::VideoFileWriter): "h264" (libx264) or "mpeg4"; x264's CRF;
-  // the input's audio copied unchanged (false: dropped).
+  // The output video (common::VideoFileWriter): "h264" (libx264) or "mpeg4"; x264's CRF and
+  // preset; the input's audio copied unchanged (false: dropped).
   std::string codec = "h264";
   int crf = 20;
+  std::string preset = "superfast";
   bool audio = true;
 
   static constexpr double kDefaultFov = 60.0;
