@@ -79,8 +79,8 @@ void addVideoEncoding(CLI::App& app, ArOptions& o) {
         o.preset = std::string(cli::parseChoice(
             option, text, {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium"}));
       },
-      "h264: x264's speed preset (default superfast: real time at 1080p on 2 cores; "
-      "veryfast or slower: smaller files)")
+      "h264: x264's speed preset (default ultrafast: real time at 1080p on 2 cores; "
+      "superfast, veryfast, ...: smaller files, more CPU)")
       ->type_name("P");
   app.add_flag_callback(
       "--no-audio", [&o] { o.audio = false; },

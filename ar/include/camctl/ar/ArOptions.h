@@ -35,7 +35,7 @@ struct ArOptions {
   // preset; the input's audio copied unchanged (false: dropped).
   std::string codec = "h264";
   int crf = 20;
-  std::string preset = "superfast";
+  std::string preset = "ultrafast";
   bool audio = true;
 
   static constexpr double kDefaultFov = 60.0;
