@@ -201,7 +201,9 @@ int main(int argc, char** argv) {
     // Encoded as camctl-ar does by default (H.264) into a temporary that is never kept.
     camctl::AtomicOutput encoded(fs::temp_directory_path() /
                                  ("bench_ar_" + std::to_string(getpid()) + ".mp4"));
-    camctl::common::VideoFileWriter writer(encoded, 30.0, pipeline.outputSize());
+    camctl::common::VideoEncoding encoding;
+    encoding.preset = ArOptions{}.preset;
+    camctl::common::VideoFileWriter writer(encoded, 30.0, pipeline.outputSize(), encoding);
     const camctl::CameraColorModel cameraModel;
     std::ofstream samplesOut;
     if (!samplesCsv.empty()) {
