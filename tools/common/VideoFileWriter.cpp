@@ -92,10 +92,12 @@ VideoFileWriter::VideoFileWriter(const AtomicOutput& output, cv::Size size,
 void VideoFileWriter::openEncoder(cv::Size size, const VideoWriterSettings& settings) {
   const VideoEncoding& encoding = settings.encoding;
   const bool h264 = encoding.codec == VideoCodec::H264;
+  const std::string extension = _output.final().extension().string();
+  // AVI stores no timestamps, only a frame rate (a gap becomes empty frames): constant there.
+  const bool avi = extension == ".avi" || extension == ".AVI";
   const AVCodec* codec = avcodec_find_encoder_by_name(h264 ? "libx264" : "mpeg4");
   if (!codec)
     _output.fail(std::string("this FFmpeg has no ") + (h264 ? "libx264" : "mpeg4") + " encoder");
-  const std::string extension = _output.final().extension().string();
   if (avformat_query_codec(_format->oformat, codec->id, FF_COMPLIANCE_NORMAL) == 0)
     _output.fail("a '" + extension + "' file cannot hold " + videoCodecName(encoding.codec) +
                  " video");
@@ -108,10 +110,11 @@ void VideoFileWriter::openEncoder(cv::Size size, const VideoWriterSettings& sett
   _encoder->height = size.height;
   _encoder->pix_fmt = AV_PIX_FMT_YUV420P;
   _encoder->framerate = rate;
-  if (settings.timeBaseNum > 0 && settings.timeBaseDen > 0)
-    _timeBase = {settings.timeBaseNum, settings.timeBaseDen};
-  else
+  _constantRate = avi || settings.timeBaseNum <= 0 || settings.timeBaseDen <= 0;
+  if (_constantRate)
     _timeBase = {rate.den, rate.num};  // pts = frame index
+  else
+    _timeBase = {settings.timeBaseNum, settings.timeBaseDen};
   _encoder->time_base = AVRational{_timeBase.num, _timeBase.den};
   // MPEG-4 part 2 stores the time base in 16 bits: a finer one (e.g. 1/90000) is rounded.
   if (!h264 && _encoder->time_base.den > 65535) _encoder->time_base = {1, 60000};
@@ -125,7 +128,7 @@ void VideoFileWriter::openEncoder(cv::Size size, const VideoWriterSettings& sett
     av_dict_set(&options, "preset", encoding.preset.c_str(), 0);
     av_dict_set(&options, "crf", std::to_string(encoding.crf).c_str(), 0);
     // AVI stores no timestamps, only an order: no B-frames (their reordering needs them).
-    if (extension == ".avi" || extension == ".AVI") av_dict_set(&options, "bf", "0", 0);
+    if (avi) av_dict_set(&options, "bf", "0", 0);
   } else {
     _encoder->flags |= AV_CODEC_FLAG_QSCALE;
     _encoder->global_quality = FF_QP2LAMBDA * encoding.mpeg4Quality;
@@ -203,6 +206,7 @@ void VideoFileWriter::write(const cv::Mat& bgr, std::int64_t pts) {
   const std::uint8_t* planes[1] = {bgr.data};
   const int strides[1] = {static_cast<int>(bgr.step)};
   sws_scale(_scaler, planes, strides, 0, bgr.rows, _frame->data, _frame->linesize);
+  if (_constantRate) pts = _frames;
   pts = av_rescale_q(pts, AVRational{_timeBase.num, _timeBase.den}, _encoder->time_base);
   if (_frames > 0 && pts <= _lastPts) pts = _lastPts + 1;
   _frame->pts = _lastPts = pts;

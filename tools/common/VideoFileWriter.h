@@ -48,7 +48,8 @@ struct VideoEncoding {
 struct VideoWriterSettings {
   VideoEncoding encoding;
   double fps = 30.0;  // the frame rate (the nominal one when the frames carry timestamps)
-  // > 0: write(frame, pts) takes timestamps in this time base (seconds = pts * num / den).
+  // > 0: write(frame, pts) takes timestamps in this time base (seconds = pts * num / den);
+  // not in AVI, which stores a constant rate only.
   int timeBaseNum = 0, timeBaseDen = 0;
   // Copies these streams (audio) of the reader unchanged, and its video's rotation.
   const VideoFileReader* copyFrom = nullptr;
@@ -105,6 +106,7 @@ class VideoFileWriter {
   std::vector<Copied> _copied;
   long _frames = 0, _copiedPackets = 0;
   std::int64_t _lastPts = 0;  // in the encoder's time base
+  bool _constantRate = true;  // write()'s timestamps ignored (none given, or AVI)
   struct {
     int num = 1, den = 30;
   } _timeBase;  // write()'s timestamps

@@ -1,7 +1,7 @@
 // common/VideoFileWriter through its AtomicOutput, read back with VideoFileReader and probed
 // with Debian's ffprobe: H.264 by default and MPEG-4 on request in .mp4, .mkv and .avi, the
-// frames close to what was written, the caller's timestamps kept, a reader's audio copied
-// packet for packet, and the containers and sizes it cannot write named.
+// frames close to what was written, the caller's timestamps kept (a constant rate in AVI), a
+// reader's audio copied packet for packet, and the containers and sizes it cannot write named.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -109,6 +109,23 @@ TEST_F(VideoFileWriterTest, WritesTheGivenTimestamps) {
     for (std::size_t f = 0; f < pts.size(); ++f)
       EXPECT_NEAR(times[f] - times[0], pts[f] / 1000.0, 1e-3) << f;
   }
+  // AVI stores a frame rate only (a gap would be written as empty frames): the timestamps
+  // give way to the constant rate there.
+  camctl::AtomicOutput output(file("vfr.avi"));
+  VideoWriterSettings settings;
+  settings.timeBaseNum = 1;
+  settings.timeBaseDen = 1000;
+  VideoFileWriter writer(output, kSize, settings);
+  for (std::size_t f = 0; f < pts.size(); ++f) writer.write(pattern(int(f)), pts[f]);
+  writer.finish();
+  output.commit();
+  VideoFileReader reader(file("vfr.avi"));
+  EXPECT_NEAR(reader.fps(), 30.0, 1e-3);
+  EXPECT_EQ(reader.frameCount(), long(pts.size()));
+  int frames = 0;
+  for (VideoFrame frame; reader.read(frame); ++frames)
+    EXPECT_NEAR(reader.seconds(frame.pts), frames / 30.0, 1e-3);
+  EXPECT_EQ(frames, int(pts.size()));
 }
 
 TEST_F(VideoFileWriterTest, CopiesTheAudioOfAReaderPacketForPacket) {
