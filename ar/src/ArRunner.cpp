@@ -63,7 +63,7 @@ std::string diagnosticsRow(const FrameReport& r) {
   return line;
 }
 
-// "  video: h264 crf 20 (from h264, 29.97 fps), 1 audio stream copied (47 packets), 1
+// "  video: h264 ultrafast crf 20 (from h264, 29.97 fps), 1 audio stream copied (47 packets), 1
 // corrupt input frame skipped".
 std::string videoSummary(const common::VideoFileReader& reader,
                          const common::VideoFileWriter& writer,
