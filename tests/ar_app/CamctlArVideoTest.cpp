@@ -202,6 +202,5 @@ TEST_F(CamctlArVideo, UnsupportedCodecAndNoVideoAreNamed) {
   // The encoder options are checked too.
   expectOneLineError(run(file("mpeg4.avi"), out() / "ar.mp4", {"--codec", "vp9"}), "--codec");
   expectOneLineError(run(file("mpeg4.avi"), out() / "ar.mp4", {"--crf", "52"}), "--crf");
-  expectOneLineError(run(file("mpeg4.avi"), out() / "ar.mp4", {"--preset", "placebo"}),
-                     "--preset");
+  expectOneLineError(run(file("mpeg4.avi"), out() / "ar.mp4", {"--preset", "placebo"}), "--preset");
 }

@@ -128,7 +128,7 @@ void TruthCsv::writeHeader(std::ostream& out, const std::string& description) co
       "  the frame is camctl::CameraColorModel on L (per pixel: 2^exposure * L, shot + read",
       "  noise, gain 10^(gain_db/20), clip, white balance wb_r wb_g wb_b, clip, saturation,",
       "  tone curve (tone_shoulder, tone_gamma 0 = sRGB, tone_contrast, tone_pivot),",
-      "  brightness, 8 bit, JPEG quantization at jpeg_quality), then H.264 coding (libx264, crf 8).",
+      "  brightness, 8 bit, JPEG quantization at jpeg_quality), then H.264 (x264 crf 8).",
       "  True noiseless transfer of a digital sRGB c in [0, 1]: CameraColorModel().transferSrgb(",
       "  c, CameraSettings::fromCsv(header, row, source), illumination).",
       "white balance: wb = start^(1 - wb_blend) * end^wb_blend (darktable presets).",
