@@ -14,8 +14,8 @@ namespace {
 
 constexpr const char* kDescription =
     "camctl-ar: composite a rendered object into a video at a tracked marker card, "
-    "color-balanced\nto the video's camera (thesis ch. 5 §5). Needs --video, --card, --model "
-    "and -o.";
+    "color-balanced\nto the video's camera (thesis ch. 5 §5). Needs --video, --card (or --target "
+    "and --target-width), --model and -o.";
 constexpr const char* kFooter =
     "Bad input prints one line and exits with status 2; Ctrl-C finalizes the frames written so "
     "far.";
@@ -26,6 +26,31 @@ void addInputs(CLI::App& app, ArOptions& o) {
   app.add_option("--card", o.card,
                  "the marker card (media/marker/card.json): tags, size, color samples")
       ->type_name("CARD.json");
+  app.add_option("--target", o.target,
+                 "instead of the card: any textured planar surface (a book cover, a poster) by "
+                 "its digital image, tracked by its features; the color references come from "
+                 "the image (sRGB)")
+      ->type_name("IMAGE");
+  cli::CliApp::addValue(
+      app, "--target-width",
+      [&o](const std::string& option, const std::string& text) {
+        o.targetWidth = cli::parseNumber(option, text);
+        if (!(o.targetWidth > 0.0 && o.targetWidth < 10.0))
+          cli::badValue(option, text, "expected the target's width in metres, > 0 and < 10");
+      },
+      "the target's printed width, metres (its height follows from the image's aspect)")
+      ->type_name("METRES");
+  cli::CliApp::addValue(app, "--samples", cli::CliApp::integer(o.targetSamples, 4, 5000),
+                        "--target: at most N color sampling positions, chosen on an equidistant "
+                        "grid where the image is flat (default 200)")
+      ->type_name("N");
+  cli::CliApp::addValue(
+      app, "--features",
+      [&o](const std::string& option, const std::string& text) {
+        o.akaze = cli::parseChoice(option, text, {"orb", "akaze"}) == "akaze";
+      },
+      "--target: the image features matched to the frames (default orb)")
+      ->type_name("orb|akaze");
   app.add_option("--model", o.model,
                  "the object (anything osgDB reads: .osgt, .osgb, .obj, .3ds, ...)")
       ->type_name("MODEL");
@@ -145,7 +170,12 @@ std::optional<ArOptions> parseCommandLine(int argc, const char* const* argv) {
   addTuning(app, options);
   if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
   if (options.video.empty()) throw Error("missing --video IN (see --help)");
-  if (options.card.empty()) throw Error("missing --card CARD.json (see --help)");
+  if (options.card.empty() && options.target.empty())
+    throw Error("missing --card CARD.json or --target IMAGE (see --help)");
+  if (!options.card.empty() && !options.target.empty())
+    throw Error("give either --card or --target, not both");
+  if (!options.target.empty() && options.targetWidth <= 0.0)
+    throw Error("--target needs --target-width METRES (the target's printed width)");
   if (options.model.empty()) throw Error("missing --model MODEL (see --help)");
   if (options.output.empty()) throw Error("missing -o OUT (see --help)");
   if (!options.intrinsics.empty() && options.fov)

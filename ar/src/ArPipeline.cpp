@@ -1,6 +1,7 @@
 #include "camctl/ar/ArPipeline.h"
 
 #include <chrono>
+#include <limits>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -49,13 +50,30 @@ void applyAffine(ObjectLayer& layer, const camctl::AffineColorMap& map) {
   }
 }
 
+std::array<Eigen::Vector2d, 4> cardCorners(const common::MarkerCard& card, const MarkerPose& pose,
+                                           const common::CameraIntrinsics& intrinsics) {
+  const double x = 0.5 * card.size().x(), y = 0.5 * card.size().y();
+  const Eigen::Vector3d corners[4] = {{-x, y, 0}, {x, y, 0}, {x, -y, 0}, {-x, -y, 0}};
+  std::array<Eigen::Vector2d, 4> pixels;
+  for (int i = 0; i < 4; ++i)
+    pixels[i] = pose.project(intrinsics, corners[i])
+                    .value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return pixels;
+}
+
 ArPipeline::ArPipeline(const common::MarkerCard& card, osg::Node* placedModel,
                        const common::CameraIntrinsics& intrinsics,
+                       const ArPipelineSettings& settings)
+    : ArPipeline(card, std::make_unique<MarkerDetector>(card, settings.detector), placedModel,
+                 intrinsics, settings) {}
+
+ArPipeline::ArPipeline(const common::MarkerCard& card, std::unique_ptr<PoseSource> source,
+                       osg::Node* placedModel, const common::CameraIntrinsics& intrinsics,
                        const ArPipelineSettings& settings)
     : _card(card),
       _intrinsics(intrinsics),
       _settings(settings),
-      _detector(card, settings.detector),
+      _source(std::move(source)),
       _sampler(card),
       _tracker(card.digitalLab(), settings.tracker) {
   std::vector<Eigen::Vector2d> positions;
@@ -101,14 +119,17 @@ FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
   auto start = Clock::now();
   cv::Mat gray;
   cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-  const std::optional<MarkerPose> pose = _detector.locate(gray, _intrinsics);
+  const std::optional<MarkerPose> pose = _source->locate(gray, _intrinsics);
   report.times.detect = millisecondsSince(start);
+  report.pose = _source->lastStats();
+  report.corners.fill(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
 
   // Step 1: card colors; steps 2–5: tracking.
   if (pose) {
     report.detected = true;
     report.tags = pose->tags;
     report.reprojectionError = pose->reprojectionError;
+    report.corners = cardCorners(_card, *pose, _intrinsics);
     start = Clock::now();
     const std::vector<Eigen::Vector3d> colors = _sampler.sample(frame, *pose, _intrinsics);
     report.times.sample = millisecondsSince(start);

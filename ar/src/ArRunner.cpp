@@ -16,8 +16,10 @@
 #include "camctl/Error.h"
 #include "camctl/ar/BoundedQueue.h"
 #include "camctl/ar/ObjectRenderer.h"
+#include "camctl/ar/TargetTracker.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
+#include "common/PlanarTarget.h"
 #include "common/ProgressBar.h"
 #include "common/VideoFileWriter.h"
 
@@ -45,18 +47,37 @@ std::string lowerExtension(const std::string& name) {
 }
 
 const char* kDiagnosticsHeader =
-    "frame,detected,pose_held,object_visible,tags,reprojection_px,observed,inliers,outliers,"
-    "trusted,comebacks,references,warm_up,ransac_iterations,mean_inlier_residual,decode_ms,"
+    "frame,detected,confidence,c0x,c0y,c1x,c1y,c2x,c2y,c3x,c3y,features,feature_inliers,pose_held,"
+    "object_visible,tags,reprojection_px,observed,inliers,outliers,trusted,comebacks,references,"
+    "warm_up,ransac_iterations,mean_inlier_residual,decode_ms,"
     "detect_ms,sample_ms,track_ms,field_ms,render_ms,composite_ms,encode_ms,total_ms\n";
 
+// The corners as c0x,c0y,...,c3y (empty fields when not detected).
+std::string cornerFields(const FrameReport& r) {
+  std::string text;
+  char value[32];
+  for (const Eigen::Vector2d& c : r.corners) {
+    for (int i = 0; i < 2; ++i) {
+      if (r.detected && std::isfinite(c[i])) {
+        std::snprintf(value, sizeof value, "%.3f,", c[i]);
+        text += value;
+      } else {
+        text += ',';
+      }
+    }
+  }
+  return text;
+}
+
 std::string diagnosticsRow(const FrameReport& r) {
-  char line[512];
+  char line[768];
   const auto& t = r.tracking;
   const auto& s = r.times;
   std::snprintf(line, sizeof line,
-                "%d,%d,%d,%d,%d,%.3f,%zu,%zu,%zu,%zu,%zu,%zu,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,"
-                "%.3f,%.3f,%.3f,%.3f\n",
-                r.frame, r.detected, r.poseHeld, r.objectVisible, r.tags, r.reprojectionError,
+                "%d,%d,%.3f,%s%d,%d,%d,%d,%d,%.3f,%zu,%zu,%zu,%zu,%zu,%zu,%d,%d,%.3f,%.3f,%.3f,"
+                "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
+                r.frame, r.detected, r.pose.confidence, cornerFields(r).c_str(), r.pose.features,
+                r.pose.inliers, r.poseHeld, r.objectVisible, r.tags, r.reprojectionError,
                 t.observed, t.inliers, t.outliers, t.trusted, t.comebacks, t.references, t.warmUp,
                 t.ransacIterations, t.meanInlierResidual, s.decode, s.detect, s.sample, s.track,
                 s.field, s.render, s.composite, s.encode, s.total());
@@ -106,7 +127,8 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   if (extension != ".mp4" && extension != ".avi")
     throw Error("cannot write output '" + options.output + "': use a .mp4 or .avi name");
   camctl::AtomicOutput output(options.output);
-  for (const std::string& input : {options.video, options.card, options.model, options.intrinsics})
+  for (const std::string& input :
+       {options.video, options.card, options.target, options.model, options.intrinsics})
     if (!input.empty()) output.refuseInput(input);
   std::unique_ptr<camctl::AtomicOutput> diagnosticsFile;
   std::ofstream diagnostics;
@@ -116,7 +138,20 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
     if (!diagnostics) diagnosticsFile->fail("cannot open it for writing");
     diagnostics << kDiagnosticsHeader;
   }
-  const common::MarkerCard card = common::MarkerCard::load(options.card);
+  // The card, or a planar target as a tag-less card and its tracker (whose features are
+  // checked here, before the video is opened).
+  common::PlanarTargetSettings targetSettings;
+  targetSettings.maxSamples = options.targetSamples;
+  const common::MarkerCard card =
+      options.target.empty()
+          ? common::MarkerCard::load(options.card)
+          : common::PlanarTarget::load(options.target, options.targetWidth, targetSettings);
+  std::unique_ptr<PoseSource> poseSource;
+  if (!options.target.empty()) {
+    TargetTrackerSettings tracker;
+    tracker.features = options.akaze ? FeatureType::Akaze : FeatureType::Orb;
+    poseSource = std::make_unique<TargetTracker>(card, tracker);
+  }
 
   // The video: it must open and decode at least one frame.
   std::error_code error;
@@ -159,7 +194,8 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
       std::min(camctl::ColorTrackerSettings{}.minThreshold, options.ransacThreshold);
   settings.tracker.anchorSmoothing = options.anchorSmoothing;
   settings.tracker.hysteresis = options.outlierHysteresis;
-  ArPipeline pipeline(card, model.get(), intrinsics, settings);
+  if (!poseSource) poseSource = std::make_unique<MarkerDetector>(card, settings.detector);
+  ArPipeline pipeline(card, std::move(poseSource), model.get(), intrinsics, settings);
 
   const cv::Size outputSize = pipeline.outputSize();
   common::VideoFileWriter writer(output, fps, outputSize);
@@ -273,6 +309,10 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   if (summary.interrupted && summary.frames == 0) {
     summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
     return summary;  // the AtomicOutputs remove their temporaries
+  }
+  if (summary.detected == 0 && !options.target.empty()) {
+    throw Error("video '" + options.video + "': the target '" + options.target +
+                "' is not found in any of its " + std::to_string(summary.frames) + " frames");
   }
   if (summary.detected == 0) {
     std::string ids;

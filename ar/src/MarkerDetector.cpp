@@ -160,8 +160,13 @@ std::optional<MarkerPose> MarkerDetector::estimatePose(
 
 std::optional<MarkerPose> MarkerDetector::locate(const cv::Mat& gray,
                                                  const common::CameraIntrinsics& intrinsics) {
-  std::optional<MarkerPose> pose = estimatePose(detect(gray), intrinsics);
+  const std::vector<TagDetection> detections = detect(gray);
+  std::optional<MarkerPose> pose = estimatePose(detections, intrinsics);
   if (!pose) _lastBox = cv::Rect();
+  _stats = PoseStats{static_cast<int>(detections.size()), pose ? pose->tags : 0, 0.0};
+  if (pose)
+    _stats.confidence =
+        std::clamp(1.0 - pose->reprojectionError / _settings.maxReprojectionError, 0.0, 1.0);
   return pose;
 }
 

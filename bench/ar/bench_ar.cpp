@@ -9,7 +9,9 @@
 //  - outliers: precision and recall of the tracker's outlier decisions against the truth
 //    masks (occluded ∪ highlighted samples) — RANSAC (step 2) and the final reference set
 //    (steps 2–3: not a trusted inlier);
-//  - tracking: detection rate over the frames where the marker is visible;
+//  - tracking: detection rate over the frames where the marker is visible, detections where
+//    it is not, and (for a planar target, --target) the corner error in pixels against the
+//    truth's c0x..c3y; run it on a clip of another image to count false detections;
 //  - speed: end-to-end frames per second (decode, pipeline, encode to a temporary file)
 //    with the per-stage breakdown.
 // The balanced colors are evaluated on the CPU with the same camctl::ColorField and
@@ -38,12 +40,14 @@
 #include "camctl/Error.h"
 #include "camctl/ar/ArPipeline.h"
 #include "camctl/ar/ObjectRenderer.h"
+#include "camctl/ar/TargetTracker.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/sim/CameraColorModel.h"
 #include "common/CameraIntrinsics.h"
 #include "common/CliApp.h"
 #include "common/MarkerCard.h"
+#include "common/PlanarTarget.h"
 #include "common/RunTool.h"
 #include "common/ToyModel.h"
 #include "common/ValueParsers.h"
@@ -93,6 +97,13 @@ Truth readTruth(const std::string& path) {
   return truth;
 }
 
+// The field of a truth column, "" where the clip has no such column.
+std::string rows(const Truth& truth, std::size_t row, const std::string& name) {
+  const auto it = std::find(truth.header.begin(), truth.header.end(), name);
+  if (it == truth.header.end()) return {};
+  return truth.rows[row][static_cast<std::size_t>(it - truth.header.begin())];
+}
+
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return NAN;
   const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()));
@@ -119,8 +130,11 @@ int main(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   return camctl::cli::runTool("bench_ar", [&]() -> int {
-    std::string video, samplesCsv,
+    std::string video, samplesCsv, target,
         cardPath = std::string(CAMCTL_SOURCE_DIR) + "/media/marker/card.json";
+    double targetWidth = 0.21;
+    int targetSamples = camctl::common::PlanarTargetSettings{}.maxSamples;
+    bool akaze = false;
     int maxFrames = 0, renderSize = 256, pixelStride = 2, lutSize = ArOptions{}.lutSize;
     double threshold = camctl::RansacAffineSettings{}.threshold;
     const ArOptions defaults;
@@ -131,6 +145,22 @@ int main(int argc, char** argv) {
                             "(VIDEO.mp4.truth.csv from camctl-make-sample-video)");
     app.add_option("VIDEO", video, "the sample video")->type_name("VIDEO.mp4");
     app.add_option("--card", cardPath, "the marker card")->type_name("CARD.json");
+    app.add_option("--target", target, "a planar target instead of the card")->type_name("IMAGE");
+    camctl::cli::CliApp::addValue(app, "--target-width",
+                                  camctl::cli::CliApp::number(targetWidth, 0.001, 10.0),
+                                  "the target's width, metres (default 0.21)")
+        ->type_name("M");
+    camctl::cli::CliApp::addValue(app, "--samples",
+                                  camctl::cli::CliApp::integer(targetSamples, 4, 5000),
+                                  "the target's color samples (default 200)")
+        ->type_name("N");
+    camctl::cli::CliApp::addValue(
+        app, "--features",
+        [&](const std::string& option, const std::string& text) {
+          akaze = camctl::cli::parseChoice(option, text, {"orb", "akaze"}) == "akaze";
+        },
+        "the target's features (default orb)")
+        ->type_name("orb|akaze");
     camctl::cli::CliApp::addValue(
         app, "--frames", camctl::cli::CliApp::integer(maxFrames, 1, 100000), "at most N frames")
         ->type_name("N");
@@ -170,7 +200,11 @@ int main(int argc, char** argv) {
     if (thesis) adaptive = anchor = hysteresis = 0.0;
     if (video.empty()) throw camctl::Error("missing VIDEO.mp4 (see --help)");
     const Truth truth = readTruth(video + ".truth.csv");
-    const camctl::common::MarkerCard card = camctl::common::MarkerCard::load(cardPath);
+    camctl::common::PlanarTargetSettings targetSettings;
+    targetSettings.maxSamples = targetSamples;
+    const camctl::common::MarkerCard card =
+        target.empty() ? camctl::common::MarkerCard::load(cardPath)
+                       : camctl::common::PlanarTarget::load(target, targetWidth, targetSettings);
     cv::VideoCapture capture(video);
     cv::Mat frame;
     if (!capture.isOpened() || !capture.read(frame))
@@ -194,7 +228,18 @@ int main(int argc, char** argv) {
         std::min(camctl::ColorTrackerSettings{}.minThreshold, threshold);
     settings.tracker.anchorSmoothing = anchor;
     settings.tracker.hysteresis = hysteresis;
-    ArPipeline pipeline(card, model.get(), k, settings);
+    std::unique_ptr<PoseSource> source;
+    int targetFeatures = 0;
+    if (!target.empty()) {
+      TargetTrackerSettings trackerSettings;
+      trackerSettings.features = akaze ? FeatureType::Akaze : FeatureType::Orb;
+      auto tracker = std::make_unique<TargetTracker>(card, trackerSettings);
+      targetFeatures = tracker->targetFeatures();
+      source = std::move(tracker);
+    } else {
+      source = std::make_unique<MarkerDetector>(card, settings.detector);
+    }
+    ArPipeline pipeline(card, std::move(source), model.get(), k, settings);
     const fs::path encoded =
         fs::temp_directory_path() / ("bench_ar_" + std::to_string(getpid()) + ".mp4");
     cv::VideoWriter writer(encoded.string(), cv::CAP_FFMPEG,
@@ -213,6 +258,9 @@ int main(int argc, char** argv) {
     long tpRansac = 0, fpRansac = 0, fnRansac = 0, tpFinal = 0, fpFinal = 0, fnFinal = 0;
     long tpStep2 = 0, fpStep2 = 0, fnStep2 = 0;
     int visibleFrames = 0, detectedVisible = 0, detectedInvisible = 0, frames = 0, shown = 0;
+    int detectedAll = 0;
+    std::vector<double> cornerErrors;  // per detected, visible frame: mean over the 4 corners
+    double cornerMax = 0.0, featureSum = 0.0, inlierSum = 0.0;
     StageTimes sum;
     double wallMs = 0.0;
     const std::clock_t cpuStart = std::clock();  // all threads of the process
@@ -236,6 +284,23 @@ int main(int argc, char** argv) {
       visibleFrames += visible;
       detectedVisible += visible && report.detected;
       detectedInvisible += !visible && report.detected;
+      detectedAll += report.detected;
+      if (report.detected) {
+        featureSum += report.pose.features;
+        inlierSum += report.pose.inliers;
+      }
+      if (visible && report.detected && !rows(truth, row, "c0x").empty()) {
+        double frameError = 0.0;
+        for (int c = 0; c < 4; ++c) {
+          const std::string i = std::to_string(c);
+          const Eigen::Vector2d want(truth.number(row, "c" + i + "x"),
+                                     truth.number(row, "c" + i + "y"));
+          const double e = (report.corners[c] - want).norm();
+          frameError += e / 4.0;
+          cornerMax = std::max(cornerMax, e);
+        }
+        cornerErrors.push_back(frameError);
+      }
       if (report.detected) {
         std::set<int> corrupt = truth.ids(row, "occluded_samples");
         const std::set<int> highlighted = truth.ids(row, "highlighted_samples");
@@ -346,9 +411,23 @@ int main(int argc, char** argv) {
     std::printf("| not a trusted inlier (κ_t = 3) | %.1f %% | %.1f %% |\n\n",
                 ratio(tpFinal, tpFinal + fpFinal), ratio(tpFinal, tpFinal + fnFinal));
     std::printf(
-        "tracking: marker detected in %d of %d frames where it is visible (%.1f %%); "
-        "detected in %d frames the truth counts as not visible\n\n",
-        detectedVisible, visibleFrames, ratio(detectedVisible, visibleFrames), detectedInvisible);
+        "tracking: %s detected in %d of %d frames where it is visible (%.1f %%); "
+        "detected in %d frames the truth counts as not visible; in %d of %d frames in all\n",
+        target.empty() ? "marker" : "target", detectedVisible, visibleFrames,
+        ratio(detectedVisible, visibleFrames), detectedInvisible, detectedAll, frames);
+    if (!target.empty()) {
+      std::printf(
+          "target: %s, %.3f x %.3f m, %zu color samples, %d %s features; per detected "
+          "frame %.0f features, %.0f inliers\n",
+          target.c_str(), card.size().x(), card.size().y(), card.samples().size(), targetFeatures,
+          akaze ? "AKAZE" : "ORB", detectedAll ? featureSum / detectedAll : 0.0,
+          detectedAll ? inlierSum / detectedAll : 0.0);
+    }
+    if (!cornerErrors.empty()) {
+      std::printf("corner error vs truth (detected, visible frames): mean %.2f px, max %.2f px\n",
+                  mean(cornerErrors), cornerMax);
+    }
+    std::printf("\n");
     const double n = std::max(frames, 1);
     std::printf("| stage | ms per frame |\n|---|---:|\n");
     const std::pair<const char*, double> stages[] = {

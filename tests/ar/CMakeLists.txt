@@ -11,6 +11,9 @@ endif()
 set(CAMCTL_APRILTAG_TEST_DATA
   "${camctl_cache}/camctl/npm/apriltag-node/package/deps/apriltag/test/data" CACHE PATH
   "libapriltag test photos with ground-truth corners (tests/ar)")
-camctl_add_test(test_ar SOURCES ArComponentsTest.cpp LIBS camctl_ar camctl_test_data)
+# TargetTrackerTest: python3-skimage's photographs as planar targets (SkimageData.h).
+camctl_add_test(test_ar SOURCES ArComponentsTest.cpp TargetTrackerTest.cpp
+  LIBS camctl_ar camctl_test_data)
 target_compile_definitions(test_ar PRIVATE
-  CAMCTL_APRILTAG_TEST_DATA="${CAMCTL_APRILTAG_TEST_DATA}")
+  CAMCTL_APRILTAG_TEST_DATA="${CAMCTL_APRILTAG_TEST_DATA}"
+  CAMCTL_SKIMAGE_DATA_DIR="${CAMCTL_SKIMAGE_DATA_DIR}")

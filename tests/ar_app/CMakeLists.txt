@@ -4,6 +4,8 @@ if(NOT TARGET camctl-ar)
   return()  # CAMCTL_BUILD_TOOLS=OFF
 endif()
 camctl_add_test(test_ar_app SOURCES CamctlArTest.cpp LIBS camctl_ar camctl_test_data)
+# The planar-target runs use python3-skimage's photographs (tests/support/SkimageData.h).
+target_compile_definitions(test_ar_app PRIVATE CAMCTL_SKIMAGE_DATA_DIR="${CAMCTL_SKIMAGE_DATA_DIR}")
 camctl_test_runs_tool(test_ar_app camctl-ar CAMCTL_AR)
 # The end-to-end test on the simulated sample video runs the generator itself (a few small
 # frames), so it needs no separate fixture; without the generator it is skipped.

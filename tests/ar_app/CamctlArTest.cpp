@@ -1,7 +1,10 @@
 // Runs the real camctl-ar binary: end to end on a video of exactly known card views and on
 // the simulated sample video of camctl-make-sample-video (with its ground truth), the
 // side-by-side output, Ctrl-C, and every bad input of the issue (missing or corrupt video,
-// a video with no marker, a bad card.json, an unreadable model, an unwritable output):
+// a video with no marker, a bad card.json, an unreadable model, an unwritable output), and
+// the same for a planar target (--target: a photograph of python3-skimage tracked by its
+// features, on a sample video with true corners; a textureless or tiny target, a target
+// never found, a width <= 0, --target with --card):
 // exit status 2, one line on stderr naming the input, nothing left in the output folder.
 #include <signal.h>
 
@@ -22,6 +25,7 @@
 #include "../ar/SyntheticCardView.h"
 #include "FileSizeLimit.h"
 #include "RequiredTestData.h"
+#include "SkimageData.h"
 #include "ToolProcess.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
@@ -355,4 +359,133 @@ TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {
   expectOneLineError(run(args("--card", card(), model().string(), o)),
                      "option '--video' needs a value");
   expectOneLineError(run({"--video", video.string(), "stray"}), "unexpected argument 'stray'");
+}
+
+namespace {
+
+// Intrinsics of a sample video's simulated camera (its truth row) as an OpenCV file.
+void writeIntrinsics(const fs::path& file, const std::vector<std::string>& header,
+                     const std::vector<std::string>& row, int width, int height) {
+  const auto col = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), name) - header.begin();
+  };
+  cv::FileStorage storage(file.string(), cv::FileStorage::WRITE);
+  storage << "image_width" << width << "image_height" << height;
+  storage << "camera_matrix"
+          << cv::Mat(cv::Matx33d(std::stod(row[col("fx")]), 0, std::stod(row[col("cx")]), 0,
+                                 std::stod(row[col("fy")]), std::stod(row[col("cy")]), 0, 0, 1));
+}
+
+}  // namespace
+
+TEST_F(CamctlAr, TracksAPlanarTargetOnASampleVideoWithTrueCorners) {
+#ifndef CAMCTL_MAKE_SAMPLE_VIDEO
+  CAMCTL_REQUIRE_TEST_DATA(false, "the tool camctl-make-sample-video",
+                           "configure with -DCAMCTL_BUILD_TOOLS=ON");
+#else
+  const fs::path data = camctl_test::skimageData();
+  CAMCTL_REQUIRE_TEST_DATA(!data.empty(), "python3-skimage's CC0 photographs",
+                           camctl_test::kSkimageProvider);
+  const std::string coffee = (data / "coffee.png").string();
+  const fs::path video = _root / "target.mp4";
+  constexpr int kClipFrames = 20;
+  const ToolResult made = Process(CAMCTL_MAKE_SAMPLE_VIDEO,
+                                  {"--target", coffee, "--target-width", "0.21", "-o",
+                                   video.string(), "--frames", std::to_string(kClipFrames),
+                                   "--size", "320x240", "--supersample", "1", "--seed", "4"},
+                                  logs())
+                              .wait(kToolTimeout);
+  ASSERT_EQ(made.status, 0) << made.err;
+  const auto truth = readCsv(video.string() + ".truth.csv");
+  ASSERT_EQ(truth.size(), std::size_t(kClipFrames + 1));
+  const fs::path intrinsics = _root / "camera.yml";
+  writeIntrinsics(intrinsics, truth[0], truth[1], 320, 240);
+  const fs::path output = out() / "ar.mp4", csv = out() / "ar.csv";
+  const ToolResult result =
+      run({"--video", video.string(), "--target", coffee, "--target-width", "0.21", "--model",
+           model().string(), "--intrinsics", intrinsics.string(), "-o", output.string(),
+           "--diagnostics", csv.string(), "--samples", "120"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(frameCount(output), kClipFrames);
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), std::size_t(kClipFrames + 1));
+  const auto column = [](const std::vector<std::string>& header, const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return std::size_t(it - header.begin());
+  };
+  for (const char* name : {"detected", "confidence", "c0x", "c0y", "c1x", "c1y", "c2x", "c2y",
+                           "c3x", "c3y", "features", "feature_inliers", "detect_ms"})
+    column(rows[0], name);
+  int visible = 0, tracked = 0;
+  double errorSum = 0.0;
+  for (int f = 1; f <= kClipFrames; ++f) {
+    const auto& row = rows[f];
+    if (row[column(rows[0], "detected")] == "1") {
+      const double confidence = std::stod(row[column(rows[0], "confidence")]);
+      EXPECT_GT(confidence, 0.0) << f;
+      EXPECT_LE(confidence, 1.0) << f;
+      EXPECT_GE(std::stoi(row[column(rows[0], "feature_inliers")]), 15) << f;
+    }
+    if (truth[f][column(truth[0], "marker_visible")] != "1") continue;
+    ++visible;
+    if (row[column(rows[0], "detected")] != "1") continue;
+    ++tracked;
+    // The corners against the truth's (the true pose projected).
+    double frameError = 0.0;
+    for (const char* c : {"c0x", "c0y", "c1x", "c1y", "c2x", "c2y", "c3x", "c3y"}) {
+      const double d =
+          std::stod(row[column(rows[0], c)]) - std::stod(truth[f][column(truth[0], c)]);
+      frameError += d * d;
+    }
+    errorSum += std::sqrt(frameError / 4.0);
+  }
+  ASSERT_GE(visible, kClipFrames / 2);
+  EXPECT_GE(tracked, visible - 1) << "of " << visible;
+  EXPECT_LT(errorSum / std::max(tracked, 1), 2.0) << "mean corner error, px";
+#endif
+}
+
+TEST_F(CamctlAr, BadTargetInputsGiveOneLineAndLeaveNothing) {
+  const fs::path data = camctl_test::skimageData();
+  CAMCTL_REQUIRE_TEST_DATA(!data.empty(), "python3-skimage's CC0 photographs",
+                           camctl_test::kSkimageProvider);
+  const std::string coffee = (data / "coffee.png").string();
+  const fs::path video = makeVideo("card.mp4", 3);  // the card, not the photograph
+  const std::string o = (out() / "ar.mp4").string();
+  const auto args = [&](const std::string& target, const std::string& width) {
+    return std::vector<std::string>{
+        "--video", video.string(), "--target",       target, "--target-width",
+        width,     "--model",      model().string(), "-o",   o};
+  };
+  // No texture, and too small: named, with the count.
+  const std::string plain = (_root / "plain.png").string();
+  ASSERT_TRUE(cv::imwrite(plain, cv::Mat(300, 400, CV_8UC3, cv::Scalar(40, 120, 200))));
+  expectOneLineError(run(args(plain, "0.2")),
+                     "target image '" + plain + "': only 0 orb features (needs at least 40)");
+  auto akaze = args(plain, "0.2");
+  akaze.insert(akaze.end(), {"--features", "akaze"});
+  expectOneLineError(run(akaze), "only 0 akaze features");
+  const std::string tiny = (_root / "tiny.png").string();
+  cv::Mat small;
+  cv::resize(cv::imread(coffee), small, cv::Size(20, 14), 0, 0, cv::INTER_AREA);
+  ASSERT_TRUE(cv::imwrite(tiny, small));
+  expectOneLineError(run(args(tiny, "0.2")), "target image '" + tiny + "': too small (20x14");
+  expectOneLineError(run(args((_root / "none.png").string(), "0.2")), "none.png': cannot read it");
+  // Never found in the video: exit 2, no output.
+  expectOneLineError(run(args(coffee, "0.21")),
+                     "the target '" + coffee + "' is not found in any of its 3 frames");
+  // A width that is not positive, or none.
+  expectOneLineError(run(args(coffee, "0")), "--target-width");
+  expectOneLineError(run(args(coffee, "-0.2")), "--target-width");
+  expectOneLineError(
+      run({"--video", video.string(), "--target", coffee, "--model", model().string(), "-o", o}),
+      "--target needs --target-width");
+  // The card and a target together.
+  auto both = args(coffee, "0.21");
+  both.insert(both.end(), {"--card", card()});
+  expectOneLineError(run(both), "give either --card or --target, not both");
+  auto features = args(coffee, "0.21");
+  features.insert(features.end(), {"--features", "sift"});
+  expectOneLineError(run(features), "--features");
 }

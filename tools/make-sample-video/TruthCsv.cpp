@@ -27,9 +27,40 @@ std::string idList(const std::vector<int>& ids) {
 
 }  // namespace
 
+std::vector<std::optional<Eigen::Vector2d>> cardCorners(const common::MarkerCard& card,
+                                                        const common::CameraIntrinsics& k,
+                                                        const CameraPose& pose) {
+  const double x = 0.5 * card.size().x(), y = 0.5 * card.size().y();
+  std::vector<std::optional<Eigen::Vector2d>> corners;
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(-x, y, 0), Eigen::Vector3d(x, y, 0),
+                                   Eigen::Vector3d(x, -y, 0), Eigen::Vector3d(-x, -y, 0)}) {
+    const Eigen::Vector3d camera = pose.toCamera(c);
+    corners.push_back(camera.z() > 0.0 ? std::optional(k.project(camera)) : std::nullopt);
+  }
+  return corners;
+}
+
 TruthCsv::TruthCsv(const common::MarkerCard& card, const common::CameraIntrinsics& intrinsics,
                    double illumination)
     : _card(card), _intrinsics(intrinsics), _illumination(illumination) {}
+
+bool TruthCsv::targetVisible(const FramePlan& plan, const HandShape& hand) const {
+  if (plan.heavyBlur) return false;
+  constexpr int kGrid = 16;
+  int seen = 0;
+  for (int i = 0; i < kGrid; ++i) {
+    for (int j = 0; j < kGrid; ++j) {
+      const Eigen::Vector3d m(((i + 0.5) / kGrid - 0.5) * _card.size().x(),
+                              ((j + 0.5) / kGrid - 0.5) * _card.size().y(), 0.0);
+      const Eigen::Vector3d camera = plan.pose.toCamera(m);
+      if (camera.z() <= 0.0) continue;
+      const Eigen::Vector2d p = _intrinsics.project(camera);
+      seen += p.x() >= 0 && p.y() >= 0 && p.x() <= _intrinsics.width - 1 &&
+              p.y() <= _intrinsics.height - 1 && hand.coverage(p) == 0.0;
+    }
+  }
+  return seen >= kTargetVisibleShare * kGrid * kGrid;
+}
 
 FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
                               const std::vector<float>& withoutHand,
@@ -72,6 +103,8 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
     }
     if (visible) truth.visibleTags.push_back(tag.id);
   }
+  truth.markerVisible =
+      _card.tags().empty() ? targetVisible(plan, hand) : !truth.visibleTags.empty();
 
   // Mean linear radiance of the sample window at the pixel nearest to p.
   auto windowMean = [&](const std::vector<float>& linear, const Eigen::Vector2d& p) {
@@ -117,8 +150,9 @@ FrameTruth TruthCsv::evaluate(const FramePlan& plan, const HandShape& hand,
 
 void TruthCsv::writeHeader(std::ostream& out, const std::string& description) const {
   out << "# camctl-make-sample-video ground truth (thesis ch. 5 §5): " << description << "\n"
-      << "# card: " << _card.path() << " (" << _card.tags().size() << " tags, "
-      << _card.samples().size() << " samples, sample window " << _card.sampleWindow() << " px)\n";
+      << "# " << (_card.tags().empty() ? "target: " + _card.imagePath() : "card: " + _card.path())
+      << " (" << _card.tags().size() << " tags, " << _card.samples().size()
+      << " samples, sample window " << _card.sampleWindow() << " px)\n";
   const char* const lines[] = {
       "geometry: card frame z = 0 (origin card centre, x right, y up, metres); R (R00..R22,",
       "  row-major) and t map card to camera, OpenCV camera x right, y down, z forward;",
@@ -133,7 +167,10 @@ void TruthCsv::writeHeader(std::ostream& out, const std::string& description) co
       "  c, CameraSettings::fromCsv(header, row, source), illumination).",
       "white balance: wb = start^(1 - wb_blend) * end^wb_blend (darktable presets).",
       "marker_visible: some tag wholly in the frame, >= 12 px, untouched by the hand, not",
-      "  washed out by the highlight, no heavy motion blur; visible_tags lists them.",
+      "  washed out by the highlight, no heavy motion blur; visible_tags lists them. For a",
+      "  planar target (no tags): >= 50 % of its surface in the frame and not under the",
+      "  hand, no heavy motion blur. c0x..c3y: the card's (target image's) corners top-left,",
+      "  top-right, bottom-right, bottom-left in frame pixels (true pose, mid-exposure).",
       "occluded_samples: the hand changes the true (noiseless) color of the mean over the",
       "  sample window by > 5 dE76; hand_touched_samples: the hand reaches the window (grown",
       "  by 1 px) at all. The hand is digital sRGB (224, 172, 140) under the same light,",
@@ -141,8 +178,8 @@ void TruthCsv::writeHeader(std::ostream& out, const std::string& description) co
       "highlighted_samples: the specular highlight changes the sample's true color by > 5 dE76.",
   };
   for (const char* line : lines) out << "# " << line << "\n";
-  out << "frame,time_s,marker_visible,visible_tags,fx,fy,cx,cy,R00,R01,R02,R10,R11,R12,R20,R21,"
-         "R22,t0,t1,t2,illumination";
+  out << "frame,time_s,marker_visible,visible_tags,c0x,c0y,c1x,c1y,c2x,c2y,c3x,c3y,fx,fy,cx,cy,"
+         "R00,R01,R02,R10,R11,R12,R20,R21,R22,t0,t1,t2,illumination";
   for (const std::string& column : CameraSettings::csvColumns()) out << ',' << column;
   out << ",wb_blend,heavy_blur,motion_blur_px,hand_visible,highlight_visible,occluded_samples,"
          "highlighted_samples,hand_touched_samples\n";
@@ -150,9 +187,12 @@ void TruthCsv::writeHeader(std::ostream& out, const std::string& description) co
 
 void TruthCsv::writeRow(std::ostream& out, const FramePlan& plan, const FrameTruth& truth,
                         double fps) const {
-  out << plan.index << ',' << number(plan.index / fps) << ',' << (truth.visibleTags.empty() ? 0 : 1)
-      << ',' << idList(truth.visibleTags) << ',' << number(_intrinsics.fx) << ','
-      << number(_intrinsics.fy) << ',' << number(_intrinsics.cx) << ',' << number(_intrinsics.cy);
+  out << plan.index << ',' << number(plan.index / fps) << ',' << (truth.markerVisible ? 1 : 0)
+      << ',' << idList(truth.visibleTags);
+  for (const auto& corner : cardCorners(_card, _intrinsics, plan.pose))
+    out << ',' << (corner ? number(corner->x()) : "") << ',' << (corner ? number(corner->y()) : "");
+  out << ',' << number(_intrinsics.fx) << ',' << number(_intrinsics.fy) << ','
+      << number(_intrinsics.cx) << ',' << number(_intrinsics.cy);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) out << ',' << number(plan.pose.rotation(i, j));
   }

@@ -2,7 +2,9 @@
 // The ground-truth sidecar of the sample video, `<video>.truth.csv`: a `#` comment block
 // describing the camera model and the conventions, a header line, one row per frame:
 //
-//   frame, time_s, marker_visible (0/1), visible_tags (ids ';'), fx, fy, cx, cy,
+//   frame, time_s, marker_visible (0/1), visible_tags (ids ';'), c0x, c0y … c3x, c3y (the
+//   card's or target's corners in frame pixels: top-left, top-right, bottom-right,
+//   bottom-left of its image; empty behind the camera), fx, fy, cx, cy,
 //   R00 … R22 (card → camera rotation, OpenCV camera: x right, y down, z forward),
 //   t0, t1, t2 (metres), illumination, the CameraSettings columns (exposure, gain_db, wb_r,
 //   wb_g, wb_b, saturation, tone_curve, tone_shoulder, tone_gamma, tone_contrast,
@@ -12,6 +14,7 @@
 //
 // The true camera color transfer of a frame for a digital sRGB color c in [0, 1] is
 // CameraColorModel().transferSrgb(c, CameraSettings::fromCsv(header, row, …), illumination).
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,17 +28,27 @@ namespace camctl::samplevideo {
 
 // What a frame's truth row says about the marker and the samples.
 struct FrameTruth {
+  bool markerVisible = false;  // the card: some tag visible; a target: see kTargetVisibleShare
   std::vector<int> visibleTags;
   std::vector<int> occludedSamples;     // the hand moves the window's true color > 5 ΔE
   std::vector<int> handTouchedSamples;  // the hand touches the window at all
   std::vector<int> highlightedSamples;
 };
 
+// The card's corners (top-left, top-right, bottom-right, bottom-left) through `pose`.
+std::vector<std::optional<Eigen::Vector2d>> cardCorners(const common::MarkerCard& card,
+                                                        const common::CameraIntrinsics& k,
+                                                        const CameraPose& pose);
+
 class TruthCsv {
  public:
   // A tag under a highlight brighter than this (relative to the light on white paper) is
   // not counted as visible: the highlight washes its black modules out.
   static constexpr double kTagHighlight = 0.25;
+  // A planar target (a tag-less card, common/PlanarTarget.h) is visible when at least this
+  // share of its surface (a 16 × 16 grid) lies in the frame, untouched by the hand, in a
+  // frame without heavy motion blur.
+  static constexpr double kTargetVisibleShare = 0.5;
 
   TruthCsv(const common::MarkerCard& card, const common::CameraIntrinsics& intrinsics,
            double illumination);
@@ -57,6 +70,8 @@ class TruthCsv {
                 double fps) const;
 
  private:
+  bool targetVisible(const FramePlan& plan, const HandShape& hand) const;
+
   common::MarkerCard _card;
   common::CameraIntrinsics _intrinsics;
   double _illumination;

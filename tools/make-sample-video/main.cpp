@@ -22,14 +22,16 @@
 #include "camctl/sim/CameraColorModel.h"
 #include "camctl/sim/WhiteBalancePresets.h"
 #include "common/CliApp.h"
-#include "common/ValueParsers.h"
-#include "common/RunTool.h"
 #include "common/MarkerCard.h"
+#include "common/PlanarTarget.h"
+#include "common/RunTool.h"
+#include "common/ValueParsers.h"
 
 namespace {
 
 struct Options {
-  std::string card, out;
+  std::string card, target, out;
+  double targetWidth = 0.21;  // the card's width: the same scene scale
   int frames = 90, width = 1280, height = 720, supersample = 2;
   std::uint32_t seed = 1;
   std::string presets = "/usr/share/darktable/wb_presets.json";
@@ -56,6 +58,19 @@ int main(int argc, char** argv) {
         "camctl-make-sample-video",
         "writes OUT.mp4 (MPEG-4 'mp4v', 30 fps) and its ground truth OUT.mp4.truth.csv");
     app.add_option("--card", o.card, "the marker card (card.json)")->type_name("CARD.json");
+    app.add_option("--target", o.target,
+                   "instead of the card: any image as the tracked planar surface "
+                   "(camctl-ar --target)")
+        ->type_name("IMAGE");
+    camctl::cli::CliApp::addValue(
+        app, "--target-width",
+        [&](const std::string& option, const std::string& text) {
+          o.targetWidth = camctl::cli::parseNumber(option, text);
+          if (!(o.targetWidth > 0.0 && o.targetWidth < 10.0))
+            camctl::cli::badValue(option, text, "expected metres, > 0 and < 10");
+        },
+        "--target: its width in metres (default 0.21, the card's)")
+        ->type_name("M");
     app.add_option("-o,--out", o.out, "output video")->type_name("OUT.mp4");
     camctl::cli::CliApp::addValue(
         app, "--frames",
@@ -98,11 +113,17 @@ int main(int argc, char** argv) {
         "the camera whose Cloudy -> Fluorescent change is filmed (default Canon/EOS 5D Mark II)")
         ->type_name("MAKER/MODEL");
     if (!app.parseOrPrintHelp(argc, argv)) return 0;
-    if (o.card.empty()) throw camctl::Error("no card given (--card CARD.json, see --help)");
+    if (o.card.empty() && o.target.empty())
+      throw camctl::Error("no card given (--card CARD.json or --target IMAGE, see --help)");
+    if (!o.card.empty() && !o.target.empty())
+      throw camctl::Error("give either --card or --target, not both");
     if (o.out.empty()) throw camctl::Error("no output given (-o OUT.mp4, see --help)");
 
-    // The card as camctl-ar reads it; its image must exist before any output is made.
-    const camctl::common::MarkerCard card = camctl::common::MarkerCard::load(o.card);
+    // The card (or target) as camctl-ar reads it; its image must exist before any output is
+    // made.
+    const camctl::common::MarkerCard card =
+        o.target.empty() ? camctl::common::MarkerCard::load(o.card)
+                         : camctl::common::PlanarTarget::load(o.target, o.targetWidth);
     std::error_code missing;
     if (!std::filesystem::is_regular_file(card.imagePath(), missing)) {
       throw camctl::Error(std::string("card '")
@@ -147,7 +168,7 @@ int main(int argc, char** argv) {
       const FrameTruth frameTruth =
           truth.evaluate(plan, hand, hand.active() ? withoutHand : linear, linear);
       truth.writeRow(output.truth(), plan, frameTruth, SampleVideoOutput::kFps);
-      markerFrames += !frameTruth.visibleTags.empty();
+      markerFrames += frameTruth.markerVisible;
       handFrames += !frameTruth.occludedSamples.empty();
       highlightFrames += !frameTruth.highlightedSamples.empty();
     }

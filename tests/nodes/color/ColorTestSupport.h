@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "SkimageData.h"
 #include "camctl/color/ColorCorrespondence.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorSpace.h"
@@ -155,20 +156,8 @@ inline Agreement compare(const std::vector<Rgb8>& a, const std::vector<Rgb8>& b)
   return agreement;
 }
 
-// Where the photographs come from, for the message when they are missing.
-inline constexpr const char* kSkimageProvider =
-    "install the Debian package python3-skimage (scripts/install-deps.sh)";
-
-// The folder of python3-skimage's CC0 photographs, or "" when the package is absent.
-inline std::filesystem::path skimageData() {
-  std::error_code error;
-  for (const std::filesystem::path& candidate :
-       {std::filesystem::path(CAMCTL_SKIMAGE_DATA_DIR),
-        std::filesystem::path("/usr/lib/python3/dist-packages/skimage/data")}) {
-    if (!candidate.empty() && std::filesystem::exists(candidate / "astronaut.png", error))
-      return candidate;
-  }
-  return {};
-}
+// python3-skimage's photographs (tests/support/SkimageData.h).
+using camctl_test::kSkimageProvider;
+using camctl_test::skimageData;
 
 }  // namespace color_test

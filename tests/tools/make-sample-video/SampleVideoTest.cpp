@@ -2,6 +2,8 @@
 // frame, its tags are where the truth's pose and intrinsics project them, its sample
 // colors are the truth's camera transfer of the digital references, the samples the truth
 // calls occluded or highlighted really are, and bad input is one line, exit 2, no file.
+// With --target, any photograph (python3-skimage's coffee.png) is the filmed surface: the
+// truth's corners are where camctl-ar's TargetTracker finds it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,9 +17,12 @@
 #include "../make-marker-card/ArMediaTestSupport.h"
 #include "FileSizeLimit.h"
 #include "RequiredTestData.h"
+#include "SkimageData.h"
+#include "camctl/ar/TargetTracker.h"
 #include "camctl/color/ColorSpace.h"
 #include "camctl/color/DeltaE.h"
 #include "camctl/sim/CameraColorModel.h"
+#include "common/PlanarTarget.h"
 
 using namespace ar_media_test;
 
@@ -406,16 +411,98 @@ TEST(SampleVideo, FullDiskIsAnErrorAndLeavesNothing) {
   // truth sidecar (which would be whole) is left.
   TempFolder dir("ar-media-video-full");
   const fs::path out = dir.path() / "out.mp4";
-  const auto limited = camctl_test::withFileSizeLimit(
-      16, CAMCTL_MAKE_SAMPLE_VIDEO,
-      {"--card", committedCardJson().string(), "--frames", "30", "--size", "320x180", "-o",
-       out.string()});
+  const auto limited =
+      camctl_test::withFileSizeLimit(16, CAMCTL_MAKE_SAMPLE_VIDEO,
+                                     {"--card", committedCardJson().string(), "--frames", "30",
+                                      "--size", "320x180", "-o", out.string()});
   const auto result = run(limited.program, limited.args, dir.path());
   EXPECT_EQ(result.status, 2) << result.err;
   EXPECT_EQ(lineCount(result.err), 1u) << result.err;
   EXPECT_NE(result.err.find("cannot write output '" + out.string() + "'"), std::string::npos)
       << result.err;
   EXPECT_TRUE(fs::is_empty(dir.path())) << "left " << fs::directory_iterator(dir.path())->path();
+}
+
+TEST(SampleVideo, ATargetImageIsFilmedWhereTheTruthSaysItsCornersAre) {
+  const fs::path data = camctl_test::skimageData();
+  CAMCTL_REQUIRE_TEST_DATA(!data.empty(), "python3-skimage's CC0 photographs",
+                           camctl_test::kSkimageProvider);
+  const std::string coffee = (data / "coffee.png").string();
+  TempFolder dir("ar-media-video-target");
+  const fs::path out = dir.path() / "target.mp4";
+  const auto made = run(CAMCTL_MAKE_SAMPLE_VIDEO,
+                        {"--target", coffee, "--target-width", "0.25", "-o", out.string(),
+                         "--frames", "6", "--size", "640x360", "--supersample", "1"},
+                        dir.path());
+  ASSERT_EQ(made.status, 0) << made.err;
+  std::istringstream truth(readFile(fs::path(out.string() + ".truth.csv")));
+  std::vector<std::string> header;
+  std::vector<TruthRow> rows;
+  for (std::string line; std::getline(truth, line);) {
+    if (line.rfind("#", 0) == 0) continue;
+    if (header.empty())
+      header = split(line, ',');
+    else
+      rows.push_back({split(line, ',')});
+  }
+  ASSERT_EQ(rows.size(), 6u);
+  const camctl::common::MarkerCard target = camctl::common::PlanarTarget::load(coffee, 0.25);
+  EXPECT_NEAR(target.size().y(), 0.25 * 400 / 600, 1e-9);
+  camctl::ar::TargetTracker tracker(target);
+  cv::VideoCapture capture(out.string());
+  int found = 0;
+  for (const TruthRow& row : rows) {
+    cv::Mat bgr, gray;
+    ASSERT_TRUE(capture.read(bgr));
+    if (row.number(header, "marker_visible") < 0.5) continue;
+    cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+    camctl::common::CameraIntrinsics k;
+    k.width = bgr.cols;
+    k.height = bgr.rows;
+    k.fx = row.number(header, "fx");
+    k.fy = row.number(header, "fy");
+    k.cx = row.number(header, "cx");
+    k.cy = row.number(header, "cy");
+    const auto pose = tracker.locate(gray, k);
+    if (!pose) continue;
+    ++found;
+    const auto& h = *tracker.homography();
+    const cv::Size size = cv::imread(coffee).size();
+    const double edges[4][2] = {{-0.5, -0.5},
+                                {size.width - 0.5, -0.5},
+                                {size.width - 0.5, size.height - 0.5},
+                                {-0.5, size.height - 0.5}};
+    for (int c = 0; c < 4; ++c) {
+      const cv::Vec3d p = h * cv::Vec3d(edges[c][0], edges[c][1], 1.0);
+      const std::string i = std::to_string(c);
+      EXPECT_NEAR(p[0] / p[2], row.number(header, "c" + i + "x"), 2.0) << "corner " << c;
+      EXPECT_NEAR(p[1] / p[2], row.number(header, "c" + i + "y"), 2.0) << "corner " << c;
+    }
+  }
+  EXPECT_GE(found, 4);
+}
+
+TEST(SampleVideo, BadTargetInputIsOneLineAndExit2WithNoFileLeft) {
+  const fs::path data = camctl_test::skimageData();
+  CAMCTL_REQUIRE_TEST_DATA(!data.empty(), "python3-skimage's CC0 photographs",
+                           camctl_test::kSkimageProvider);
+  const std::string coffee = (data / "coffee.png").string();
+  TempFolder dir("ar-media-video-bad-target");
+  const std::string out = (dir.path() / "out.mp4").string();
+  using Args = std::vector<std::string>;
+  const std::vector<std::pair<Args, std::string>> cases = {
+      {{"--target", coffee, "--card", committedCardJson().string(), "-o", out},
+       "either --card or --target"},
+      {{"--target", (dir.path() / "missing.png").string(), "-o", out}, "missing.png"},
+      {{"--target", coffee, "--target-width", "0", "-o", out}, "--target-width"},
+  };
+  for (const auto& [args, mentions] : cases) {
+    const auto result = run(CAMCTL_MAKE_SAMPLE_VIDEO, args, dir.path());
+    EXPECT_EQ(result.status, 2) << mentions;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_NE(result.err.find(mentions), std::string::npos) << result.err;
+    EXPECT_TRUE(fs::is_empty(dir.path())) << mentions;
+  }
 }
 
 #else

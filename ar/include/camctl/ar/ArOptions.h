@@ -13,6 +13,11 @@ const char* balanceName(BalanceMode mode);
 
 struct ArOptions {
   std::string video, card, model, output, intrinsics, diagnostics;
+  // Instead of the card: a planar natural-feature target (common/PlanarTarget.h).
+  std::string target;
+  double targetWidth = 0.0;  // metres
+  int targetSamples = 200;   // at most this many color sampling positions
+  bool akaze = false;        // AKAZE features instead of ORB
   double modelScale = 1.0;
   Eigen::Vector3d modelOffset = Eigen::Vector3d::Zero();
   std::optional<double> fov;  // vertical, degrees

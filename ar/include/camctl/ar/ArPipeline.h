@@ -3,6 +3,7 @@
 // (§5.2 step 1) → color tracking (steps 2–5) → balancing field → render at the marker pose
 // → alpha composite. Decoding and encoding stay with the caller (ArRunner), so that a
 // benchmark can drive exactly this path.
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -14,6 +15,7 @@
 #include "camctl/ar/CardSampler.h"
 #include "camctl/ar/MarkerDetector.h"
 #include "camctl/ar/ObjectRenderer.h"
+#include "camctl/ar/PoseSource.h"
 #include "camctl/color/AffineColorMap.h"
 #include "camctl/color/ColorField.h"
 #include "camctl/color/ColorTracker.h"
@@ -42,11 +44,15 @@ struct StageTimes {
 
 struct FrameReport {
   int frame = 0;
-  bool detected = false;       // a card tag was found and gave a plausible pose
+  bool detected = false;       // the card (a tag) or the target was found, plausible pose
   bool poseHeld = false;       // not detected, last pose held (tracking loss)
   bool objectVisible = false;  // the object was composited
   int tags = 0;
   double reprojectionError = 0.0;
+  PoseStats pose;  // features, inliers, confidence of the PoseSource
+  // The card's (target image's) corners in frame pixels, top-left, top-right, bottom-right,
+  // bottom-left; NaN when not detected.
+  std::array<Eigen::Vector2d, 4> corners;
   camctl::ColorTrackerFrame tracking;
   StageTimes times;
 };
@@ -64,6 +70,12 @@ struct ArPipelineSettings {
 
 class ArPipeline {
  public:
+  // The pose from `source` (a MarkerDetector of the card, or a TargetTracker of a planar
+  // target; `card` is then the target as common/PlanarTarget.h makes it).
+  ArPipeline(const common::MarkerCard& card, std::unique_ptr<PoseSource> source,
+             osg::Node* placedModel, const common::CameraIntrinsics& intrinsics,
+             const ArPipelineSettings& settings);
+  // The card's AprilTags (MarkerDetector with settings.detector).
   ArPipeline(const common::MarkerCard& card, osg::Node* placedModel,
              const common::CameraIntrinsics& intrinsics, const ArPipelineSettings& settings);
   ~ArPipeline();
@@ -95,7 +107,7 @@ class ArPipeline {
   const common::MarkerCard& _card;
   common::CameraIntrinsics _intrinsics;
   ArPipelineSettings _settings;
-  MarkerDetector _detector;
+  std::unique_ptr<PoseSource> _source;
   CardSampler _sampler;
   camctl::ColorTracker _tracker;
   camctl::ColorField _field;
@@ -106,6 +118,10 @@ class ArPipeline {
   int _framesSinceDetection = 0;
   int _frame = 0;
 };
+
+// The card's corners (top-left, top-right, bottom-right, bottom-left) in frame pixels.
+std::array<Eigen::Vector2d, 4> cardCorners(const common::MarkerCard& card, const MarkerPose& pose,
+                                           const common::CameraIntrinsics& intrinsics);
 
 // The affine baseline applied to the rendered object's pixels (alpha > 0), in Lab.
 void applyAffine(ObjectLayer& layer, const camctl::AffineColorMap& map);

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include "camctl/ar/MarkerPose.h"
+#include "camctl/ar/PoseSource.h"
 #include "common/CameraIntrinsics.h"
 #include "common/MarkerCard.h"
 
@@ -30,18 +32,6 @@ struct TagDetection {
   int hamming = 0;
 };
 
-// Card frame → camera frame (OpenCV: x right, y down, z forward): X_cam = R X_card + t.
-struct MarkerPose {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  double reprojectionError = 0.0;  // RMS over the tag corners, pixels
-  int tags = 0;                    // card tags the pose was computed from
-
-  // Pixel position of a card-frame point; nullopt behind the camera.
-  std::optional<Eigen::Vector2d> project(const common::CameraIntrinsics& k,
-                                         const Eigen::Vector3d& p) const;
-};
-
 struct MarkerDetectorSettings {
   float decimate = 2.0f;              // libapriltag quad_decimate (1: full resolution)
   int threads = 2;                    // libapriltag worker threads
@@ -50,11 +40,11 @@ struct MarkerDetectorSettings {
   double maxReprojectionError = 4.0;  // pixels; worse poses are rejected
 };
 
-class MarkerDetector {
+class MarkerDetector : public PoseSource {
  public:
   explicit MarkerDetector(const common::MarkerCard& card,
                           const MarkerDetectorSettings& settings = {});
-  ~MarkerDetector();
+  ~MarkerDetector() override;
   MarkerDetector(const MarkerDetector&) = delete;
   MarkerDetector& operator=(const MarkerDetector&) = delete;
 
@@ -63,7 +53,11 @@ class MarkerDetector {
   std::vector<TagDetection> detect(const cv::Mat& gray);
   // detect() restricted to the card's tags, then the pose; nullopt when no card tag is
   // seen or the pose is implausible.
-  std::optional<MarkerPose> locate(const cv::Mat& gray, const common::CameraIntrinsics& intrinsics);
+  // PoseStats: features = tag detections, inliers = card tags in the pose, confidence =
+  // 1 − reprojection error / maxReprojectionError.
+  std::optional<MarkerPose> locate(const cv::Mat& gray,
+                                   const common::CameraIntrinsics& intrinsics) override;
+  PoseStats lastStats() const override { return _stats; }
   // Forget the last detection (the next search covers the whole frame).
   void reset() { _lastBox = cv::Rect(); }
 
@@ -82,6 +76,7 @@ class MarkerDetector {
   apriltag_family* _family = nullptr;
   cv::Rect _lastBox;
   bool _lastUsedRoi = false;
+  PoseStats _stats;
 };
 
 }  // namespace camctl::ar

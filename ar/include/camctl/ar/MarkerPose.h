@@ -1,0 +1,23 @@
+#pragma once
+// The pose of the marker (the printed card or a planar target) in a video frame.
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "common/CameraIntrinsics.h"
+
+namespace camctl::ar {
+
+// Card frame → camera frame (OpenCV: x right, y down, z forward): X_cam = R X_card + t.
+struct MarkerPose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double reprojectionError = 0.0;  // RMS over the tag (or target) corners, pixels
+  int tags = 0;                    // card tags the pose was computed from (0: a target)
+
+  // Pixel position of a card-frame point; nullopt behind the camera.
+  std::optional<Eigen::Vector2d> project(const common::CameraIntrinsics& k,
+                                         const Eigen::Vector3d& p) const;
+};
+
+}  // namespace camctl::ar
