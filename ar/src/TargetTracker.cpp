@@ -46,6 +46,7 @@ TargetTracker::TargetTracker(const common::MarkerCard& target,
   const cv::Mat gray = cv::imread(target.imagePath(), cv::IMREAD_GRAYSCALE);
   if (gray.empty()) throw Error("target image '" + target.imagePath() + "': cannot read it");
   _targetSize = gray.size();
+  _targetGray = gray;
   _detector = makeDetector(settings.features, settings.maxTargetFeatures);
   std::vector<cv::KeyPoint> keypoints;
   _detector->detect(gray, keypoints);
@@ -97,7 +98,9 @@ std::optional<MarkerPose> TargetTracker::plausiblePose(const cv::Matx33d& h,
   for (int i = 0; i < 4; ++i)
     if (!(cross(corners[i], corners[(i + 1) % 4], corners[(i + 2) % 4]) > 0.0))
       return std::nullopt;  // image y down: top-left → top-right → bottom-right turns right
-  const double area = std::abs(cv::contourArea(corners));
+  double area = 0.0;        // shoelace
+  for (int i = 0; i < 4; ++i) area += 0.5 * corners[i].cross(corners[(i + 1) % 4]);
+  area = std::abs(area);
   const double frameArea = double(k.width) * k.height;
   if (area < 0.002 * frameArea || area < 100.0 || area > 40.0 * frameArea) return std::nullopt;
 
@@ -161,6 +164,17 @@ std::optional<TargetTracker::Fit> TargetTracker::fit(const std::vector<cv::Point
   }
   const int inliers = static_cast<int>(result.target.size());
   if (inliers < _settings.minInliers) return std::nullopt;
+  // Enough points for the homography, few enough for a cheap KLT: evenly thinned.
+  if (inliers > _settings.maxTrackedPoints) {
+    std::vector<cv::Point2f> target, frame;
+    for (int i = 0; i < _settings.maxTrackedPoints; ++i) {
+      const std::size_t at = static_cast<std::size_t>(i) * inliers / _settings.maxTrackedPoints;
+      target.push_back(result.target[at]);
+      frame.push_back(result.frame[at]);
+    }
+    result.target.swap(target);
+    result.frame.swap(frame);
+  }
   // Inlier share times a saturating count term: 3 × minInliers inliers count fully.
   result.confidence =
       std::clamp(share * inliers / double(std::max<std::size_t>(1, target.size())), 0.0, 1.0) *
@@ -169,6 +183,62 @@ std::optional<TargetTracker::Fit> TargetTracker::fit(const std::vector<cv::Point
   if (!pose) return std::nullopt;
   result.pose = *pose;
   return result;
+}
+
+TargetTracker::Fit TargetTracker::refined(const cv::Mat& gray, Fit fit,
+                                          const common::CameraIntrinsics& k) const {
+  std::vector<cv::Point2f> corners;
+  cv::perspectiveTransform(imageCorners(_targetSize), corners, fit.h);
+  const cv::Rect roi = cv::boundingRect(corners) & cv::Rect(cv::Point(0, 0), gray.size());
+  if (roi.width < 16 || roi.height < 16) return fit;
+  // The target image as the frame would show it, over the region it covers.
+  const cv::Matx33d shift(1, 0, -roi.x, 0, 1, -roi.y, 0, 0, 1);
+  cv::Mat warped, mask(roi.size(), CV_8UC1, cv::Scalar(0));
+  cv::warpPerspective(_targetGray, warped, shift * fit.h, roi.size(), cv::INTER_LINEAR,
+                      cv::BORDER_CONSTANT);
+  std::vector<cv::Point> polygon;
+  for (const cv::Point2f& c : corners)
+    polygon.emplace_back(cvRound(c.x) - roi.x, cvRound(c.y) - roi.y);
+  cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+  const cv::Mat frame = gray(roi);
+  // The camera's gain and offset (exposure, tone) to first order, so that KLT compares like
+  // with like.
+  cv::Scalar targetMean, targetStd, frameMean, frameStd;
+  cv::meanStdDev(warped, targetMean, targetStd, mask);
+  cv::meanStdDev(frame, frameMean, frameStd, mask);
+  if (!(targetStd[0] > 1.0 && frameStd[0] > 1.0)) return fit;
+  const double gain = frameStd[0] / targetStd[0];
+  warped.convertTo(warped, CV_8U, gain, frameMean[0] - gain * targetMean[0]);
+  std::vector<cv::Point2f> from, to;
+  const cv::Point2f offset(static_cast<float>(roi.x), static_cast<float>(roi.y));
+  std::vector<cv::Point2f> target;
+  for (const cv::Point2f& p : fit.target) {
+    const cv::Vec3d q = fit.h * cv::Vec3d(p.x, p.y, 1.0);
+    const cv::Point2f at(static_cast<float>(q[0] / q[2]) - offset.x,
+                         static_cast<float>(q[1] / q[2]) - offset.y);
+    if (at.x < 8 || at.y < 8 || at.x > roi.width - 9 || at.y > roi.height - 9) continue;
+    target.push_back(p);
+    from.push_back(at);
+  }
+  if (static_cast<int>(from.size()) < _settings.minInliers) return fit;
+  to = from;
+  std::vector<unsigned char> status;
+  std::vector<float> error;
+  cv::calcOpticalFlowPyrLK(
+      warped, frame, from, to, status, error, cv::Size(15, 15), 1,
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.01),
+      cv::OPTFLOW_USE_INITIAL_FLOW);
+  std::vector<cv::Point2f> keptTarget, keptFrame;
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    if (!status[i] || cv::norm(to[i] - from[i]) > 4.0 * _settings.ransacPixels) continue;
+    keptTarget.push_back(target[i]);
+    keptFrame.push_back(to[i] + offset);
+  }
+  const double share = fit.confidence;  // the confidence stays the matching's
+  std::optional<Fit> better = this->fit(keptTarget, keptFrame, fit.features, 1.0, k);
+  if (!better) return fit;
+  better->confidence = share;
+  return *better;
 }
 
 std::optional<TargetTracker::Fit> TargetTracker::detect(const cv::Mat& gray, const cv::Rect& region,
@@ -244,6 +314,7 @@ std::optional<MarkerPose> TargetTracker::locate(const cv::Mat& gray,
     }  // else: keep a weak but plausible track (a hand over half the target)
   }
   gray.copyTo(_previous);
+  if (found && _settings.refine) found = refined(gray, std::move(*found), k);
   if (!found) {
     reset();
     _stats = PoseStats{};

@@ -9,6 +9,10 @@
 //   tracking   pyramidal KLT (cv::calcOpticalFlowPyrLK) of the inliers from frame to frame
 //              and a RANSAC homography on them; re-detection when the tracked inlier share
 //              or the confidence drops, and every redetectInterval frames (KLT drifts);
+//   refinement each frame's inliers are aligned once more against the target image itself,
+//              warped into the frame by the homography (gain and offset matched, KLT at
+//              one pyramid level), and the homography refitted: feature positions from a
+//              decimated frame and KLT's frame-to-frame drift do not reach the pose;
 //   pose       the target's four corners through the homography, cv::solvePnP IPPE.
 // A homography is rejected unless its corners form a convex quadrilateral of the target's
 // orientation, of a plausible area, in front of the camera, facing it, and consistent with
@@ -44,11 +48,13 @@ struct TargetTrackerSettings {
   double ratio = 0.8;           // Lowe's ratio test
   double ransacPixels = 3.0;    // homography inlier threshold, frame pixels
   int minInliers = 15;
+  int maxTrackedPoints = 250;         // inliers kept for KLT and the refinement (evenly thinned)
   double minConfidence = 0.35;        // tracking below it: re-detect
   double minTrackedShare = 0.5;       // tracked inliers / points seeded at the last detection
   int redetectInterval = 10;          // frames between re-detections while tracking
   double roiMargin = 0.3;             // ROI = last corners' bounding box grown by this × its size
   double maxReprojectionError = 4.0;  // pixels (at least; 1 % of the target's diagonal)
+  bool refine = true;                 // align to the warped target image (see above)
 };
 
 class TargetTracker : public PoseSource {
@@ -86,6 +92,8 @@ class TargetTracker : public PoseSource {
   std::optional<Fit> fit(const std::vector<cv::Point2f>& target,
                          const std::vector<cv::Point2f>& frame, int features, double share,
                          const common::CameraIntrinsics& k) const;
+  // The fit aligned against the warped target image; `fit` itself when that fails.
+  Fit refined(const cv::Mat& gray, Fit fit, const common::CameraIntrinsics& k) const;
   std::optional<MarkerPose> plausiblePose(const cv::Matx33d& h,
                                           const common::CameraIntrinsics& k) const;
   cv::Rect searchRegion(const cv::Size& frame) const;
@@ -96,6 +104,7 @@ class TargetTracker : public PoseSource {
   cv::Ptr<cv::DescriptorMatcher> _matcher;
   std::vector<cv::Point2f> _targetPoints;  // target-image pixels
   cv::Mat _targetDescriptors;
+  cv::Mat _targetGray;
   cv::Size _targetSize;
   // Tracking state: the last frame, the tracked points and their target positions.
   cv::Mat _previous;
