@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
                                   camctl::cli::CliApp::number(targetWidth, 0.001, 10.0),
                                   "the target's width, metres (default 0.21)")
         ->type_name("M");
-    camctl::cli::CliApp::addValue(app, "--samples",
+    camctl::cli::CliApp::addValue(app, "--target-samples",
                                   camctl::cli::CliApp::integer(targetSamples, 4, 5000),
                                   "the target's color samples (default 200)")
         ->type_name("N");

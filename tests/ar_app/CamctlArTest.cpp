@@ -471,7 +471,7 @@ TEST_F(CamctlAr, BadTargetInputsGiveOneLineAndLeaveNothing) {
   cv::resize(cv::imread(coffee), small, cv::Size(20, 14), 0, 0, cv::INTER_AREA);
   ASSERT_TRUE(cv::imwrite(tiny, small));
   expectOneLineError(run(args(tiny, "0.2")), "target image '" + tiny + "': too small (20x14");
-  expectOneLineError(run(args((_root / "none.png").string(), "0.2")), "none.png': cannot read it");
+  expectOneLineError(run(args((_root / "none.png").string(), "0.2")), "none.png': no such file");
   // Never found in the video: exit 2, no output.
   expectOneLineError(run(args(coffee, "0.21")),
                      "the target '" + coffee + "' is not found in any of its 3 frames");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -54,6 +55,8 @@ MarkerCard PlanarTarget::load(const std::string& imagePath, double widthMetres,
   const std::string name = "target image '" + imagePath + "'";
   if (!(widthMetres > 0.0 && widthMetres < 10.0))
     throw Error(name + ": the target width must be a positive size in metres (below 10 m)");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(imagePath, error)) throw Error(name + ": no such file");
   // OpenCV ignores embedded ICC profiles: the pixels are taken as sRGB, which is what the
   // thesis assumes of the digital copy (and what photographs without a profile are).
   const cv::Mat bgr = cv::imread(imagePath, cv::IMREAD_COLOR);

@@ -134,7 +134,7 @@ TEST_F(PlanarTargetTest, BadInputsNameTheImage) {
             std::string::npos)
       << errorOf(tiny, 0.2);
   const std::string missing = (_folder / "missing.png").string();
-  EXPECT_NE(errorOf(missing, 0.2).find("missing.png': cannot read it"), std::string::npos);
+  EXPECT_NE(errorOf(missing, 0.2).find("missing.png': no such file"), std::string::npos);
   const std::string text = (_folder / "notes.png").string();
   std::ofstream(text) << "not an image\n";
   EXPECT_NE(errorOf(text, 0.2).find("notes.png': cannot read it"), std::string::npos);
