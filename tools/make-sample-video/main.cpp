@@ -1,4 +1,5 @@
-// camctl-make-sample-video --card CARD.json -o OUT.mp4 [--frames N] [--size WxH] [--seed S]
+// camctl-make-sample-video (--card CARD.json | --target IMAGE [--target-width M] [--samples N])
+// -o OUT.mp4 [--frames N] [--size WxH] [--seed S]
 // renders the marker card with OSG (headless) into a test video filmed by a simulated
 // hand-held camera (ClipScript.h: motion, auto exposure, white-balance change, tone curve,
 // noise, JPEG, an occluding hand, a moving specular highlight, tracking loss), and writes
@@ -32,6 +33,7 @@ namespace {
 struct Options {
   std::string card, target, out;
   double targetWidth = 0.21;  // the card's width: the same scene scale
+  int targetSamples = camctl::common::PlanarTargetSettings{}.maxSamples;
   int frames = 90, width = 1280, height = 720, supersample = 2;
   std::uint32_t seed = 1;
   std::string presets = "/usr/share/darktable/wb_presets.json";
@@ -71,6 +73,14 @@ int main(int argc, char** argv) {
         },
         "--target: its width in metres (default 0.21, the card's)")
         ->type_name("M");
+    camctl::cli::CliApp::addValue(
+        app, "--samples",
+        [&](const std::string& option, const std::string& text) {
+          o.targetSamples = static_cast<int>(camctl::cli::parseInteger(option, text, 4, 5000));
+        },
+        "--target: its color samples, as camctl-ar --samples (default 200; the truth's sample "
+        "ids are these)")
+        ->type_name("N");
     app.add_option("-o,--out", o.out, "output video")->type_name("OUT.mp4");
     camctl::cli::CliApp::addValue(
         app, "--frames",
@@ -121,9 +131,12 @@ int main(int argc, char** argv) {
 
     // The card (or target) as camctl-ar reads it; its image must exist before any output is
     // made.
+    camctl::common::PlanarTargetSettings targetSettings;
+    targetSettings.maxSamples = o.targetSamples;
     const camctl::common::MarkerCard card =
-        o.target.empty() ? camctl::common::MarkerCard::load(o.card)
-                         : camctl::common::PlanarTarget::load(o.target, o.targetWidth);
+        o.target.empty()
+            ? camctl::common::MarkerCard::load(o.card)
+            : camctl::common::PlanarTarget::load(o.target, o.targetWidth, targetSettings);
     std::error_code missing;
     if (!std::filesystem::is_regular_file(card.imagePath(), missing)) {
       throw camctl::Error(std::string("card '")
