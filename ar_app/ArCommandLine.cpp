@@ -174,6 +174,8 @@ std::optional<ArOptions> parseCommandLine(int argc, const char* const* argv) {
     throw Error("missing --card CARD.json or --target IMAGE (see --help)");
   if (!options.card.empty() && !options.target.empty())
     throw Error("give either --card or --target, not both");
+  if (options.target.empty() && (options.targetWidth > 0.0 || options.akaze))
+    throw Error("--target-width and --features need --target IMAGE");
   if (!options.target.empty() && options.targetWidth <= 0.0)
     throw Error("--target needs --target-width METRES (the target's printed width)");
   if (options.model.empty()) throw Error("missing --model MODEL (see --help)");

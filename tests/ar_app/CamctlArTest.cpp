@@ -485,6 +485,10 @@ TEST_F(CamctlAr, BadTargetInputsGiveOneLineAndLeaveNothing) {
   auto both = args(coffee, "0.21");
   both.insert(both.end(), {"--card", card()});
   expectOneLineError(run(both), "give either --card or --target, not both");
+  // Target options with the card.
+  expectOneLineError(run({"--video", video.string(), "--card", card(), "--target-width", "0.2",
+                          "--model", model().string(), "-o", o}),
+                     "--target-width and --features need --target");
   auto features = args(coffee, "0.21");
   features.insert(features.end(), {"--features", "sift"});
   expectOneLineError(run(features), "--features");
