@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
+#include "camctl/AtomicOutput.h"
 #include "common/CliApp.h"
 #include "common/RunTool.h"
 #include "common/ToyModel.h"
