@@ -80,8 +80,9 @@ cv::Rect TargetTracker::searchRegion(const cv::Size& frame) const {
   cv::perspectiveTransform(imageCorners(_targetSize), corners, *_homography);
   const cv::Rect box = cv::boundingRect(corners);
   const int grow = static_cast<int>(_settings.roiMargin * std::max(box.width, box.height));
-  const cv::Rect roi(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow);
-  return roi & whole;
+  const cv::Rect roi =
+      cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & whole;
+  return roi.width >= 32 && roi.height >= 32 ? roi : whole;
 }
 
 std::optional<MarkerPose> TargetTracker::plausiblePose(const cv::Matx33d& h,
