@@ -156,14 +156,16 @@ struct Table {
   }
 };
 
+// A .bsp level: its brushes are the scene, the roadmap's visibility is from its opaque faces
+// and its free space is what its seeds reach (BenchScenes.h).
 Level sceneLevel(const std::string& path, const Options& o) {
+  const camctl::bench::PlanningScene planning = camctl::bench::loadPlanningScene(path);
   Level level;
-  level.scene =
-      std::make_shared<const camctl::CollisionScene>(camctl::bench::loadSceneTriangles(path));
+  level.scene = planning.collision;
   level.roadmap = camctl::bench::cachedRoadmap(
-      path, *level.scene, o.cache, std::to_string(o.spheres),
+      path, planning, o.cache, std::to_string(o.spheres),
       [&] {
-        camctl::RoadmapSettings settings;
+        camctl::RoadmapSettings settings = camctl::bench::sceneSettings(planning);
         settings.cellSize = camctl::RoadmapBudget::cellSize(*level.scene, settings, o.spheres);
         return settings;
       },

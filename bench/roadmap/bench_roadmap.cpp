@@ -9,9 +9,12 @@
 //                 [--scale S] [--reference-pairs P] [--reference-rays R] [--peer-pairs Q]
 //                 [--out FILE] [--compare-bullet]
 //
-// SCENE: any file osgDB reads (.osgt, .osgb, .obj, .bsp, ...), scaled by --scale (e.g.
-// 0.0254 for a raw Quake .bsp), or a folder (all .osgt/.osgb in it). No scene: a built-in
-// analytic town (boxes on a ground plane). --spheres N picks Δx per scene so that the
+// SCENE: any file osgDB reads (.osgt, .osgb, .obj, ...), scaled by --scale, a folder (all
+// .osgt/.osgb in it), or a Quake 3 level: a .bsp or "openarena:NAME" (BenchScenes.h), planned
+// on its own geometry as the tools plan it — its brushes for collision, its opaque faces for
+// the visibility rays, its spawn and item origins as seeds (the spheres they do not reach are
+// dropped, "Dropped by the seed fill"). No scene: a built-in analytic town (boxes on a ground
+// plane). --spheres N picks Δx per scene so that the
 // roadmap has about N spheres (camctl::RoadmapBudget, as camctl-roadmap; not timed). --out
 // writes the last scene's roadmap file. --compare-bullet also computes the visibility table with
 // Bullet ray casts on the occupied stretches (the VisibilityRayCaster::Bullet setting) and
@@ -151,8 +154,9 @@ camctl::TriangleSoup analyticTown() {
   return soup;
 }
 
-camctl::RoadmapSettings settingsFor(const Options& o, float dx) {
-  camctl::RoadmapSettings s;
+camctl::RoadmapSettings settingsFor(const camctl::bench::PlanningScene& scene, const Options& o,
+                                    float dx) {
+  camctl::RoadmapSettings s = camctl::bench::sceneSettings(scene);
   s.cellSize = dx;
   s.minRadius = o.minRadius;
   s.maxRadius = o.maxRadius;
@@ -164,8 +168,8 @@ camctl::RoadmapSettings settingsFor(const Options& o, float dx) {
   return s;
 }
 
-float cellSizeFor(const camctl::CollisionScene& scene, const Options& o, std::size_t target) {
-  return camctl::RoadmapBudget::cellSize(scene, settingsFor(o, 1.0f), target);
+float cellSizeFor(const camctl::bench::PlanningScene& scene, const Options& o, std::size_t target) {
+  return camctl::RoadmapBudget::cellSize(*scene.collision, settingsFor(scene, o, 1.0f), target);
 }
 
 #if CAMCTL_HAVE_EMBREE
@@ -227,11 +231,12 @@ class EmbreeScene {
 
 struct Row {
   std::string name;
-  std::size_t polygons = 0;
+  std::size_t polygons = 0, occluders = 0;  // occluders: a level's opaque faces, else 0
   Eigen::Vector3f size = Eigen::Vector3f::Zero();
   Eigen::Vector3i grid = Eigen::Vector3i::Zero();
   float dx = 0.0f;
-  std::size_t spheres = 0, nodes = 0;
+  std::size_t spheres = 0, nodes = 0, dropped = 0;
+  double droppedShare = 0.0;
   float visibilityDistance = 0.0f, visibilityMetres = 0.0f;
   double seconds = 0.0, cpuSeconds = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0;
   double bulletSeconds = 0.0, bulletCpuSeconds = 0.0;
@@ -250,8 +255,9 @@ struct Row {
 
 // Rays per second of the grid ray caster (as the table uses it), Bullet and Embree on the
 // same segments: all rays of random pairs within the visibility distance.
-void measureRayCasters(Row& row, const camctl::CollisionScene& scene,
+void measureRayCasters(Row& row, const camctl::bench::PlanningScene& planning,
                        const camctl::Roadmap& roadmap, const Options& o, std::mt19937_64& random) {
+  const camctl::CollisionScene& scene = planning.occluderScene();
   const auto spheres = roadmap.spheres();
   const float reach = roadmap.info().visibilityDistance;
   std::vector<camctl::Ray> rays;
@@ -278,7 +284,8 @@ void measureRayCasters(Row& row, const camctl::CollisionScene& scene,
     return s > 0 ? static_cast<double>(rays.size()) / s : 0.0;
   };
   const camctl::OccupancyGrid grid =
-      camctl::RoadmapBuilder(scene, settingsFor(o, row.dx)).visibilityGrid();
+      camctl::RoadmapBuilder(*planning.collision, settingsFor(planning, o, row.dx), &scene)
+          .visibilityGrid();
   const camctl::VisibilityEstimator estimator(scene, &grid);
   std::vector<char> gridHits, bulletHits;
   row.gridRate =
@@ -287,7 +294,7 @@ void measureRayCasters(Row& row, const camctl::CollisionScene& scene,
       time([&](const auto& a, const auto& b) { return scene.anyHit(a, b); }, bulletHits);
   for (std::size_t k = 0; k < rays.size(); ++k) row.bulletDiffers += gridHits[k] != bulletHits[k];
 #if CAMCTL_HAVE_EMBREE
-  const EmbreeScene embree(scene.triangles());
+  const EmbreeScene embree(scene.triangles());  // the occluders
   std::vector<char> embreeHits;
   row.embreeRate =
       time([&](const auto& a, const auto& b) { return embree.occluded(a, b); }, embreeHits);
@@ -295,14 +302,19 @@ void measureRayCasters(Row& row, const camctl::CollisionScene& scene,
 #endif
 }
 
-Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o) {
+// A level (planning.occluders set) is built on its brushes, its visibility estimated against
+// its opaque faces, and its free space kept where its seeds reach.
+Row measure(const std::string& name, const camctl::bench::PlanningScene& planning,
+            const Options& o) {
+  const camctl::CollisionScene& scene = *planning.collision;
+  const camctl::CollisionScene& view = planning.occluderScene();
   Row row;
   row.name = name;
-  row.polygons = soup.triangleCount();
-  row.size = soup.bounds().size();
-  const camctl::CollisionScene scene(std::move(soup));
-  row.dx = o.dx ? *o.dx : cellSizeFor(scene, o, o.targetSpheres);
-  const camctl::RoadmapBuilder builder(scene, settingsFor(o, row.dx));
+  row.polygons = scene.triangles().triangleCount();
+  row.occluders = planning.occluders ? view.triangles().triangleCount() : 0;
+  row.size = scene.bounds().size();
+  row.dx = o.dx ? *o.dx : cellSizeFor(planning, o, o.targetSpheres);
+  const camctl::RoadmapBuilder builder(scene, settingsFor(planning, o, row.dx), &view);
 
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
@@ -311,12 +323,12 @@ Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.compareBullet) {
     // The same visibility table with Bullet testing the occupied stretches of each ray.
-    camctl::RoadmapSettings bullet = settingsFor(o, row.dx);
+    camctl::RoadmapSettings bullet = settingsFor(planning, o, row.dx);
     bullet.rayCaster = camctl::VisibilityRayCaster::Bullet;
     const auto bulletStart = std::chrono::steady_clock::now();
     const std::clock_t bulletCpu = std::clock();
     const camctl::VisibilityTable table =
-        camctl::RoadmapBuilder(scene, bullet).computeVisibility(roadmap.spheres());
+        camctl::RoadmapBuilder(scene, bullet, &view).computeVisibility(roadmap.spheres());
     row.bulletCpuSeconds = static_cast<double>(std::clock() - bulletCpu) / CLOCKS_PER_SEC;
     row.bulletSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - bulletStart).count();
@@ -331,6 +343,8 @@ Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o
   const camctl::RoadmapBuildInfo& info = roadmap.info();
   row.grid = info.gridResolution;
   row.spheres = roadmap.sphereCount();
+  row.dropped = info.droppedSpheres;
+  row.droppedShare = info.droppedVolumeShare;
   row.nodes = roadmap.nodeCount();
   row.visibilityDistance = o.visibilityDistance;
   row.visibilityMetres = info.visibilityDistance;
@@ -358,7 +372,7 @@ Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o
     pairs.emplace_back(std::min(i, j), std::max(i, j));
   }
   const camctl::OccupancyGrid grid = builder.visibilityGrid();
-  const camctl::VisibilityEstimator estimator(scene, &grid);
+  const camctl::VisibilityEstimator estimator(view, &grid);
   std::vector<float> reference(pairs.size());
   camctl::parallelFor(
       pairs.size(), o.threads,
@@ -383,7 +397,7 @@ Row measure(const std::string& name, camctl::TriangleSoup soup, const Options& o
   if (row.sampled) row.meanError /= static_cast<double>(row.sampled);
   if (row.partialSampled) row.partialError /= static_cast<double>(row.partialSampled);
 
-  measureRayCasters(row, scene, roadmap, o, random);
+  measureRayCasters(row, planning, roadmap, o, random);
 
   if (!o.out.empty()) camctl::RoadmapFile::write(o.out, roadmap);
   return row;
@@ -405,6 +419,8 @@ void printTable(const std::vector<Row>& rows, const Options& o) {
     lines.emplace_back(label, cells);
   };
   add("Polygons", [](const Row& r) { return std::to_string(r.polygons); });
+  add("… occluder triangles (a level's opaque faces)",
+      [](const Row& r) { return r.occluders ? std::to_string(r.occluders) : std::string("="); });
   add("Scene size", [](const Row& r) {
     return fixed(r.size.x(), 1) + " x " + fixed(r.size.y(), 1) + " x " + fixed(r.size.z(), 1);
   });
@@ -414,6 +430,9 @@ void printTable(const std::vector<Row>& rows, const Options& o) {
   });
   add("Δx", [](const Row& r) { return fixed(r.dx, 3); });
   add("Spheres", [](const Row& r) { return std::to_string(r.spheres); });
+  add("Dropped by the seed fill (volume share)", [](const Row& r) {
+    return std::to_string(r.dropped) + " (" + fixed(100.0 * r.droppedShare, 0) + "%)";
+  });
   add("Roadmap nodes", [](const Row& r) { return std::to_string(r.nodes); });
   add("Visibility distance", [](const Row& r) {
     return fixed(100.0 * r.visibilityDistance, 0) + "% (" + fixed(r.visibilityMetres, 1) + ")";
@@ -482,12 +501,14 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     const std::vector<std::string> scenes = camctl::bench::expandScenes(o->scenes);
     if (scenes.empty()) {
-      rows.push_back(measure("analytic town", analyticTown(), *o));
+      camctl::bench::PlanningScene town;
+      town.collision = std::make_shared<const camctl::CollisionScene>(analyticTown());
+      rows.push_back(measure("analytic town", town, *o));
     } else {
       for (const std::string& path : scenes) {
         std::cerr << "bench_roadmap: " << path << " ...\n";
         rows.push_back(measure(fs::path(path).stem().string(),
-                               camctl::bench::loadSceneTriangles(path, o->scale), *o));
+                               camctl::bench::loadPlanningScene(path, o->scale), *o));
       }
     }
     printTable(rows, *o);

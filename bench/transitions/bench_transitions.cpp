@@ -87,12 +87,12 @@ struct Quality {
   bool collided = false;
 };
 
-Quality measure(const camctl::CollisionScene& scene, const Samples& s, const Vector3f& focus,
-                float cameraRadius, float spacing) {
+Quality measure(const camctl::CollisionScene& scene, const camctl::CollisionScene& occluders,
+                const Samples& s, const Vector3f& focus, float cameraRadius, float spacing) {
   Quality q;
   int visible = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    visible += !scene.anyHit(s[i], focus);
+    visible += !occluders.anyHit(s[i], focus);
     if (scene.distance(s[i], cameraRadius) < cameraRadius * 0.999f) q.collided = true;
     if (i == 0) continue;
     const float step = (s[i] - s[i - 1]).norm();
@@ -167,16 +167,17 @@ double median(std::vector<double> v) {
 }
 
 std::shared_ptr<const camctl::Roadmap> roadmapFor(const std::string& path,
-                                                  const camctl::CollisionScene& scene,
+                                                  const camctl::bench::PlanningScene& scene,
                                                   const Options& o) {
   const std::string key = o.dx > 0 ? "dx" + std::to_string(o.dx) : std::to_string(o.spheres);
   return camctl::bench::cachedRoadmap(
       path, scene, o.cache, key,
       [&] {
-        camctl::RoadmapSettings settings;
+        camctl::RoadmapSettings settings = camctl::bench::sceneSettings(scene);
         settings.threads = o.threads;
         settings.cellSize =
-            o.dx > 0 ? o.dx : camctl::RoadmapBudget::cellSize(scene, settings, o.spheres);
+            o.dx > 0 ? o.dx
+                     : camctl::RoadmapBudget::cellSize(*scene.collision, settings, o.spheres);
         return settings;
       },
       "bench_transitions");
@@ -204,12 +205,17 @@ void measurePick(Row& row, const camctl::CollisionScene& scene,
   if (viewpoint) row.pickSearchTimes.push_back(search.count());
 }
 
+// Collisions are measured against the collision scene, the focus's visibility against the
+// occluders (a level's opaque faces: a clip brush blocks the camera, not the view).
 Row run(const std::string& path, const Options& o) {
-  const camctl::CollisionScene scene(camctl::bench::loadSceneTriangles(path));
-  const auto roadmap = roadmapFor(path, scene, o);
+  const camctl::bench::PlanningScene planning = camctl::bench::loadPlanningScene(path);
+  const camctl::CollisionScene& scene = *planning.collision;
+  const camctl::CollisionScene& occluders = planning.occluderScene();
+  const auto roadmap = roadmapFor(path, planning, o);
   camctl::RoadmapSettings gridSettings = roadmap->info().settings;
-  const camctl::OccupancyGrid grid = camctl::RoadmapBuilder(scene, gridSettings).visibilityGrid();
-  camctl::RayCastOcclusionMapSource maps(scene, &grid);
+  const camctl::OccupancyGrid grid =
+      camctl::RoadmapBuilder(scene, gridSettings, &occluders).visibilityGrid();
+  camctl::RayCastOcclusionMapSource maps(occluders, &grid);
 
   const float cell = roadmap->info().settings.cellSize;
   camctl::PlannerSettings settings;
@@ -230,22 +236,10 @@ Row run(const std::string& path, const Options& o) {
   // Random free points: inside usable free spheres of the largest connected part of the
   // free space (closed solids and the void around sealed levels get spheres too, ch. 3
   // §2.1, which no transition can reach), uniformly over its spheres.
-  std::mt19937_64 random(o.seed);
-  const auto& free = planner.coarsePlanner().freeRoadmap();
-  const std::vector<std::uint32_t> reachable =
-      camctl::bench::largestComponent(planner.coarsePlanner());
-  std::uniform_int_distribution<std::size_t> pick(0, reachable.size() - 1);
-  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-  auto randomPoint = [&] {
-    while (true) {
-      const std::uint32_t s = reachable[pick(random)];
-      Vector3f d(unit(random), unit(random), unit(random));
-      if (d.squaredNorm() > 1.0f) continue;
-      return Vector3f(free.spheres()[s].center + 0.5f * free.spheres()[s].radius * d);
-    }
-  };
+  camctl::bench::FreePoints randomPoint(
+      planner.coarsePlanner(), camctl::bench::largestComponent(planner.coarsePlanner()), o.seed);
   const int count = 200;
-  row.reachable = reachable.size();
+  row.reachable = randomPoint.sphereCount();
   for (int t = 0; t < o.triples; ++t) {
     const Vector3f start = randomPoint(), end = randomPoint(), focus = randomPoint();
     const camctl::TransitionPlan plan = planner.plan({start, end, focus});
@@ -268,15 +262,16 @@ Row run(const std::string& path, const Options& o) {
     row.pixelSearches += static_cast<double>(plan.refinement.mapSearches);
     row.straightStretches += static_cast<double>(plan.refinement.straightStretches);
     const float radius = settings.cameraRadius;
-    row.cameras["planner"].add(
-        measure(scene, samplePath(plan.path, count), focus, radius, plan.path.length() / count));
-    row.cameras["shortest"].add(
-        measure(scene, samplePath(base.path, count), focus, radius, base.path.length() / count));
-    row.cameras["straight"].add(
-        measure(scene, straight(start, end, count), focus, radius, (end - start).norm() / count));
-    row.cameras["jump"].add(measure(scene, jumpCamera(scene, start, end, focus, radius, count),
-                                    focus, radius, (end - start).norm() / count));
-    measurePick(row, scene, planner, start, randomPoint() - start);
+    row.cameras["planner"].add(measure(scene, occluders, samplePath(plan.path, count), focus,
+                                       radius, plan.path.length() / count));
+    row.cameras["shortest"].add(measure(scene, occluders, samplePath(base.path, count), focus,
+                                        radius, base.path.length() / count));
+    row.cameras["straight"].add(measure(scene, occluders, straight(start, end, count), focus,
+                                        radius, (end - start).norm() / count));
+    row.cameras["jump"].add(measure(scene, occluders,
+                                    jumpCamera(occluders, start, end, focus, radius, count), focus,
+                                    radius, (end - start).norm() / count));
+    measurePick(row, occluders, planner, start, randomPoint() - start);
   }
   return row;
 }
@@ -379,6 +374,13 @@ void print(const std::vector<Row>& rows) {
          [&](const Row& r) { return fixed(r.cameras.at(c).curvature, 2); });
     line(c + " · max jump [× step]", [&](const Row& r) { return fixed(r.cameras.at(c).jump, 1); });
   }
+  // Issue #18's Musts on real levels: the planner never collides and keeps the focus in view
+  // longer than the shortest path.
+  line("Must: planner 0 collisions, focus visible above shortest", [](const Row& r) {
+    const Totals& p = r.cameras.at("planner");
+    return std::string(p.collided == 0 && p.visible > r.cameras.at("shortest").visible ? "yes"
+                                                                                       : "no");
+  });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 //    invisible clip brushes stay solid, water and triggers do not, and the void outside
 //    the sealed level is dropped.
 //  - Anything else: the scene's render triangles (SceneCollision) for both, no seeds.
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,10 @@
 
 #include "camctl/geometry/CollisionScene.h"
 
+namespace osgCamCtl {
+class BspLevelGeometry;
+}
+
 namespace camctl::common {
 
 struct PlanningScene {
@@ -23,6 +28,7 @@ struct PlanningScene {
   // What blocks the view; null: the collision scene (everything but a level).
   std::shared_ptr<const camctl::CollisionScene> occluders;
   std::vector<Eigen::Vector3f> seeds;
+  std::size_t spawnSeeds = 0;  // seeds[0, spawnSeeds): a level's spawn points (then items)
 
   const camctl::CollisionScene& occluderScene() const {
     return occluders ? *occluders : *collision;
@@ -30,6 +36,10 @@ struct PlanningScene {
 
   // `scene`: the models as SceneLoader::load returned them.
   static PlanningScene of(const std::vector<std::string>& models, const osg::Node& scene);
+  // A Quake 3 level's brushes, opaque faces and seeds (BspLevelGeometry in the plugin's
+  // frame, metres; the default data folder's shader scripts). Throws camctl::Error.
+  static PlanningScene ofLevel(const std::string& bsp);
+  static PlanningScene ofLevel(const osgCamCtl::BspLevelGeometry& level);  // read already
 };
 
 }  // namespace camctl::common

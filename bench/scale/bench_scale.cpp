@@ -1,0 +1,241 @@
+// bench_scale — issue #18 part 5: thesis ch. 3 Table 1 against the sphere count on real
+// levels. For each scene (the largest OpenArena maps by brush count) and each sphere budget
+// (default 3000, 10000, 30000) the seeded roadmap on the level's own geometry
+// (BenchScenes.h) at a visibility distance (default 25 %):
+//   - precomputation: sphere placement and seed fill / visibility table (wall seconds, as the
+//     builder measures them; the Δx search of camctl::RoadmapBudget is reported apart);
+//   - memory: Roadmap::memoryBytes (MB, MB per 1000 spheres) and the process's resident set
+//     after the build and its peak so far (VmRSS / VmHWM; the budgets run in increasing
+//     order, so the peak is the largest build's);
+//   - visibility pairs within the distance, non-zero pairs stored;
+//   - run time (Table 1's rows): mean and median A* search and post-processing (occlusion-map
+//     refinement, shrinking, smoothing) over random start/end/focus triples, one thread, as
+//     bench_transitions plans them.
+// Prints a markdown table and writes the rows as a gnuplot data file (--dat; plot with
+// bench/scale/scale.gp).
+//
+//   bench_scale SCENE... [--spheres N,N,...] [--vis-distance F] [--triples T] [--cache DIR]
+//               [--threads T] [--dat FILE]
+#include <osg/Notify>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../common/BenchScenes.h"
+#include "camctl/geometry/ParallelFor.h"
+#include "camctl/planning/RayCastOcclusionMapSource.h"
+#include "camctl/planning/RoadmapBudget.h"
+#include "camctl/planning/TransitionPlanner.h"
+#include "common/CliApp.h"
+#include "common/RunTool.h"
+#include "common/ValueParsers.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::vector<std::size_t> budgets{3000, 10000, 30000};
+  float visibilityDistance = 0.25f;
+  int triples = 50;
+  std::string cache, dat;
+  unsigned threads = 0;
+};
+
+std::optional<Options> parse(int argc, char** argv) {
+  using camctl::cli::CliApp;
+  Options o;
+  CliApp app("bench_scale",
+             "Roadmap precomputation, memory and planning time against the sphere count.");
+  app.add_option("SCENE", o.scenes, "scenes (openarena:NAME, .bsp, .osgt, ...; needed)");
+  CliApp::addValue(
+      app, "--spheres",
+      [&o](const std::string& option, const std::string& text) {
+        o.budgets.clear();
+        std::stringstream list(text);
+        for (std::string item; std::getline(list, item, ',');)
+          o.budgets.push_back(
+              static_cast<std::size_t>(camctl::cli::parseInteger(option, item, 10, 1000000)));
+        std::sort(o.budgets.begin(), o.budgets.end());
+      },
+      "sphere budgets, comma-separated (default 3000,10000,30000)")
+      ->type_name("N,N,...");
+  CliApp::addValue(app, "--vis-distance", CliApp::number(o.visibilityDistance, 0.0, 1.0),
+                   "visibility distance, share of the region's diagonal (default 0.25)")
+      ->type_name("F");
+  CliApp::addValue(app, "--triples", CliApp::integer(o.triples, 1, 100000),
+                   "start/end/focus triples per roadmap (default 50)")
+      ->type_name("N");
+  CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
+  CliApp::addText(app, "--dat", o.dat, "write the rows as a gnuplot data file")->type_name("FILE");
+  CliApp::addValue(app, "--threads", CliApp::integer(o.threads, 0, 4096),
+                   "roadmap build threads (default 0: all)")
+      ->type_name("T");
+  if (!app.parseOrPrintHelp(argc, argv)) return std::nullopt;
+  if (o.scenes.empty()) throw camctl::Error("no scene given (bench_scale SCENE...)");
+  return o;
+}
+
+struct Row {
+  std::string scene;
+  std::size_t budget = 0, spheres = 0, nodes = 0;
+  float dx = 0.0f;
+  double budgetSeconds = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0;
+  double memoryMB = 0.0, rssMB = 0.0, peakMB = 0.0;
+  std::uint64_t pairs = 0, nonZero = 0;
+  double searchMs = 0.0, searchMedianMs = 0.0, postMs = 0.0, postMedianMs = 0.0, pathNodes = 0.0;
+};
+
+// A "VmRSS:"-style line of /proc/self/status in MB (0 where there is none).
+double procStatusMB(const std::string& field) {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind(field, 0) == 0) return std::stod(line.substr(field.size())) / 1024.0;
+  return 0.0;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+Row measure(const std::string& path, const camctl::bench::PlanningScene& planning,
+            std::size_t budget, const Options& o) {
+  Row row;
+  row.scene = fs::path(path).stem().string();
+  row.budget = budget;
+  const std::string key = std::to_string(budget) + "-vis" + std::to_string(o.visibilityDistance);
+  const auto roadmap = camctl::bench::cachedRoadmap(
+      path, planning, o.cache, key,
+      [&] {
+        camctl::RoadmapSettings settings = camctl::bench::sceneSettings(planning);
+        settings.threads = o.threads;
+        settings.visibilityDistance = o.visibilityDistance;
+        const auto start = std::chrono::steady_clock::now();
+        settings.cellSize = camctl::RoadmapBudget::cellSize(*planning.collision, settings, budget);
+        row.budgetSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::cerr << "bench_scale: " << row.scene << ", " << budget << " spheres: Δx "
+                  << settings.cellSize << " (" << row.budgetSeconds << " s), building ...\n";
+        return settings;
+      },
+      "bench_scale");
+  row.rssMB = procStatusMB("VmRSS:");
+  row.peakMB = procStatusMB("VmHWM:");
+  const camctl::RoadmapBuildInfo& info = roadmap->info();
+  row.dx = info.settings.cellSize;
+  row.spheres = roadmap->sphereCount();
+  row.nodes = roadmap->nodeCount();
+  row.sphereSeconds = info.sphereSeconds;
+  row.visibilitySeconds = info.visibilitySeconds;
+  row.memoryMB = static_cast<double>(roadmap->memoryBytes()) / (1024.0 * 1024.0);
+  row.pairs = info.visibilityPairs;
+  row.nonZero = roadmap->visibility().nonZeroPairs();
+
+  // Planning as bench_transitions does it: occlusion maps ray cast against the occluders.
+  const camctl::CollisionScene& occluders = planning.occluderScene();
+  const camctl::OccupancyGrid grid =
+      camctl::RoadmapBuilder(*planning.collision, info.settings, &occluders).visibilityGrid();
+  camctl::RayCastOcclusionMapSource maps(occluders, &grid);
+  camctl::PlannerSettings settings;
+  settings.cameraRadius = 0.1f * row.dx;
+  const camctl::TransitionPlanner planner(roadmap, settings, &maps);
+  camctl::bench::FreePoints randomPoint(
+      planner.coarsePlanner(), camctl::bench::largestComponent(planner.coarsePlanner()), 7);
+  std::vector<double> search, post;
+  for (int t = 0; t < o.triples; ++t) {
+    const camctl::TransitionPlan plan = planner.plan({randomPoint(), randomPoint(), randomPoint()});
+    search.push_back(plan.searchMs);
+    post.push_back(plan.postProcessingMs);
+    row.pathNodes += static_cast<double>(plan.coarse.points.size()) / o.triples;
+  }
+  for (std::size_t k = 0; k < search.size(); ++k) {
+    row.searchMs += search[k] / o.triples;
+    row.postMs += post[k] / o.triples;
+  }
+  row.searchMedianMs = median(search);
+  row.postMedianMs = median(post);
+  return row;
+}
+
+std::string fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+void print(const std::vector<Row>& rows, const Options& o) {
+  std::cout << "\n### Roadmap scale (" << fixed(100.0 * o.visibilityDistance, 0)
+            << " % visibility distance, " << camctl::resolveThreadCount(o.threads)
+            << " build threads, planning on one thread, " << o.triples << " triples)\n\n"
+            << "| Scene | Budget | Spheres | Δx | Nodes | Δx search [s] | Spheres / visibility "
+               "[s] | Precomputation [s] | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
+               "RSS / peak [MB] | Path nodes | Search avg / median [ms] | Post-processing avg / "
+               "median [ms] |\n"
+            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Row& r : rows)
+    std::cout << "| " << r.scene << " | " << r.budget << " | " << r.spheres << " | "
+              << fixed(r.dx, 3) << " | " << r.nodes << " | " << fixed(r.budgetSeconds, 1) << " | "
+              << fixed(r.sphereSeconds, 1) << " / " << fixed(r.visibilitySeconds, 1) << " | "
+              << fixed(r.sphereSeconds + r.visibilitySeconds, 1) << " | " << r.pairs << " ("
+              << r.nonZero << ") | " << fixed(r.memoryMB, 1) << " | "
+              << fixed(1000.0 * r.memoryMB / std::max<std::size_t>(1, r.spheres), 2) << " | "
+              << fixed(r.rssMB, 0) << " / " << fixed(r.peakMB, 0) << " | " << fixed(r.pathNodes, 1)
+              << " | " << fixed(r.searchMs, 2) << " / " << fixed(r.searchMedianMs, 2) << " | "
+              << fixed(r.postMs, 2) << " / " << fixed(r.postMedianMs, 2) << " |\n";
+}
+
+// One block per scene (gnuplot's index), headed by a line whose first word is the scene's
+// name (scale.gp's columnheader), one line per budget.
+void writeDat(const std::string& file, const std::vector<Row>& rows) {
+  std::ofstream out(file);
+  out << "# bench_scale: spheres dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 "
+         "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms\n";
+  std::string scene;
+  for (const Row& r : rows) {
+    if (r.scene != scene) {
+      if (!scene.empty()) out << "\n\n";
+      scene = r.scene;
+      out << scene
+          << " dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb "
+             "peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms\n";
+    }
+    out << r.spheres << ' ' << r.dx << ' ' << r.sphereSeconds << ' ' << r.visibilitySeconds << ' '
+        << r.sphereSeconds + r.visibilitySeconds << ' ' << r.memoryMB << ' '
+        << 1000.0 * r.memoryMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.rssMB << ' '
+        << r.peakMB << ' ' << r.pairs << ' ' << r.nonZero << ' ' << r.searchMs << ' '
+        << r.searchMedianMs << ' ' << r.postMs << ' ' << r.postMedianMs << '\n';
+  }
+  if (!out) throw camctl::Error("cannot write '" + file + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return camctl::cli::runTool("bench_scale", [&] {
+    osg::setNotifyLevel(osg::WARN);
+    const std::optional<Options> o = parse(argc, argv);
+    if (!o) return 0;
+    std::vector<Row> rows;
+    for (const std::string& path : camctl::bench::expandScenes(o->scenes)) {
+      const camctl::bench::PlanningScene planning = camctl::bench::loadPlanningScene(path);
+      for (const std::size_t budget : o->budgets) {
+        rows.push_back(measure(path, planning, budget, *o));
+        print({rows.back()}, *o);  // as it goes: a 30 000-sphere build takes minutes
+      }
+    }
+    print(rows, *o);
+    if (!o->dat.empty()) writeDat(o->dat, rows);
+    return 0;
+  });
+}
