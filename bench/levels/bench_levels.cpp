@@ -5,8 +5,9 @@
 //   - Δx (camctl::RoadmapBudget), spheres, spheres dropped by the seed fill and their volume
 //     share, seeds that reached no sphere;
 //   - the spheres connected through portals to the spawn points' spheres (camctl::SeedFill from
-//     the spawn points alone) that reach within Δx/2 of the roadmap region's faces: the void
-//     outside a sealed level (Must: 0 on every map);
+//     the spawn points alone; all seeds on a map without info_player_* spawns) that reach
+//     within Δx/2 of the roadmap region's faces: the void outside a sealed level (Must: 0 on
+//     every map); in brackets the same count over all kept spheres (items' seeds too);
 //   - build time (sphere placement / visibility table, as stored in the roadmap) and the time of
 //     this run's Δx search and build (0 when read from the cache).
 // A map that fails to load is listed with its error and does not stop the run.
@@ -71,7 +72,8 @@ struct Row {
   std::string map, error;
   std::size_t brushes = 0, solid = 0, collision = 0, occluders = 0, seeds = 0, spawns = 0;
   float dx = 0.0f;
-  std::size_t spheres = 0, dropped = 0, unreached = 0, spawnConnected = 0, touching = 0;
+  std::size_t spheres = 0, dropped = 0, unreached = 0, spawnConnected = 0, touching = 0,
+              keptTouching = 0;
   double droppedShare = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0, runSeconds = 0.0;
 };
 
@@ -99,7 +101,11 @@ Row measure(const std::string& bsp, const Options& o) {
   row.spawns = planning.spawnSeeds;
 
   const auto start = std::chrono::steady_clock::now();
-  const std::string key = std::to_string(o.spheres) + "-vis" + std::to_string(o.visibilityDistance);
+  // The key bench_transitions uses for the same roadmap (full visibility distance), so one
+  // --cache serves both.
+  const std::string key =
+      std::to_string(o.spheres) +
+      (o.visibilityDistance == 1.0f ? "" : "-vis" + std::to_string(o.visibilityDistance));
   const auto roadmap = camctl::bench::cachedRoadmap(
       bsp, planning, o.cache, key,
       [&] {
@@ -131,6 +137,7 @@ Row measure(const std::string& bsp, const Options& o) {
   row.spawnConnected = reached.size();
   const camctl::Aabb region = info.settings.bounds.value_or(planning.collision->bounds());
   row.touching = touchingTheBox(reached, region, 0.5f * row.dx);
+  row.keptTouching = touchingTheBox(spheres, region, 0.5f * row.dx);
   return row;
 }
 
@@ -146,7 +153,7 @@ void print(const std::vector<Row>& rows, const Options& o) {
             << camctl::resolveThreadCount(o.threads) << " threads)\n\n"
             << "| Map | Brushes (solid) | Collision / occluder triangles | Seeds (spawns) | Δx | "
                "Spheres | Dropped (volume) | Unreached seeds | Spawn-connected | Touching the "
-               "box | Spheres / visibility [s] | This run [s] |\n"
+               "box (all kept) | Spheres / visibility [s] | This run [s] |\n"
             << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::size_t loaded = 0, failing = 0;
   for (const Row& r : rows) {
@@ -160,9 +167,9 @@ void print(const std::vector<Row>& rows, const Options& o) {
               << " / " << r.occluders << " | " << r.seeds << " (" << r.spawns << ") | "
               << fixed(r.dx, 3) << " | " << r.spheres << " | " << r.dropped << " ("
               << fixed(100.0 * r.droppedShare, 0) << " %) | " << r.unreached << " | "
-              << r.spawnConnected << " | " << r.touching << " | " << fixed(r.sphereSeconds, 2)
-              << " / " << fixed(r.visibilitySeconds, 2) << " | " << fixed(r.runSeconds, 1)
-              << " |\n";
+              << r.spawnConnected << " | " << r.touching << " (" << r.keptTouching << ") | "
+              << fixed(r.sphereSeconds, 2) << " / " << fixed(r.visibilitySeconds, 2) << " | "
+              << fixed(r.runSeconds, 1) << " |\n";
   }
   std::cout << "\n"
             << loaded << " of " << rows.size() << " maps loaded; Must (no spawn-connected "
