@@ -3,7 +3,8 @@
 // (default 3000, 10000, 30000) the seeded roadmap on the level's own geometry
 // (BenchScenes.h) at a visibility distance (default 25 %):
 //   - precomputation: sphere placement and seed fill / visibility table (wall seconds, as the
-//     builder measures them; the Δx search of camctl::RoadmapBudget is reported apart);
+//     builder measures them) and the process CPU seconds of the build, which a loaded machine
+//     inflates less; the Δx search of camctl::RoadmapBudget is reported apart;
 //   - memory: Roadmap::memoryBytes (MB, MB per 1000 spheres) and the process's resident set
 //     after the build and its peak so far (VmRSS / VmHWM; the budgets run in increasing
 //     order, so the peak is the largest build's);
@@ -21,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -90,6 +92,7 @@ struct Row {
   std::size_t budget = 0, spheres = 0, nodes = 0;
   float dx = 0.0f;
   double budgetSeconds = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0;
+  double buildCpuSeconds = 0.0;  // process CPU of the build (0: read from the cache)
   double memoryMB = 0.0, rssMB = 0.0, peakMB = 0.0;
   std::uint64_t pairs = 0, nonZero = 0;
   double searchMs = 0.0, searchMedianMs = 0.0, postMs = 0.0, postMedianMs = 0.0, pathNodes = 0.0;
@@ -115,6 +118,7 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
   row.scene = fs::path(path).stem().string();
   row.budget = budget;
   const std::string key = std::to_string(budget) + "-vis" + std::to_string(o.visibilityDistance);
+  std::clock_t buildCpu = 0;
   const auto roadmap = camctl::bench::cachedRoadmap(
       path, planning, o.cache, key,
       [&] {
@@ -127,9 +131,12 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::cerr << "bench_scale: " << row.scene << ", " << budget << " spheres: Δx "
                   << settings.cellSize << " (" << row.budgetSeconds << " s), building ...\n";
+        buildCpu = std::clock();
         return settings;
       },
       "bench_scale");
+  if (buildCpu != 0)
+    row.buildCpuSeconds = static_cast<double>(std::clock() - buildCpu) / CLOCKS_PER_SEC;
   row.rssMB = procStatusMB("VmRSS:");
   row.peakMB = procStatusMB("VmHWM:");
   const camctl::RoadmapBuildInfo& info = roadmap->info();
@@ -175,20 +182,22 @@ std::string fixed(double v, int digits) {
 }
 
 void print(const std::vector<Row>& rows, const Options& o) {
-  std::cout << "\n### Roadmap scale (" << fixed(100.0 * o.visibilityDistance, 0)
-            << " % visibility distance, " << camctl::resolveThreadCount(o.threads)
-            << " build threads, planning on one thread, " << o.triples << " triples)\n\n"
-            << "| Scene | Budget | Spheres | Δx | Nodes | Δx search [s] | Spheres / visibility "
-               "[s] | Precomputation [s] | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
-               "RSS / peak [MB] | Path nodes | Search avg / median [ms] | Post-processing avg / "
-               "median [ms] |\n"
-            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout
+      << "\n### Roadmap scale (" << fixed(100.0 * o.visibilityDistance, 0)
+      << " % visibility distance, " << camctl::resolveThreadCount(o.threads)
+      << " build threads, planning on one thread, " << o.triples << " triples)\n\n"
+      << "| Scene | Budget | Spheres | Δx | Nodes | Δx search [s] | Spheres / visibility "
+         "[s] | Precomputation [s] (CPU) | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
+         "RSS / peak [MB] | Path nodes | Search avg / median [ms] | Post-processing avg / "
+         "median [ms] |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows)
     std::cout << "| " << r.scene << " | " << r.budget << " | " << r.spheres << " | "
               << fixed(r.dx, 3) << " | " << r.nodes << " | " << fixed(r.budgetSeconds, 1) << " | "
               << fixed(r.sphereSeconds, 1) << " / " << fixed(r.visibilitySeconds, 1) << " | "
-              << fixed(r.sphereSeconds + r.visibilitySeconds, 1) << " | " << r.pairs << " ("
-              << r.nonZero << ") | " << fixed(r.memoryMB, 1) << " | "
+              << fixed(r.sphereSeconds + r.visibilitySeconds, 1) << " ("
+              << fixed(r.buildCpuSeconds, 1) << ") | " << r.pairs << " (" << r.nonZero << ") | "
+              << fixed(r.memoryMB, 1) << " | "
               << fixed(1000.0 * r.memoryMB / std::max<std::size_t>(1, r.spheres), 2) << " | "
               << fixed(r.rssMB, 0) << " / " << fixed(r.peakMB, 0) << " | " << fixed(r.pathNodes, 1)
               << " | " << fixed(r.searchMs, 2) << " / " << fixed(r.searchMedianMs, 2) << " | "
