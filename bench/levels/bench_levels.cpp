@@ -5,9 +5,10 @@
 //   - Δx (camctl::RoadmapBudget), spheres, spheres dropped by the seed fill and their volume
 //     share, seeds that reached no sphere;
 //   - the spheres connected through portals to the spawn points' spheres (camctl::SeedFill from
-//     the spawn points alone; all seeds on a map without info_player_* spawns) that reach
-//     within Δx/2 of the roadmap region's faces: the void outside a sealed level (Must: 0 on
-//     every map); in brackets the same count over all kept spheres (items' seeds too);
+//     the spawn points alone; all seeds on a map without info_player_* spawns) that reach the
+//     roadmap region's faces (the collision scene's box, touchingTheBox): the void outside a
+//     sealed level (Must: 0 on every map), with the faces they reach; in brackets the same
+//     count over all kept spheres (items' seeds too);
 //   - build time (sphere placement / visibility table, as stored in the roadmap) and the time of
 //     this run's Δx search and build (0 when read from the cache).
 // A map that fails to load is listed with its error and does not stop the run.
@@ -18,6 +19,7 @@
 #include <osg/Notify>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -74,18 +76,45 @@ struct Row {
   float dx = 0.0f;
   std::size_t spheres = 0, dropped = 0, unreached = 0, spawnConnected = 0, touching = 0,
               keptTouching = 0;
+  std::string touchingFaces;  // of the spawn-connected spheres touching the box
+  // Spawn points in no sphere (the fill starts from the nearest within seedReach()), and the
+  // touching count from the spawn points inside spheres alone.
+  std::size_t looseSpawns = 0, strictTouching = 0;
   double droppedShare = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0, runSeconds = 0.0;
 };
 
-// Spheres reaching within `margin` of a face of `box`.
-std::size_t touchingTheBox(const std::vector<camctl::Sphere>& spheres, const camctl::Aabb& box,
-                           float margin) {
-  return static_cast<std::size_t>(
-      std::count_if(spheres.begin(), spheres.end(), [&](const camctl::Sphere& s) {
-        const Eigen::Vector3f low = s.center.array() - s.radius - margin;
-        const Eigen::Vector3f high = s.center.array() + s.radius + margin;
-        return (low.array() <= box.min.array()).any() || (high.array() >= box.max.array()).any();
-      }));
+// The spheres reaching a face of `box` (within `margin`, for rounding), and how many reach
+// each face (−x, +x, −y, +y, −z, +z). A sphere's radius is at most its clearance, so a sphere
+// inside a sealed hull stops short of the hull's outer faces, where the level's box lies; one
+// in the void between the hull and the box reaches the box (its outermost cells' centres lie
+// Δx/2 from the faces, their spheres' radii are at least that).
+struct Touching {
+  std::size_t spheres = 0;
+  std::array<std::size_t, 6> faces{};
+  std::string facesText() const {
+    static constexpr const char* kNames[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
+    std::string text;
+    for (int f = 0; f < 6; ++f)
+      if (faces[f])
+        text += (text.empty() ? "" : " ") + std::string(kNames[f]) + ":" + std::to_string(faces[f]);
+    return text;
+  }
+};
+
+Touching touchingTheBox(const std::vector<camctl::Sphere>& spheres, const camctl::Aabb& box,
+                        float margin) {
+  Touching t;
+  for (const camctl::Sphere& s : spheres) {
+    bool any = false;
+    for (int k = 0; k < 3; ++k) {
+      const bool low = s.center[k] - s.radius - margin <= box.min[k];
+      const bool high = s.center[k] + s.radius + margin >= box.max[k];
+      t.faces[2 * k] += low, t.faces[2 * k + 1] += high;
+      any = any || low || high;
+    }
+    t.spheres += any;
+  }
+  return t;
 }
 
 Row measure(const std::string& bsp, const Options& o) {
@@ -133,11 +162,25 @@ Row measure(const std::string& bsp, const Options& o) {
   const std::span<const Eigen::Vector3f> spawns(planning.seeds.data(), planning.spawnSeeds);
   const std::vector<camctl::Sphere> reached =
       spawns.empty() ? spheres
-                     : camctl::SeedFill::apply(spheres, spawns, info.settings.seedReach()).kept;
+                     : camctl::SeedFill::apply(spheres, spawns, info.settings.seedReach(),
+                                               planning.collision.get())
+                           .kept;
   row.spawnConnected = reached.size();
   const camctl::Aabb region = info.settings.bounds.value_or(planning.collision->bounds());
-  row.touching = touchingTheBox(reached, region, 0.5f * row.dx);
-  row.keptTouching = touchingTheBox(spheres, region, 0.5f * row.dx);
+  const Touching touching = touchingTheBox(reached, region, 1e-3f * row.dx);
+  row.touching = touching.spheres;
+  row.touchingFaces = touching.facesText();
+  row.keptTouching = touchingTheBox(spheres, region, 1e-3f * row.dx).spheres;
+  std::vector<Eigen::Vector3f> inside;
+  for (const Eigen::Vector3f& p : spawns)
+    if (roadmap->containingSpheres(p).empty())
+      ++row.looseSpawns;
+    else
+      inside.push_back(p);
+  if (!inside.empty())
+    row.strictTouching =
+        touchingTheBox(camctl::SeedFill::apply(spheres, inside, 0.0f).kept, region, 1e-3f * row.dx)
+            .spheres;
   return row;
 }
 
@@ -148,17 +191,19 @@ std::string fixed(double v, int digits) {
 }
 
 void print(const std::vector<Row>& rows, const Options& o) {
-  std::cout << "\n### Seeded roadmaps of the OpenArena maps (" << o.spheres << "-sphere budget, "
-            << fixed(100.0 * o.visibilityDistance, 0) << " % visibility distance, "
-            << camctl::resolveThreadCount(o.threads) << " threads)\n\n"
-            << "| Map | Brushes (solid) | Collision / occluder triangles | Seeds (spawns) | Δx | "
-               "Spheres | Dropped (volume) | Unreached seeds | Spawn-connected | Touching the "
-               "box (all kept) | Spheres / visibility [s] | This run [s] |\n"
-            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout
+      << "\n### Seeded roadmaps of the OpenArena maps (" << o.spheres << "-sphere budget, "
+      << fixed(100.0 * o.visibilityDistance, 0) << " % visibility distance, "
+      << camctl::resolveThreadCount(o.threads) << " threads)\n\n"
+      << "| Map | Brushes (solid) | Collision / occluder triangles | Seeds (spawns) | Δx | "
+         "Spheres | Dropped (volume) | Unreached seeds | Spawns in no sphere | Spawn-connected | "
+         "Touching the box (all kept) | … from spawns in spheres | Spheres / visibility [s] | This "
+         "run [s] |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::size_t loaded = 0, failing = 0;
   for (const Row& r : rows) {
     if (!r.error.empty()) {
-      std::cout << "| " << r.map << " | not loaded: " << r.error << " |||||||||||\n";
+      std::cout << "| " << r.map << " | not loaded: " << r.error << " |||||||||||||\n";
       continue;
     }
     ++loaded;
@@ -167,9 +212,10 @@ void print(const std::vector<Row>& rows, const Options& o) {
               << " / " << r.occluders << " | " << r.seeds << " (" << r.spawns << ") | "
               << fixed(r.dx, 3) << " | " << r.spheres << " | " << r.dropped << " ("
               << fixed(100.0 * r.droppedShare, 0) << " %) | " << r.unreached << " | "
-              << r.spawnConnected << " | " << r.touching << " (" << r.keptTouching << ") | "
-              << fixed(r.sphereSeconds, 2) << " / " << fixed(r.visibilitySeconds, 2) << " | "
-              << fixed(r.runSeconds, 1) << " |\n";
+              << r.looseSpawns << " | " << r.spawnConnected << " | " << r.touching << " ("
+              << r.keptTouching << ")" << (r.touchingFaces.empty() ? "" : " " + r.touchingFaces)
+              << " | " << r.strictTouching << " | " << fixed(r.sphereSeconds, 2) << " / "
+              << fixed(r.visibilitySeconds, 2) << " | " << fixed(r.runSeconds, 1) << " |\n";
   }
   std::cout << "\n"
             << loaded << " of " << rows.size() << " maps loaded; Must (no spawn-connected "

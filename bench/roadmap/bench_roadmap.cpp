@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "../common/BenchScenes.h"
+#include "../common/VisibilityReference.h"
 #include "camctl/Error.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/geometry/ParallelFor.h"
@@ -359,43 +360,15 @@ Row measure(const std::string& name, const camctl::bench::PlanningScene& plannin
       info.visibilityPairs ? static_cast<double>(info.earlyOutPairs) / info.visibilityPairs : 0.0;
 
   // Accuracy: random pairs within the visibility distance against a reference estimate.
-  const auto spheres = roadmap.spheres();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::mt19937_64 random(o.seed ^ 0xACC0ACC0ull);
-  const float reach = info.visibilityDistance;
-  for (std::size_t tries = 0;
-       pairs.size() < o.referencePairs && tries < 1000 * o.referencePairs && spheres.size() > 1;
-       ++tries) {
-    const auto i = static_cast<std::uint32_t>(random() % spheres.size());
-    const auto j = static_cast<std::uint32_t>(random() % spheres.size());
-    if (i == j || (spheres[i].center - spheres[j].center).norm() > reach) continue;
-    pairs.emplace_back(std::min(i, j), std::max(i, j));
-  }
   const camctl::OccupancyGrid grid = builder.visibilityGrid();
-  const camctl::VisibilityEstimator estimator(view, &grid);
-  std::vector<float> reference(pairs.size());
-  camctl::parallelFor(
-      pairs.size(), o.threads,
-      [&](std::size_t k) {
-        const auto [i, j] = pairs[k];
-        reference[k] = estimator
-                           .estimate(spheres[i], spheres[j], o.referenceRays, 0,
-                                     camctl::VisibilityEstimator::pairSeed(~o.seed, i, j))
-                           .probability();
-      },
-      4);
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const double error =
-        std::abs(roadmap.visibility().probability(pairs[k].first, pairs[k].second) - reference[k]);
-    row.meanError += error;
-    if (reference[k] > 0.0f && reference[k] < 1.0f) {
-      row.partialError += error;
-      ++row.partialSampled;
-    }
-  }
-  row.sampled = pairs.size();
-  if (row.sampled) row.meanError /= static_cast<double>(row.sampled);
-  if (row.partialSampled) row.partialError /= static_cast<double>(row.partialSampled);
+  const camctl::bench::VisibilityReference reference = camctl::bench::VisibilityReference::compute(
+      roadmap, view, grid, o.referencePairs, o.referenceRays, o.seed, o.threads, random);
+  const camctl::bench::VisibilityReference::Error error = reference.error(roadmap.visibility());
+  row.meanError = error.mean;
+  row.partialError = error.partial;
+  row.sampled = error.pairs;
+  row.partialSampled = error.partialPairs;
 
   measureRayCasters(row, planning, roadmap, o, random);
 

@@ -9,6 +9,10 @@
 //     after the build and its peak so far (VmRSS / VmHWM; the budgets run in increasing
 //     order, so the peak is the largest build's);
 //   - visibility pairs within the distance, non-zero pairs stored;
+//   - the accuracy of the table: mean |p − p_ref| against a 1024-ray reference on random pairs
+//     within the distance (VisibilityReference.h); with --cluster K also the clustered table
+//     (camctl::ClusteredVisibilityTable, clusters K·Δx wide) on the same spheres: its time,
+//     rays, memory and accuracy on the same pairs;
 //   - run time (Table 1's rows): mean and median A* search and post-processing (occlusion-map
 //     refinement, shrinking, smoothing) over random start/end/focus triples, one thread, as
 //     bench_transitions plans them.
@@ -16,7 +20,7 @@
 // bench/scale/scale.gp).
 //
 //   bench_scale SCENE... [--spheres N,N,...] [--vis-distance F] [--triples T] [--cache DIR]
-//               [--threads T] [--dat FILE]
+//               [--threads T] [--dat FILE] [--cluster K] [--reference-pairs P]
 #include <osg/Notify>
 
 #include <algorithm>
@@ -32,7 +36,9 @@
 #include <vector>
 
 #include "../common/BenchScenes.h"
+#include "../common/VisibilityReference.h"
 #include "camctl/geometry/ParallelFor.h"
+#include "camctl/planning/ClusteredVisibilityTable.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
 #include "camctl/planning/RoadmapBudget.h"
 #include "camctl/planning/TransitionPlanner.h"
@@ -49,6 +55,8 @@ struct Options {
   std::vector<std::size_t> budgets{3000, 10000, 30000};
   float visibilityDistance = 0.25f;
   int triples = 50;
+  float cluster = 0.0f;  // cluster side in Δx; 0: no clustered table
+  std::size_t referencePairs = 300;
   std::string cache, dat;
   unsigned threads = 0;
 };
@@ -77,6 +85,12 @@ std::optional<Options> parse(int argc, char** argv) {
   CliApp::addValue(app, "--triples", CliApp::integer(o.triples, 1, 100000),
                    "start/end/focus triples per roadmap (default 50)")
       ->type_name("N");
+  CliApp::addValue(app, "--cluster", CliApp::number(o.cluster, 0.0, 1e6),
+                   "also compute the clustered visibility table, clusters K·Δx wide (0: no)")
+      ->type_name("K");
+  CliApp::addValue(app, "--reference-pairs", CliApp::integer(o.referencePairs, 0, 1000000),
+                   "pairs checked against the 1024-ray reference (default 300)")
+      ->type_name("P");
   CliApp::addText(app, "--cache", o.cache, "roadmap cache folder")->type_name("DIR");
   CliApp::addText(app, "--dat", o.dat, "write the rows as a gnuplot data file")->type_name("FILE");
   CliApp::addValue(app, "--threads", CliApp::integer(o.threads, 0, 4096),
@@ -95,6 +109,12 @@ struct Row {
   double buildCpuSeconds = 0.0;  // process CPU of the build (0: read from the cache)
   double memoryMB = 0.0, rssMB = 0.0, peakMB = 0.0;
   std::uint64_t pairs = 0, nonZero = 0;
+  // The clustered table (--cluster) on the same spheres, and both tables' accuracy.
+  double clusterSeconds = 0.0, clusterCpuSeconds = 0.0, clusterMB = 0.0;
+  std::uint32_t clusters = 0;
+  std::uint64_t clusterRays = 0, rays = 0;
+  double tableError = 0.0, clusterError = 0.0;
+  std::size_t referencePairs = 0;
   double searchMs = 0.0, searchMedianMs = 0.0, postMs = 0.0, postMedianMs = 0.0, pathNodes = 0.0;
 };
 
@@ -148,12 +168,36 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
   row.memoryMB = static_cast<double>(roadmap->memoryBytes()) / (1024.0 * 1024.0);
   row.pairs = info.visibilityPairs;
   row.nonZero = roadmap->visibility().nonZeroPairs();
+  row.rays = info.rays;
 
   // Planning as bench_transitions does it: occlusion maps ray cast against the occluders.
   const camctl::CollisionScene& occluders = planning.occluderScene();
   const camctl::OccupancyGrid grid =
       camctl::RoadmapBuilder(*planning.collision, info.settings, &occluders).visibilityGrid();
   camctl::RayCastOcclusionMapSource maps(occluders, &grid);
+  std::mt19937_64 random(0xACC0ACC0ull);
+  const auto reference = camctl::bench::VisibilityReference::compute(
+      *roadmap, occluders, grid, o.referencePairs, 1024, info.settings.seed, o.threads, random);
+  row.referencePairs = reference.pairs.size();
+  row.tableError = reference.error(roadmap->visibility()).mean;
+  if (o.cluster > 0.0f) {
+    camctl::VisibilityOptions options;
+    options.rays = info.settings.visibilityRays;
+    options.earlyOutRays = info.settings.earlyOutRays;
+    options.maxDistance = info.visibilityDistance;
+    options.seed = info.settings.seed;
+    options.threads = o.threads;
+    camctl::VisibilityStatistics statistics;
+    const std::clock_t cpu = std::clock();
+    const auto table = camctl::ClusteredVisibilityTable::compute(
+        roadmap->spheres(), occluders, &grid, options, o.cluster * row.dx, &statistics);
+    row.clusterCpuSeconds = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+    row.clusterSeconds = statistics.seconds;
+    row.clusterRays = statistics.rays;
+    row.clusters = table.clusterCount();
+    row.clusterMB = static_cast<double>(table.memoryBytes()) / (1024.0 * 1024.0);
+    row.clusterError = reference.error(table).mean;
+  }
   camctl::PlannerSettings settings;
   settings.cameraRadius = 0.1f * row.dx;
   const camctl::TransitionPlanner planner(roadmap, settings, &maps);
@@ -179,6 +223,21 @@ std::string fixed(double v, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", digits, v);
   return text;
+}
+
+void printVisibility(const std::vector<Row>& rows, const Options& o) {
+  std::cout
+      << "\n| Scene | Spheres | Rays | Mean abs(p - p_ref), per-pair table | Clustered table ("
+      << o.cluster << "·Δx): clusters | … time [s] (CPU) | … rays | … memory [MB] | … MB "
+      << "/ 1000 spheres | … mean abs(p - p_ref) |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const Row& r : rows)
+    std::cout << "| " << r.scene << " | " << r.spheres << " | " << r.rays << " | "
+              << fixed(r.tableError, 4) << " (" << r.referencePairs << " pairs) | " << r.clusters
+              << " | " << fixed(r.clusterSeconds, 1) << " (" << fixed(r.clusterCpuSeconds, 1)
+              << ") | " << r.clusterRays << " | " << fixed(r.clusterMB, 1) << " | "
+              << fixed(1000.0 * r.clusterMB / std::max<std::size_t>(1, r.spheres), 2) << " | "
+              << fixed(r.clusterError, 4) << " |\n";
 }
 
 void print(const std::vector<Row>& rows, const Options& o) {
@@ -209,7 +268,8 @@ void print(const std::vector<Row>& rows, const Options& o) {
 void writeDat(const std::string& file, const std::vector<Row>& rows) {
   std::ofstream out(file);
   out << "# bench_scale: spheres dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 "
-         "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms\n";
+         "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms "
+         "cluster_s cluster_cpu_s cluster_mb_per_1000 table_error cluster_error\n";
   std::string scene;
   for (const Row& r : rows) {
     if (r.scene != scene) {
@@ -223,7 +283,10 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
         << r.sphereSeconds + r.visibilitySeconds << ' ' << r.memoryMB << ' '
         << 1000.0 * r.memoryMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.rssMB << ' '
         << r.peakMB << ' ' << r.pairs << ' ' << r.nonZero << ' ' << r.searchMs << ' '
-        << r.searchMedianMs << ' ' << r.postMs << ' ' << r.postMedianMs << '\n';
+        << r.searchMedianMs << ' ' << r.postMs << ' ' << r.postMedianMs << ' ' << r.clusterSeconds
+        << ' ' << r.clusterCpuSeconds << ' '
+        << 1000.0 * r.clusterMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.tableError << ' '
+        << r.clusterError << '\n';
   }
   if (!out) throw camctl::Error("cannot write '" + file + "'");
 }
@@ -241,9 +304,11 @@ int main(int argc, char** argv) {
       for (const std::size_t budget : o->budgets) {
         rows.push_back(measure(path, planning, budget, *o));
         print({rows.back()}, *o);  // as it goes: a 30 000-sphere build takes minutes
+        printVisibility({rows.back()}, *o);
       }
     }
     print(rows, *o);
+    printVisibility(rows, *o);
     if (!o->dat.empty()) writeDat(o->dat, rows);
     return 0;
   });

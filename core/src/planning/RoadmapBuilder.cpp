@@ -245,7 +245,7 @@ std::vector<Sphere> RoadmapBuilder::placeSpheres(RoadmapBuildInfo* info) const {
 std::vector<Sphere> RoadmapBuilder::keepSeeded(std::vector<Sphere> spheres,
                                                RoadmapBuildInfo* info) const {
   SeedFill::Result fill =
-      SeedFill::apply(std::move(spheres), _settings.seeds, _settings.seedReach());
+      SeedFill::apply(std::move(spheres), _settings.seeds, _settings.seedReach(), &_scene);
   if (info) {
     info->droppedSpheres = fill.dropped;
     info->droppedVolumeShare = fill.droppedVolumeShare;

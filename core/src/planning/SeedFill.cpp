@@ -1,10 +1,13 @@
 #include "camctl/planning/SeedFill.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "camctl/Error.h"
 #include "camctl/planning/Roadmap.h"
@@ -18,23 +21,36 @@ std::string point(const Eigen::Vector3f& p) {
   return text;
 }
 
-// The sphere whose surface is nearest to p, if within `reach` (a linear scan: seeds are few).
+// The sphere whose surface is nearest to p, if within `reach` (a linear scan: seeds are few)
+// and, with a scene, if the segment from p to that sphere's nearest point is clear: a seed
+// beside a wall or on a floor must not start the fill on the wall's far side (issue #18: on
+// coarse grids a spawn point often lies in no sphere, and the nearest one may be in the void
+// under the floor).
 std::optional<std::uint32_t> nearestSphere(std::span<const Sphere> spheres,
-                                           const Eigen::Vector3f& p, float reach) {
-  std::optional<std::uint32_t> best;
-  float bestGap = std::numeric_limits<float>::infinity();
+                                           const Eigen::Vector3f& p, float reach,
+                                           const CollisionScene* scene) {
+  std::vector<std::pair<float, std::uint32_t>> near;  // (gap, sphere) within reach
   for (std::uint32_t i = 0; i < spheres.size(); ++i) {
     const float gap = (p - spheres[i].center).norm() - spheres[i].radius;
-    if (gap < bestGap) bestGap = gap, best = i;
+    if (gap <= reach) near.emplace_back(gap, i);
   }
-  if (!best || bestGap > reach) return std::nullopt;
-  return best;
+  std::sort(near.begin(), near.end());
+  for (const auto& [gap, i] : near) {
+    const Sphere& s = spheres[i];
+    const Eigen::Vector3f toward = p - s.center;
+    const float d = toward.norm();
+    const Eigen::Vector3f surface =
+        d > 0.0f ? Eigen::Vector3f(s.center + toward * (s.radius / d)) : s.center;
+    if (!scene || !scene->anyHit(p, surface)) return i;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
 SeedFill::Result SeedFill::apply(std::vector<Sphere> spheres,
-                                 std::span<const Eigen::Vector3f> seeds, float reach) {
+                                 std::span<const Eigen::Vector3f> seeds, float reach,
+                                 const CollisionScene* scene) {
   Result result;
   if (seeds.empty()) {
     result.kept = std::move(spheres);
@@ -51,7 +67,8 @@ SeedFill::Result SeedFill::apply(std::vector<Sphere> spheres,
   for (std::uint32_t k = 0; k < seeds.size(); ++k) {
     std::vector<std::uint32_t> starts = graph.containingSpheres(seeds[k]);
     if (starts.empty())
-      if (const auto nearest = nearestSphere(all, seeds[k], reach)) starts.push_back(*nearest);
+      if (const auto nearest = nearestSphere(all, seeds[k], reach, scene))
+        starts.push_back(*nearest);
     if (starts.empty()) result.unreachedSeeds.push_back(k);
     for (const std::uint32_t s : starts) visit(s);
   }
@@ -63,7 +80,7 @@ SeedFill::Result SeedFill::apply(std::vector<Sphere> spheres,
     std::snprintf(reachText, sizeof reachText, "%g", reach);
     throw Error(std::string("roadmap: no seed point reaches the free space (a seed must lie "
                             "in a sphere or within ") +
-                reachText + " of one; in solid or outside the region?): " + names);
+                reachText + " of one, in clear view; in solid or outside the region?): " + names);
   }
   while (!open.empty()) {
     const std::uint32_t s = open.back();

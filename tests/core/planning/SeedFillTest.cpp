@@ -139,6 +139,31 @@ TEST(SeedFill, SeedsOutsideTheFreeSpaceAreReportedOrAnError) {
   EXPECT_THROW(RoadmapBuilder(scene, settings), camctl::Error);
 }
 
+// A seed just above a floor in no sphere: the nearest sphere is under the floor (the void of a
+// coarse level), a farther one above it. Through the scene only the one above is in view.
+TEST(SeedFill, ASeedInNoSphereStartsOnlyWhereItCanSee) {
+  camctl::TriangleSoup floor;
+  camctl::addQuad(floor, {0, 0, 0}, {5, 0, 0}, {0, 5, 0});
+  const CollisionScene scene(floor);
+  const Sphere below{Vector3f(0, 0, -0.6f), 0.5f}, above{Vector3f(0, 0, 1.0f), 0.5f};
+  const std::vector<Vector3f> seed{Vector3f(0, 0, 0.05f)};
+  const auto blind = camctl::SeedFill::apply({below, above}, seed, 1.0f);
+  ASSERT_EQ(blind.kept.size(), 1u);
+  EXPECT_EQ(blind.kept[0].center, below.center);  // nearest surface, through the floor
+  const auto seeing = camctl::SeedFill::apply({below, above}, seed, 1.0f, &scene);
+  ASSERT_EQ(seeing.kept.size(), 1u);
+  EXPECT_EQ(seeing.kept[0].center, above.center);
+  EXPECT_EQ(seeing.dropped, 1u);
+  // Only the sphere under the floor within reach: the seed reaches nothing (an error, as the
+  // only seed), though without the scene it would.
+  EXPECT_EQ(camctl::SeedFill::apply({below, above}, seed, 0.3f).kept.size(), 1u);
+  EXPECT_THROW(camctl::SeedFill::apply({below, above}, seed, 0.3f, &scene), camctl::Error);
+  // A seed inside a sphere starts there, whatever the scene says about its nearest surface.
+  const std::vector<Vector3f> inBelow{Vector3f(0, 0, -0.5f)};
+  EXPECT_EQ(camctl::SeedFill::apply({below, above}, inBelow, 1.0f, &scene).kept[0].center,
+            below.center);
+}
+
 TEST(SeedFill, SameSeedsSameRoadmapOnAnyThreadCount) {
   const CollisionScene scene(twoRoomsWithDoorway());
   RoadmapSettings settings = regionSettings();

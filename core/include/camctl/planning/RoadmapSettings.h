@@ -61,7 +61,8 @@ struct RoadmapSettings {
 
   float effectiveMaxRadius() const { return maxRadius > 0.0f ? maxRadius : 4.0f * cellSize; }
   // A seed in no sphere (on a floor, in a cell that touches a wall) starts from the sphere
-  // whose surface is nearest, if that surface lies within max(2·Δx, r_max) of it. Why 2·Δx:
+  // whose surface is nearest, if that surface lies within max(2·Δx, r_max) of it and in clear
+  // view of it (SeedFill: not through the floor or the wall). Why 2·Δx:
   // a free point next to geometry lies in an occupied cell, but a free cell centre is
   // within about 1.7·Δx of it and every free cell centre lies in a sphere (r_min
   // permitting); a seed farther from every sphere lies in solid or outside the region.

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/Sphere.h"
 
 namespace camctl {
@@ -25,10 +26,13 @@ class SeedFill {
 
   // The spheres connected to the seeds. A seed starts from every sphere containing it,
   // else from the sphere whose surface is nearest if within `reach`
-  // (RoadmapSettings::seedReach()). Throws camctl::Error naming the seeds when none
-  // reaches a sphere; seeds must be finite. No seeds: everything is kept.
+  // (RoadmapSettings::seedReach()) and — given a `scene` — seen from the seed (the segment to
+  // its nearest point is clear), else the next nearest that is: without the scene a spawn point
+  // on a floor of a coarse grid can start the fill in the void under it (issue #18).
+  // Throws camctl::Error naming the seeds when none reaches a sphere; seeds must be finite.
+  // No seeds: everything is kept.
   static Result apply(std::vector<Sphere> spheres, std::span<const Eigen::Vector3f> seeds,
-                      float reach);
+                      float reach, const CollisionScene* scene = nullptr);
 };
 
 }  // namespace camctl
