@@ -10,6 +10,7 @@
 #include "OpenArenaTestSupport.h"
 #include "camctl/geometry/CollisionScene.h"
 #include "camctl/planning/RoadmapBuilder.h"
+#include "camctl/planning/SeedFill.h"
 #include "osgCamCtl/levels/BspLevelGeometry.h"
 #include "osgCamCtl/levels/OpenArenaLevel.h"
 
@@ -57,6 +58,37 @@ TEST(BspLevelRoadmap, SeededFreeSpaceOfASealedLevelNeverTouchesItsBox) {
   EXPECT_EQ(touchingTheBox(kept, region, 0.5f * settings.cellSize), 0u);
   EXPECT_EQ(info.droppedSpheres, all.size() - kept.size());
   EXPECT_TRUE(info.unreachedSeeds.empty());
+}
+
+// oa_dm3 on a coarse grid (Δx 2.7 m, what a 3000-sphere budget picked while the fill was
+// blind): most spawn points lie in no sphere, on the floor, and the nearest sphere of some is
+// in the void under it — the fill must start only from spheres a seed sees, or the whole void
+// is kept (issue #18).
+TEST(BspLevelRoadmap, SpawnPointsOnCoarseFloorsDoNotReachTheVoid) {
+  REQUIRE_OPENARENA_DATA();
+  const fs::path bsp =
+      osgCamCtl::OpenArenaLevel(sharedLevelCache(), kPackageData).unpack("oa_dm3").bsp;
+  const osgCamCtl::BspLevelGeometry level =
+      osgCamCtl::BspLevelGeometry::read(bsp, {.dataDir = kPackageData});
+  const camctl::CollisionScene collision(level.collision()), occluders(level.occluders());
+  camctl::RoadmapSettings settings;
+  settings.cellSize = 2.725f;
+  settings.seeds = level.seeds();
+  const camctl::RoadmapBuilder builder(collision, settings, &occluders);
+  const std::vector<camctl::Sphere> all = builder.placeSpheres();
+  const camctl::Aabb region = collision.bounds();
+  const float margin = 1e-3f * settings.cellSize;
+  ASSERT_GT(touchingTheBox(all, region, margin), 0u);
+  const std::vector<camctl::Sphere> blind =
+      camctl::SeedFill::apply(all, settings.seeds, settings.seedReach()).kept;
+  EXPECT_GT(touchingTheBox(blind, region, margin), 0u);  // what the fill did before
+  camctl::RoadmapBuildInfo info;
+  const std::vector<camctl::Sphere> kept = builder.keepSeeded(all, &info);
+  EXPECT_EQ(touchingTheBox(kept, region, margin), 0u);
+  EXPECT_GT(kept.size(), 50u);  // the level's inside, as much of it as this grid resolves
+  // Most of what the blind fill kept was the void (the budget then counted it as free space).
+  EXPECT_LT(kept.size(), blind.size() / 4);
+  EXPECT_LT(info.unreachedSeeds.size(), settings.seeds.size() / 2);
 }
 
 }  // namespace
