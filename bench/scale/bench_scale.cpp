@@ -116,6 +116,7 @@ struct Row {
   double tableError = 0.0, clusterError = 0.0;
   std::size_t referencePairs = 0;
   double searchMs = 0.0, searchMedianMs = 0.0, postMs = 0.0, postMedianMs = 0.0, pathNodes = 0.0;
+  double searchCpuMs = 0.0, postCpuMs = 0.0;  // the planning thread's CPU time, mean
 };
 
 // A "VmRSS:"-style line of /proc/self/status in MB (0 where there is none).
@@ -209,6 +210,8 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
     search.push_back(plan.searchMs);
     post.push_back(plan.postProcessingMs);
     row.pathNodes += static_cast<double>(plan.coarse.points.size()) / o.triples;
+    row.searchCpuMs += plan.searchCpuMs / o.triples;
+    row.postCpuMs += plan.postProcessingCpuMs / o.triples;
   }
   for (std::size_t k = 0; k < search.size(); ++k) {
     row.searchMs += search[k] / o.triples;
@@ -247,8 +250,8 @@ void print(const std::vector<Row>& rows, const Options& o) {
       << " build threads, planning on one thread, " << o.triples << " triples)\n\n"
       << "| Scene | Budget | Spheres | Δx | Nodes | Δx search [s] | Spheres / visibility "
          "[s] | Precomputation [s] (CPU) | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
-         "RSS / peak [MB] | Path nodes | Search avg / median [ms] | Post-processing avg / "
-         "median [ms] |\n"
+         "RSS / peak [MB] | Path nodes | Search avg / median (CPU) [ms] | Post-processing avg / "
+         "median (CPU) [ms] |\n"
       << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows)
     std::cout << "| " << r.scene << " | " << r.budget << " | " << r.spheres << " | "
@@ -259,8 +262,9 @@ void print(const std::vector<Row>& rows, const Options& o) {
               << fixed(r.memoryMB, 1) << " | "
               << fixed(1000.0 * r.memoryMB / std::max<std::size_t>(1, r.spheres), 2) << " | "
               << fixed(r.rssMB, 0) << " / " << fixed(r.peakMB, 0) << " | " << fixed(r.pathNodes, 1)
-              << " | " << fixed(r.searchMs, 2) << " / " << fixed(r.searchMedianMs, 2) << " | "
-              << fixed(r.postMs, 2) << " / " << fixed(r.postMedianMs, 2) << " |\n";
+              << " | " << fixed(r.searchMs, 2) << " / " << fixed(r.searchMedianMs, 2) << " ("
+              << fixed(r.searchCpuMs, 2) << ") | " << fixed(r.postMs, 2) << " / "
+              << fixed(r.postMedianMs, 2) << " (" << fixed(r.postCpuMs, 2) << ") |\n";
 }
 
 // One block per scene (gnuplot's index), headed by a line whose first word is the scene's
@@ -269,7 +273,8 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
   std::ofstream out(file);
   out << "# bench_scale: spheres dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 "
          "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms "
-         "cluster_s cluster_cpu_s cluster_mb_per_1000 table_error cluster_error\n";
+         "cluster_s cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
+         "post_cpu_ms build_cpu_s\n";
   std::string scene;
   for (const Row& r : rows) {
     if (r.scene != scene) {
@@ -277,7 +282,9 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
       scene = r.scene;
       out << scene
           << " dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb "
-             "peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms\n";
+             "peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms cluster_s "
+             "cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
+             "post_cpu_ms build_cpu_s\n";
     }
     out << r.spheres << ' ' << r.dx << ' ' << r.sphereSeconds << ' ' << r.visibilitySeconds << ' '
         << r.sphereSeconds + r.visibilitySeconds << ' ' << r.memoryMB << ' '
@@ -286,7 +293,8 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
         << r.searchMedianMs << ' ' << r.postMs << ' ' << r.postMedianMs << ' ' << r.clusterSeconds
         << ' ' << r.clusterCpuSeconds << ' '
         << 1000.0 * r.clusterMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.tableError << ' '
-        << r.clusterError << '\n';
+        << r.clusterError << ' ' << r.searchCpuMs << ' ' << r.postCpuMs << ' ' << r.buildCpuSeconds
+        << '\n';
   }
   if (!out) throw camctl::Error("cannot write '" + file + "'");
 }
