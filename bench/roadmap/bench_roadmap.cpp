@@ -120,7 +120,7 @@ std::optional<Options> parse(int argc, char** argv) {
                    "random seed (default 1)")
       ->type_name("S");
   CliApp::addValue(app, "--scale", CliApp::number(o.scale, 1e-9, kBig),
-                   "scene scale, e.g. 0.0254 for a raw Quake .bsp (default 1)")
+                   "scale of a scene other than a .bsp level (default 1)")
       ->type_name("S");
   CliApp::addValue(app, "--reference-pairs", CliApp::integer(o.referencePairs, 0, 100000000),
                    "pairs checked against the reference (default 500)")
