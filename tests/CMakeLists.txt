@@ -2,14 +2,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# camctl_add_test(name SOURCES... LIBS...): a gtest executable registered with ctest.
+# camctl_add_test(name SOURCES... LIBS...): a gtest executable registered with ctest. Its
+# cases carry the label of the part they test, the first folder under tests/ (core, sim,
+# nodes, levels, plugin, tools, ar, ar_app, examples), and the target camctl_tests_<label>
+# builds that part's suites (scripts/asan.sh runs some parts only: ctest -L).
 function(camctl_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main camctl_warnings)
   target_compile_definitions(${name} PRIVATE
     CAMCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CAMCTL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  file(RELATIVE_PATH part ${CMAKE_CURRENT_FUNCTION_LIST_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  string(REGEX REPLACE "/.*" "" part "${part}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${part})
+  set_property(GLOBAL APPEND PROPERTY CAMCTL_TEST_PARTS ${part})
+  set_property(GLOBAL APPEND PROPERTY CAMCTL_TESTS_${part} ${name})
 endfunction()
 
 # camctl_test_runs_tool(test tool MACRO): `test` runs the program `tool` as a process, built
@@ -76,4 +83,10 @@ set(CAMCTL_TEST_DIRS
   consumer)
 foreach(dir ${CAMCTL_TEST_DIRS})
   add_subdirectory(${dir})
+endforeach()
+get_property(parts GLOBAL PROPERTY CAMCTL_TEST_PARTS)
+list(REMOVE_DUPLICATES parts)
+foreach(part ${parts})
+  get_property(suites GLOBAL PROPERTY CAMCTL_TESTS_${part})
+  add_custom_target(camctl_tests_${part} DEPENDS ${suites})
 endforeach()

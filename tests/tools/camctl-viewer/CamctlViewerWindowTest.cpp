@@ -4,12 +4,22 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "ViewerRun.h"
 #include "XTestInput.h"
 #include "XvfbDisplay.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define CAMCTL_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CAMCTL_TEST_ASAN 1
+#endif
+#endif
 
 namespace {
 
@@ -35,12 +45,25 @@ class CamctlViewerWindow : public ::testing::Test {
     _input = std::make_unique<camctl_test::XTestInput>(xvfb->name());
   }
 
+  // The viewer's display and, in the sanitizer build (scripts/asan.sh), no leak check: Mesa's
+  // GLX driver, unloaded before LeakSanitizer runs at exit, leaves two 56-byte blocks that
+  // no stack can attribute ("<unknown module>", so no suppression can name them). The
+  // headless runs of the same viewer keep the leak check; ASan's other checks stay on here.
+  camctl_test::Environment environment() const {
+    camctl_test::Environment env{{"DISPLAY", xvfb->name()}};
+#ifdef CAMCTL_TEST_ASAN
+    const char* options = std::getenv("ASAN_OPTIONS");
+    env.emplace_back("ASAN_OPTIONS",
+                     std::string(options ? options : "") + (options ? ":" : "") + "detect_leaks=0");
+#endif
+    return env;
+  }
+
   // Starts the viewer on the town and waits for its first frames on the screen.
   void start(std::vector<std::string> args = {}) {
     args.insert(args.end(), {"--camera-path", _run.path("camera.path").string()});
-    _viewer = std::make_unique<camctl_test::ToolProcess>(
-        CAMCTL_VIEWER, ViewerRun::town(args), _run.logs(),
-        camctl_test::Environment{{"DISPLAY", xvfb->name()}});
+    _viewer = std::make_unique<camctl_test::ToolProcess>(CAMCTL_VIEWER, ViewerRun::town(args),
+                                                         _run.logs(), environment());
     const auto deadline = std::chrono::steady_clock::now() + 60s;
     while (shot().at<cv::Vec3b>(kMiddleY, 5) == cv::Vec3b(0, 0, 0)) {
       ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "no window appeared";
@@ -49,8 +72,12 @@ class CamctlViewerWindow : public ::testing::Test {
     _input->move(kMiddleX, kMiddleY);  // focus follows the pointer without a window manager
     settle();
   }
-  cv::Mat shot() { return _input->screenshot(0, 0, ViewerRun::kWidth, ViewerRun::kHeight); }
-  static void settle(std::chrono::milliseconds time = 300ms) { std::this_thread::sleep_for(time); }
+  cv::Mat shot() {
+    return _input->screenshot(0, 0, ViewerRun::kWidth, ViewerRun::kHeight);
+  }
+  static void settle(std::chrono::milliseconds time = 300ms) {
+    std::this_thread::sleep_for(time);
+  }
   // The screen once it differs from `before` (a loaded machine may take a while to draw the
   // first help text), or after `timeout` as it is.
   cv::Mat changedFrom(const cv::Mat& before, std::chrono::seconds timeout = 10s) {
