@@ -37,6 +37,17 @@ void AvPacketFree::operator()(AVPacket* packet) const noexcept {
 
 VideoFileReader::VideoFileReader(const std::filesystem::path& path) : _path(path) {
   ffmpeg::quietLog();
+  // A constructor that throws runs no destructor: what was opened so far is released here.
+  try {
+    open();
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void VideoFileReader::open() {
+  const std::filesystem::path& path = _path;
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) fail("no such file");
   const std::string notVideo = "cannot decode it (not a video, or corrupt";
@@ -93,7 +104,12 @@ VideoFileReader::VideoFileReader(const std::filesystem::path& path) : _path(path
 }
 
 VideoFileReader::~VideoFileReader() {
+  release();
+}
+
+void VideoFileReader::release() noexcept {
   sws_freeContext(_scaler);
+  _scaler = nullptr;
   av_packet_free(&_packet);
   av_frame_free(&_decoded);
   avcodec_free_context(&_decoder);

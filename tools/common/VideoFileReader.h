@@ -72,6 +72,8 @@ class VideoFileReader {
   const std::vector<int>& copiedStreams() const { return _copied; }
 
  private:
+  void open();
+  void release() noexcept;
   [[noreturn]] void fail(const std::string& why) const;
   bool receiveFrame(VideoFrame& frame);
   bool sendPacket(AVPacket* packet);

@@ -55,9 +55,11 @@ ClusteredVisibilityTable ClusteredVisibilityTable::compute(
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
   std::vector<Eigen::Vector3i> cellOf(n);
   for (std::uint32_t i = 0; i < n; ++i) {
-    cellOf[i] = ((spheres[i].center - low) / clusterSize).array().floor().cast<int>();
-    if (cellOf[i].maxCoeff() >= (1 << 21))
+    // Checked in float before the cast: a float beyond int's range has no int value.
+    const Eigen::Array3f cell = ((spheres[i].center - low) / clusterSize).array().floor();
+    if (!(cell.maxCoeff() < float(1 << 21)))
       throw Error("clustered visibility: the cluster size is too small for the roadmap");
+    cellOf[i] = cell.cast<int>().matrix();
     keyed[i] = {cellKey(cellOf[i]), i};
   }
   std::sort(keyed.begin(), keyed.end());
