@@ -18,7 +18,8 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" "${launcher[@]}" \
   -DCAMCTL_SANITIZE=thread -DCAMCTL_BUILD_BENCH=OFF -DCAMCTL_BUILD_TOOLS=OFF >/dev/null
 ninja -C "$build" -j"$(nproc)" test_core_planning test_nodes_planning
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
+# tests/sanitizers/tsan.supp: races inside Mesa's uninstrumented driver only.
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp ${TSAN_OPTIONS:-}"
 run() {  # BINARY FILTER
   echo "== $1 ($2) under ThreadSanitizer"
   "$build/bin/$1" --gtest_filter="$2" --gtest_brief=1
