@@ -57,6 +57,14 @@ awk -F, '/^#/ { next } !header { for (i = 1; i <= NF; i++) c[$i] = i; header = 1
 "$bin/camctl-ar" --video "$out/ar_sample.mp4" --card media/marker/card.json --model "$out/ar_toy.osgt" \
   --intrinsics "$out/ar_camera.yml" -o "$out/ar_side_by_side.mp4" --side-by-side
 { echo; echo "## AR app: color, outliers, tracking, fps on the sample video (bench_ar)"; "$bin/bench_ar" "$out/ar_sample.mp4"; } | tee -a "$out/bench.md"
+# A planar natural-feature target instead of the card (the thesis' book cover, ch. 5 Fig. 19):
+# python3-skimage's CC0 coffee photograph as the filmed surface, 0.21 m wide.
+coffee=$(dpkg -L python3-skimage | grep '/skimage/data/coffee\.png$' | head -n 1)
+echo "== AR app on a planar target ($coffee) -> $out/ar_target.mp4"
+"$bin/camctl-make-sample-video" --target "$coffee" --target-width 0.21 -o "$out/ar_target_sample.mp4" --frames 90
+"$bin/camctl-ar" --video "$out/ar_target_sample.mp4" --target "$coffee" --target-width 0.21 \
+  --model "$out/ar_toy.osgt" --intrinsics "$out/ar_camera.yml" -o "$out/ar_target.mp4" \
+  --diagnostics "$out/ar_target.csv"
 
 echo "demo: outputs in $out/"
 ls -la "$out"
