@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <unordered_map>
 
@@ -37,13 +36,7 @@ ClusteredVisibilityTable ClusteredVisibilityTable::compute(
     const VisibilityOptions& options, float clusterSize, VisibilityStatistics* statistics) {
   if (!std::isfinite(clusterSize) || clusterSize <= 0.0f)
     throw Error("clustered visibility: the cluster size must be a number > 0");
-  if (options.rays < 1) throw Error("visibility: at least one ray per pair is needed");
-  if (options.earlyOutRays > options.rays)
-    throw Error("visibility: more early-out rays than rays per pair");
-  if (!std::isfinite(options.maxDistance) || options.maxDistance < 0.0f)
-    throw Error("visibility: the maximal visibility distance must be a number ≥ 0");
-  if (spheres.size() >= std::numeric_limits<std::uint32_t>::max())
-    throw Error("visibility: too many spheres");
+  options.validate(spheres.size());
   const auto start = std::chrono::steady_clock::now();
   const auto n = static_cast<std::uint32_t>(spheres.size());
   ClusteredVisibilityTable table;

@@ -21,18 +21,21 @@ std::uint8_t quantize(float p) {
 
 }  // namespace
 
+void VisibilityOptions::validate(std::size_t spheres) const {
+  if (rays < 1) throw Error("visibility: at least one ray per pair is needed");
+  if (earlyOutRays > rays) throw Error("visibility: more early-out rays than rays per pair");
+  if (!std::isfinite(maxDistance) || maxDistance < 0.0f)
+    throw Error("visibility: the maximal visibility distance must be a number ≥ 0");
+  if (spheres >= std::numeric_limits<std::uint32_t>::max())
+    throw Error("visibility: too many spheres");
+}
+
 VisibilityTable VisibilityTable::compute(std::span<const Sphere> spheres,
                                          const CollisionScene& scene, const OccupancyGrid* grid,
                                          const VisibilityOptions& options,
                                          VisibilityStatistics* statistics,
                                          const std::function<void(float)>& progress) {
-  if (options.rays < 1) throw Error("visibility: at least one ray per pair is needed");
-  if (options.earlyOutRays > options.rays)
-    throw Error("visibility: more early-out rays than rays per pair");
-  if (!std::isfinite(options.maxDistance) || options.maxDistance < 0.0f)
-    throw Error("visibility: the maximal visibility distance must be a number ≥ 0");
-  if (spheres.size() >= std::numeric_limits<std::uint32_t>::max())
-    throw Error("visibility: too many spheres");
+  options.validate(spheres.size());
   const auto start = std::chrono::steady_clock::now();
   const std::uint32_t n = static_cast<std::uint32_t>(spheres.size());
   const double reach2 = static_cast<double>(options.maxDistance) * options.maxDistance;

@@ -27,6 +27,11 @@ struct VisibilityOptions {
   float maxDistance = 0.0f;        // absolute, between sphere centres
   std::uint64_t seed = 1;
   unsigned threads = 0;  // 0: all hardware threads; the table does not depend on it
+
+  // Throws camctl::Error for settings no table can be computed with (no rays, more
+  // early-out rays than rays, a distance that is not a number ≥ 0) or more spheres than
+  // a table indexes.
+  void validate(std::size_t spheres) const;
 };
 
 struct VisibilityStatistics {
