@@ -4,13 +4,17 @@
 // MJPEG, PCM audio) and probe what camctl wrote, independently of its own reader.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "TestFiles.h"
 #include "ToolProcess.h"
 
 namespace camctl_test {
@@ -51,6 +55,24 @@ inline std::map<std::string, std::string> ffprobe(const std::filesystem::path& f
     if (const auto equals = line.find('='); equals != std::string::npos)
       values[line.substr(0, equals)] = line.substr(equals + 1);
   return values;
+}
+
+// Copies the MJPEG .avi `clip` to `corrupt` with frame `frame`'s JPEG data destroyed (the
+// payload of its '00dc' chunk after 'movi' overwritten); false when the clip has no such
+// frame.
+inline bool corruptAviFrame(const std::filesystem::path& clip, const std::filesystem::path& corrupt,
+                            int frame) {
+  std::string bytes = readText(clip);
+  std::size_t at = bytes.find("movi");
+  for (int chunk = 0; chunk <= frame && at != std::string::npos; ++chunk)
+    at = bytes.find("00dc", at + 1);
+  if (at == std::string::npos || at + 8 > bytes.size()) return false;
+  std::uint32_t size = 0;
+  for (int i = 3; i >= 0; --i) size = size << 8 | static_cast<unsigned char>(bytes[at + 4 + i]);
+  if (at + 8 + size >= bytes.size()) return false;
+  std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(at + 8), size, '\x55');
+  std::ofstream(corrupt, std::ios::binary) << bytes;
+  return true;
 }
 
 }  // namespace camctl_test

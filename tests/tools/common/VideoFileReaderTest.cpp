@@ -107,17 +107,7 @@ TEST_F(VideoFileReaderTest, ACorruptFrameIsSkippedAndCounted) {
   std::vector<std::string> args = testPattern(12);
   args.insert(args.end(), {"-c:v", "mjpeg", "-q:v", "3", file("clip.avi").string()});
   ffmpeg(args);
-  // Destroy frame 6's JPEG data (the payload of the seventh '00dc' chunk).
-  std::string bytes = camctl_test::readText(file("clip.avi"));
-  std::size_t at = bytes.find("movi");
-  for (int chunk = 0; chunk < 7 && at != std::string::npos; ++chunk)
-    at = bytes.find("00dc", at + 1);
-  ASSERT_NE(at, std::string::npos);
-  std::uint32_t size = 0;
-  for (int i = 3; i >= 0; --i) size = size << 8 | static_cast<unsigned char>(bytes[at + 4 + i]);
-  ASSERT_LT(at + 8 + size, bytes.size());
-  std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(at + 8), size, '\x55');
-  std::ofstream(file("corrupt.avi"), std::ios::binary) << bytes;
+  ASSERT_TRUE(camctl_test::corruptAviFrame(file("clip.avi"), file("corrupt.avi"), 6));
 
   VideoFileReader reader(file("corrupt.avi"));
   const std::vector<double> times = timesOf(reader);
