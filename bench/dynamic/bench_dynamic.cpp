@@ -32,6 +32,7 @@
 #include <random>
 #include <sstream>
 
+#include "../common/BenchFormat.h"
 #include "../common/BenchScenes.h"
 #include "../common/SceneBenchOptions.h"
 #include "camctl/planning/RoadmapBudget.h"
@@ -96,11 +97,7 @@ std::optional<Options> parse(int argc, char** argv) {
   return o;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
+using camctl::bench::fixed;
 
 // One table row: a camera (or planner) in a scenario, summed over its trials.
 struct Row {

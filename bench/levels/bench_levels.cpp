@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/BenchFormat.h"
 #include "../common/BenchScenes.h"
 #include "camctl/geometry/ParallelFor.h"
 #include "camctl/planning/RoadmapBudget.h"
@@ -184,11 +185,7 @@ Row measure(const std::string& bsp, const Options& o) {
   return row;
 }
 
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+using camctl::bench::fixed;
 
 void print(const std::vector<Row>& rows, const Options& o) {
   std::cout

@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/BenchFormat.h"
 #include "../common/BenchScenes.h"
 #include "../common/VisibilityReference.h"
 #include "camctl/Error.h"
@@ -376,13 +377,7 @@ Row measure(const std::string& name, const camctl::bench::PlanningScene& plannin
   return row;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
+using camctl::bench::fixed;
 
 void printTable(const std::vector<Row>& rows, const Options& o) {
   std::vector<std::pair<std::string, std::vector<std::string>>> lines;

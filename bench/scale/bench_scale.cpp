@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/BenchFormat.h"
 #include "../common/BenchScenes.h"
 #include "../common/VisibilityReference.h"
 #include "camctl/geometry/ParallelFor.h"
@@ -222,11 +223,7 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
   return row;
 }
 
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+using camctl::bench::fixed;
 
 void printVisibility(const std::vector<Row>& rows, const Options& o) {
   std::cout

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/BenchFormat.h"
 #include "../common/BenchScenes.h"
 #include "../common/SceneBenchOptions.h"
 #include "camctl/planning/RayCastOcclusionMapSource.h"
@@ -276,11 +277,7 @@ Row run(const std::string& path, const Options& o) {
   return row;
 }
 
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+using camctl::bench::fixed;
 
 void print(const std::vector<Row>& rows) {
   auto header = [&](const char* first) {
