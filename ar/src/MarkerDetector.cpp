@@ -20,6 +20,17 @@ std::optional<Eigen::Vector2d> MarkerPose::project(const common::CameraIntrinsic
   return k.project(c);
 }
 
+MarkerPose MarkerPose::fromRodrigues(const cv::Mat& rvec, const cv::Mat& tvec) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  MarkerPose pose;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) pose.rotation(i, j) = r(i, j);
+    pose.translation[i] = tvec.at<double>(i);
+  }
+  return pose;
+}
+
 MarkerDetector::MarkerDetector(const common::MarkerCard& card,
                                const MarkerDetectorSettings& settings)
     : _card(card), _settings(settings) {
@@ -136,13 +147,7 @@ std::optional<MarkerPose> MarkerDetector::estimatePose(
     return std::nullopt;
   }
   if (!solved) return std::nullopt;
-  cv::Matx33d r;
-  cv::Rodrigues(rvec, r);
-  MarkerPose pose;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) pose.rotation(i, j) = r(i, j);
-    pose.translation[i] = tvec.at<double>(i);
-  }
+  MarkerPose pose = MarkerPose::fromRodrigues(rvec, tvec);
   pose.tags = tags;
   double sum = 0.0;
   for (std::size_t i = 0; i < object.size(); ++i) {

@@ -119,13 +119,7 @@ std::optional<MarkerPose> TargetTracker::plausiblePose(const cv::Matx33d& h,
   } catch (const cv::Exception&) {
     return std::nullopt;
   }
-  cv::Matx33d r;
-  cv::Rodrigues(rvec, r);
-  MarkerPose pose;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) pose.rotation(i, j) = r(i, j);
-    pose.translation[i] = tvec.at<double>(i);
-  }
+  MarkerPose pose = MarkerPose::fromRodrigues(rvec, tvec);
   double sum = 0.0;
   for (int i = 0; i < 4; ++i) {
     const auto p = pose.project(k, Eigen::Vector3d(object[i].x, object[i].y, 0.0));

@@ -6,6 +6,10 @@
 
 #include "common/CameraIntrinsics.h"
 
+namespace cv {
+class Mat;
+}
+
 namespace camctl::ar {
 
 // Card frame → camera frame (OpenCV: x right, y down, z forward): X_cam = R X_card + t.
@@ -14,6 +18,9 @@ struct MarkerPose {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   double reprojectionError = 0.0;  // RMS over the tag (or target) corners, pixels
   int tags = 0;                    // card tags the pose was computed from (0: a target)
+
+  // The pose of OpenCV's solvePnP result (a Rodrigues vector and a translation, CV_64F).
+  static MarkerPose fromRodrigues(const cv::Mat& rvec, const cv::Mat& tvec);
 
   // Pixel position of a card-frame point; nullopt behind the camera.
   std::optional<Eigen::Vector2d> project(const common::CameraIntrinsics& k,
