@@ -3,7 +3,7 @@
 if(NOT TARGET camctl-ar)
   return()  # CAMCTL_BUILD_TOOLS=OFF
 endif()
-camctl_add_test(test_ar_app SOURCES CamctlArTest.cpp CamctlArVideoTest.cpp
+camctl_add_test(test_ar_app SOURCES CamctlArTest.cpp CamctlArVideoTest.cpp CamctlArPhoneClipTest.cpp
   LIBS camctl_ar camctl_test_data)
 # The planar-target runs use python3-skimage's photographs (tests/support/SkimageData.h).
 target_compile_definitions(test_ar_app PRIVATE CAMCTL_SKIMAGE_DATA_DIR="${CAMCTL_SKIMAGE_DATA_DIR}")

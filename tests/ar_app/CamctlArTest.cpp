@@ -34,6 +34,7 @@
 
 namespace fs = std::filesystem;
 using camctl_test::listing;
+using camctl_test::readCsv;
 using camctl_test::ToolResult;
 using Process = camctl_test::ToolProcess;
 
@@ -58,19 +59,6 @@ cv::Mat readFrame(const fs::path& video, int index) {
   for (int i = 0; i <= index; ++i)
     if (!capture.read(frame)) return {};
   return frame;
-}
-
-std::vector<std::vector<std::string>> readCsv(const fs::path& file) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
-    rows.push_back(fields);
-  }
-  return rows;
 }
 
 // The card seen from a slowly moving camera whose exposure drifts (a global gain).

@@ -43,6 +43,21 @@ inline std::string readText(const std::filesystem::path& file) {
   return text.str();
 }
 
+// The rows of a comma-separated file (no quoting), blank lines and '#' comments left out:
+// the diagnostics and truth CSVs the tools write.
+inline std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
 // The names in `folder`, sorted (what a test finds left behind in an output folder).
 inline std::vector<std::string> listing(const std::filesystem::path& folder) {
   std::vector<std::string> names;
