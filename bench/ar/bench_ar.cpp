@@ -26,6 +26,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 #include <string>
@@ -196,7 +197,9 @@ int main(int argc, char** argv) {
         ->type_name("K");
     app.add_option("--samples", samplesCsv,
                    "writes one row per frame and observed sample: truth masks, tracker "
-                   "decisions, RANSAC residual and the sample's distance to its clean true color")
+                   "decisions, RANSAC residual, the sample's distance to its clean true color, "
+                   "its frame and digital Lab colors and its position on the card (enough to "
+                   "replay the tracker: bench_outliers)")
         ->type_name("CSV");
     if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (thesis) adaptive = anchor = hysteresis = 0.0;
@@ -254,8 +257,10 @@ int main(int argc, char** argv) {
     if (!samplesCsv.empty()) {
       samplesOut.open(samplesCsv);
       if (!samplesOut) throw camctl::Error("samples '" + samplesCsv + "': cannot write it");
-      samplesOut << "frame,sample,region,occluded,highlighted,hand_touched,ransac_inlier,inlier,"
-                    "trusted,comeback,threshold,residual,drift_residual,clean_delta_e\n";
+      samplesOut
+          << "frame,sample,region,occluded,highlighted,hand_touched,ransac_inlier,inlier,"
+             "trusted,comeback,threshold,residual,drift_residual,clean_delta_e,l,a,b,digital_l,"
+             "digital_a,digital_b,x,y\n";
     }
 
     std::vector<double> errRbf, errRendered, errAffine, errNone;
@@ -329,7 +334,13 @@ int main(int argc, char** argv) {
                        << samples[i].trusted << ',' << samples[i].comeback << ','
                        << pipeline.tracker().lastFrame().threshold << ',' << samples[i].residual
                        << ',' << samples[i].driftResidual << ','
-                       << (samples[i].frameColor - clean).norm() << '\n';
+                       << (samples[i].frameColor - clean).norm();
+            const Eigen::Vector3d& lab = samples[i].frameColor;
+            const Eigen::Vector3d& digital = pipeline.tracker().digitalColors()[i];
+            const Eigen::Vector2d& at = card.samples()[i].position;
+            samplesOut << std::setprecision(17) << ',' << lab.x() << ',' << lab.y() << ','
+                       << lab.z() << ',' << digital.x() << ',' << digital.y() << ',' << digital.z()
+                       << ',' << at.x() << ',' << at.y() << std::setprecision(6) << '\n';
           }
           const bool ransacOutlier = !samples[i].ransacInlier;
           const bool finalOutlier = !samples[i].trusted;
