@@ -20,7 +20,8 @@ void ColorTrackerSettings::validate() const {
     throw Error("color tracker: the adaptive threshold factor must be >= 0 (0: off), not " +
                 std::to_string(adaptiveFactor));
   }
-  if (adaptiveFactor > 0.0 && !(minThreshold > 0.0 && minThreshold <= ransac.threshold)) {
+  if ((adaptiveFactor > 0.0 || hysteresis > 0.0) &&
+      !(minThreshold > 0.0 && minThreshold <= ransac.threshold)) {
     throw Error("color tracker: the adaptive threshold's floor must lie in (0, " +
                 std::to_string(ransac.threshold) + "] (the RANSAC threshold), not " +
                 std::to_string(minThreshold));
@@ -32,6 +33,10 @@ void ColorTrackerSettings::validate() const {
   if (!(hysteresis >= 0.0 && hysteresis <= 1.0)) {
     throw Error("color tracker: the outlier hysteresis must lie in [0, 1] (0: off), not " +
                 std::to_string(hysteresis));
+  }
+  if (holdFrames < 1) {
+    throw Error("color tracker: the outlier hold must last at least 1 frame, not " +
+                std::to_string(holdFrames));
   }
   if (comebackFrames < 1) {
     throw Error("color tracker: κ_c (comeback frames) must be at least 1, not " +
@@ -123,6 +128,12 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     }
   }
   stats.threshold = adaptive;
+  // The weak deviation of the hysteresis and the spatial coherence: h times the sample's
+  // threshold, but never below the adaptive threshold's floor, under which a residual is
+  // the frame's noise (h × an adaptive threshold of 3–5 ΔE would be 1.5–2.5 ΔE).
+  const auto weakBar = [&](const ColorSampleState& s) {
+    return std::max(_settings.hysteresis * s.threshold, _settings.minThreshold);
+  };
   for (std::size_t i = 0; i < n; ++i) {
     ColorSampleState& s = _samples[i];
     const bool wasOutlier = s.observed && !s.inlier;
@@ -137,8 +148,14 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     const double r = judgedResiduals[i];
     s.inlier = s.ransacInlier && r <= s.threshold;
     s.driftOutlier = anchored && s.ransacInlier && !s.inlier;
-    const bool held = _settings.hysteresis > 0.0 && wasOutlier && s.inlier &&
-                      r > _settings.hysteresis * s.threshold;
+    // A clear outlier: rejected by RANSAC or beyond its threshold (no hysteresis involved).
+    const bool clear = s.observed && ransac.found && (!s.ransacInlier || r > s.threshold);
+    s.framesSinceClear = clear ? 0 : std::min(s.framesSinceClear + 1, 1 << 20);
+    // The hold bridges an occluder's or highlight's gradual exit, a few frames; later the
+    // weak residual is against a reference the corruption's onset left behind (step 5
+    // followed it while the sample was trusted), not evidence that it is still corrupted.
+    const bool held = _settings.hysteresis > 0.0 && wasOutlier && s.inlier && r > weakBar(s) &&
+                      s.framesSinceClear <= _settings.holdFrames;
     if (s.driftOutlier || held) s.inlier = false;
   }
   // Spatial coherence (extension): occluders and highlights are contiguous on the card, so
@@ -152,7 +169,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     }
     for (std::size_t i = 0; i < n; ++i) {
       ColorSampleState& s = _samples[i];
-      if (!s.inlier || !(judgedResiduals[i] > _settings.hysteresis * s.threshold)) continue;
+      if (!s.inlier || !(judgedResiduals[i] > weakBar(s))) continue;
       for (std::size_t j : _neighbours[i]) {
         if (clear[j]) {
           s.inlier = false;
@@ -292,6 +309,7 @@ const ColorTrackerFrame& ColorTracker::skipFrame() {
     s.driftOutlier = false;
     s.trusted = false;
     s.inlierStreak = 0;
+    s.framesSinceClear = std::min(s.framesSinceClear + 1, 1 << 20);
     s.comeback = s.hasLastValid && s.validRun >= _settings.comebackFrames;
   }
   // The references stay as they were: the caller keeps its last field.

@@ -64,6 +64,10 @@ struct ColorTrackerSettings {
   double minThreshold = 3.0;  // ΔE76, the floor of the adaptive threshold
   double anchorSmoothing = 0.0;
   double hysteresis = 0.0;
+  //  - holdFrames: the hysteresis holds an outlier at most this many frames after it was
+  //    last a clear one (rejected by RANSAC or beyond its threshold): the exit of an
+  //    occluder or highlight takes a frame or two; tuned on the seeds 1–3 clips (bench/README).
+  int holdFrames = 2;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;
@@ -83,7 +87,8 @@ struct ColorSampleState {
   double residual = 0.0;   // ‖A r_i + t − d_i‖ (ΔE76) of step 2; NaN: not observed
   double threshold = 0.0;  // the inlier threshold applied to it (fixed or adaptive)
   int inlierStreak = 0;    // consecutive RANSAC-inlier frames up to this one
-  int validRun = 0;        // length of the inlier run that last stored lastValid (κ_c test)
+  int framesSinceClear = 1 << 20;  // frames since the sample was last a clear outlier
+  int validRun = 0;  // length of the inlier run that last stored lastValid (κ_c test)
   bool hasLastValid = false;
   Eigen::Vector3d reference = Eigen::Vector3d::Zero();   // r_i for the next frame (step 5)
   Eigen::Vector3d lastValid = Eigen::Vector3d::Zero();   // step 3
