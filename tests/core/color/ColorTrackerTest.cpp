@@ -253,3 +253,85 @@ TEST(ColorTracker, ExtensionsRejectSlowDriftAndWeakNeighboursOfOutliers) {
   EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
   EXPECT_THROW(robust.setSamplePositions(std::vector<Eigen::Vector2d>(3)), camctl::Error);
 }
+
+// A highlight creeps onto sample 0 by 2 ΔE per frame while it is trusted (below the fixed
+// 10 ΔE, so step 5 follows it and its reference ends up 8 ΔE off), then covers it (a
+// clear outlier) and leaves at once. Against that reference the clean sample stays 8 ΔE
+// off, inside the hysteresis' band (5–10 ΔE): an unlimited hold would keep it an outlier
+// for good; holdFrames releases it two frames after it was last a clear outlier.
+TEST(ColorTracker, HysteresisReleasesASampleTheOnsetOfItsCorruptionLeftBehind) {
+  // Many samples, as on a real card: with few, the least-squares refinement of RANSAC's
+  // model would absorb much of one inlier's error (its leverage).
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(200, 5);
+  camctl::ColorTrackerSettings settings;
+  settings.hysteresis = 0.5;
+  camctl::ColorTrackerSettings unlimited = settings;
+  unlimited.holdFrames = 1 << 20;
+  ColorTracker limited(digital, settings), forever(digital, unlimited);
+  const Vector3d creep(0.0, 2.0, 0.0);
+  for (int f = 0; f < 20; ++f) {
+    std::vector<Vector3d> frame = transferred(digital, f);
+    if (f >= 5 && f <= 8) frame[0] += (f - 4) * creep;  // the onset, 2–8 ΔE
+    if (f == 9 || f == 10) frame[0] += kOccluder;       // covered: a clear outlier
+    limited.update(frame);
+    forever.update(frame);
+    SCOPED_TRACE("frame " + std::to_string(f));
+    if (f <= 8) {
+      EXPECT_TRUE(limited.samples()[0].inlier);  // each step is below the threshold
+    } else if (f <= 12) {                        // covered, then held two frames
+      EXPECT_FALSE(limited.samples()[0].inlier);
+    } else {
+      if (f == 13) {
+        EXPECT_GT(limited.samples()[0].residual, 5.0);  // against the onset's reference
+      }
+      EXPECT_TRUE(limited.samples()[0].inlier);
+      EXPECT_FALSE(forever.samples()[0].inlier);
+    }
+  }
+  EXPECT_TRUE(limited.samples()[0].trusted);  // κ_t frames after the release
+  for (std::size_t i = 1; i < digital.size(); ++i) EXPECT_TRUE(limited.samples()[i].trusted);
+}
+
+// A hand covers sample 0 and its partial shadow dims the neighbouring sample 1 by 2 ΔE,
+// less than the 5 ΔE that corrupt a reference (and than the 3 ΔE floor of the adaptive
+// threshold). Noise-free frames bring the adaptive threshold down to its floor, whose half
+// (the spatial rule's weak deviation, h = 0.5) would reject the shadowed sample; the weak
+// deviation is never below the floor, so it stays an inlier, while a 4 ΔE shadow on
+// sample 2 beside it is still rejected.
+TEST(ColorTracker, SpatialCoherenceIgnoresDeviationsBelowTheNoiseFloor) {
+  const std::vector<Vector3d> digital = camctl_test::randomLabColors(24, 17);
+  std::vector<Eigen::Vector2d> positions;
+  for (int i = 0; i < 24; ++i) positions.emplace_back(i % 6, i / 6);  // a 6 × 4 grid
+  camctl::ColorTrackerSettings settings;
+  settings.adaptiveFactor = 3.0;
+  settings.anchorSmoothing = 0.3;
+  settings.hysteresis = 0.5;
+  ColorTracker tracker(digital, settings);
+  tracker.setSamplePositions(positions);
+  const Vector3d shadow = Vector3d(-1.0, 0.0, 0.0).normalized();
+  for (int f = 0; f < 14; ++f) {
+    std::vector<Vector3d> frame = transferred(digital, f);
+    if (f >= 8) {
+      frame[0] += kOccluder;
+      frame[1] += 2.0 * shadow;
+      frame[2] += 4.0 * shadow;
+    }
+    tracker.update(frame);
+    SCOPED_TRACE("frame " + std::to_string(f));
+    if (f < 8) continue;
+    EXPECT_NEAR(tracker.lastFrame().threshold, settings.minThreshold, 1e-9);
+    EXPECT_FALSE(tracker.samples()[0].inlier);
+    EXPECT_TRUE(tracker.samples()[1].inlier);
+    if (f == 8) {
+      EXPECT_FALSE(tracker.samples()[2].inlier);  // 4 ΔE beyond the 3 ΔE floor
+    }
+  }
+
+  camctl::ColorTrackerSettings bad = settings;
+  bad.holdFrames = 0;
+  EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
+  bad = {};
+  bad.hysteresis = 0.5;
+  bad.minThreshold = 0.0;  // the weak deviation's floor, also without the adaptive threshold
+  EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
+}
