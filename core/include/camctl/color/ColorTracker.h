@@ -60,13 +60,16 @@ struct ColorTrackerSettings {
   //  - hysteresis h in (0, 1]: an outlier of the last frame stays one while its residual
   //    exceeds h times its threshold (occluders and highlights leave gradually), and, with
   //    setSamplePositions(), so does one next to a clear outlier (they are contiguous).
+  //    That weak bar is never below minThreshold: under it a residual is frame noise.
+  //  - holdFrames: the hysteresis holds an outlier at most this many frames after it was
+  //    last a clear one (rejected by RANSAC or beyond its threshold). An exit takes a frame
+  //    or two; a longer hold is against the reference the corruption's onset left behind
+  //    (step 5 followed it while the sample was trusted). Diagnosed on the seed 1–2 clips
+  //    (bench/README.md, bench_outliers --breakdown).
   double adaptiveFactor = 0.0;
   double minThreshold = 3.0;  // ΔE76, the floor of the adaptive threshold
   double anchorSmoothing = 0.0;
   double hysteresis = 0.0;
-  //  - holdFrames: the hysteresis holds an outlier at most this many frames after it was
-  //    last a clear one (rejected by RANSAC or beyond its threshold): the exit of an
-  //    occluder or highlight takes a frame or two; tuned on the seeds 1–3 clips (bench/README).
   int holdFrames = 2;
 
   // Throws camctl::Error naming the bad setting.
