@@ -191,9 +191,10 @@ int main(int argc, char** argv) {
     app.add_option("SAMPLES", files, "bench_ar --samples CSVs")->required()->type_name("CSV...");
     app.add_flag("--thesis", thesis, "step 2 exactly as in the thesis (no extensions)");
     app.add_flag("--breakdown", breakdown, "false positives by rule and true color error");
-    camctl::cli::CliApp::addValue(app, "--hold-frames",
-                                  camctl::cli::CliApp::integer(settings.holdFrames, 1, 1 << 20),
-                                  "ColorTrackerSettings::holdFrames")
+    camctl::cli::CliApp::addValue(
+        app, "--outlier-hold-frames",
+        camctl::cli::CliApp::integer(settings.outlierHoldFrames, 1, 1 << 20),
+        "ColorTrackerSettings::outlierHoldFrames")
         ->type_name("N");
     if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (thesis) settings.adaptiveFactor = settings.anchorSmoothing = settings.hysteresis = 0.0;

@@ -34,9 +34,9 @@ void ColorTrackerSettings::validate() const {
     throw Error("color tracker: the outlier hysteresis must lie in [0, 1] (0: off), not " +
                 std::to_string(hysteresis));
   }
-  if (holdFrames < 1) {
+  if (outlierHoldFrames < 1) {
     throw Error("color tracker: the outlier hold must last at least 1 frame, not " +
-                std::to_string(holdFrames));
+                std::to_string(outlierHoldFrames));
   }
   if (comebackFrames < 1) {
     throw Error("color tracker: κ_c (comeback frames) must be at least 1, not " +
@@ -155,7 +155,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     // weak residual is against a reference the corruption's onset left behind (step 5
     // followed it while the sample was trusted), not evidence that it is still corrupted.
     const bool held = _settings.hysteresis > 0.0 && wasOutlier && s.inlier && r > weakBar(s) &&
-                      s.framesSinceClear <= _settings.holdFrames;
+                      s.framesSinceClear <= _settings.outlierHoldFrames;
     if (s.driftOutlier || held) s.inlier = false;
   }
   // Spatial coherence (extension): occluders and highlights are contiguous on the card, so

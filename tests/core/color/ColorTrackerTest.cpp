@@ -258,7 +258,7 @@ TEST(ColorTracker, ExtensionsRejectSlowDriftAndWeakNeighboursOfOutliers) {
 // 10 ΔE, so step 5 follows it and its reference ends up 8 ΔE off), then covers it (a
 // clear outlier) and leaves at once. Against that reference the clean sample stays 8 ΔE
 // off, inside the hysteresis' band (5–10 ΔE): an unlimited hold would keep it an outlier
-// for good; holdFrames releases it two frames after it was last a clear outlier.
+// for good; outlierHoldFrames releases it two frames after it was last a clear outlier.
 TEST(ColorTracker, HysteresisReleasesASampleTheOnsetOfItsCorruptionLeftBehind) {
   // Many samples, as on a real card: with few, the least-squares refinement of RANSAC's
   // model would absorb much of one inlier's error (its leverage).
@@ -266,7 +266,7 @@ TEST(ColorTracker, HysteresisReleasesASampleTheOnsetOfItsCorruptionLeftBehind) {
   camctl::ColorTrackerSettings settings;
   settings.hysteresis = 0.5;
   camctl::ColorTrackerSettings unlimited = settings;
-  unlimited.holdFrames = 1 << 20;
+  unlimited.outlierHoldFrames = 1 << 20;
   ColorTracker limited(digital, settings), forever(digital, unlimited);
   const Vector3d creep(0.0, 2.0, 0.0);
   for (int f = 0; f < 20; ++f) {
@@ -328,7 +328,7 @@ TEST(ColorTracker, SpatialCoherenceIgnoresDeviationsBelowTheNoiseFloor) {
   }
 
   camctl::ColorTrackerSettings bad = settings;
-  bad.holdFrames = 0;
+  bad.outlierHoldFrames = 0;
   EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
   bad = {};
   bad.hysteresis = 0.5;

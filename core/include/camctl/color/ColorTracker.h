@@ -61,7 +61,7 @@ struct ColorTrackerSettings {
   //    exceeds h times its threshold (occluders and highlights leave gradually), and, with
   //    setSamplePositions(), so does one next to a clear outlier (they are contiguous).
   //    That weak bar is never below minThreshold: under it a residual is frame noise.
-  //  - holdFrames: the hysteresis holds an outlier at most this many frames after it was
+  //  - outlierHoldFrames: the hysteresis holds an outlier at most this many frames after it was
   //    last a clear one (rejected by RANSAC or beyond its threshold). An exit takes a frame
   //    or two; a longer hold is against the reference the corruption's onset left behind
   //    (step 5 followed it while the sample was trusted). Diagnosed on the seed 1–2 clips
@@ -70,7 +70,7 @@ struct ColorTrackerSettings {
   double minThreshold = 3.0;  // ΔE76, the floor of the adaptive threshold
   double anchorSmoothing = 0.0;
   double hysteresis = 0.0;
-  int holdFrames = 2;
+  int outlierHoldFrames = 2;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;
