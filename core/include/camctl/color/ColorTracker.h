@@ -60,10 +60,17 @@ struct ColorTrackerSettings {
   //  - hysteresis h in (0, 1]: an outlier of the last frame stays one while its residual
   //    exceeds h times its threshold (occluders and highlights leave gradually), and, with
   //    setSamplePositions(), so does one next to a clear outlier (they are contiguous).
+  //    That weak bar is never below minThreshold: under it a residual is frame noise.
+  //  - outlierHoldFrames: the hysteresis holds an outlier at most this many frames after it was
+  //    last a clear one (rejected by RANSAC or beyond its threshold). An exit takes a frame
+  //    or two; a longer hold is against the reference the corruption's onset left behind
+  //    (step 5 followed it while the sample was trusted). Diagnosed on the seed 1–2 clips
+  //    (bench/README.md, bench_outliers --breakdown).
   double adaptiveFactor = 0.0;
   double minThreshold = 3.0;  // ΔE76, the floor of the adaptive threshold
   double anchorSmoothing = 0.0;
   double hysteresis = 0.0;
+  int outlierHoldFrames = 2;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;
@@ -83,7 +90,8 @@ struct ColorSampleState {
   double residual = 0.0;   // ‖A r_i + t − d_i‖ (ΔE76) of step 2; NaN: not observed
   double threshold = 0.0;  // the inlier threshold applied to it (fixed or adaptive)
   int inlierStreak = 0;    // consecutive RANSAC-inlier frames up to this one
-  int validRun = 0;        // length of the inlier run that last stored lastValid (κ_c test)
+  int framesSinceClear = 1 << 20;  // frames since the sample was last a clear outlier
+  int validRun = 0;  // length of the inlier run that last stored lastValid (κ_c test)
   bool hasLastValid = false;
   Eigen::Vector3d reference = Eigen::Vector3d::Zero();   // r_i for the next frame (step 5)
   Eigen::Vector3d lastValid = Eigen::Vector3d::Zero();   // step 3
