@@ -107,23 +107,41 @@ ObjectLayer ArPipeline::balancedLayer(const MarkerPose& pose, BalanceMode mode) 
   return _renderer->render(pose, nullptr);
 }
 
-FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
+void ArPipeline::checkFrame(const cv::Mat& frame, int index) const {
   if (frame.type() != CV_8UC3 || frame.cols != _intrinsics.width ||
       frame.rows != _intrinsics.height) {
-    throw Error("frame " + std::to_string(_frame) + " is not an 8-bit BGR image of " +
+    throw Error("frame " + std::to_string(index) + " is not an 8-bit BGR image of " +
                 std::to_string(_intrinsics.width) + "x" + std::to_string(_intrinsics.height));
   }
-  FrameReport report;
-  report.frame = _frame++;
+}
 
+FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
+  return compose(frame, locate(frame), output);
+}
+
+LocatedFrame ArPipeline::locate(const cv::Mat& frame) {
+  checkFrame(frame, _locatedFrame++);
   // Marker and pose (the black-box tracking of ch. 5 §5.1).
-  auto start = Clock::now();
+  const auto start = Clock::now();
   cv::Mat gray;
   cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-  const std::optional<MarkerPose> pose = _source->locate(gray, _intrinsics);
-  report.times.detect = millisecondsSince(start);
-  report.pose = _source->lastStats();
+  LocatedFrame located;
+  located.pose = _source->locate(gray, _intrinsics);
+  located.stats = _source->lastStats();
+  located.detectMs = millisecondsSince(start);
+  return located;
+}
+
+FrameReport ArPipeline::compose(const cv::Mat& frame, const LocatedFrame& located,
+                                cv::Mat& output) {
+  checkFrame(frame, _frame);
+  FrameReport report;
+  report.frame = _frame++;
+  const std::optional<MarkerPose>& pose = located.pose;
+  report.times.detect = located.detectMs;
+  report.pose = located.stats;
   report.corners.fill(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  Clock::time_point start;
 
   // Step 1: card colors; steps 2–5: tracking.
   if (pose) {

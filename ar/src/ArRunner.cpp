@@ -40,6 +40,13 @@ double processCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// CPU time of the calling thread only.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::string lowerExtension(const std::string& name) {
   std::string extension = std::filesystem::path(name).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -146,6 +153,15 @@ std::string RunSummary::text() const {
                 loopSeconds > 0.0 ? frames / loopSeconds : 0.0,
                 frames > 0 ? 1000.0 * loopCpuSeconds / frames : 0.0, loopCpuSeconds, loopSeconds);
   out << buffer;
+  const auto perFrame = [&](double seconds) {
+    return frames > 0 ? 1000.0 * seconds / frames : 0.0;
+  };
+  std::snprintf(buffer, sizeof buffer,
+                "  threads: locate %.1f ms busy (%.1f ms CPU), compose %.1f ms busy (%.1f ms CPU; "
+                "llvmpipe's rasterizer threads not included) per frame\n",
+                perFrame(locateThread.busySeconds), perFrame(locateThread.cpuSeconds),
+                perFrame(composeThread.busySeconds), perFrame(composeThread.cpuSeconds));
+  out << buffer;
   out << video << "\n";
   return out.str();
 }
@@ -245,14 +261,20 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   const double cpuStart = processCpuSeconds();
   const auto loopStart = Clock::now();
 
-  // Three threads (decode → process → encode), so that decoding frame k + 1 and encoding
-  // frame k − 1 overlap the processing of frame k. The processing (OSG, GL) stays on this
-  // thread; the encoder thread also keeps the per-frame books (diagnostics, summary,
-  // progress), which this thread reads only after joining it.
+  // Four threads (decode → locate → compose → encode; thesis ch. 5 §5, Fig. 25), so that
+  // decoding frame k + 2, detecting the marker in frame k + 1 and encoding frame k − 1
+  // overlap the sampling, tracking, render and composite of frame k: on two cores the
+  // detection and the render, the two largest stages, no longer add up on one thread. The
+  // composing (OSG, GL) stays on this thread; the encoder thread also keeps the per-frame
+  // books (diagnostics, summary, progress), which this thread reads only after joining it.
   struct Decoded {
     cv::Mat frame;
     std::int64_t pts = 0;
     double decodeMs = 0.0;
+  };
+  struct Located {
+    Decoded decoded;
+    LocatedFrame located;
   };
   struct Processed {
     cv::Mat composed;
@@ -260,9 +282,10 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
     FrameReport report;
   };
   BoundedQueue<Decoded> decoded(3);
+  BoundedQueue<Located> located(2);
   BoundedQueue<Processed> processed(3);
   const long readLimit = options.maxFrames > 0 ? options.maxFrames : -1;
-  std::exception_ptr decodeError;
+  std::exception_ptr decodeError, locateError;
   std::thread decoder([&, first = std::move(first)]() mutable {
     try {
       Decoded item{std::move(first.bgr), first.pts, 0.0};  // the first frame was decoded above
@@ -283,6 +306,29 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
       decodeError = std::current_exception();
     }
     decoded.close();
+  });
+  ThreadLoad locateLoad, composeLoad;
+  std::thread locator([&]() {
+    try {
+      const double cpuStart = threadCpuSeconds();
+      int index = 0;
+      while (std::optional<Decoded> item = decoded.pop()) {
+        const cv::Mat& current = item->frame;
+        if (current.cols != width || current.rows != height || current.type() != CV_8UC3)
+          throw Error("video '" + options.video + "': frame " + std::to_string(index) +
+                      " changes size or type");
+        const auto start = Clock::now();
+        LocatedFrame pose = pipeline.locate(current);
+        locateLoad.busySeconds += 1e-3 * millisecondsSince(start);
+        locateLoad.cpuSeconds = threadCpuSeconds() - cpuStart;
+        if (!located.push(Located{std::move(*item), std::move(pose)})) break;  // stopped
+        ++index;
+      }
+    } catch (...) {
+      locateError = std::current_exception();
+      decoded.close();
+    }
+    located.close();
   });
   StageTimes sum;
   double references = 0, inliers = 0, outliers = 0, comebacks = 0;
@@ -313,40 +359,44 @@ RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* int
   });
   const auto stopThreads = [&]() {
     decoded.close();
+    located.close();
     processed.close();
-    if (decoder.joinable()) decoder.join();
-    if (encoder.joinable()) encoder.join();
+    for (std::thread* t : {&decoder, &locator, &encoder})
+      if (t->joinable()) t->join();
   };
   bool interruptedHere = false;
   try {
-    int index = 0;
-    while (std::optional<Decoded> item = decoded.pop()) {
+    const double cpuStart = threadCpuSeconds();
+    while (std::optional<Located> item = located.pop()) {
       if (interrupted && *interrupted) {
         interruptedHere = true;
         break;
       }
-      const cv::Mat& current = item->frame;
-      if (current.cols != width || current.rows != height || current.type() != CV_8UC3)
-        throw Error("video '" + options.video + "': frame " + std::to_string(index) +
-                    " changes size or type");
       Processed out;
-      out.pts = item->pts;
-      out.report = pipeline.process(current, out.composed);
-      out.report.times.decode = item->decodeMs;
+      out.pts = item->decoded.pts;
+      const auto start = Clock::now();
+      out.report = pipeline.compose(item->decoded.frame, item->located, out.composed);
+      composeLoad.busySeconds += 1e-3 * millisecondsSince(start);
+      out.report.times.decode = item->decoded.decodeMs;
       if (!processed.push(std::move(out))) break;  // the encoder failed
-      ++index;
     }
+    composeLoad.cpuSeconds = threadCpuSeconds() - cpuStart;
   } catch (...) {
     stopThreads();
     throw;
   }
-  // Let the encoder drain what was processed, then stop the decoder.
+  // Let the encoder drain what was composed, then stop the locator and the decoder.
   processed.close();
   encoder.join();
+  located.close();
   decoded.close();
+  locator.join();
   decoder.join();
   if (encodeError) std::rethrow_exception(encodeError);
+  if (locateError) std::rethrow_exception(locateError);
   if (decodeError) std::rethrow_exception(decodeError);
+  summary.locateThread = locateLoad;
+  summary.composeThread = composeLoad;
   summary.video = videoSummary(reader, writer, video.encoding);
   summary.interrupted = interruptedHere;
   progress.clear();

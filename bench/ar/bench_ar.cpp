@@ -13,7 +13,9 @@
 //    it is not, and (for a planar target, --target) the corner error in pixels against the
 //    truth's c0x..c3y; run it on a clip of another image to count false detections;
 //  - speed: end-to-end frames per second (decode, pipeline, encode to a temporary file)
-//    with the per-stage breakdown.
+//    with the per-stage breakdown, serially here (beside the evaluation), then as camctl-ar
+//    runs it (camctl::ar::runAr: decode → locate → compose → encode in four threads) with
+//    fps, CPU ms per frame over all threads and each pipeline thread's busy time.
 // The balanced colors are evaluated on the CPU with the same camctl::ColorField and
 // AffineColorMap that ColorBalancePass and camctl-ar use, from one extra unbalanced render
 // per frame (outside the timed path).
@@ -26,6 +28,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
@@ -35,10 +38,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
 #include <osg/Notify>
+#include <osgDB/WriteFile>
 
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
 #include "camctl/ar/ArPipeline.h"
+#include "camctl/ar/ArRunner.h"
 #include "camctl/ar/ObjectRenderer.h"
 #include "camctl/ar/TargetTracker.h"
 #include "camctl/color/ColorSpace.h"
@@ -119,6 +124,49 @@ double mean(const std::vector<double>& values) {
   return values.empty() ? NAN : sum / values.size();
 }
 
+struct SpeedRun {
+  RunSummary summary;
+  double cpuMsPerFrame() const {
+    return summary.frames > 0 ? 1000.0 * summary.loopCpuSeconds / summary.frames : 0.0;
+  }
+  double loopFps() const {
+    return summary.loopSeconds > 0.0 ? summary.frames / summary.loopSeconds : 0.0;
+  }
+};
+
+// camctl-ar's own run (runAr, its threads and video I/O) on `options`, its output removed.
+SpeedRun runLikeCamctlAr(const ArOptions& options) {
+  SpeedRun run{runAr(options, nullptr)};
+  std::error_code ignored;
+  fs::remove(options.output, ignored);
+  return run;
+}
+
+void printSpeedRuns(const std::vector<SpeedRun>& runs) {
+  std::printf(
+      "camctl-ar end to end (runAr: decode → locate → compose → encode, four threads):\n\n"
+      "| run | fps (frame loop) | fps (with start-up) | CPU ms per frame, all threads | "
+      "locate busy ms | compose busy ms |\n|---|---:|---:|---:|---:|---:|\n");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunSummary& s = runs[i].summary;
+    const double n = std::max(s.frames, 1);
+    std::printf("| %zu | %.1f | %.1f | %.1f | %.1f | %.1f |\n", i + 1, runs[i].loopFps(),
+                s.seconds > 0 ? s.frames / s.seconds : 0.0, runs[i].cpuMsPerFrame(),
+                1000.0 * s.locateThread.busySeconds / n, 1000.0 * s.composeThread.busySeconds / n);
+  }
+  std::vector<SpeedRun> sorted = runs;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const SpeedRun& a, const SpeedRun& b) { return a.loopFps() < b.loopFps(); });
+  const SpeedRun& median = sorted[sorted.size() / 2];
+  const StageTimes& t = median.summary.meanTimes;
+  std::printf(
+      "\nmedian run: %.1f fps, %.1f ms CPU per frame; stage wall ms per frame (threads "
+      "overlap): decode %.2f, detect + pose %.2f, sample %.2f, track %.2f, field %.2f, render + "
+      "balance %.2f, composite %.2f, encode %.2f\n",
+      median.loopFps(), median.cpuMsPerFrame(), t.decode, t.detect, t.sample, t.track, t.field,
+      t.render, t.composite, t.encode);
+}
+
 void machineCheck() {
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) < 0) load[0] = -1;
@@ -188,6 +236,12 @@ int main(int argc, char** argv) {
                                   camctl::cli::CliApp::number(hysteresis, 0.0, 1.0),
                                   "outlier hysteresis H")
         ->type_name("H");
+    int speedRuns = 1;
+    camctl::cli::CliApp::addValue(app, "--speed-runs",
+                                  camctl::cli::CliApp::integer(speedRuns, 0, 50),
+                                  "camctl-ar end-to-end runs after the evaluation (default 1; 0: "
+                                  "none)")
+        ->type_name("N");
     bool thesis = false;
     app.add_flag("--thesis", thesis, "step 2 exactly as in the thesis (no extensions)");
     camctl::cli::CliApp::addValue(app, "--pixel-stride",
@@ -444,6 +498,39 @@ int main(int argc, char** argv) {
         "RANSAC threshold %.1f ΔE76; extensions: adaptive factor %.2f (min %.1f ΔE), anchor "
         "smoothing %.2f, hysteresis %.2f\n",
         cpuMs / n, threshold, adaptive, settings.tracker.minThreshold, anchor, hysteresis);
+    if (speedRuns == 0) return 0;
+
+    // The same clip as camctl-ar runs it: the toy model from a file, the truth's vertical
+    // field of view, the default (camctl-ar) settings but this bench's render and LUT sizes.
+    const fs::path scratch = fs::temp_directory_path() / ("bench_ar_" + std::to_string(getpid()));
+    fs::create_directories(scratch);
+    struct Cleanup {
+      fs::path path;
+      ~Cleanup() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+      }
+    } cleanup{scratch};
+    ArOptions options;
+    options.video = video;
+    options.model = (scratch / "toy.osgt").string();
+    if (!osgDB::writeNodeFile(*model, options.model))
+      throw camctl::Error("cannot write the toy model to '" + options.model + "'");
+    options.output = (scratch / "out.mp4").string();
+    options.card = target.empty() ? cardPath : "";
+    options.target = target;
+    options.targetWidth = targetWidth;
+    options.targetSamples = targetSamples;
+    options.akaze = akaze;
+    options.fov = 2.0 * std::atan(0.5 * k.height / k.fy) * 180.0 / std::numbers::pi;
+    options.renderSize = renderSize;
+    options.lutSize = lutSize;
+    options.maxFrames = maxFrames;
+    options.progress = false;
+    std::printf("\n");
+    std::vector<SpeedRun> runs;
+    for (int i = 0; i < speedRuns; ++i) runs.push_back(runLikeCamctlAr(options));
+    printSpeedRuns(runs);
     return 0;
   });
 }

@@ -57,6 +57,14 @@ struct FrameReport {
   StageTimes times;
 };
 
+// What ArPipeline::locate() found in one frame: the pose (nullopt when the marker is not
+// there), the PoseSource's statistics and the time it took.
+struct LocatedFrame {
+  std::optional<MarkerPose> pose;
+  PoseStats stats;
+  double detectMs = 0.0;
+};
+
 struct ArPipelineSettings {
   BalanceMode balance = BalanceMode::Rbf;
   bool sideBySide = false;  // a 2x2 grid: input | none / affine | rbf, half size each
@@ -82,7 +90,15 @@ class ArPipeline {
 
   // Processes one 8-bit BGR frame into `output` (the composited frame, or the side-by-side
   // panels). Throws camctl::Error for a frame of the wrong size or type.
+  // Same as compose(frame, locate(frame), output).
   FrameReport process(const cv::Mat& frame, cv::Mat& output);
+
+  // The two halves of process(), so that a caller can pipeline them (ArRunner detects frame
+  // i + 1 on one thread while another renders frame i): locate() touches only the
+  // PoseSource, compose() everything else, so each may run on its own thread as long as
+  // each half sees the frames in order. Both throw camctl::Error for a bad frame.
+  LocatedFrame locate(const cv::Mat& frame);
+  FrameReport compose(const cv::Mat& frame, const LocatedFrame& located, cv::Mat& output);
 
   // The size of what process() writes.
   cv::Size outputSize() const;
@@ -103,6 +119,7 @@ class ArPipeline {
 
  private:
   ObjectLayer balancedLayer(const MarkerPose& pose, BalanceMode mode);
+  void checkFrame(const cv::Mat& frame, int index) const;
 
   const common::MarkerCard& _card;
   common::CameraIntrinsics _intrinsics;
@@ -116,7 +133,8 @@ class ArPipeline {
   std::optional<MarkerPose> _lastPose, _displayedPose;
   ObjectLayer _layer;
   int _framesSinceDetection = 0;
-  int _frame = 0;
+  int _frame = 0;         // frames composed
+  int _locatedFrame = 0;  // frames located (ahead of _frame while pipelined)
 };
 
 // The card's corners (top-left, top-right, bottom-right, bottom-left) in frame pixels.

@@ -1,7 +1,8 @@
 #pragma once
 // camctl-ar end to end: opens and checks every input (cheap checks first), decodes the
 // video, runs ArPipeline on each frame, encodes the result through a temporary file (the
-// decoder, the processing and the encoder overlap in three threads), writes the diagnostics
+// decoder, the marker detection, the rest of the processing and the encoder overlap in four
+// threads), writes the diagnostics
 // CSV, shows progress and returns the summary.
 #include <csignal>
 #include <string>
@@ -11,6 +12,12 @@
 
 namespace camctl::ar {
 
+// One pipeline thread's load over the frame loop: wall time spent in its stage (not waiting
+// on a queue) and the thread's own CPU time. The larger busy time bounds the frame rate.
+struct ThreadLoad {
+  double busySeconds = 0.0, cpuSeconds = 0.0;
+};
+
 struct RunSummary {
   int frames = 0, detected = 0, held = 0, visible = 0;
   bool interrupted = false;
@@ -19,6 +26,8 @@ struct RunSummary {
   double loopCpuSeconds = 0.0;  // CPU time of all threads during the frame loop
   double meanReferences = 0.0, meanInliers = 0.0, meanOutliers = 0.0, meanComebacks = 0.0;
   StageTimes meanTimes;
+  ThreadLoad locateThread;   // pipeline.locate(): gray conversion, marker or target pose
+  ThreadLoad composeThread;  // pipeline.compose(): sampling, tracking, render, composite
   std::string text() const;  // the summary printed at the end
   std::string output;
   int width = 0, height = 0;
