@@ -157,8 +157,15 @@ void addTuning(CLI::App& app, ArOptions& o) {
       "rbf: bake the field into an N³ LUT per frame and look it up per pixel (default 17); 0: "
       "evaluate the field per pixel over every reference")
       ->type_name("N");
-  cli::CliApp::addValue(app, "--decimate", cli::CliApp::number(o.decimate, 1.0, 8.0),
-                        "AprilTag quad decimation (default 2; 1 = full resolution)")
+  cli::CliApp::addValue(
+      app, "--decimate",
+      [&o](const std::string& option, const std::string& text) {
+        o.decimate = cli::parseNumber(option, text, 0.0, 8.0);
+        if (o.decimate > 0.0 && o.decimate < 1.0)
+          throw Error("--decimate: 0 (from the frame width) or 1 ... 8, not " + text);
+      },
+      "AprilTag quad decimation (default 0: the frame width / 640, i.e. 2 at 720p, 3 at 1080p; "
+      "1 = full resolution)")
       ->type_name("D");
   cli::CliApp::addValue(app, "--hold-frames", cli::CliApp::integer(o.holdFrames, 0, 1000),
                         "tracking loss: hold the last pose N frames, then hide (default 5)")

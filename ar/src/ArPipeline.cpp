@@ -50,17 +50,6 @@ void applyAffine(ObjectLayer& layer, const camctl::AffineColorMap& map) {
   }
 }
 
-std::array<Eigen::Vector2d, 4> cardCorners(const common::MarkerCard& card, const MarkerPose& pose,
-                                           const common::CameraIntrinsics& intrinsics) {
-  const double x = 0.5 * card.size().x(), y = 0.5 * card.size().y();
-  const Eigen::Vector3d corners[4] = {{-x, y, 0}, {x, y, 0}, {x, -y, 0}, {-x, -y, 0}};
-  std::array<Eigen::Vector2d, 4> pixels;
-  for (int i = 0; i < 4; ++i)
-    pixels[i] = pose.project(intrinsics, corners[i])
-                    .value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-  return pixels;
-}
-
 ArPipeline::ArPipeline(const common::MarkerCard& card, osg::Node* placedModel,
                        const common::CameraIntrinsics& intrinsics,
                        const ArPipelineSettings& settings)

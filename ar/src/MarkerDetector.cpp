@@ -13,6 +13,30 @@
 
 namespace camctl::ar {
 
+namespace {
+
+// The pixels covering `points`, clipped to `whole`.
+cv::Rect pixelBox(const std::vector<Eigen::Vector2d>& points, const cv::Rect& whole) {
+  double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+  for (const Eigen::Vector2d& p : points) {
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
+  }
+  if (points.empty()) return {};
+  const auto clamp = [](double v, int hi) {
+    return static_cast<int>(std::clamp(v, -1.0, hi + 1.0));
+  };
+  return cv::Rect(
+             cv::Point(clamp(std::floor(x0), whole.width), clamp(std::floor(y0), whole.height)),
+             cv::Point(clamp(std::ceil(x1), whole.width) + 1,
+                       clamp(std::ceil(y1), whole.height) + 1)) &
+         whole;
+}
+
+}  // namespace
+
 std::optional<Eigen::Vector2d> MarkerPose::project(const common::CameraIntrinsics& k,
                                                    const Eigen::Vector3d& p) const {
   const Eigen::Vector3d c = rotation * p + translation;
@@ -31,15 +55,29 @@ MarkerPose MarkerPose::fromRodrigues(const cv::Mat& rvec, const cv::Mat& tvec) {
   return pose;
 }
 
+std::array<Eigen::Vector2d, 4> cardCorners(const common::MarkerCard& card, const MarkerPose& pose,
+                                           const common::CameraIntrinsics& intrinsics) {
+  const double x = 0.5 * card.size().x(), y = 0.5 * card.size().y();
+  const Eigen::Vector3d corners[4] = {{-x, y, 0}, {x, y, 0}, {x, -y, 0}, {-x, -y, 0}};
+  std::array<Eigen::Vector2d, 4> pixels;
+  for (int i = 0; i < 4; ++i)
+    pixels[i] = pose.project(intrinsics, corners[i])
+                    .value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return pixels;
+}
+
 MarkerDetector::MarkerDetector(const common::MarkerCard& card,
                                const MarkerDetectorSettings& settings)
     : _card(card), _settings(settings) {
-  if (!(settings.decimate >= 1.0f && settings.decimate <= 8.0f))
-    throw Error("marker detector: decimation must lie in [1, 8]");
+  if (!(settings.decimate == 0.0f || (settings.decimate >= 1.0f && settings.decimate <= 8.0f)))
+    throw Error("marker detector: decimation must lie in [1, 8] (or 0: from the frame width)");
+  if (settings.detectWidth < 64)
+    throw Error("marker detector: the detection width must be at least 64 pixels");
+  if (settings.fullFrameInterval < 1)
+    throw Error("marker detector: the full-frame interval must be at least 1 frame");
   _family = tag36h11_create();
   _detector = apriltag_detector_create();
   apriltag_detector_add_family(_detector, _family);
-  _detector->quad_decimate = settings.decimate;
   _detector->nthreads = std::max(1, settings.threads);
   _detector->refine_edges = true;
 }
@@ -47,6 +85,12 @@ MarkerDetector::MarkerDetector(const common::MarkerCard& card,
 MarkerDetector::~MarkerDetector() {
   apriltag_detector_destroy(_detector);
   tag36h11_destroy(_family);
+}
+
+float MarkerDetector::decimationFor(int width) const {
+  if (_settings.decimate > 0.0f) return _settings.decimate;
+  // libapriltag decimates by whole factors (1.5 aside), so round down.
+  return static_cast<float>(std::clamp(width / _settings.detectWidth, 1, 8));
 }
 
 std::vector<TagDetection> MarkerDetector::detectIn(const cv::Mat& gray, const cv::Rect& region) {
@@ -77,6 +121,7 @@ std::vector<TagDetection> MarkerDetector::detect(const cv::Mat& gray) {
   if (gray.empty() || gray.type() != CV_8UC1)
     throw Error("marker detector: needs an 8-bit gray image");
   const cv::Rect whole(0, 0, gray.cols, gray.rows);
+  _detector->quad_decimate = decimationFor(gray.cols);
   _lastUsedRoi = false;
   std::vector<TagDetection> detections;
   bool cardTagSeen = false;
@@ -84,7 +129,8 @@ std::vector<TagDetection> MarkerDetector::detect(const cv::Mat& gray) {
     return std::any_of(list.begin(), list.end(),
                        [&](const TagDetection& d) { return _card.findTag(d.id) != nullptr; });
   };
-  if (_settings.regionOfInterest && _lastBox.area() > 0) {
+  if (_settings.regionOfInterest && _lastBox.area() > 0 &&
+      _roiSearches < _settings.fullFrameInterval) {
     const int grow =
         static_cast<int>(_settings.roiMargin * std::max(_lastBox.width, _lastBox.height));
     const cv::Rect roi = cv::Rect(_lastBox.x - grow, _lastBox.y - grow, _lastBox.width + 2 * grow,
@@ -100,34 +146,44 @@ std::vector<TagDetection> MarkerDetector::detect(const cv::Mat& gray) {
     detections = detectIn(gray, whole);
     cardTagSeen = seesCardTag(detections);
   }
+  _roiSearches = _lastUsedRoi ? _roiSearches + 1 : 0;
   // The next ROI: the bounding box of this frame's card tags.
   _lastBox = cv::Rect();
   if (cardTagSeen) {
-    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
-    for (const TagDetection& d : detections) {
-      if (!_card.findTag(d.id)) continue;
-      for (const Eigen::Vector2d& c : d.corners) {
-        x0 = std::min(x0, c.x());
-        y0 = std::min(y0, c.y());
-        x1 = std::max(x1, c.x());
-        y1 = std::max(y1, c.y());
-      }
-    }
-    _lastBox = cv::Rect(cv::Point(int(std::floor(x0)), int(std::floor(y0))),
-                        cv::Point(int(std::ceil(x1)) + 1, int(std::ceil(y1)) + 1)) &
-               whole;
+    std::vector<Eigen::Vector2d> corners;
+    for (const TagDetection& d : detections)
+      if (_card.findTag(d.id)) corners.insert(corners.end(), d.corners.begin(), d.corners.end());
+    _lastBox = pixelBox(corners, whole);
   }
   return detections;
 }
 
 std::optional<MarkerPose> MarkerDetector::estimatePose(
     const std::vector<TagDetection>& detections, const common::CameraIntrinsics& intrinsics) const {
+  std::optional<MarkerPose> pose = poseFromTags(detections, intrinsics, -1);
+  const int tags = pose ? pose->tags : 0;
+  if (tags < 2 || pose->reprojectionError <= _settings.maxTagDisagreement) return pose;
+  // The tags disagree (one partly covered, by a hand say, still decodes with a corner off):
+  // the pose without the tag that fits worst, when the others agree.
+  std::optional<MarkerPose> best;
+  for (int left = 0; left < static_cast<int>(detections.size()); ++left) {
+    if (!_card.findTag(detections[left].id)) continue;
+    std::optional<MarkerPose> without = poseFromTags(detections, intrinsics, left);
+    if (without && (!best || without->reprojectionError < best->reprojectionError)) best = without;
+  }
+  return best && best->reprojectionError <= _settings.maxTagDisagreement ? best : pose;
+}
+
+std::optional<MarkerPose> MarkerDetector::poseFromTags(const std::vector<TagDetection>& detections,
+                                                       const common::CameraIntrinsics& intrinsics,
+                                                       int leftOut) const {
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;
   int tags = 0;
-  for (const TagDetection& d : detections) {
+  for (int i = 0; i < static_cast<int>(detections.size()); ++i) {
+    const TagDetection& d = detections[i];
     const common::MarkerTag* tag = _card.findTag(d.id);
-    if (!tag) continue;
+    if (!tag || i == leftOut) continue;
     ++tags;
     for (int c = 0; c < 4; ++c) {
       object.emplace_back(tag->corners[c].x(), tag->corners[c].y(), 0.0);
@@ -163,11 +219,21 @@ std::optional<MarkerPose> MarkerDetector::estimatePose(
   return pose;
 }
 
+cv::Rect MarkerDetector::cardBox(const MarkerPose& pose, const common::CameraIntrinsics& intrinsics,
+                                 const cv::Size& frame) const {
+  // The whole card, not only the tags seen: a tag outside the view so far lies inside it.
+  const std::array<Eigen::Vector2d, 4> corners = cardCorners(_card, pose, intrinsics);
+  for (const Eigen::Vector2d& c : corners)
+    if (!c.allFinite()) return {};
+  return pixelBox({corners.begin(), corners.end()}, cv::Rect(cv::Point(0, 0), frame));
+}
+
 std::optional<MarkerPose> MarkerDetector::locate(const cv::Mat& gray,
                                                  const common::CameraIntrinsics& intrinsics) {
   const std::vector<TagDetection> detections = detect(gray);
   std::optional<MarkerPose> pose = estimatePose(detections, intrinsics);
   if (!pose) _lastBox = cv::Rect();
+  if (pose) _lastBox |= cardBox(*pose, intrinsics, gray.size());
   _stats = PoseStats{static_cast<int>(detections.size()), pose ? pose->tags : 0, 0.0};
   if (pose)
     _stats.confidence =

@@ -26,7 +26,7 @@ struct ArOptions {
   int maxFrames = 0;      // 0: all
   int renderSize = 256;   // side of the object render window, pixels
   int lutSize = 17;       // rbf: N³ LUT baked from the field per frame; 0: per-pixel field
-  double decimate = 2.0;  // libapriltag quad_decimate
+  double decimate = 0.0;  // libapriltag quad_decimate; 0: from the frame width (MarkerDetector)
   int holdFrames = 5;     // tracking loss: frames the last pose is held before hiding
   int threads = 2;
   double ransacThreshold = 10.0;  // ΔE76 (ch. 5 §5.1, Figs. 23–24)

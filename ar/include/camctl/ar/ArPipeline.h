@@ -137,10 +137,6 @@ class ArPipeline {
   int _locatedFrame = 0;  // frames located (ahead of _frame while pipelined)
 };
 
-// The card's corners (top-left, top-right, bottom-right, bottom-left) in frame pixels.
-std::array<Eigen::Vector2d, 4> cardCorners(const common::MarkerCard& card, const MarkerPose& pose,
-                                           const common::CameraIntrinsics& intrinsics);
-
 // The affine baseline applied to the rendered object's pixels (alpha > 0), in Lab.
 void applyAffine(ObjectLayer& layer, const camctl::AffineColorMap& map);
 

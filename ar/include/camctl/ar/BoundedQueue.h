@@ -1,9 +1,9 @@
 #pragma once
 // A small blocking FIFO of bounded capacity between the stages of camctl-ar's frame pipeline
 // (decode → locate → compose → encode run in four threads, so that decoding frame k + 2,
-// locating the marker in frame k + 1 and encoding frame k − 1 overlap composing frame k). close() wakes every waiter:
-// push() then drops its item and returns false, pop() drains what is left and then
-// returns nullopt.
+// locating the marker in frame k + 1 and encoding frame k − 1 overlap composing frame k). close()
+// wakes every waiter: push() then drops its item and returns false, pop() drains what is left and
+// then returns nullopt.
 #include <condition_variable>
 #include <cstddef>
 #include <deque>

@@ -1,9 +1,12 @@
 #pragma once
 // Finds the card's AprilTags (libapriltag, tag36h11) in video frames and the card's pose
 // from their corners (OpenCV solvePnP, IPPE for planar targets). This is the "black box"
-// position tracking of ch. 5 §5.1; it is kept fast by decimation (quad_decimate) and by
-// searching a region of interest around the last detection first, falling back to the
-// whole frame when the tag is not found there.
+// position tracking of ch. 5 §5.1; it is kept fast by decimation (quad_decimate, scaled to
+// the frame width so that the quad search sees about detectWidth pixels at any video size;
+// libapriltag's refine_edges then fits the corners on the full-resolution frame) and by
+// searching a region of interest around the card's last pose first, falling back to the
+// whole frame when no card tag is found there and every fullFrameInterval frames (so that a
+// tag that was outside the region, e.g. of a card entering the frame, is found).
 #include <array>
 #include <optional>
 #include <vector>
@@ -33,11 +36,18 @@ struct TagDetection {
 };
 
 struct MarkerDetectorSettings {
-  float decimate = 2.0f;              // libapriltag quad_decimate (1: full resolution)
-  int threads = 2;                    // libapriltag worker threads
-  bool regionOfInterest = true;       // search around the last detection first
-  double roiMargin = 1.0;             // ROI = tags' bounding box grown by this × its size
+  // libapriltag quad_decimate (1: full resolution); 0: the frame width / detectWidth,
+  // rounded down, at least 1 (2 at 1280 × 720, 3 at 1920 × 1080).
+  float decimate = 0.0f;
+  int detectWidth = 640;
+  int threads = 2;               // libapriltag worker threads
+  bool regionOfInterest = true;  // search around the last detection first
+  double roiMargin = 1.0;        // ROI = the card's last bounding box grown by this × its size
+  int fullFrameInterval = 10;    // at most this many ROI searches in a row, then the whole frame
   double maxReprojectionError = 4.0;  // pixels; worse poses are rejected
+  // Pixels: tags whose joint pose reprojects worse than this are in disagreement; the pose
+  // then leaves out the tag that fits worst (when the rest agree within it).
+  double maxTagDisagreement = 1.0;
 };
 
 class MarkerDetector : public PoseSource {
@@ -61,14 +71,25 @@ class MarkerDetector : public PoseSource {
   // Forget the last detection (the next search covers the whole frame).
   void reset() { _lastBox = cv::Rect(); }
 
-  // Pose from detections of the card's tags (all corners together, IPPE).
+  // Pose from detections of the card's tags (all corners together, IPPE); a tag that
+  // disagrees with the others (maxTagDisagreement) is left out.
   std::optional<MarkerPose> estimatePose(const std::vector<TagDetection>& detections,
                                          const common::CameraIntrinsics& intrinsics) const;
 
   bool lastSearchUsedRoi() const { return _lastUsedRoi; }
+  // The quad_decimate used on frames `width` pixels wide.
+  float decimationFor(int width) const;
 
  private:
   std::vector<TagDetection> detectIn(const cv::Mat& gray, const cv::Rect& region);
+  // The pose from the card tags among `detections` except detections[leftOut] (-1: none).
+  std::optional<MarkerPose> poseFromTags(const std::vector<TagDetection>& detections,
+                                         const common::CameraIntrinsics& intrinsics,
+                                         int leftOut) const;
+  // The bounding box of the card's outline at `pose`, clipped to the frame (empty when a
+  // corner lies behind the camera).
+  cv::Rect cardBox(const MarkerPose& pose, const common::CameraIntrinsics& intrinsics,
+                   const cv::Size& frame) const;
 
   const common::MarkerCard& _card;
   MarkerDetectorSettings _settings;
@@ -76,6 +97,7 @@ class MarkerDetector : public PoseSource {
   apriltag_family* _family = nullptr;
   cv::Rect _lastBox;
   bool _lastUsedRoi = false;
+  int _roiSearches = 0;  // ROI searches since the last full-frame search
   PoseStats _stats;
 };
 

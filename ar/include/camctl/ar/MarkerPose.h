@@ -1,5 +1,6 @@
 #pragma once
 // The pose of the marker (the printed card or a planar target) in a video frame.
+#include <array>
 #include <optional>
 
 #include <Eigen/Core>
@@ -8,6 +9,10 @@
 
 namespace cv {
 class Mat;
+}
+
+namespace camctl::common {
+class MarkerCard;
 }
 
 namespace camctl::ar {
@@ -26,5 +31,10 @@ struct MarkerPose {
   std::optional<Eigen::Vector2d> project(const common::CameraIntrinsics& k,
                                          const Eigen::Vector3d& p) const;
 };
+
+// The card's corners (top-left, top-right, bottom-right, bottom-left) in frame pixels; NaN
+// for a corner behind the camera.
+std::array<Eigen::Vector2d, 4> cardCorners(const common::MarkerCard& card, const MarkerPose& pose,
+                                           const common::CameraIntrinsics& intrinsics);
 
 }  // namespace camctl::ar
