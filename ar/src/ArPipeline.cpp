@@ -109,7 +109,8 @@ FrameReport ArPipeline::process(const cv::Mat& frame, cv::Mat& output) {
 }
 
 LocatedFrame ArPipeline::locate(const cv::Mat& frame) {
-  checkFrame(frame, _locatedFrame++);
+  checkFrame(frame, _locatedFrame);
+  ++_locatedFrame;
   // Marker and pose (the black-box tracking of ch. 5 §5.1).
   const auto start = Clock::now();
   cv::Mat gray;

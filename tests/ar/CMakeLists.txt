@@ -13,6 +13,7 @@ set(CAMCTL_APRILTAG_TEST_DATA
   "libapriltag test photos with ground-truth corners (tests/ar)")
 # TargetTrackerTest: python3-skimage's photographs as planar targets (SkimageData.h).
 camctl_add_test(test_ar SOURCES ArComponentsTest.cpp TargetTrackerTest.cpp
+  MarkerDetectorTrackingTest.cpp ArPipelineStagesTest.cpp
   LIBS camctl_ar camctl_test_data)
 target_compile_definitions(test_ar PRIVATE
   CAMCTL_APRILTAG_TEST_DATA="${CAMCTL_APRILTAG_TEST_DATA}"

@@ -361,6 +361,11 @@ TEST_F(CamctlAr, BadInputsGiveOneLineAndLeaveNothing) {
   bad = args(video.string(), card(), model().string(), o);
   bad.insert(bad.end(), {"--fov", "0"});
   expectOneLineError(run(bad), "--fov");
+  for (const char* decimate : {"0.5", "-1", "9"}) {
+    bad = args(video.string(), card(), model().string(), o);
+    bad.insert(bad.end(), {"--decimate", decimate});
+    expectOneLineError(run(bad), "--decimate");
+  }
   bad = args(video.string(), card(), model().string(), o);
   bad.insert(bad.end(), {"--intrinsics", (_root / "cam.yml").string()});
   expectOneLineError(run(bad), "cam.yml': no such file");
