@@ -36,6 +36,7 @@ void quietLibraries() {
 
 int main(int argc, char** argv) {
   quietLibraries();
+  camctl::ar::keepFrameBuffersInTheHeap();
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   return camctl::cli::runTool("camctl-ar", [&]() -> int {

@@ -1,5 +1,9 @@
 #include "camctl/ar/ArRunner.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -164,6 +168,15 @@ std::string RunSummary::text() const {
   out << buffer;
   out << video << "\n";
   return out.str();
+}
+
+void keepFrameBuffersInTheHeap() {
+#if defined(__GLIBC__)
+  // 32 MB is glibc's largest mmap threshold (a 3840 × 2160 BGR frame is 24.9 MB); freed
+  // heap memory is kept rather than trimmed, since the next frame needs it again.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+#endif
 }
 
 RunSummary runAr(const ArOptions& options, const volatile std::sig_atomic_t* interrupted) {

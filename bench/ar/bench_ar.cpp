@@ -178,6 +178,7 @@ void machineCheck() {
 
 int main(int argc, char** argv) {
   if (!std::getenv("OSG_NOTIFY_LEVEL")) osg::setNotifyLevel(osg::WARN);
+  camctl::ar::keepFrameBuffersInTheHeap();  // as camctl-ar's main() does
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   return camctl::cli::runTool("bench_ar", [&]() -> int {
     std::string video, samplesCsv, target,

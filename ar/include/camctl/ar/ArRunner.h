@@ -35,6 +35,13 @@ struct RunSummary {
   std::string video;  // the video line: codecs, audio copied, corrupt frames skipped
 };
 
+// Process-wide malloc settings for a video loop, for a program's main() (camctl-ar,
+// bench_ar) to call before runAr: frame-sized buffers (decoded, gray, composited: up to
+// 32 MB) stay in the heap and are reused instead of being mapped, zeroed by the kernel
+// and unmapped again for every frame (at 1080p that page-fault work was about 9 ms of CPU
+// per frame, an eighth of the whole). glibc only; elsewhere it does nothing.
+void keepFrameBuffersInTheHeap();
+
 // Throws camctl::Error for bad input (the message names it). `interrupted` is polled
 // between frames: when set, the frames written so far are finalized (or, with none, the
 // output is removed) and the summary says so.
