@@ -500,6 +500,10 @@ int main(int argc, char** argv) {
         "smoothing %.2f, hysteresis %.2f\n",
         cpuMs / n, threshold, adaptive, settings.tracker.minThreshold, anchor, hysteresis);
     if (speedRuns == 0) return 0;
+    if (detectedAll == 0) {  // e.g. the absent-target clip: camctl-ar exits 2 on it
+      std::printf("\ncamctl-ar end to end: not run (the marker is in none of the frames)\n");
+      return 0;
+    }
 
     // The same clip as camctl-ar runs it: the toy model from a file, the truth's vertical
     // field of view, the default (camctl-ar) settings but this bench's render and LUT sizes.
