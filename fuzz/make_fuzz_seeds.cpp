@@ -29,7 +29,8 @@ std::string text(const std::vector<std::uint8_t>& bytes) {
 }
 
 // A 6 × 4 × 3 room with a pillar: a handful of spheres, a few hundred bytes.
-camctl::Roadmap tinyRoadmap() {
+camctl::Roadmap tinyRoadmap(
+    camctl::VisibilityStorage storage = camctl::VisibilityStorage::PerPair) {
   camctl::TriangleSoup soup;
   camctl::addBox(soup, {0, 0, 0}, {6, 4, 3});
   camctl::addBox(soup, {2.5f, 1.5f, 0}, {3.5f, 2.5f, 3});
@@ -40,6 +41,8 @@ camctl::Roadmap tinyRoadmap() {
   settings.visibilityRays = 8;
   settings.threads = 1;
   settings.bounds = scene.bounds();
+  settings.visibilityStorage = storage;
+  settings.clusterCells = 1.0f;  // clusters of Δx: near and far cluster pairs
   return camctl::RoadmapBuilder(scene, settings).build();
 }
 
@@ -53,6 +56,11 @@ void roadmapSeeds(const fs::path& dir) {
   std::string version = file;
   version[8] = 99;  // versions 1 and 2 read
   save(dir / "version-99.camroadmap", version);
+  // Version 3's clustered table, whole and cut inside its section.
+  const std::string clustered =
+      text(camctl::RoadmapFile::encode(tinyRoadmap(camctl::VisibilityStorage::Clustered)));
+  save(dir / "room-clustered.camroadmap", clustered);
+  save(dir / "clustered-truncated.camroadmap", clustered.substr(0, clustered.size() - 40));
 }
 
 void cubeSeeds(const fs::path& dir) {

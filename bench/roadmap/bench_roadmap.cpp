@@ -329,7 +329,7 @@ Row measure(const std::string& name, const camctl::bench::PlanningScene& plannin
     bullet.rayCaster = camctl::VisibilityRayCaster::Bullet;
     const auto bulletStart = std::chrono::steady_clock::now();
     const std::clock_t bulletCpu = std::clock();
-    const camctl::VisibilityTable table =
+    const camctl::RoadmapVisibility table =
         camctl::RoadmapBuilder(scene, bullet, &view).computeVisibility(roadmap.spheres());
     row.bulletCpuSeconds = static_cast<double>(std::clock() - bulletCpu) / CLOCKS_PER_SEC;
     row.bulletSeconds =

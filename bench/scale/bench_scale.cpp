@@ -9,10 +9,13 @@
 //     after the build and its peak so far (VmRSS / VmHWM; the budgets run in increasing
 //     order, so the peak is the largest build's);
 //   - visibility pairs within the distance, non-zero pairs stored;
-//   - the accuracy of the table: mean |p − p_ref| against a 1024-ray reference on random pairs
-//     within the distance (VisibilityReference.h); with --cluster K also the clustered table
-//     (camctl::ClusteredVisibilityTable, clusters K·Δx wide) on the same spheres: its time,
-//     rays, memory and accuracy on the same pairs;
+//   - the roadmap's visibility table as the product builds it (RoadmapBuilder, what
+//     `camctl-roadmap build --visibility KIND --cluster K` does; --visibility, default auto:
+//     the clustered table from RoadmapSettings::clusteredFrom spheres on) and its accuracy:
+//     mean |p − p_ref| against a 1024-ray reference on random pairs within the distance
+//     (VisibilityReference.h); for a per-pair roadmap with --cluster K also the clustered
+//     table (camctl::ClusteredVisibilityTable, clusters K·Δx wide) on the same spheres: its
+//     time, rays, memory and accuracy on the same pairs;
 //   - run time (Table 1's rows): mean and median A* search and post-processing (occlusion-map
 //     refinement, shrinking, smoothing) over random start/end/focus triples, one thread, as
 //     bench_transitions plans them.
@@ -21,6 +24,7 @@
 //
 //   bench_scale SCENE... [--spheres N,N,...] [--vis-distance F] [--triples T] [--cache DIR]
 //               [--threads T] [--dat FILE] [--cluster K] [--reference-pairs P]
+//               [--visibility per-pair|clustered|auto] [--budget-passes P]
 #include <osg/Notify>
 
 #include <algorithm>
@@ -56,7 +60,9 @@ struct Options {
   std::vector<std::size_t> budgets{3000, 10000, 30000};
   float visibilityDistance = 0.25f;
   int triples = 50;
-  float cluster = 0.0f;  // cluster side in Δx; 0: no clustered table
+  float cluster = 0.0f;  // cluster side in Δx; 0: the settings' default, no extra table
+  camctl::VisibilityStorage storage = camctl::VisibilityStorage::Auto;
+  int budgetPasses = camctl::RoadmapBudget::kDefaultPasses;
   std::size_t referencePairs = 300;
   std::string cache, dat;
   unsigned threads = 0;
@@ -89,6 +95,20 @@ std::optional<Options> parse(int argc, char** argv) {
   CliApp::addValue(app, "--cluster", CliApp::number(o.cluster, 0.0, 1e6),
                    "also compute the clustered visibility table, clusters K·Δx wide (0: no)")
       ->type_name("K");
+  CliApp::addValue(
+      app, "--visibility",
+      [&o](const std::string& option, const std::string& text) {
+        const std::string_view kind =
+            camctl::cli::parseChoice(option, text, {"per-pair", "clustered", "auto"});
+        o.storage = kind == "per-pair"    ? camctl::VisibilityStorage::PerPair
+                    : kind == "clustered" ? camctl::VisibilityStorage::Clustered
+                                          : camctl::VisibilityStorage::Auto;
+      },
+      "the roadmap's visibility table, as camctl-roadmap build (default auto)")
+      ->type_name("per-pair|clustered|auto");
+  CliApp::addValue(app, "--budget-passes", CliApp::integer(o.budgetPasses, 0, 100),
+                   "sphere placements of the Δx search (default 10, RoadmapBudget's)")
+      ->type_name("P");
   CliApp::addValue(app, "--reference-pairs", CliApp::integer(o.referencePairs, 0, 1000000),
                    "pairs checked against the 1024-ray reference (default 300)")
       ->type_name("P");
@@ -110,6 +130,8 @@ struct Row {
   double buildCpuSeconds = 0.0;  // process CPU of the build (0: read from the cache)
   double memoryMB = 0.0, rssMB = 0.0, peakMB = 0.0;
   std::uint64_t pairs = 0, nonZero = 0;
+  std::string table = "per-pair";  // the roadmap's visibility table
+  double tableMB = 0.0;
   // The clustered table (--cluster) on the same spheres, and both tables' accuracy.
   double clusterSeconds = 0.0, clusterCpuSeconds = 0.0, clusterMB = 0.0;
   std::uint32_t clusters = 0;
@@ -139,16 +161,27 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
   Row row;
   row.scene = fs::path(path).stem().string();
   row.budget = budget;
-  const std::string key = std::to_string(budget) + "-vis" + std::to_string(o.visibilityDistance);
+  camctl::RoadmapSettings base = camctl::bench::sceneSettings(planning);
+  base.threads = o.threads;
+  base.visibilityDistance = o.visibilityDistance;
+  base.visibilityStorage = o.storage;
+  if (o.cluster > 0.0f) base.clusterCells = o.cluster;
+  // The kind the budget will give (the threshold applies to the budget; RoadmapBuilder
+  // applies it to the spheres placed) names the cache file.
+  const bool clusteredKey = base.storageFor(budget) == camctl::VisibilityStorage::Clustered;
+  const std::string key =
+      std::to_string(budget) + "-vis" + std::to_string(o.visibilityDistance) +
+      (clusteredKey ? "-clustered" + std::to_string(base.clusterCells) : std::string()) + "-p" +
+      std::to_string(o.budgetPasses);
   std::clock_t buildCpu = 0;
   const auto roadmap = camctl::bench::cachedRoadmap(
       path, planning, o.cache, key,
       [&] {
-        camctl::RoadmapSettings settings = camctl::bench::sceneSettings(planning);
-        settings.threads = o.threads;
-        settings.visibilityDistance = o.visibilityDistance;
+        camctl::RoadmapSettings settings = base;
         const auto start = std::chrono::steady_clock::now();
-        settings.cellSize = camctl::RoadmapBudget::cellSize(*planning.collision, settings, budget);
+        settings.cellSize =
+            camctl::RoadmapBudget::choose(*planning.collision, settings, budget, o.budgetPasses)
+                .cellSize;
         row.budgetSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::cerr << "bench_scale: " << row.scene << ", " << budget << " spheres: Δx "
@@ -171,6 +204,11 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
   row.pairs = info.visibilityPairs;
   row.nonZero = roadmap->visibility().nonZeroPairs();
   row.rays = info.rays;
+  if (const auto* clustered = roadmap->visibility().clustered()) {
+    row.table = "clustered";
+    row.clusters = clustered->clusterCount();
+  }
+  row.tableMB = static_cast<double>(roadmap->visibility().memoryBytes()) / (1024.0 * 1024.0);
 
   // Planning as bench_transitions does it: occlusion maps ray cast against the occluders.
   const camctl::CollisionScene& occluders = planning.occluderScene();
@@ -182,7 +220,7 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
       *roadmap, occluders, grid, o.referencePairs, 1024, info.settings.seed, o.threads, random);
   row.referencePairs = reference.pairs.size();
   row.tableError = reference.error(roadmap->visibility()).mean;
-  if (o.cluster > 0.0f) {
+  if (o.cluster > 0.0f && roadmap->visibility().perPair()) {
     camctl::VisibilityOptions options;
     options.rays = info.settings.visibilityRays;
     options.earlyOutRays = info.settings.earlyOutRays;
@@ -245,15 +283,20 @@ void print(const std::vector<Row>& rows, const Options& o) {
       << "\n### Roadmap scale (" << fixed(100.0 * o.visibilityDistance, 0)
       << " % visibility distance, " << camctl::resolveThreadCount(o.threads)
       << " build threads, planning on one thread, " << o.triples << " triples)\n\n"
-      << "| Scene | Budget | Spheres | Δx | Nodes | Δx search [s] | Spheres / visibility "
+      << "| Scene | Budget | Spheres | Δx | Nodes | Table (clusters) | Table [MB] | Mean abs(p - "
+         "p_ref) | Δx search [s] | Spheres / visibility "
          "[s] | Precomputation [s] (CPU) | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
          "RSS / peak [MB] | Path nodes | Search avg / median (CPU) [ms] | Post-processing avg / "
          "median (CPU) [ms] |\n"
-      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      << "|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+         "\n";
   for (const Row& r : rows)
     std::cout << "| " << r.scene << " | " << r.budget << " | " << r.spheres << " | "
-              << fixed(r.dx, 3) << " | " << r.nodes << " | " << fixed(r.budgetSeconds, 1) << " | "
-              << fixed(r.sphereSeconds, 1) << " / " << fixed(r.visibilitySeconds, 1) << " | "
+              << fixed(r.dx, 3) << " | " << r.nodes << " | " << r.table
+              << (r.table == "clustered" ? " (" + std::to_string(r.clusters) + ")" : "") << " | "
+              << fixed(r.tableMB, 1) << " | " << fixed(r.tableError, 4) << " | "
+              << fixed(r.budgetSeconds, 1) << " | " << fixed(r.sphereSeconds, 1) << " / "
+              << fixed(r.visibilitySeconds, 1) << " | "
               << fixed(r.sphereSeconds + r.visibilitySeconds, 1) << " ("
               << fixed(r.buildCpuSeconds, 1) << ") | " << r.pairs << " (" << r.nonZero << ") | "
               << fixed(r.memoryMB, 1) << " | "

@@ -53,6 +53,8 @@ struct Options : camctl::bench::SceneBenchOptions {
   int triples = 100;
   int mapSize = 32;
   unsigned threads = 0;
+  camctl::VisibilityStorage storage = camctl::VisibilityStorage::Auto;
+  float cluster = 0.0f;  // cluster side in Δx; 0: the settings' default
 };
 
 // Returns nullopt for --help (printed).
@@ -65,6 +67,19 @@ std::optional<Options> parse(int argc, char** argv) {
   o.define(app, "scenes to plan in (needed)");
   CliApp::addValue(app, "--dx", CliApp::number(o.dx, 1e-4, 1e6), "roadmap Δx instead of --spheres")
       ->type_name("X");
+  CliApp::addValue(
+      app, "--visibility",
+      [&o](const std::string& option, const std::string& text) {
+        const std::string_view kind = parseChoice(option, text, {"per-pair", "clustered", "auto"});
+        o.storage = kind == "per-pair"    ? camctl::VisibilityStorage::PerPair
+                    : kind == "clustered" ? camctl::VisibilityStorage::Clustered
+                                          : camctl::VisibilityStorage::Auto;
+      },
+      "the roadmaps' visibility table, as camctl-roadmap build (default auto)")
+      ->type_name("per-pair|clustered|auto");
+  CliApp::addValue(app, "--cluster", CliApp::number(o.cluster, 1e-3, 1e6),
+                   "clustered table: cluster side in Δx (default 6)")
+      ->type_name("K");
   CliApp::addValue(app, "--triples", CliApp::integer(o.triples, 1, 100000),
                    "start/end/focus triples, 1..100000 (default 100)")
       ->type_name("N");
@@ -170,12 +185,17 @@ double median(std::vector<double> v) {
 std::shared_ptr<const camctl::Roadmap> roadmapFor(const std::string& path,
                                                   const camctl::bench::PlanningScene& scene,
                                                   const Options& o) {
-  const std::string key = o.dx > 0 ? "dx" + std::to_string(o.dx) : std::to_string(o.spheres);
+  static const char* const kinds[] = {"", "-clustered", "-auto"};
+  const std::string key = (o.dx > 0 ? "dx" + std::to_string(o.dx) : std::to_string(o.spheres)) +
+                          kinds[static_cast<int>(o.storage)] +
+                          (o.cluster > 0 ? "-k" + std::to_string(o.cluster) : std::string());
   return camctl::bench::cachedRoadmap(
       path, scene, o.cache, key,
       [&] {
         camctl::RoadmapSettings settings = camctl::bench::sceneSettings(scene);
         settings.threads = o.threads;
+        settings.visibilityStorage = o.storage;
+        if (o.cluster > 0) settings.clusterCells = o.cluster;
         settings.cellSize =
             o.dx > 0 ? o.dx
                      : camctl::RoadmapBudget::cellSize(*scene.collision, settings, o.spheres);

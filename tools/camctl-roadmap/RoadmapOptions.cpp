@@ -94,7 +94,7 @@ struct Definition {
   CLI::App *build, *info, *render;
   std::string scene, roadmapFile, secondScene, output, infoOutput;
   std::string dx, spheres, rmin, rmax, rays, earlyOut, visDistance, threads, seed, rayCaster,
-      bounds;
+      bounds, visibility, cluster, clusteredFrom;
   std::vector<std::string> fineBoxes, seedPoints;
   std::string focus, size, eye, center, up, show, opacity;
   bool wireframe = false;
@@ -161,6 +161,18 @@ void Definition::defineBuild() {
   build->add_option("--seed", seed, "random seed")->type_name("S");
   build->add_option("--ray-caster", rayCaster, "visibility ray caster (default grid)")
       ->type_name("grid|bullet");
+  build
+      ->add_option("--visibility", visibility,
+                   "visibility table: per-pair (each pair its own estimate), clustered (near "
+                   "pairs their own, far pairs their clusters'; for large roadmaps) or auto "
+                   "(clustered from --clustered-from spheres on; default)")
+      ->type_name("per-pair|clustered|auto");
+  build->add_option("--cluster", cluster, "clustered table: cluster side in Δx (default 6)")
+      ->type_name("K");
+  build
+      ->add_option("--clustered-from", clusteredFrom,
+                   "auto: the clustered table from N spheres on (default 8000)")
+      ->type_name("N");
   build->add_option("--bounds", bounds, "instead of the scene's bounding box")
       ->type_name("x0,y0,z0,x1,y1,z1");
   build->add_option("--fine-box", fineBoxes, "a region with its own Δx (default dx/2); repeatable")
@@ -287,6 +299,19 @@ RoadmapOptions RoadmapOptions::parse(int argc, const char* const* argv) {
           camctl::cli::parseChoice("--ray-caster", d.rayCaster, {"grid", "bullet"}) == "grid"
               ? camctl::VisibilityRayCaster::Grid
               : camctl::VisibilityRayCaster::Bullet;
+    if (b.count("--visibility")) {
+      const std::string_view kind =
+          camctl::cli::parseChoice("--visibility", d.visibility, {"per-pair", "clustered", "auto"});
+      options.settings.visibilityStorage = kind == "per-pair" ? camctl::VisibilityStorage::PerPair
+                                           : kind == "clustered"
+                                               ? camctl::VisibilityStorage::Clustered
+                                               : camctl::VisibilityStorage::Auto;
+    }
+    if (b.count("--cluster"))
+      options.settings.clusterCells = positive("--cluster", d.cluster, "cluster side in Δx");
+    if (b.count("--clustered-from"))
+      options.settings.clusteredFrom = static_cast<std::uint32_t>(
+          parseInteger("--clustered-from", d.clusteredFrom, 0, 4'000'000'000LL));
     if (b.count("--bounds")) options.settings.bounds = parseBox("--bounds", d.bounds, nullptr);
     for (const std::string& text : d.fineBoxes) {
       std::optional<float> cellSize;

@@ -96,12 +96,20 @@ void RoadmapReport::printSettings(std::ostream& out, const camctl::Roadmap& road
   std::snprintf(fingerprint, sizeof fingerprint, "%016" PRIx64, info.sceneFingerprint);
   row(out, "Scene fingerprint", fingerprint);
   row(out, "Occupied cells", std::to_string(info.occupiedCells));
+  const camctl::RoadmapVisibility& visibility = roadmap.visibility();
+  std::string storage;
+  if (const camctl::VisibilityTable* table = visibility.perPair())
+    storage = std::string("per-pair, ") +
+              (table->layout() == camctl::VisibilityTable::Layout::Dense ? "dense" : "sparse");
+  else
+    storage = "clustered, " + std::to_string(visibility.clustered()->clusterCount()) +
+              " clusters of " + format("%g", visibility.clustered()->clusterSize()) + " (" +
+              format("%g", s.clusterCells) + "·Δx)";
+  row(out, "Visibility table",
+      storage + ", " + format("%.2f MB", static_cast<double>(visibility.memoryBytes()) / 1e6));
   row(out, "Visibility pairs",
-      std::to_string(info.visibilityPairs) + " (" +
-          std::to_string(roadmap.visibility().nonZeroPairs()) + " non-zero, " +
-          (roadmap.visibility().layout() == camctl::VisibilityTable::Layout::Dense ? "dense"
-                                                                                   : "sparse") +
-          ")");
+      std::to_string(info.visibilityPairs) + " (" + std::to_string(visibility.nonZeroPairs()) +
+          (visibility.clustered() ? " near pairs non-zero)" : " non-zero)"));
   row(out, "Rays", std::to_string(info.rays));
   row(out, "Rays decided without Bullet",
       info.rays ? format("%.1f%%", 100.0 * static_cast<double>(info.raysWithoutBullet) /

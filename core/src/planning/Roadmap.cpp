@@ -9,7 +9,7 @@
 
 namespace camctl {
 
-Roadmap::Roadmap(std::vector<Sphere> spheres, VisibilityTable visibility, RoadmapBuildInfo info)
+Roadmap::Roadmap(std::vector<Sphere> spheres, RoadmapVisibility visibility, RoadmapBuildInfo info)
     : _spheres(std::move(spheres)), _visibility(std::move(visibility)), _info(std::move(info)) {
   if (_spheres.size() >= std::numeric_limits<std::uint32_t>::max())
     throw Error("roadmap: too many spheres");
@@ -199,7 +199,7 @@ std::size_t Roadmap::memoryBytes() const {
          _portals.capacity() * sizeof(Portal) +
          4 * (_portalStart.capacity() + _portalList.capacity() + _lookupStart.capacity() +
               _lookupList.capacity()) +
-         _visibility.memoryBytes() - sizeof(VisibilityTable);
+         _visibility.memoryBytes() - sizeof(RoadmapVisibility);
 }
 
 }  // namespace camctl

@@ -270,8 +270,8 @@ OccupancyGrid RoadmapBuilder::visibilityGrid() const {
   return grid;
 }
 
-VisibilityTable RoadmapBuilder::computeVisibility(std::span<const Sphere> spheres,
-                                                  RoadmapBuildInfo* info) const {
+RoadmapVisibility RoadmapBuilder::computeVisibility(std::span<const Sphere> spheres,
+                                                    RoadmapBuildInfo* info) const {
   const auto start = Clock::now();
   const OccupancyGrid grid = visibilityGrid();
   VisibilityOptions options;
@@ -283,8 +283,16 @@ VisibilityTable RoadmapBuilder::computeVisibility(std::span<const Sphere> sphere
   VisibilityStatistics statistics;
   std::function<void(float)> report;
   if (_progress) report = [&](float f) { _progress("visibility", f); };
-  VisibilityTable table =
-      VisibilityTable::compute(spheres, *_occluders, &grid, options, &statistics, report);
+  RoadmapVisibility table;
+  if (_settings.storageFor(spheres.size()) == VisibilityStorage::Clustered) {
+    // Clusters of clusterCells·Δx (ch. 3 §5's hierarchical table).
+    table =
+        ClusteredVisibilityTable::compute(spheres, *_occluders, &grid, options,
+                                          _settings.clusterCells * _settings.cellSize, &statistics);
+    if (report) report(1.0f);
+  } else {
+    table = VisibilityTable::compute(spheres, *_occluders, &grid, options, &statistics, report);
+  }
   if (info) {
     info->visibilityDistance = options.maxDistance;
     info->visibilityPairs = statistics.pairs;
@@ -304,7 +312,7 @@ Roadmap RoadmapBuilder::build() const {
   info.sceneTriangles = _scene.triangles().triangleCount();
   if (_occluders != &_scene) info.occluderFingerprint = _occluders->triangles().fingerprint();
   std::vector<Sphere> spheres = keepSeeded(placeSpheres(&info), &info);
-  VisibilityTable visibility = computeVisibility(spheres, &info);
+  RoadmapVisibility visibility = computeVisibility(spheres, &info);
   return Roadmap(std::move(spheres), std::move(visibility), std::move(info));
 }
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 #include <system_error>
+#include <variant>
 
 #include "camctl/AtomicOutput.h"
 #include "camctl/Error.h"
@@ -120,6 +121,9 @@ void writeSettings(Writer& w, const RoadmapSettings& s) {
   w.u32(s.threads);
   w.u32(static_cast<std::uint32_t>(s.seeds.size()));
   for (const Eigen::Vector3f& p : s.seeds) w.vec3(p);
+  w.u8(static_cast<std::uint8_t>(s.visibilityStorage));
+  w.u32(s.clusteredFrom);
+  w.f32(s.clusterCells);
 }
 
 RoadmapSettings readSettings(Reader& r, std::uint32_t version) {
@@ -153,6 +157,13 @@ RoadmapSettings readSettings(Reader& r, std::uint32_t version) {
     r.need(seeds, 3 * 4, "seed point");
     for (std::uint32_t i = 0; i < seeds; ++i) s.seeds.push_back(r.vec3());
   }
+  if (version >= 3) {
+    s.visibilityStorage = static_cast<VisibilityStorage>(r.u8());
+    s.clusteredFrom = r.u32();
+    s.clusterCells = r.f32();
+  } else {
+    s.visibilityStorage = VisibilityStorage::PerPair;  // all a version 1 or 2 file holds
+  }
   try {
     s.validate();
   } catch (const Error& e) {
@@ -176,6 +187,110 @@ void readSeedFill(Reader& r, RoadmapBuildInfo& info) {
     info.unreachedSeeds.push_back(k);
   }
   info.occluderFingerprint = r.u64();
+}
+
+void writeU32s(Writer& w, const std::vector<std::uint32_t>& v) {
+  w.u64(v.size());
+  for (const std::uint32_t x : v) w.u32(x);
+}
+
+void writeBytes(Writer& w, const std::vector<std::uint8_t>& v) {
+  w.u64(v.size());
+  w.bytes.insert(w.bytes.end(), v.begin(), v.end());
+}
+
+// A u64 count, checked against the bytes left before allocating, then the entries.
+std::vector<std::uint32_t> readU32s(Reader& r, const char* what) {
+  const std::uint64_t count = r.u64();
+  r.need(count, 4, what);
+  std::vector<std::uint32_t> v(count);
+  for (std::uint32_t& x : v) x = r.u32();
+  return v;
+}
+
+std::vector<std::uint8_t> readBytes(Reader& r, const char* what) {
+  const std::uint64_t count = r.u64();
+  r.need(count, 1, what);
+  std::vector<std::uint8_t> v(count);
+  for (std::uint8_t& x : v) x = r.u8();
+  return v;
+}
+
+void writePerPair(Writer& w, const VisibilityTable::Data& v) {
+  w.u32(v.spheres);
+  w.f32(v.maxDistance);
+  w.u8(static_cast<std::uint8_t>(v.layout));
+  writeU32s(w, v.rowStart);
+  writeU32s(w, v.columns);
+  writeBytes(w, v.values);
+}
+
+VisibilityTable::Data readPerPair(Reader& r) {
+  VisibilityTable::Data v;
+  v.spheres = r.u32();
+  v.maxDistance = r.f32();
+  v.layout = static_cast<VisibilityTable::Layout>(r.u8());
+  v.rowStart = readU32s(r, "row start");
+  v.columns = readU32s(r, "column");
+  v.values = readBytes(r, "value");
+  return v;
+}
+
+// Version 3: the clustered table (ClusteredVisibilityTable::Data, in its field order).
+void writeClustered(Writer& w, const ClusteredVisibilityTable::Data& v) {
+  w.f32(v.maxDistance);
+  w.f32(v.clusterSize);
+  writeU32s(w, v.clusterOf);
+  w.u64(v.cells.size());
+  for (const Eigen::Vector3i& c : v.cells)
+    for (int k = 0; k < 3; ++k) w.i32(c[k]);
+  writeU32s(w, v.rowStart);
+  writeU32s(w, v.columns);
+  writeBytes(w, v.values);
+  writeBytes(w, v.clusterValues);
+}
+
+ClusteredVisibilityTable::Data readClustered(Reader& r) {
+  ClusteredVisibilityTable::Data v;
+  v.maxDistance = r.f32();
+  v.clusterSize = r.f32();
+  v.clusterOf = readU32s(r, "sphere cluster");
+  const std::uint64_t cells = r.u64();
+  r.need(cells, 12, "cluster cell");
+  v.cells.resize(cells);
+  for (Eigen::Vector3i& c : v.cells)
+    for (int k = 0; k < 3; ++k) c[k] = r.i32();
+  v.rowStart = readU32s(r, "row start");
+  v.columns = readU32s(r, "column");
+  v.values = readBytes(r, "value");
+  const std::uint64_t pairs = r.u64();
+  if (pairs != cells * (cells > 0 ? cells - 1 : 0) / 2)
+    r.fail("corrupted: " + std::to_string(pairs) + " cluster pair values for " +
+           std::to_string(cells) + " clusters");
+  r.need(pairs, 1, "cluster pair value");
+  v.clusterValues.resize(pairs);
+  for (std::uint8_t& x : v.clusterValues) x = r.u8();
+  return v;
+}
+
+// The table of the file's visibility section (v3: its kind tag first), not yet validated.
+std::variant<VisibilityTable::Data, ClusteredVisibilityTable::Data> readVisibility(
+    Reader& r, std::uint32_t version) {
+  const std::uint8_t kind =
+      version >= 3 ? r.u8() : static_cast<std::uint8_t>(RoadmapVisibility::Kind::PerPair);
+  if (kind == static_cast<std::uint8_t>(RoadmapVisibility::Kind::PerPair)) return readPerPair(r);
+  if (kind != static_cast<std::uint8_t>(RoadmapVisibility::Kind::Clustered))
+    r.fail("corrupted: unknown visibility table kind " + std::to_string(kind));
+  return readClustered(r);
+}
+
+// fromData validates either table.
+RoadmapVisibility toVisibility(
+    std::variant<VisibilityTable::Data, ClusteredVisibilityTable::Data> data) {
+  if (auto* v = std::get_if<VisibilityTable::Data>(&data))
+    return VisibilityTable::fromData(std::move(*v));
+  return ClusteredVisibilityTable::fromData(
+      std::move(std::get<ClusteredVisibilityTable::Data>(data)));
 }
 
 std::string hex(std::uint64_t v) {
@@ -225,16 +340,12 @@ std::vector<std::uint8_t> RoadmapFile::encode(const Roadmap& roadmap) {
     w.f32(s.radius);
   }
 
-  const VisibilityTable::Data& v = roadmap.visibility().data();
-  w.u32(v.spheres);
-  w.f32(v.maxDistance);
-  w.u8(static_cast<std::uint8_t>(v.layout));
-  w.u64(v.rowStart.size());
-  for (const std::uint32_t x : v.rowStart) w.u32(x);
-  w.u64(v.columns.size());
-  for (const std::uint32_t x : v.columns) w.u32(x);
-  w.u64(v.values.size());
-  w.bytes.insert(w.bytes.end(), v.values.begin(), v.values.end());
+  const RoadmapVisibility& visibility = roadmap.visibility();
+  w.u8(static_cast<std::uint8_t>(visibility.kind()));
+  if (const VisibilityTable* table = visibility.perPair())
+    writePerPair(w, table->data());
+  else
+    writeClustered(w, visibility.clustered()->data());
 
   const std::uint64_t total = w.bytes.size() + kChecksumBytes;
   for (int k = 0; k < 8; ++k) w.bytes[12 + k] = static_cast<std::uint8_t>(total >> (8 * k));
@@ -296,22 +407,7 @@ Roadmap RoadmapFile::decode(std::span<const std::uint8_t> bytes, const std::stri
     s.radius = r.f32();
   }
 
-  VisibilityTable::Data v;
-  v.spheres = r.u32();
-  v.maxDistance = r.f32();
-  v.layout = static_cast<VisibilityTable::Layout>(r.u8());
-  const std::uint64_t rowStarts = r.u64();
-  r.need(rowStarts, 4, "row start");
-  v.rowStart.resize(rowStarts);
-  for (std::uint32_t& x : v.rowStart) x = r.u32();
-  const std::uint64_t columns = r.u64();
-  r.need(columns, 4, "column");
-  v.columns.resize(columns);
-  for (std::uint32_t& x : v.columns) x = r.u32();
-  const std::uint64_t values = r.u64();
-  r.need(values, 1, "value");
-  v.values.resize(values);
-  for (std::uint8_t& x : v.values) x = r.u8();
+  auto visibility = readVisibility(r, version);
   if (r.left() != 0) r.fail("corrupted: " + std::to_string(r.left()) + " unread bytes");
 
   if (scene && (scene->fingerprint() != info.sceneFingerprint ||
@@ -321,8 +417,7 @@ Roadmap RoadmapFile::decode(std::span<const std::uint8_t> bytes, const std::stri
            hex(scene->fingerprint()) + ", " + std::to_string(scene->triangleCount()) +
            " triangles)");
   try {
-    VisibilityTable table = VisibilityTable::fromData(std::move(v));
-    return Roadmap(std::move(spheres), std::move(table), std::move(info));
+    return Roadmap(std::move(spheres), toVisibility(std::move(visibility)), std::move(info));
   } catch (const Error& e) {
     r.fail(std::string("corrupted: ") + e.what());
   }

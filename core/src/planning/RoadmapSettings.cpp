@@ -61,6 +61,13 @@ void RoadmapSettings::validate() const {
                                               std::to_string(visibilityRays) + ")");
   require(rayCaster == VisibilityRayCaster::Grid || rayCaster == VisibilityRayCaster::Bullet,
           "unknown visibility ray caster");
+  require(visibilityStorage == VisibilityStorage::PerPair ||
+              visibilityStorage == VisibilityStorage::Clustered ||
+              visibilityStorage == VisibilityStorage::Auto,
+          "unknown visibility storage");
+  require(
+      std::isfinite(clusterCells) && clusterCells > 0.0f,
+      "cluster size must be a positive number of cells (Δx), got " + std::to_string(clusterCells));
   require(std::isfinite(visibilityDistance) && visibilityDistance >= 0.0f,
           "visibility distance must be a fraction ≥ 0 of the scene diagonal, got " +
               std::to_string(visibilityDistance));
@@ -77,7 +84,9 @@ bool RoadmapSettings::operator==(const RoadmapSettings& o) const {
   return seeds == o.seeds && cellSize == o.cellSize && minRadius == o.minRadius &&
          maxRadius == o.maxRadius && visibilityRays == o.visibilityRays &&
          earlyOutRays == o.earlyOutRays && visibilityDistance == o.visibilityDistance &&
-         rayCaster == o.rayCaster && seed == o.seed && threads == o.threads;
+         rayCaster == o.rayCaster && visibilityStorage == o.visibilityStorage &&
+         clusteredFrom == o.clusteredFrom && clusterCells == o.clusterCells && seed == o.seed &&
+         threads == o.threads;
 }
 
 }  // namespace camctl

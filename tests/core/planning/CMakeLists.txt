@@ -6,7 +6,7 @@
 # ray-cast occlusion maps that see the exact shapes.
 camctl_add_test(test_core_planning
   SOURCES TriangleBoxOverlapTest.cpp OccupancyGridTest.cpp RoadmapBuilderTest.cpp
-          RoadmapTest.cpp VisibilityTableTest.cpp ClusteredVisibilityTableTest.cpp RoadmapFileTest.cpp SeedFillTest.cpp RoadmapBudgetTest.cpp
+          RoadmapTest.cpp VisibilityTableTest.cpp ClusteredVisibilityTableTest.cpp RoadmapFileTest.cpp RoadmapVisibilityTest.cpp SeedFillTest.cpp RoadmapBudgetTest.cpp
           OcclusionMapTest.cpp TransitionPlannerTest.cpp RiskPredictorTest.cpp
           DynamicOccludersTest.cpp DynamicPlannerTest.cpp
           OccluderTest.cpp OccluderMapsTest.cpp ViewpointFinderTest.cpp

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <utility>
@@ -50,7 +51,7 @@ struct Hall {
     return ClusteredVisibilityTable::compute(roadmap->spheres(), scene, &grid, options(threads),
                                              size);
   }
-  const VisibilityTable& exact() const { return roadmap->visibility(); }
+  const VisibilityTable& exact() const { return *roadmap->visibility().perPair(); }
   std::uint32_t n() const { return static_cast<std::uint32_t>(roadmap->sphereCount()); }
 };
 
@@ -155,6 +156,84 @@ TEST(ClusteredVisibilityTable, BadInputsAreErrors) {
       ClusteredVisibilityTable::compute({}, hall.scene, &hall.grid, hall.options(), 3.0f);
   EXPECT_EQ(empty.sphereCount(), 0u);
   EXPECT_EQ(empty.quantized(0, 1), 0);
+}
+
+// fromData (the roadmap file's reader) accepts a computed table unchanged and names every
+// inconsistency of a modified one.
+TEST(ClusteredVisibilityTable, FromDataRejectsEveryInconsistency) {
+  const Hall hall;
+  const ClusteredVisibilityTable table = hall.clustered(3.0f);
+  using Data = ClusteredVisibilityTable::Data;
+  EXPECT_EQ(ClusteredVisibilityTable::fromData(table.data()), table);
+  EXPECT_EQ(ClusteredVisibilityTable::fromData(ClusteredVisibilityTable().data()).sphereCount(),
+            0u);
+  ASSERT_GT(table.nearPairs(), 0u);
+  // A far pair with a non-zero cluster value and a near pair of clusters, for the cases below.
+  std::uint32_t farI = 0, farJ = 0;
+  for (std::uint32_t j = 1; j < hall.n() && farJ == 0; ++j)
+    if (!table.near(0, j) && table.quantized(0, j) > 0) farJ = j;
+  ASSERT_GT(farJ, farI);
+  auto error = [](const std::function<void(Data&)>& change, const Data& data) {
+    Data d = data;
+    change(d);
+    try {
+      ClusteredVisibilityTable::fromData(std::move(d));
+    } catch (const camctl::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const Data& d = table.data();
+  const std::string prefix = "clustered visibility table: ";
+  const auto c = static_cast<std::uint32_t>(d.cells.size());
+  EXPECT_EQ(error([](Data& x) { x.maxDistance = -1.0f; }, d),
+            prefix + "the visibility distance is not a number ≥ 0");
+  EXPECT_EQ(error([](Data& x) { x.clusterSize = 0.0f; }, d),
+            prefix + "the cluster size is not a number > 0");
+  EXPECT_EQ(error([&](Data& x) { x.clusterOf[5] = c; }, d),
+            prefix + "sphere 5 in cluster " + std::to_string(c) + " of " + std::to_string(c));
+  EXPECT_EQ(error([](Data& x) { std::swap(x.cells[0], x.cells[1]); }, d),
+            prefix + "clusters out of order at cluster 1");
+  EXPECT_EQ(error([](Data& x) { x.cells[0].x() = -1; }, d),
+            prefix + "cluster 0 has a cell outside the grid");
+  EXPECT_EQ(error([](Data& x) { x.cells.push_back(x.cells.back() + Eigen::Vector3i(0, 0, 9)); }, d)
+                .rfind(prefix + "a cluster without spheres", 0),
+            0u);
+  EXPECT_EQ(
+      error([](Data& x) { x.clusterValues.pop_back(); }, d),
+      prefix + "cluster pair values of the wrong size for " + std::to_string(c) + " clusters");
+  EXPECT_EQ(error([](Data& x) { x.rowStart.pop_back(); }, d),
+            prefix + "near pairs without a row start per sphere");
+  EXPECT_EQ(error([](Data& x) { x.values.pop_back(); }, d),
+            prefix + "near pairs with columns ≠ values");
+  EXPECT_EQ(error([](Data& x) { x.values[0] = 0; }, d), prefix + "near pair stored with value 0");
+  EXPECT_EQ(error([&](Data& x) { x.columns[0] = hall.n(); }, d)
+                .rfind(prefix + "near pair with a column out of order or range", 0),
+            0u);
+  // A near-pair entry between clusters that do not touch: (0, farJ) put into row 0.
+  EXPECT_EQ(
+      error(
+          [&](Data& x) {
+            const auto end = x.columns.begin() + x.rowStart[1];
+            const auto at = std::lower_bound(x.columns.begin(), end, farJ);
+            x.values.insert(x.values.begin() + (at - x.columns.begin()), 9);
+            x.columns.insert(at, farJ);
+            for (std::size_t k = 1; k < x.rowStart.size(); ++k) ++x.rowStart[k];
+          },
+          d),
+      prefix + "near pair (0, " + std::to_string(farJ) + ") between clusters that do not touch");
+  // A value for two touching clusters (they read their pairs' own values).
+  EXPECT_EQ(error(
+                [&](Data& x) {
+                  for (std::uint32_t b = 1; b < c; ++b)
+                    if ((x.cells[0] - x.cells[b]).cwiseAbs().maxCoeff() <= 1) {
+                      x.clusterValues[b - 1] = 7;  // pair (0, b) of the upper triangle
+                      break;
+                    }
+                },
+                d)
+                .rfind(prefix + "a value for touching clusters 0 and ", 0),
+            0u);
 }
 
 }  // namespace

@@ -18,6 +18,10 @@ using camctl::RoadmapFile;
 
 namespace {
 
+void putU32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
+}
+
 // A small real roadmap (a few hundred bytes to a few KB), built once.
 const Roadmap& smallRoadmap() {
   static const Roadmap roadmap = [] {
@@ -61,17 +65,35 @@ void patchChecksum(std::vector<std::uint8_t>& bytes) {
     bytes[bytes.size() - 4 + k] = static_cast<std::uint8_t>(crc >> (8 * k));
 }
 
-// Where the sphere count lies in an encoded (version 2) roadmap: after the 20-byte header,
-// the settings (70 bytes, 28 per fine region and 12 per seed) and the 124 bytes of
+// Where the sphere count lies in an encoded (version 3) roadmap: after the 20-byte header,
+// the settings (79 bytes, 28 per fine region and 12 per seed) and the 124 bytes of
 // fingerprint and statistics (4 more per unreached seed).
 std::size_t sphereCountOffset(const Roadmap& roadmap) {
   const camctl::RoadmapBuildInfo& info = roadmap.info();
-  return 20 + 70 + 28 * info.settings.fineRegions.size() + 12 * info.settings.seeds.size() + 124 +
+  return 20 + 79 + 28 * info.settings.fineRegions.size() + 12 * info.settings.seeds.size() + 124 +
          4 * info.unreachedSeeds.size();
 }
 
-void putU32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
+// Where the visibility section (its kind byte) begins: after the spheres.
+std::size_t visibilityOffset(const Roadmap& roadmap) {
+  return sphereCountOffset(roadmap) + 4 + 16 * roadmap.sphereCount();
+}
+
+// The roadmap of smallRoadmap() with the clustered table (clusters of 2·Δx, so it has near
+// and far cluster pairs).
+const Roadmap& clusteredRoadmap() {
+  static const Roadmap roadmap = [] {
+    const camctl::CollisionScene scene(camctl::test::furnishedRoom());
+    camctl::RoadmapSettings settings = smallRoadmap().info().settings;
+    settings.visibilityStorage = camctl::VisibilityStorage::Clustered;
+    settings.clusterCells = 2.0f;
+    return camctl::RoadmapBuilder(scene, settings).build();
+  }();
+  return roadmap;
+}
+
+void putU64(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k) bytes[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
 }
 
 }  // namespace
@@ -164,7 +186,7 @@ TEST(RoadmapFile, WrongMagicVersionAndSceneAreNamed) {
   std::vector<std::uint8_t> magic = bytes;
   magic[0] = 'X';
   EXPECT_NE(errorOf(magic).find("magic"), std::string::npos);
-  for (const std::uint8_t unknown : {0, 3}) {
+  for (const std::uint8_t unknown : {0, 4}) {
     std::vector<std::uint8_t> version = bytes;
     version[8] = unknown;
     patchChecksum(version);
@@ -299,26 +321,44 @@ TEST(RoadmapFile, RoundTripKeepsSeedsAndDroppedSpheres) {
   EXPECT_NE(errorOf(bad).find("unreached seed 7"), std::string::npos) << errorOf(bad);
 }
 
-// The version 1 layout of a roadmap without seeds (the layout the version 1 writer of
-// git history wrote): no seed count after the settings, no seed fill and occluder fields
-// after the statistics.
-std::vector<std::uint8_t> versionOne(const Roadmap& roadmap) {
-  EXPECT_TRUE(roadmap.info().settings.seeds.empty());
-  std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
-  const std::size_t spheresAt = sphereCountOffset(roadmap);
-  bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(spheresAt - 28),
-              bytes.begin() + static_cast<std::ptrdiff_t>(spheresAt));
-  const std::size_t seedsAt = 20 + 66 + 28 * roadmap.info().settings.fineRegions.size();
-  bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(seedsAt),
-              bytes.begin() + static_cast<std::ptrdiff_t>(seedsAt + 4));
-  putU32(bytes, 8, 1);
+void setVersion(std::vector<std::uint8_t>& bytes, std::uint32_t version) {
+  putU32(bytes, 8, version);
   for (int k = 0; k < 8; ++k) bytes[12 + k] = static_cast<std::uint8_t>(bytes.size() >> (8 * k));
   patchChecksum(bytes);
+}
+
+void erase(std::vector<std::uint8_t>& bytes, std::size_t at, std::size_t count) {
+  bytes.erase(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+              bytes.begin() + static_cast<std::ptrdiff_t>(at + count));
+}
+
+// The version 2 layout of a per-pair roadmap (the layout the version 2 writer of git
+// history wrote): no visibility storage settings (9 bytes after the seeds), no kind byte
+// before the visibility table.
+std::vector<std::uint8_t> versionTwo(const Roadmap& roadmap) {
+  EXPECT_NE(roadmap.visibility().perPair(), nullptr);
+  std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
+  erase(bytes, visibilityOffset(roadmap), 1);
+  const camctl::RoadmapSettings& s = roadmap.info().settings;
+  erase(bytes, 20 + 70 + 28 * s.fineRegions.size() + 12 * s.seeds.size(), 9);
+  setVersion(bytes, 2);
+  return bytes;
+}
+
+// The version 1 layout of a roadmap without seeds (the layout the version 1 writer of
+// git history wrote): version 2 without the seed count after the settings and without the
+// seed fill and occluder fields after the statistics.
+std::vector<std::uint8_t> versionOne(const Roadmap& roadmap) {
+  EXPECT_TRUE(roadmap.info().settings.seeds.empty());
+  std::vector<std::uint8_t> bytes = versionTwo(roadmap);
+  erase(bytes, sphereCountOffset(roadmap) - 9 - 28, 28);
+  erase(bytes, 20 + 66 + 28 * roadmap.info().settings.fineRegions.size(), 4);
+  setVersion(bytes, 1);
   return bytes;
 }
 
 // Version 1 files (before seeds) still read: no seeds, nothing dropped; rewritten, they
-// are version 2. The fuzz corpus' room.camroadmap is the version 1 writer's own output (of
+// are version 3. The fuzz corpus' room.camroadmap is the version 1 writer's own output (of
 // an empty roadmap); versionOne() gives one with spheres, fine regions and visibility.
 TEST(RoadmapFile, VersionOneFilesStillRead) {
   const fs::path file =
@@ -331,13 +371,121 @@ TEST(RoadmapFile, VersionOneFilesStillRead) {
 
   const Roadmap& roadmap = smallRoadmap();
   const std::vector<std::uint8_t> bytes = versionOne(roadmap);
-  EXPECT_EQ(bytes.size() + 32, RoadmapFile::encode(roadmap).size());
+  EXPECT_EQ(bytes.size() + 42, RoadmapFile::encode(roadmap).size());
   const camctl::TriangleSoup room = camctl::test::furnishedRoom();
   const Roadmap old = RoadmapFile::decode(bytes, "old.camroadmap", &room);
-  EXPECT_EQ(old, roadmap);
+  EXPECT_EQ(old.spheres().size(), roadmap.spheres().size());
+  EXPECT_EQ(old.visibility(), roadmap.visibility());
+  // An old file's table is per-pair, and its settings say so (the default is auto).
+  EXPECT_EQ(old.info().settings.visibilityStorage, camctl::VisibilityStorage::PerPair);
+  camctl::RoadmapBuildInfo info = old.info();
+  info.settings.visibilityStorage = roadmap.info().settings.visibilityStorage;
+  EXPECT_EQ(info, roadmap.info());
   EXPECT_EQ(old.info().droppedSpheres, 0u);
   EXPECT_EQ(old.info().occluderFingerprint, 0u);
   const std::vector<std::uint8_t> again = RoadmapFile::encode(old);
-  EXPECT_EQ(again[8], 2u);
-  EXPECT_EQ(RoadmapFile::decode(again, "again.camroadmap"), roadmap);
+  EXPECT_EQ(again[8], 3u);
+  EXPECT_EQ(RoadmapFile::decode(again, "again.camroadmap"), old);
+}
+
+// Version 2 files (before the clustered table) still read as per-pair roadmaps; versionTwo()
+// gives one with spheres, fine regions and visibility.
+TEST(RoadmapFile, VersionTwoFilesStillRead) {
+  const Roadmap& roadmap = smallRoadmap();
+  const Roadmap old = RoadmapFile::decode(versionTwo(roadmap), "old.camroadmap");
+  EXPECT_EQ(old.visibility(), roadmap.visibility());
+  EXPECT_EQ(old.info().settings.visibilityStorage, camctl::VisibilityStorage::PerPair);
+  EXPECT_EQ(old.info().settings.fineRegions.size(), 1u);
+}
+
+// The clustered table (version 3) survives the file exactly, through disk too.
+TEST(RoadmapFile, ClusteredRoundTripIsExact) {
+  const Roadmap& roadmap = clusteredRoadmap();
+  ASSERT_EQ(roadmap.visibility().kind(), camctl::RoadmapVisibility::Kind::Clustered);
+  const camctl::ClusteredVisibilityTable& table = *roadmap.visibility().clustered();
+  ASSERT_GT(table.clusterCount(), 4u);
+  ASSERT_GT(table.nearPairs(), 0u);
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
+  EXPECT_EQ(bytes[visibilityOffset(roadmap)], 2u) << "the clustered kind";
+  EXPECT_EQ(RoadmapFile::decode(bytes, "c.camroadmap"), roadmap);
+  const fs::path dir = tempDir();
+  RoadmapFile::write(dir / "c.camroadmap", roadmap);
+  const Roadmap back = RoadmapFile::read(dir / "c.camroadmap");
+  EXPECT_EQ(back, roadmap);
+  EXPECT_EQ(back.info().settings.visibilityStorage, camctl::VisibilityStorage::Clustered);
+  EXPECT_EQ(back.visibility().row(3), roadmap.visibility().row(3));
+  fs::remove_all(dir);
+}
+
+TEST(RoadmapFile, EveryTruncationOfAClusteredFileIsRejected) {
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(clusteredRoadmap());
+  for (std::size_t size = 0; size < bytes.size(); ++size)
+    EXPECT_FALSE(errorOf(std::span(bytes).first(size)).empty()) << size;
+}
+
+// One case per corruption class of the clustered section, behind a valid checksum.
+TEST(RoadmapFile, ClusteredCorruptionClassesAreNamed) {
+  const std::string file = "roadmap file 'x.camroadmap': corrupted: ";
+  const Roadmap& roadmap = clusteredRoadmap();
+  const camctl::ClusteredVisibilityTable::Data& d = roadmap.visibility().clustered()->data();
+  const std::vector<std::uint8_t> bytes = RoadmapFile::encode(roadmap);
+  const std::size_t kindAt = visibilityOffset(roadmap);
+  const std::size_t clusterOfAt = kindAt + 1 + 8;  // after the distance and cluster size
+  const std::size_t cellsAt = clusterOfAt + 8 + 4 * d.clusterOf.size();
+  const std::size_t rowsAt = cellsAt + 8 + 12 * d.cells.size();
+  const std::size_t columnsAt = rowsAt + 8 + 4 * d.rowStart.size();
+  const std::size_t pairsAt = columnsAt + 8 + 5 * d.columns.size() + 8;
+  const auto c = static_cast<std::uint32_t>(d.cells.size());
+  auto patched = [&](auto&& change) {
+    std::vector<std::uint8_t> b = bytes;
+    change(b);
+    patchChecksum(b);
+    return errorOf(b);
+  };
+  EXPECT_EQ(patched([&](auto& b) { b[kindAt] = 7; }), file + "unknown visibility table kind 7");
+  // Counts: beyond the bytes left (before allocating), or inconsistent with each other.
+  EXPECT_EQ(patched([&](auto& b) {
+              putU64(b, clusterOfAt, 1ull << 40);
+            }).rfind(file + "sphere cluster count 1099511627776 exceeds the remaining", 0),
+            0u);
+  EXPECT_EQ(patched([&](auto& b) { putU64(b, pairsAt, 3); }),
+            file + "3 cluster pair values for " + std::to_string(c) + " clusters");
+  EXPECT_EQ(patched([&](auto& b) {
+              putU64(b, cellsAt, 1ull << 61);
+            }).rfind(file + "cluster cell count 2305843009213693952 exceeds", 0),
+            0u);
+  // A cluster index out of range.
+  EXPECT_EQ(patched([&](auto& b) { putU32(b, clusterOfAt + 8, c); }),
+            file + "clustered visibility table: sphere 0 in cluster " + std::to_string(c) + " of " +
+                std::to_string(c));
+  // Cells out of order (the first two swapped) or outside the grid.
+  EXPECT_EQ(patched([&](auto& b) {
+              std::swap_ranges(b.begin() + static_cast<std::ptrdiff_t>(cellsAt + 8),
+                               b.begin() + static_cast<std::ptrdiff_t>(cellsAt + 20),
+                               b.begin() + static_cast<std::ptrdiff_t>(cellsAt + 20));
+            }),
+            file + "clustered visibility table: clusters out of order at cluster 1");
+  EXPECT_EQ(patched([&](auto& b) { putU32(b, cellsAt + 8, 0xFFFFFFFFu); }),
+            file + "clustered visibility table: cluster 0 has a cell outside the grid");
+  // Row starts that do not match the entries; a column out of range.
+  EXPECT_EQ(patched([&](auto& b) { putU32(b, rowsAt + 8, 1); }),
+            file + "clustered visibility table: near pairs whose rows do not match their entries");
+  EXPECT_EQ(patched([&](auto& b) {
+              putU32(b, columnsAt + 8, static_cast<std::uint32_t>(d.clusterOf.size()));
+            }).rfind(file + "clustered visibility table: near pair with a column out of order", 0),
+            0u);
+  // Bad distance and cluster size.
+  EXPECT_EQ(patched([&](auto& b) { putU32(b, kindAt + 5, 0x7FC00000u); }),
+            file + "clustered visibility table: the cluster size is not a number > 0");
+  EXPECT_EQ(patched([&](auto& b) { putU32(b, kindAt + 1, 0xBF800000u); }),
+            file + "clustered visibility table: the visibility distance is not a number ≥ 0");
+  // A table for another sphere count than the roadmap's (one sphere fewer in the table).
+  EXPECT_NE(patched([&](auto& b) { putU64(b, clusterOfAt, d.clusterOf.size() - 1); }), "");
+  // A bad visibility storage in the settings.
+  const camctl::RoadmapSettings& s = roadmap.info().settings;
+  EXPECT_EQ(
+      patched([&](auto& b) {
+        b[20 + 70 + 28 * s.fineRegions.size()] = 5;
+      }).rfind(file + "invalid build settings (roadmap settings: unknown visibility storage", 0),
+      0u);
 }

@@ -157,6 +157,37 @@ TEST_F(CamctlRoadmap, BuildTakesRegionsAndFineBoxes) {
   EXPECT_EQ(figure(result.out, "Visibility distance").substr(0, 4), "50% ");
 }
 
+// --visibility clustered: the file holds the clustered table and info reports it.
+TEST_F(CamctlRoadmap, BuildWritesTheClusteredTableAndInfoReportsIt) {
+  const std::string file = (out() / "clustered.camroadmap").string();
+  const ToolResult result = run({"build", rooms(), "-o", file, "--dx", "0.8", "--rays", "8",
+                                 "--visibility", "clustered", "--cluster", "2"});
+  ASSERT_EQ(result.status, 0) << result.err;
+  const camctl::Roadmap roadmap = camctl::RoadmapFile::read(file);
+  const camctl::ClusteredVisibilityTable* table = roadmap.visibility().clustered();
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(roadmap.info().settings.visibilityStorage, camctl::VisibilityStorage::Clustered);
+  EXPECT_EQ(roadmap.info().settings.clusterCells, 2.0f);
+  EXPECT_FLOAT_EQ(table->clusterSize(), 1.6f);
+  const ToolResult info = run({"info", file});
+  ASSERT_EQ(info.status, 0) << info.err;
+  char memory[32];
+  std::snprintf(memory, sizeof memory, "%.2f MB",
+                static_cast<double>(roadmap.visibility().memoryBytes()) / 1e6);
+  EXPECT_EQ(
+      figure(info.out, "Visibility table"),
+      "clustered, " + std::to_string(table->clusterCount()) + " clusters of 1.6 (2·Δx), " + memory);
+  // auto below its threshold: per-pair.
+  const std::string perPair = (out() / "auto.camroadmap").string();
+  ASSERT_EQ(run({"build", rooms(), "-o", perPair, "--dx", "0.8", "--rays", "8", "--visibility",
+                 "auto", "--clustered-from", "1000000"})
+                .status,
+            0);
+  EXPECT_NE(camctl::RoadmapFile::read(perPair).visibility().perPair(), nullptr);
+  fs::remove(file);
+  fs::remove(perPair);
+}
+
 TEST_F(CamctlRoadmap, BuildDrawsAProgressBarOnATerminal) {
   // stderr (and stdout) on a pseudo-terminal.
   int master = -1;
@@ -206,7 +237,8 @@ TEST_F(CamctlRoadmap, InfoPrintsTable1AndSettings) {
   EXPECT_EQ(figure(result.out, "Visibility pairs")
                 .substr(0, std::to_string(roadmap.info().visibilityPairs).size()),
             std::to_string(roadmap.info().visibilityPairs));
-  EXPECT_NE(result.out.find("format version 2"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("format version 3"), std::string::npos) << result.out;
+  EXPECT_EQ(figure(result.out, "Visibility table").rfind("per-pair, ", 0), 0u) << result.out;
   EXPECT_EQ(figure(result.out, "Seed points"), "none (all free space kept)");
   EXPECT_EQ(figure(result.out, "Visibility occluders"), "the collision scene");
   EXPECT_EQ(result.out.find("Dropped by seed points"), std::string::npos) << result.out;

@@ -40,6 +40,22 @@ std::string errorOf(std::vector<std::string> args) {
 
 }  // namespace
 
+TEST(RoadmapOptions, VisibilityTableOptionsReachTheSettings) {
+  const auto build = [](std::initializer_list<const char*> extra) {
+    std::vector<std::string> args{"build", "a.osgt", "-o", "a.camroadmap"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return parse(args).settings;
+  };
+  EXPECT_EQ(build({}).visibilityStorage, camctl::VisibilityStorage::Auto);
+  EXPECT_EQ(build({}).clusterCells, 6.0f);
+  EXPECT_EQ(build({"--visibility", "per-pair"}).visibilityStorage,
+            camctl::VisibilityStorage::PerPair);
+  EXPECT_EQ(build({"--visibility=clustered"}).visibilityStorage,
+            camctl::VisibilityStorage::Clustered);
+  EXPECT_EQ(build({"--visibility", "auto", "--clustered-from", "20000"}).clusteredFrom, 20000u);
+  EXPECT_EQ(build({"--cluster", "4.5"}).clusterCells, 4.5f);
+}
+
 TEST(RoadmapOptions, BuildOptionsReachTheSettings) {
   const RoadmapOptions o = parse({"build",
                                   "level.osgt",
@@ -172,6 +188,12 @@ TEST(RoadmapOptions, BadBuildArguments) {
   EXPECT_REJECTED("option '--threads'", with({"--threads", "-2"}));
   EXPECT_REJECTED("option '--seed'", with({"--seed", "1.5"}));
   EXPECT_REJECTED("option '--ray-caster'", with({"--ray-caster", "embree"}));
+  EXPECT_REJECTED("option '--visibility'", with({"--visibility", "hierarchical"}));
+  EXPECT_REJECTED("option '--cluster'", with({"--cluster", "0"}));
+  EXPECT_REJECTED("option '--cluster'", with({"--cluster", "-2"}));
+  EXPECT_REJECTED("option '--cluster'", with({"--cluster", "nan"}));
+  EXPECT_REJECTED("option '--clustered-from'", with({"--clustered-from", "-1"}));
+  EXPECT_REJECTED("option '--clustered-from'", with({"--clustered-from", "1.5"}));
   EXPECT_REJECTED("each minimum must be below its maximum", with({"--fine-box", "4,4,4,1,1,1"}));
   EXPECT_REJECTED("the box's Δx must be > 0", with({"--fine-box", "0,0,0,1,1,1,0"}));
   EXPECT_REJECTED("option '--fine-box'", with({"--fine-box", "0,0,0,1,1"}));

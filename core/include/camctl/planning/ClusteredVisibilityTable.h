@@ -17,6 +17,9 @@
 //
 // Memory: the near pairs' non-zero values (sparse rows: column + value), a cluster index per
 // sphere, and one byte per cluster pair (dense upper triangle).
+//
+// Clusters are numbered in increasing order of their cell key (x | y << 21 | z << 42), so
+// the same spheres give the same table, and a stored table can be checked for order.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -30,6 +33,22 @@ namespace camctl {
 
 class ClusteredVisibilityTable {
  public:
+  static constexpr int kCellLimit = 1 << 21;  // cell coordinates lie in [0, kCellLimit)
+  static constexpr std::uint64_t kMaxClusterPairs = 1ull << 28;
+
+  // The raw storage, e.g. for the roadmap file.
+  struct Data {
+    float maxDistance = 0.0f;                 // absolute, as VisibilityOptions
+    float clusterSize = 1.0f;                 // cell side, scene units
+    std::vector<std::uint32_t> clusterOf;     // per sphere
+    std::vector<Eigen::Vector3i> cells;       // per cluster: its grid cell, keys increasing
+    std::vector<std::uint32_t> rowStart;      // near pairs: spheres + 1 offsets
+    std::vector<std::uint32_t> columns;       // j > i, increasing within a row, near clusters
+    std::vector<std::uint8_t> values;         // per column, non-zero
+    std::vector<std::uint8_t> clusterValues;  // pairs A < B, dense upper triangle
+    bool operator==(const Data&) const = default;
+  };
+
   ClusteredVisibilityTable() = default;  // no spheres
 
   // Throws camctl::Error for what VisibilityTable::compute refuses and for a cluster size
@@ -39,9 +58,16 @@ class ClusteredVisibilityTable {
                                           const VisibilityOptions& options, float clusterSize,
                                           VisibilityStatistics* statistics = nullptr);
 
-  std::uint32_t sphereCount() const { return static_cast<std::uint32_t>(_clusterOf.size()); }
-  std::uint32_t clusterCount() const { return static_cast<std::uint32_t>(_cells.size()); }
-  std::uint32_t clusterOf(std::uint32_t sphere) const { return _clusterOf[sphere]; }
+  // Validates `data` (sizes, ranges, cell order, cluster indices, near pairs only in the
+  // rows, far values only for far clusters) and throws camctl::Error if inconsistent.
+  static ClusteredVisibilityTable fromData(Data data);
+  const Data& data() const { return _data; }
+
+  std::uint32_t sphereCount() const { return static_cast<std::uint32_t>(_data.clusterOf.size()); }
+  std::uint32_t clusterCount() const { return static_cast<std::uint32_t>(_data.cells.size()); }
+  std::uint32_t clusterOf(std::uint32_t sphere) const { return _data.clusterOf[sphere]; }
+  float maxDistance() const { return _data.maxDistance; }
+  float clusterSize() const { return _data.clusterSize; }
   // Whether p(i, j) is the pair's own estimate (same or touching clusters).
   bool near(std::uint32_t i, std::uint32_t j) const;
 
@@ -51,19 +77,16 @@ class ClusteredVisibilityTable {
   }
   std::uint8_t quantized(std::uint32_t i, std::uint32_t j) const;
   std::vector<float> row(std::uint32_t focus) const;
-  std::size_t nearPairs() const { return _columns.size(); }  // stored (non-zero) near pairs
+  std::size_t nearPairs() const { return _data.columns.size(); }  // stored (non-zero) near pairs
   std::size_t memoryBytes() const;
+
+  bool operator==(const ClusteredVisibilityTable& o) const { return _data == o._data; }
 
  private:
   bool nearClusters(std::uint32_t a, std::uint32_t b) const;
   std::size_t clusterIndex(std::uint32_t a, std::uint32_t b) const;  // a < b
 
-  std::vector<std::uint32_t> _clusterOf;  // per sphere
-  std::vector<Eigen::Vector3i> _cells;    // per cluster: its grid cell
-  // Near pairs i < j with a non-zero value: row i's columns (increasing) and values.
-  std::vector<std::uint32_t> _rowStart, _columns;
-  std::vector<std::uint8_t> _values;
-  std::vector<std::uint8_t> _clusterValues;  // pairs A < B, dense upper triangle
+  Data _data;
 };
 
 }  // namespace camctl

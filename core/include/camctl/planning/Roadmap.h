@@ -3,7 +3,8 @@
 // the free space, the portals (overlap circles) between them, and a graph with a node at
 // each portal centre. A node is connected to every other portal node of either of its two
 // spheres, so each edge lies inside one sphere and travelling along edges never leaves the
-// free space. The visibility table gives p_ij for the planner (ch. 3 eq. 1).
+// free space. The visibility table (per-pair or clustered, RoadmapVisibility) gives p_ij for
+// the planner (ch. 3 eq. 1).
 //
 // A value type: spheres + visibility + build info are its state; portals, graph and the
 // point lookup are derived from the spheres in the constructor.
@@ -17,8 +18,8 @@
 
 #include "camctl/geometry/Aabb.h"
 #include "camctl/planning/RoadmapBuildInfo.h"
+#include "camctl/planning/RoadmapVisibility.h"
 #include "camctl/planning/Sphere.h"
-#include "camctl/planning/VisibilityTable.h"
 
 namespace camctl {
 
@@ -43,12 +44,12 @@ class Roadmap {
   Roadmap() = default;
   // Throws camctl::Error if a sphere is not finite or has a radius ≤ 0, or if the table
   // is not for this many spheres (an empty table is accepted: all visibility reads 0).
-  explicit Roadmap(std::vector<Sphere> spheres, VisibilityTable visibility = {},
+  explicit Roadmap(std::vector<Sphere> spheres, RoadmapVisibility visibility = {},
                    RoadmapBuildInfo info = {});
 
   std::span<const Sphere> spheres() const { return _spheres; }
   std::size_t sphereCount() const { return _spheres.size(); }
-  const VisibilityTable& visibility() const { return _visibility; }
+  const RoadmapVisibility& visibility() const { return _visibility; }
   const RoadmapBuildInfo& info() const { return _info; }
 
   // Graph nodes are portals: node k sits at portals()[k].center.
@@ -89,7 +90,7 @@ class Roadmap {
   std::size_t lookupIndex(int x, int y, int z) const;
 
   std::vector<Sphere> _spheres;
-  VisibilityTable _visibility;
+  RoadmapVisibility _visibility;
   RoadmapBuildInfo _info;
 
   std::vector<Portal> _portals;

@@ -11,7 +11,8 @@
 //     fine regions first, each with its own Δx, then the coarse grid;
 //  3b. with settings.seeds, the flood fill (camctl::SeedFill): only the spheres connected
 //     through portals to a seed's sphere are kept, renumbered in their selection order;
-//  4. the visibility table over all pairs within the visibility distance, against the
+//  4. the visibility table (per-pair or clustered, settings.storageFor(spheres)) over all
+//     pairs within the visibility distance, against the
 //     occluder scene (the collision scene unless a separate one is given: a game level's
 //     invisible clip brushes block the camera, not the view; glass the other way round).
 // Invariants: every free cell centre (clearance ≥ r_min) lies in some sphere; no sphere
@@ -53,8 +54,8 @@ class RoadmapBuilder {
   std::vector<Sphere> keepSeeded(std::vector<Sphere> spheres,
                                  RoadmapBuildInfo* info = nullptr) const;
   // Step 4 for the given spheres; fills the visibility fields of *info.
-  VisibilityTable computeVisibility(std::span<const Sphere> spheres,
-                                    RoadmapBuildInfo* info = nullptr) const;
+  RoadmapVisibility computeVisibility(std::span<const Sphere> spheres,
+                                      RoadmapBuildInfo* info = nullptr) const;
 
   const RoadmapSettings& settings() const { return _settings; }
   const CollisionScene& occluders() const { return *_occluders; }

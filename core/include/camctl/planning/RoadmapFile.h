@@ -8,8 +8,12 @@
 //   u64 and triangle count u64 · build statistics (v2: then the seed fill's dropped spheres
 //   u64, dropped volume share f64, unreached seeds u32 count + u32 each, and the occluder
 //   fingerprint u64) ·
-//   spheres (u32 count, 4 × f32 each) · visibility table (sphere count, distance, layout,
-//   the 8-bit values and, for the sparse layout, the row starts and columns) ·
+//   (v3: then the visibility storage u8, clustered-from u32, cluster cells f32) ·
+//   spheres (u32 count, 4 × f32 each) · (v3: the visibility table's kind u8, 1 per-pair,
+//   2 clustered) · per-pair table (sphere count, distance, layout, then u64-counted row
+//   starts, columns and 8-bit values) or clustered table (distance f32, cluster size f32,
+//   then u64-counted: cluster per sphere u32, cluster cells 3 × i32, near-pair row starts
+//   u32, columns u32, values u8, cluster pair values u8) ·
 //   CRC-32 (IEEE) of all preceding bytes.
 // Portals, graph and point lookup are derived from the spheres when a file is read.
 //
@@ -31,9 +35,10 @@ namespace camctl {
 
 class RoadmapFile {
  public:
-  // Written: version 2 (seeds, issue #18). Read: 1 and 2; a version 1 file reads as a
-  // roadmap without seeds (nothing dropped, visibility against the collision scene).
-  static constexpr std::uint32_t kFormatVersion = 2;
+  // Written: version 3 (the clustered visibility table, issue #18 part 5). Read: 1 to 3; a
+  // version 1 file reads as a roadmap without seeds (nothing dropped, visibility against
+  // the collision scene), versions 1 and 2 as per-pair tables.
+  static constexpr std::uint32_t kFormatVersion = 3;
   static constexpr std::uint32_t kOldestReadableVersion = 1;
   static constexpr char kMagic[8] = {'C', 'A', 'M', 'C', 'T', 'L', 'R', 'M'};
   static constexpr const char* kExtension = ".camroadmap";

@@ -26,6 +26,15 @@ enum class VisibilityRayCaster : std::uint8_t {
   Bullet = 1,  // Bullet ray casts on each stretch of occupied cells
 };
 
+// Which visibility table a roadmap holds (RoadmapVisibility): the per-pair table of ch. 3
+// §2.1, or the clustered table (the hierarchical table of ch. 3 §5) whose rays and memory
+// grow far slower than the square of the sphere count (bench/README.md, "Scale").
+enum class VisibilityStorage : std::uint8_t {
+  PerPair = 0,
+  Clustered = 1,
+  Auto = 2,  // clustered from RoadmapSettings::clusteredFrom spheres on, else per-pair
+};
+
 struct RoadmapSettings {
   // Δx, the grid spacing of the embedding (ch. 3 §2.1): small enough that doorways and
   // tunnels are resolved. Scene units.
@@ -55,10 +64,22 @@ struct RoadmapSettings {
   // "Visibility distance"); pairs with centres farther apart read probability 0.
   float visibilityDistance = 1.0f;
   VisibilityRayCaster rayCaster = VisibilityRayCaster::Grid;
+  VisibilityStorage visibilityStorage = VisibilityStorage::Auto;
+  // Auto: the clustered table from this many spheres on. Below it the per-pair table is
+  // cheap (bench_scale: 5 CPU s, 1.7 MB per 1000 spheres at 3000 spheres on islandctf) and
+  // exact; at 10 000 it is 57 CPU s and 5.2 MB per 1000 spheres, over the 3 MB goal.
+  std::uint32_t clusteredFrom = 8000;
+  // The clustered table's cluster side in Δx (bench_scale's best trade-off: 6).
+  float clusterCells = 6.0f;
 
   std::uint64_t seed = 1;  // seed sphere and ray samples; same seed, same roadmap
   unsigned threads = 0;    // 0: all hardware threads; the result does not depend on it
 
+  // PerPair or Clustered: the table a roadmap of `spheres` spheres gets.
+  VisibilityStorage storageFor(std::size_t spheres) const {
+    if (visibilityStorage != VisibilityStorage::Auto) return visibilityStorage;
+    return spheres >= clusteredFrom ? VisibilityStorage::Clustered : VisibilityStorage::PerPair;
+  }
   float effectiveMaxRadius() const { return maxRadius > 0.0f ? maxRadius : 4.0f * cellSize; }
   // A seed in no sphere (on a floor, in a cell that touches a wall) starts from the sphere
   // whose surface is nearest, if that surface lies within max(2·Δx, r_max) of it and in clear
