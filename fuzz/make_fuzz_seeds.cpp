@@ -29,8 +29,7 @@ std::string text(const std::vector<std::uint8_t>& bytes) {
 }
 
 // A 6 × 4 × 3 room with a pillar: a handful of spheres, a few hundred bytes.
-camctl::Roadmap tinyRoadmap(
-    camctl::VisibilityStorage storage = camctl::VisibilityStorage::PerPair) {
+camctl::Roadmap tinyRoadmap() {
   camctl::TriangleSoup soup;
   camctl::addBox(soup, {0, 0, 0}, {6, 4, 3});
   camctl::addBox(soup, {2.5f, 1.5f, 0}, {3.5f, 2.5f, 3});
@@ -41,8 +40,24 @@ camctl::Roadmap tinyRoadmap(
   settings.visibilityRays = 8;
   settings.threads = 1;
   settings.bounds = scene.bounds();
-  settings.visibilityStorage = storage;
-  settings.clusterCells = 1.0f;  // clusters of Δx: near and far cluster pairs
+  return camctl::RoadmapBuilder(scene, settings).build();
+}
+
+// A 12 × 6 × 3 hall with the clustered visibility table (format version 3): a few dozen
+// spheres in clusters of 2·Δx, so it has near pairs and far cluster pairs; a few KB.
+camctl::Roadmap clusteredRoadmap() {
+  camctl::TriangleSoup soup;
+  camctl::addBox(soup, {0, 0, 0}, {12, 6, 3});
+  camctl::addBox(soup, {5.5f, 0, 0}, {6.5f, 4, 3});
+  const camctl::CollisionScene scene(soup);
+  camctl::RoadmapSettings settings;
+  settings.cellSize = 0.75f;
+  settings.maxRadius = 1.5f;
+  settings.visibilityRays = 4;
+  settings.earlyOutRays = 4;
+  settings.threads = 1;
+  settings.visibilityStorage = camctl::VisibilityStorage::Clustered;
+  settings.clusterCells = 2.0f;
   return camctl::RoadmapBuilder(scene, settings).build();
 }
 
@@ -57,8 +72,7 @@ void roadmapSeeds(const fs::path& dir) {
   version[8] = 99;  // versions 1 and 2 read
   save(dir / "version-99.camroadmap", version);
   // Version 3's clustered table, whole and cut inside its section.
-  const std::string clustered =
-      text(camctl::RoadmapFile::encode(tinyRoadmap(camctl::VisibilityStorage::Clustered)));
+  const std::string clustered = text(camctl::RoadmapFile::encode(clusteredRoadmap()));
   save(dir / "room-clustered.camroadmap", clustered);
   save(dir / "clustered-truncated.camroadmap", clustered.substr(0, clustered.size() - 40));
 }
