@@ -126,7 +126,7 @@ struct Row {
   std::string scene;
   std::size_t budget = 0, spheres = 0, nodes = 0;
   float dx = 0.0f;
-  double budgetSeconds = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0;
+  double budgetSeconds = 0.0, budgetCpuSeconds = 0.0, sphereSeconds = 0.0, visibilitySeconds = 0.0;
   double buildCpuSeconds = 0.0;  // process CPU of the build (0: read from the cache)
   double memoryMB = 0.0, rssMB = 0.0, peakMB = 0.0;
   std::uint64_t pairs = 0, nonZero = 0;
@@ -179,11 +179,13 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
       [&] {
         camctl::RoadmapSettings settings = base;
         const auto start = std::chrono::steady_clock::now();
+        const std::clock_t cpu = std::clock();
         settings.cellSize =
             camctl::RoadmapBudget::choose(*planning.collision, settings, budget, o.budgetPasses)
                 .cellSize;
         row.budgetSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        row.budgetCpuSeconds = static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
         std::cerr << "bench_scale: " << row.scene << ", " << budget << " spheres: Δx "
                   << settings.cellSize << " (" << row.budgetSeconds << " s), building ...\n";
         buildCpu = std::clock();
@@ -264,11 +266,11 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
 using camctl::bench::fixed;
 
 void printVisibility(const std::vector<Row>& rows, const Options& o) {
-  std::cout
-      << "\n| Scene | Spheres | Rays | Mean abs(p - p_ref), per-pair table | Clustered table ("
-      << o.cluster << "·Δx): clusters | … time [s] (CPU) | … rays | … memory [MB] | … MB "
-      << "/ 1000 spheres | … mean abs(p - p_ref) |\n"
-      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout << "\n| Scene | Spheres | Rays | Mean abs(p - p_ref), the roadmap's table | Clustered "
+               "table on a per-pair roadmap ("
+            << o.cluster << "·Δx): clusters | … time [s] (CPU) | … rays | … memory [MB] | … MB "
+            << "/ 1000 spheres | … mean abs(p - p_ref) |\n"
+            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const Row& r : rows)
     std::cout << "| " << r.scene << " | " << r.spheres << " | " << r.rays << " | "
               << fixed(r.tableError, 4) << " (" << r.referencePairs << " pairs) | " << r.clusters
@@ -284,7 +286,7 @@ void print(const std::vector<Row>& rows, const Options& o) {
       << " % visibility distance, " << camctl::resolveThreadCount(o.threads)
       << " build threads, planning on one thread, " << o.triples << " triples)\n\n"
       << "| Scene | Budget | Spheres | Δx | Nodes | Table (clusters) | Table [MB] | Mean abs(p - "
-         "p_ref) | Δx search [s] | Spheres / visibility "
+         "p_ref) | Δx search [s] (CPU) | Spheres / visibility "
          "[s] | Precomputation [s] (CPU) | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
          "RSS / peak [MB] | Path nodes | Search avg / median (CPU) [ms] | Post-processing avg / "
          "median (CPU) [ms] |\n"
@@ -295,8 +297,8 @@ void print(const std::vector<Row>& rows, const Options& o) {
               << fixed(r.dx, 3) << " | " << r.nodes << " | " << r.table
               << (r.table == "clustered" ? " (" + std::to_string(r.clusters) + ")" : "") << " | "
               << fixed(r.tableMB, 1) << " | " << fixed(r.tableError, 4) << " | "
-              << fixed(r.budgetSeconds, 1) << " | " << fixed(r.sphereSeconds, 1) << " / "
-              << fixed(r.visibilitySeconds, 1) << " | "
+              << fixed(r.budgetSeconds, 1) << " (" << fixed(r.budgetCpuSeconds, 1) << ") | "
+              << fixed(r.sphereSeconds, 1) << " / " << fixed(r.visibilitySeconds, 1) << " | "
               << fixed(r.sphereSeconds + r.visibilitySeconds, 1) << " ("
               << fixed(r.buildCpuSeconds, 1) << ") | " << r.pairs << " (" << r.nonZero << ") | "
               << fixed(r.memoryMB, 1) << " | "
@@ -314,7 +316,7 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
   out << "# bench_scale: spheres dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 "
          "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms "
          "cluster_s cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
-         "post_cpu_ms build_cpu_s\n";
+         "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered\n";
   std::string scene;
   for (const Row& r : rows) {
     if (r.scene != scene) {
@@ -324,7 +326,7 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
           << " dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb "
              "peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms cluster_s "
              "cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
-             "post_cpu_ms build_cpu_s\n";
+             "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered\n";
     }
     out << r.spheres << ' ' << r.dx << ' ' << r.sphereSeconds << ' ' << r.visibilitySeconds << ' '
         << r.sphereSeconds + r.visibilitySeconds << ' ' << r.memoryMB << ' '
@@ -334,7 +336,8 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
         << ' ' << r.clusterCpuSeconds << ' '
         << 1000.0 * r.clusterMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.tableError << ' '
         << r.clusterError << ' ' << r.searchCpuMs << ' ' << r.postCpuMs << ' ' << r.buildCpuSeconds
-        << '\n';
+        << ' ' << r.budgetSeconds << ' ' << r.budgetCpuSeconds << ' '
+        << (r.table == "clustered" ? 1 : 0) << '\n';
   }
   if (!out) throw camctl::Error("cannot write '" + file + "'");
 }

@@ -106,7 +106,8 @@ void RoadmapReport::printSettings(std::ostream& out, const camctl::Roadmap& road
               " clusters of " + format("%g", visibility.clustered()->clusterSize()) + " (" +
               format("%g", s.clusterCells) + "·Δx)";
   row(out, "Visibility table",
-      storage + ", " + format("%.2f MB", static_cast<double>(visibility.memoryBytes()) / 1e6));
+      storage + ", " +
+          format("%.2f MB", static_cast<double>(visibility.memoryBytes()) / (1024.0 * 1024.0)));
   row(out, "Visibility pairs",
       std::to_string(info.visibilityPairs) + " (" + std::to_string(visibility.nonZeroPairs()) +
           (visibility.clustered() ? " near pairs non-zero)" : " non-zero)"));

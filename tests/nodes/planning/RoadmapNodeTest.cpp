@@ -390,3 +390,29 @@ TEST(RoadmapNode, BuildsForASphereBudget) {
   EXPECT_NE(node->getRoadmap()->info().settings.cellSize, settings.cellSize);
   EXPECT_THROW(RoadmapNode::buildForSpheres(*scene, settings, 0), camctl::Error);
 }
+
+// RoadmapNode::build takes the settings' visibility table: the clustered one colours the
+// spheres from it as from the per-pair table, and near pairs agree between the two.
+TEST(RoadmapNode, BuildsWithTheClusteredVisibilityTable) {
+  osg::ref_ptr<osg::Node> scene = roadmap_test::twoRooms();
+  camctl::RoadmapSettings settings = roadmap_test::coarse();
+  settings.visibilityStorage = camctl::VisibilityStorage::Clustered;
+  settings.clusterCells = 3.0f;
+  osg::ref_ptr<RoadmapNode> node = RoadmapNode::build(*scene, settings);
+  const camctl::Roadmap& roadmap = *node->getRoadmap();
+  const camctl::ClusteredVisibilityTable* table = roadmap.visibility().clustered();
+  ASSERT_NE(table, nullptr);
+  const camctl::Roadmap& perPair = *twoRoomRoadmap()->getRoadmap();
+  ASSERT_EQ(roadmap.spheres().size(), perPair.spheres().size());
+  node->setFocus(roadmap_test::leftRoom());
+  const std::optional<std::uint32_t> focus = node->getFocusSphere();
+  ASSERT_TRUE(focus.has_value());
+  const std::vector<float> p = node->getFocusVisibility();
+  ASSERT_EQ(p.size(), roadmap.sphereCount());
+  for (std::uint32_t i = 0; i < roadmap.sphereCount(); ++i) {
+    EXPECT_EQ(p[i], i == *focus ? 1.0f : roadmap.visibility().probability(i, *focus));
+    if (table->near(i, *focus)) {
+      EXPECT_EQ(p[i], i == *focus ? 1.0f : perPair.visibility().probability(i, *focus));
+    }
+  }
+}

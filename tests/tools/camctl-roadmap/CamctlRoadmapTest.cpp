@@ -173,7 +173,7 @@ TEST_F(CamctlRoadmap, BuildWritesTheClusteredTableAndInfoReportsIt) {
   ASSERT_EQ(info.status, 0) << info.err;
   char memory[32];
   std::snprintf(memory, sizeof memory, "%.2f MB",
-                static_cast<double>(roadmap.visibility().memoryBytes()) / 1e6);
+                static_cast<double>(roadmap.visibility().memoryBytes()) / (1024.0 * 1024.0));
   EXPECT_EQ(
       figure(info.out, "Visibility table"),
       "clustered, " + std::to_string(table->clusterCount()) + " clusters of 1.6 (2·Δx), " + memory);
