@@ -196,6 +196,10 @@ int main(int argc, char** argv) {
         camctl::cli::CliApp::integer(settings.outlierHoldFrames, 1, 1 << 20),
         "ColorTrackerSettings::outlierHoldFrames")
         ->type_name("N");
+    camctl::cli::CliApp::addValue(
+        app, "--carried-bound", camctl::cli::CliApp::number(settings.carriedBound, 0.0, 100.0),
+        "ColorTrackerSettings::carriedBound (× the RANSAC threshold; 0: off)")
+        ->type_name("B");
     if (!app.parseOrPrintHelp(argc, argv)) return 0;
     if (thesis) settings.adaptiveFactor = settings.anchorSmoothing = settings.hysteresis = 0.0;
     std::printf("| clip | precision | recall | RANSAC precision | RANSAC recall |\n");

@@ -38,6 +38,10 @@ void ColorTrackerSettings::validate() const {
     throw Error("color tracker: the outlier hold must last at least 1 frame, not " +
                 std::to_string(outlierHoldFrames));
   }
+  if (!(carriedBound >= 0.0 && std::isfinite(carriedBound))) {
+    throw Error("color tracker: the carried-color bound must be >= 0 (0: off), not " +
+                std::to_string(carriedBound));
+  }
   if (comebackFrames < 1) {
     throw Error("color tracker: κ_c (comeback frames) must be at least 1, not " +
                 std::to_string(comebackFrames));
@@ -199,6 +203,17 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
       after.push_back(_samples[i].frameColor);
     }
   }
+  // carriedBound: the trusted inliers' digital → frame color fit, the bound's centre.
+  std::optional<AffineColorMap> predict;
+  if (_settings.carriedBound > 0.0 && extended()) {
+    std::vector<Eigen::Vector3d> digital, colors;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!_samples[i].trusted) continue;
+      digital.push_back(_digital[i]);
+      colors.push_back(_samples[i].frameColor);
+    }
+    predict = AffineColorMap::tryFit(digital, colors);
+  }
   AffineColorMap change;  // identity
   if (const auto fitted = AffineColorMap::tryFit(before, after)) {
     change = *fitted;
@@ -219,7 +234,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
       s.hasLastValid = true;
       s.comeback = false;
     } else {
-      if (s.hasLastValid) s.lastValid = change.applyInSpace(s.lastValid);
+      if (s.hasLastValid) s.lastValid = bounded(predict, i, change.applyInSpace(s.lastValid));
       // κ_c: only samples whose last valid color came from a long inlier run come back.
       s.comeback = s.hasLastValid && s.validRun >= _settings.comebackFrames;
     }
@@ -252,7 +267,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     if (s.trusted) {
       s.reference = s.frameColor;
     } else if (ransac.found) {
-      s.reference = ransac.model.applyInSpace(s.reference);
+      s.reference = bounded(predict, i, ransac.model.applyInSpace(s.reference));
     }
     // The anchor (extension): set when the sample is first trusted, then carried by
     // (A, t) and pulled toward the trusted frame color by α.
@@ -265,13 +280,27 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
         s.anchor =
             s.trusted
                 ? Eigen::Vector3d(carried + _settings.anchorSmoothing * (s.frameColor - carried))
-                : carried;
+                : bounded(predict, i, carried);
       }
     }
   }
   ++_frames;
   _last = stats;
   return _last;
+}
+
+bool ColorTracker::extended() const {
+  return _settings.adaptiveFactor > 0.0 || _settings.anchorSmoothing > 0.0 ||
+         _settings.hysteresis > 0.0;
+}
+
+Eigen::Vector3d ColorTracker::bounded(const std::optional<AffineColorMap>& predict, std::size_t i,
+                                      const Eigen::Vector3d& carried) const {
+  if (!predict) return carried;
+  const Eigen::Vector3d predicted = predict->applyInSpace(_digital[i]);
+  return (carried - predicted).norm() > _settings.carriedBound * _settings.ransac.threshold
+             ? predicted
+             : carried;
 }
 
 void ColorTracker::setSamplePositions(std::span<const Eigen::Vector2d> positions) {

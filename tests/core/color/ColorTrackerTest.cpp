@@ -335,3 +335,51 @@ TEST(ColorTracker, SpatialCoherenceIgnoresDeviationsBelowTheNoiseFloor) {
   bad.minThreshold = 0.0;  // the weak deviation's floor, also without the adaptive threshold
   EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
 }
+
+// Step 5 carries the reference of a sample out of view by each frame's model (A, t),
+// fitted to noisy trusted colors of a narrow gamut; carried to a far color, those fits'
+// errors compound frame by frame. After 60 frames out of view, samples of a distant color
+// come back unchanged (but for the ±1 ΔE per channel noise) and, without the bound, about
+// 70 ΔE from their carried references: false outliers, as on astronaut seed 101. The bound resets a
+// carried reference that is farther than 1.5 × the threshold from the digital color through the
+// trusted inliers' fit.
+TEST(ColorTracker, CarriedBoundStopsTheDriftOfReferencesOutOfView) {
+  camctl::DeterministicRandom random(23);
+  std::vector<Vector3d> digital;
+  for (int i = 0; i < 40; ++i)  // the visible part: a narrow, brownish gamut
+    digital.emplace_back(random.uniform(45.0, 60.0), random.uniform(0.0, 8.0),
+                         random.uniform(5.0, 15.0));
+  for (int i = 0; i < 10; ++i)  // leaves the view: saturated blue
+    digital.emplace_back(random.uniform(30.0, 35.0), random.uniform(20.0, 25.0),
+                         random.uniform(-60.0, -55.0));
+  camctl::ColorTrackerSettings settings;
+  settings.adaptiveFactor = 3.0;
+  settings.anchorSmoothing = 0.3;
+  settings.hysteresis = 0.5;
+  camctl::ColorTrackerSettings unbounded = settings;
+  unbounded.carriedBound = 0.0;
+  ColorTracker bounded(digital, settings), carried(digital, unbounded);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const int back = 65;
+  for (int f = 0; f <= back; ++f) {
+    std::vector<Vector3d> frame = transferred(digital, f % 4);  // the camera wavers
+    for (Vector3d& c : frame)
+      c +=
+          Vector3d(random.uniform(-1.0, 1.0), random.uniform(-1.0, 1.0), random.uniform(-1.0, 1.0));
+    if (f >= 5 && f < back)
+      for (int i = 40; i < 50; ++i) frame[i] = Vector3d::Constant(nan);
+    bounded.update(frame);
+    carried.update(frame);
+  }
+  int boundedInliers = 0, carriedInliers = 0;
+  for (int i = 40; i < 50; ++i) {
+    boundedInliers += bounded.samples()[i].inlier;
+    carriedInliers += carried.samples()[i].inlier;
+  }
+  EXPECT_EQ(boundedInliers, 10);
+  EXPECT_LE(carriedInliers, 5) << "the carried references did not drift: the test shows nothing";
+
+  camctl::ColorTrackerSettings bad;
+  bad.carriedBound = -1.0;
+  EXPECT_THROW(ColorTracker(digital, bad), camctl::Error);
+}

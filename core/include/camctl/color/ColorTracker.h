@@ -25,6 +25,7 @@
 // RANSAC inliers of the frame are used as references (settings.warmUpWithInliers), so
 // that the first frames are balanced too.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -71,6 +72,18 @@ struct ColorTrackerSettings {
   double anchorSmoothing = 0.0;
   double hysteresis = 0.0;
   int outlierHoldFrames = 2;
+  //  - carriedBound b (only with one of the extensions above on, so --thesis is unchanged;
+  //    0: off): step 5 carries an untrusted sample's reference (and anchor; step 3 its last
+  //    valid color) by each frame's model, and those frame-to-frame fits compound: after
+  //    tens of frames occluded or out of view a carried color can be 30–80 ΔE off while the
+  //    sample's color is within a few ΔE of its digital color through one affine map
+  //    (astronaut seed 101, bench/README.md), so it stays a false outlier for good. A
+  //    carried color farther than b × the RANSAC threshold from the digital color through
+  //    this frame's fit of the trusted inliers (digital → frame color) is reset to that
+  //    prediction, no worse than the digital references step 2 starts from (§5.1). 1.5
+  //    leaves the card and coffee clips as they were (at 1.0 some coffee references whose
+  //    affine misfit is large are reset needlessly).
+  double carriedBound = 1.5;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;
@@ -165,6 +178,11 @@ class ColorTracker {
   std::vector<std::size_t> _referenceSamples;
   ColorTrackerFrame _last;
   int _frames = 0;
+
+  bool extended() const;
+  // carriedBound: `carried` for sample i, or the prediction where it is too far from it.
+  Eigen::Vector3d bounded(const std::optional<AffineColorMap>& predict, std::size_t i,
+                          const Eigen::Vector3d& carried) const;
 };
 
 }  // namespace camctl
