@@ -52,6 +52,7 @@ ColorTracker::ColorTracker(std::span<const Eigen::Vector3d> digitalLab,
                            const ColorTrackerSettings& settings)
     : _settings(settings),
       _ransac(settings.ransac),
+      _digitalRansac(settings.ransac),
       _digital(digitalLab.begin(), digitalLab.end()) {
   _settings.validate();
   if (_digital.size() < RansacAffine::kMinimalSet) {
@@ -203,16 +204,12 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
       after.push_back(_samples[i].frameColor);
     }
   }
-  // carriedBound: the trusted inliers' digital → frame color fit, the bound's centre.
+  // carriedBound: the frame's own digital → frame color model (RANSAC, as step 2 starts
+  // from digital references), the bound's centre.
   std::optional<AffineColorMap> predict;
   if (_settings.carriedBound > 0.0 && extended()) {
-    std::vector<Eigen::Vector3d> digital, colors;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!_samples[i].trusted) continue;
-      digital.push_back(_digital[i]);
-      colors.push_back(_samples[i].frameColor);
-    }
-    predict = AffineColorMap::tryFit(digital, colors);
+    const RansacAffineResult direct = _digitalRansac.fit(_digital, frameLab);
+    if (direct.found) predict = direct.model;
   }
   AffineColorMap change;  // identity
   if (const auto fitted = AffineColorMap::tryFit(before, after)) {
@@ -296,11 +293,15 @@ bool ColorTracker::extended() const {
 
 Eigen::Vector3d ColorTracker::bounded(const std::optional<AffineColorMap>& predict, std::size_t i,
                                       const Eigen::Vector3d& carried) const {
-  if (!predict) return carried;
+  const ColorSampleState& s = _samples[i];
+  if (!predict || !s.observed) return carried;
   const Eigen::Vector3d predicted = predict->applyInSpace(_digital[i]);
-  return (carried - predicted).norm() > _settings.carriedBound * _settings.ransac.threshold
-             ? predicted
-             : carried;
+  const double bound = _settings.carriedBound * _settings.ransac.threshold;
+  // Reset only on evidence: the sample reads as the prediction now (it is back, clean). A
+  // prediction alone may be an extrapolation of the trusted gamut (astronaut seed 102).
+  const bool drifted = (carried - predicted).norm() > bound;
+  const bool agrees = (s.frameColor - predicted).norm() <= _settings.ransac.threshold;
+  return drifted && agrees ? predicted : carried;
 }
 
 void ColorTracker::setSamplePositions(std::span<const Eigen::Vector2d> positions) {

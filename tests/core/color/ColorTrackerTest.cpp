@@ -340,9 +340,9 @@ TEST(ColorTracker, SpatialCoherenceIgnoresDeviationsBelowTheNoiseFloor) {
 // fitted to noisy trusted colors of a narrow gamut; carried to a far color, those fits'
 // errors compound frame by frame. After 60 frames out of view, samples of a distant color
 // come back unchanged (but for the ±1 ΔE per channel noise) and, without the bound, about
-// 70 ΔE from their carried references: false outliers, as on astronaut seed 101. The bound resets a
-// carried reference that is farther than 1.5 × the threshold from the digital color through the
-// trusted inliers' fit.
+// 70 ΔE from their carried references: false outliers, as on astronaut seed 101. The bound
+// resets, on their return, the carried references that are farther than 1.5 × the threshold
+// from the frame's own digital → frame color model, which the frame colors agree with.
 TEST(ColorTracker, CarriedBoundStopsTheDriftOfReferencesOutOfView) {
   camctl::DeterministicRandom random(23);
   std::vector<Vector3d> digital;
@@ -361,7 +361,7 @@ TEST(ColorTracker, CarriedBoundStopsTheDriftOfReferencesOutOfView) {
   ColorTracker bounded(digital, settings), carried(digital, unbounded);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const int back = 65;
-  for (int f = 0; f <= back; ++f) {
+  for (int f = 0; f <= back + 1; ++f) {  // the reset needs the frame of the return
     std::vector<Vector3d> frame = transferred(digital, f % 4);  // the camera wavers
     for (Vector3d& c : frame)
       c +=

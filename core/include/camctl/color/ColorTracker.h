@@ -171,6 +171,7 @@ class ColorTracker {
  private:
   ColorTrackerSettings _settings;
   RansacAffine _ransac;
+  RansacAffine _digitalRansac;  // carriedBound's model, its own random sequence
   std::vector<Eigen::Vector3d> _digital;
   std::vector<ColorSampleState> _samples;
   std::vector<std::vector<std::size_t>> _neighbours;  // setSamplePositions
