@@ -77,12 +77,12 @@ struct ColorTrackerSettings {
   //    valid color) by each frame's model, and those frame-to-frame fits compound: after
   //    tens of frames occluded or out of view a carried color can be 30–80 ΔE off while the
   //    sample's color is within a few ΔE of its digital color through one affine map
-  //    (astronaut seed 101, bench/README.md), so it stays a false outlier for good. A
-  //    carried color farther than b × the RANSAC threshold from the digital color through
-  //    this frame's fit of the trusted inliers (digital → frame color) is reset to that
-  //    prediction, no worse than the digital references step 2 starts from (§5.1). 1.5
-  //    leaves the card and coffee clips as they were (at 1.0 some coffee references whose
-  //    affine misfit is large are reset needlessly).
+  //    (astronaut seed 101, bench/README.md), so it stays a false outlier for good. When a
+  //    carried color is farther than b × the RANSAC threshold from the sample's digital
+  //    color through the frame's own digital → frame model (RANSAC, as step 2 starts, §5.1)
+  //    and the sample's frame color is within the threshold of that prediction, it is reset
+  //    to the prediction. The agreement matters: without it a prediction extrapolated to
+  //    colors the inliers do not span reset good references (astronaut seed 102).
   double carriedBound = 1.5;
 
   // Throws camctl::Error naming the bad setting.
@@ -181,7 +181,8 @@ class ColorTracker {
   int _frames = 0;
 
   bool extended() const;
-  // carriedBound: `carried` for sample i, or the prediction where it is too far from it.
+  // carriedBound: `carried` for sample i, or the prediction where it drifted and the frame
+  // color agrees with the prediction.
   Eigen::Vector3d bounded(const std::optional<AffineColorMap>& predict, std::size_t i,
                           const Eigen::Vector3d& carried) const;
 };
