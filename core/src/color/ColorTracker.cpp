@@ -38,6 +38,10 @@ void ColorTrackerSettings::validate() const {
     throw Error("color tracker: the outlier hold must last at least 1 frame, not " +
                 std::to_string(outlierHoldFrames));
   }
+  if (!(carriedBound >= 0.0 && std::isfinite(carriedBound))) {
+    throw Error("color tracker: the carried-color bound must be >= 0 (0: off), not " +
+                std::to_string(carriedBound));
+  }
   if (comebackFrames < 1) {
     throw Error("color tracker: κ_c (comeback frames) must be at least 1, not " +
                 std::to_string(comebackFrames));
@@ -48,6 +52,7 @@ ColorTracker::ColorTracker(std::span<const Eigen::Vector3d> digitalLab,
                            const ColorTrackerSettings& settings)
     : _settings(settings),
       _ransac(settings.ransac),
+      _digitalRansac(settings.ransac),
       _digital(digitalLab.begin(), digitalLab.end()) {
   _settings.validate();
   if (_digital.size() < RansacAffine::kMinimalSet) {
@@ -199,6 +204,13 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
       after.push_back(_samples[i].frameColor);
     }
   }
+  // carriedBound: the frame's own digital → frame color model (RANSAC, as step 2 starts
+  // from digital references), the bound's centre.
+  std::optional<AffineColorMap> predict;
+  if (_settings.carriedBound > 0.0 && extended()) {
+    const RansacAffineResult direct = _digitalRansac.fit(_digital, frameLab);
+    if (direct.found) predict = direct.model;
+  }
   AffineColorMap change;  // identity
   if (const auto fitted = AffineColorMap::tryFit(before, after)) {
     change = *fitted;
@@ -219,7 +231,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
       s.hasLastValid = true;
       s.comeback = false;
     } else {
-      if (s.hasLastValid) s.lastValid = change.applyInSpace(s.lastValid);
+      if (s.hasLastValid) s.lastValid = bounded(predict, i, change.applyInSpace(s.lastValid));
       // κ_c: only samples whose last valid color came from a long inlier run come back.
       s.comeback = s.hasLastValid && s.validRun >= _settings.comebackFrames;
     }
@@ -252,7 +264,7 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
     if (s.trusted) {
       s.reference = s.frameColor;
     } else if (ransac.found) {
-      s.reference = ransac.model.applyInSpace(s.reference);
+      s.reference = bounded(predict, i, ransac.model.applyInSpace(s.reference));
     }
     // The anchor (extension): set when the sample is first trusted, then carried by
     // (A, t) and pulled toward the trusted frame color by α.
@@ -265,13 +277,31 @@ const ColorTrackerFrame& ColorTracker::update(std::span<const Eigen::Vector3d> f
         s.anchor =
             s.trusted
                 ? Eigen::Vector3d(carried + _settings.anchorSmoothing * (s.frameColor - carried))
-                : carried;
+                : bounded(predict, i, carried);
       }
     }
   }
   ++_frames;
   _last = stats;
   return _last;
+}
+
+bool ColorTracker::extended() const {
+  return _settings.adaptiveFactor > 0.0 || _settings.anchorSmoothing > 0.0 ||
+         _settings.hysteresis > 0.0;
+}
+
+Eigen::Vector3d ColorTracker::bounded(const std::optional<AffineColorMap>& predict, std::size_t i,
+                                      const Eigen::Vector3d& carried) const {
+  const ColorSampleState& s = _samples[i];
+  if (!predict || !s.observed) return carried;
+  const Eigen::Vector3d predicted = predict->applyInSpace(_digital[i]);
+  const double bound = _settings.carriedBound * _settings.ransac.threshold;
+  // Reset only on evidence: the sample reads as the prediction now (it is back, clean). A
+  // prediction alone may be an extrapolation of the trusted gamut (astronaut seed 102).
+  const bool drifted = (carried - predicted).norm() > bound;
+  const bool agrees = (s.frameColor - predicted).norm() <= _settings.ransac.threshold;
+  return drifted && agrees ? predicted : carried;
 }
 
 void ColorTracker::setSamplePositions(std::span<const Eigen::Vector2d> positions) {

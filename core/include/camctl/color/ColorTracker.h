@@ -25,6 +25,7 @@
 // RANSAC inliers of the frame are used as references (settings.warmUpWithInliers), so
 // that the first frames are balanced too.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -71,6 +72,18 @@ struct ColorTrackerSettings {
   double anchorSmoothing = 0.0;
   double hysteresis = 0.0;
   int outlierHoldFrames = 2;
+  //  - carriedBound b (only with one of the extensions above on, so --thesis is unchanged;
+  //    0: off): step 5 carries an untrusted sample's reference (and anchor; step 3 its last
+  //    valid color) by each frame's model, and those frame-to-frame fits compound: after
+  //    tens of frames occluded or out of view a carried color can be 30–80 ΔE off while the
+  //    sample's color is within a few ΔE of its digital color through one affine map
+  //    (astronaut seed 101, bench/README.md), so it stays a false outlier for good. When a
+  //    carried color is farther than b × the RANSAC threshold from the sample's digital
+  //    color through the frame's own digital → frame model (RANSAC, as step 2 starts, §5.1)
+  //    and the sample's frame color is within the threshold of that prediction, it is reset
+  //    to the prediction. The agreement matters: without it a prediction extrapolated to
+  //    colors the inliers do not span reset good references (astronaut seed 102).
+  double carriedBound = 1.5;
 
   // Throws camctl::Error naming the bad setting.
   void validate() const;
@@ -158,6 +171,7 @@ class ColorTracker {
  private:
   ColorTrackerSettings _settings;
   RansacAffine _ransac;
+  RansacAffine _digitalRansac;  // carriedBound's model, its own random sequence
   std::vector<Eigen::Vector3d> _digital;
   std::vector<ColorSampleState> _samples;
   std::vector<std::vector<std::size_t>> _neighbours;  // setSamplePositions
@@ -165,6 +179,12 @@ class ColorTracker {
   std::vector<std::size_t> _referenceSamples;
   ColorTrackerFrame _last;
   int _frames = 0;
+
+  bool extended() const;
+  // carriedBound: `carried` for sample i, or the prediction where it drifted and the frame
+  // color agrees with the prediction.
+  Eigen::Vector3d bounded(const std::optional<AffineColorMap>& predict, std::size_t i,
+                          const Eigen::Vector3d& carried) const;
 };
 
 }  // namespace camctl
