@@ -3,7 +3,8 @@
 # busy while ctest runs the tests in build/ N times in a row (ctest --repeat until-fail:N),
 # so a test that leans on real-time pacing — a planner thread, a draw thread, a window, a
 # child process, a clock — fails here instead of on a busy CI machine.
-# Usage: scripts/stress.sh [--timing] [N]   (N defaults to 20)
+# Usage: scripts/stress.sh [--timing] [N [CTEST-ARGS...]]   (N defaults to 20; CTEST-ARGS, e.g.
+#   -E REGEX, narrow the selection further)
 #   --timing  only the suites whose source starts a thread, waits on a clock, drives a
 #             window or a viewer, or runs a planner thread (found by grepping tests/, so a
 #             new such test joins by itself); the others are single-threaded and seeded, so
@@ -16,6 +17,7 @@ if [[ "${1:-}" == --timing ]]; then
   shift
 fi
 repeat="${1:-20}"
+(($#)) && shift
 cores="$(nproc)"
 
 filter=()
@@ -31,5 +33,6 @@ command -v stress >/dev/null || { echo "stress.sh: Debian's stress is not instal
 stress -c "$cores" -q &
 load=$!
 trap 'kill "$load" 2>/dev/null; wait "$load" 2>/dev/null || true' EXIT
-ctest --test-dir build --output-on-failure -j"$cores" --repeat until-fail:"$repeat" "${filter[@]}"
+ctest --test-dir build --output-on-failure -j"$cores" --repeat until-fail:"$repeat" \
+  "${filter[@]}" "$@"
 echo "stress: every selected test passed $repeat runs in a row under stress -c $cores"
