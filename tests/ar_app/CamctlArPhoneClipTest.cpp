@@ -16,15 +16,14 @@
 #include <osgDB/WriteFile>
 
 #include "FfmpegCli.h"
+#include "FrameTimes.h"
 #include "RequiredTestData.h"
 #include "TestFiles.h"
 #include "ToolProcess.h"
 #include "common/ToyModel.h"
-#include "common/VideoFileReader.h"
 
 namespace fs = std::filesystem;
-using camctl::common::VideoFileReader;
-using camctl::common::VideoFrame;
+using camctl_test::frameTimes;
 using camctl_test::ToolResult;
 
 namespace {
@@ -32,13 +31,6 @@ namespace {
 const fs::path kClip = "/usr/share/forensics-samples/original-files/movie1/VID_20191220_170832.mp4";
 // The crop of frame 0 that is the target: x, y, width, height in frame pixels.
 constexpr int kCropX = 1300, kCropY = 350, kCropWidth = 500, kCropHeight = 600;
-
-std::vector<double> frameTimes(const fs::path& video) {
-  VideoFileReader reader(video);
-  std::vector<double> times;
-  for (VideoFrame frame; reader.read(frame);) times.push_back(reader.seconds(frame.pts));
-  return times;
-}
 
 class CamctlArPhoneClip : public ::testing::Test {
  protected:

@@ -17,6 +17,7 @@
 
 #include "../ar/SyntheticCardView.h"
 #include "FfmpegCli.h"
+#include "FrameTimes.h"
 #include "RequiredTestData.h"
 #include "ToolProcess.h"
 #include "common/CameraIntrinsics.h"
@@ -26,7 +27,7 @@
 
 namespace fs = std::filesystem;
 using camctl::common::VideoFileReader;
-using camctl::common::VideoFrame;
+using camctl_test::frameTimes;
 using camctl_test::listing;
 using camctl_test::ToolResult;
 
@@ -35,13 +36,6 @@ namespace {
 constexpr int kWidth = 320, kHeight = 240;
 constexpr double kFov = 50.0;
 constexpr std::chrono::seconds kToolTimeout{240};
-
-std::vector<double> frameTimes(const fs::path& video) {
-  VideoFileReader reader(video);
-  std::vector<double> times;
-  for (VideoFrame frame; reader.read(frame);) times.push_back(reader.seconds(frame.pts));
-  return times;
-}
 
 class CamctlArVideo : public ::testing::Test {
  protected:
