@@ -139,6 +139,7 @@ struct Row {
   double tableError = 0.0, clusterError = 0.0;
   std::size_t referencePairs = 0;
   double searchMs = 0.0, searchMedianMs = 0.0, postMs = 0.0, postMedianMs = 0.0, pathNodes = 0.0;
+  double expandedNodes = 0.0;                 // A* nodes closed per search, mean
   double searchCpuMs = 0.0, postCpuMs = 0.0;  // the planning thread's CPU time, mean
 };
 
@@ -251,6 +252,7 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
     search.push_back(plan.searchMs);
     post.push_back(plan.postProcessingMs);
     row.pathNodes += static_cast<double>(plan.coarse.points.size()) / o.triples;
+    row.expandedNodes += static_cast<double>(plan.coarse.expandedNodes) / o.triples;
     row.searchCpuMs += plan.searchCpuMs / o.triples;
     row.postCpuMs += plan.postProcessingCpuMs / o.triples;
   }
@@ -288,9 +290,11 @@ void print(const std::vector<Row>& rows, const Options& o) {
       << "| Scene | Budget | Spheres | Δx | Nodes | Table (clusters) | Table [MB] | Mean abs(p - "
          "p_ref) | Δx search [s] (CPU) | Spheres / visibility "
          "[s] | Precomputation [s] (CPU) | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
-         "RSS / peak [MB] | Path nodes | Search avg / median (CPU) [ms] | Post-processing avg / "
+         "RSS / peak [MB] | Path nodes | Expanded nodes | Search avg / median (CPU) [ms] | "
+         "Post-processing avg / "
          "median (CPU) [ms] |\n"
       << "|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+         "---:|"
          "\n";
   for (const Row& r : rows)
     std::cout << "| " << r.scene << " | " << r.budget << " | " << r.spheres << " | "
@@ -304,9 +308,10 @@ void print(const std::vector<Row>& rows, const Options& o) {
               << fixed(r.memoryMB, 1) << " | "
               << fixed(1000.0 * r.memoryMB / std::max<std::size_t>(1, r.spheres), 2) << " | "
               << fixed(r.rssMB, 0) << " / " << fixed(r.peakMB, 0) << " | " << fixed(r.pathNodes, 1)
-              << " | " << fixed(r.searchMs, 2) << " / " << fixed(r.searchMedianMs, 2) << " ("
-              << fixed(r.searchCpuMs, 2) << ") | " << fixed(r.postMs, 2) << " / "
-              << fixed(r.postMedianMs, 2) << " (" << fixed(r.postCpuMs, 2) << ") |\n";
+              << " | " << fixed(r.expandedNodes, 0) << " | " << fixed(r.searchMs, 2) << " / "
+              << fixed(r.searchMedianMs, 2) << " (" << fixed(r.searchCpuMs, 2) << ") | "
+              << fixed(r.postMs, 2) << " / " << fixed(r.postMedianMs, 2) << " ("
+              << fixed(r.postCpuMs, 2) << ") |\n";
 }
 
 // One block per scene (gnuplot's index), headed by a line whose first word is the scene's
@@ -316,7 +321,7 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
   out << "# bench_scale: spheres dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 "
          "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms "
          "cluster_s cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
-         "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered\n";
+         "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered expanded\n";
   std::string scene;
   for (const Row& r : rows) {
     if (r.scene != scene) {
@@ -326,7 +331,7 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
           << " dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb "
              "peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms cluster_s "
              "cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
-             "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered\n";
+             "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered expanded\n";
     }
     out << r.spheres << ' ' << r.dx << ' ' << r.sphereSeconds << ' ' << r.visibilitySeconds << ' '
         << r.sphereSeconds + r.visibilitySeconds << ' ' << r.memoryMB << ' '
@@ -337,7 +342,7 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
         << 1000.0 * r.clusterMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.tableError << ' '
         << r.clusterError << ' ' << r.searchCpuMs << ' ' << r.postCpuMs << ' ' << r.buildCpuSeconds
         << ' ' << r.budgetSeconds << ' ' << r.budgetCpuSeconds << ' '
-        << (r.table == "clustered" ? 1 : 0) << '\n';
+        << (r.table == "clustered" ? 1 : 0) << ' ' << r.expandedNodes << '\n';
   }
   if (!out) throw camctl::Error("cannot write '" + file + "'");
 }

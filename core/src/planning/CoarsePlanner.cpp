@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <string>
 
 #include "camctl/Error.h"
+#include "camctl/planning/CostToGoBound.h"
+#include "camctl/planning/RadixHeap.h"
 
 namespace camctl {
 
@@ -156,6 +157,11 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
             weights[k] * length * _settings.penalties[k].cost(position(from), position(to), sphere);
     return c;
   };
+  // Without occluders and penalties an edge costs w_s·c with one w_s per sphere s, and
+  // within a sphere the triangle inequality holds: a node reached through s from a node
+  // that has relaxed all of s's portals cannot improve them through s again.
+  const bool uniformCost =
+      !occluders && std::all_of(weights.begin(), weights.end(), [](double w) { return w == 0.0; });
   const auto usableConnections = [&](const Eigen::Vector3f& p) {
     std::vector<PointConnection> links = free.connect(p);
     std::erase_if(links, [&](const PointConnection& c) {
@@ -164,75 +170,86 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
     return links;
   };
   const std::vector<PointConnection> fromStart = usableConnections(start.position);
-  // The last edge of every path: portal node → end, through a sphere containing the end.
-  std::vector<std::pair<std::uint32_t, PointConnection>> toEnd;
+  // The last edge of every path: portal node → end, through a sphere containing the end;
+  // sorted by node, toEndOf[node] is the node's first.
+  std::vector<PointConnection> toEnd = usableConnections(end.position);
+  std::sort(toEnd.begin(), toEnd.end(),
+            [](const PointConnection& a, const PointConnection& b) { return a.node < b.node; });
   std::vector<std::int32_t> toEndOf(nodes, -1);
-  for (const PointConnection& c : usableConnections(end.position))
-    if (toEndOf[c.node] < 0 || c.length < toEnd[toEndOf[c.node]].second.length) {
-      if (toEndOf[c.node] < 0) {
-        toEndOf[c.node] = static_cast<std::int32_t>(toEnd.size());
-        toEnd.push_back({c.node, c});
-      } else {
-        toEnd[toEndOf[c.node]].second = c;
-      }
-    }
+  for (std::size_t i = toEnd.size(); i-- > 0;)
+    toEndOf[toEnd[i].node] = static_cast<std::int32_t>(i);
 
-  std::vector<double> g(nodes + 2, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(nodes + 2, kNone), parentSphere(nodes + 2, kNone);
-  std::vector<bool> closed(nodes + 2, false);
-  using Entry = std::pair<double, std::uint32_t>;  // f = g + h, node
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const auto h = [&](std::uint32_t n) {
-    return static_cast<double>((end.position - position(n)).norm());
+  struct State {
+    double g = std::numeric_limits<double>::infinity();
+    double h = -1.0;  // computed when the node is first reached
+    std::uint32_t parent = kNone, parentSphere = kNone;
+    bool closed = false;
+  };
+  std::vector<State> state(nodes + 2);
+  RadixHeap<std::uint32_t> open;  // f = g + h, node
+  const CostToGoBound bound(free.spheres(), u, _usable, _alpha, end.position);
+  const auto reach = [&](std::uint32_t from, std::uint32_t to, std::uint32_t sphere, double g) {
+    State& t = state[to];
+    if (g >= t.g) return;
+    if (t.h < 0.0) t.h = to == endNode ? 0.0 : bound(position(to));
+    t.g = g;
+    t.parent = from;
+    t.parentSphere = sphere;
+    open.push(g + t.h, to);
   };
   const auto relax = [&](std::uint32_t from, std::uint32_t to, std::uint32_t sphere, float length) {
-    const double candidate = g[from] + cost(from, to, length, sphere);
-    if (candidate < g[to]) {
-      g[to] = candidate;
-      parent[to] = from;
-      parentSphere[to] = sphere;
-      open.push({candidate + h(to), to});
+    reach(from, to, sphere, state[from].g + cost(from, to, length, sphere));
+  };
+  // Every other portal of `sphere` from `node`.
+  const auto expand = [&](std::uint32_t node, std::uint32_t sphere) {
+    const Eigen::Vector3f from = free.portals()[node].center;
+    const double g = state[node].g, weight = 1.0 + _alpha * (1.0 - u[sphere]);  // eq. 1
+    for (const std::uint32_t other : free.portalsOf(sphere)) {
+      if (other == node || state[other].closed) continue;
+      const float length = (free.portals()[other].center - from).norm();
+      if (uniformCost)
+        reach(node, other, sphere, g + weight * length);
+      else if (!occluders || !occluders->blocked(sphere, node, other))
+        relax(node, other, sphere, length);
     }
   };
 
-  g[startNode] = 0.0;
-  open.push({h(startNode), startNode});
+  state[startNode].g = 0.0;
+  open.push(bound(start.position), startNode);
   CoarsePath result;
   std::uint32_t best = startNode;
-  double bestH = h(startNode);
+  // A partial path ends at the reached node nearest the end.
+  const auto remaining = [&](std::uint32_t n) { return (end.position - position(n)).norm(); };
+  float bestRemaining = remaining(startNode);
   // Start and end in one common sphere: the direct segment.
   for (const std::uint32_t s : free.containingSpheres(start.position))
     if (_usable[s] && free.spheres()[s].contains(end.position) &&
         !(occluders && segmentMeetsOccluder(start.position, end.position, *occluders)))
       relax(startNode, endNode, s, (end.position - start.position).norm());
   while (!open.empty()) {
-    const std::uint32_t node = open.top().second;  // a plain name: lambdas below capture it
-    open.pop();
-    if (closed[node]) continue;
-    closed[node] = true;
+    const std::uint32_t node = open.pop().second;
+    if (state[node].closed) continue;
+    state[node].closed = true;
     ++result.expandedNodes;
     if (node == endNode) break;
-    if (const double hn = h(node); hn < bestH) bestH = hn, best = node;
+    if (const float d = remaining(node); d < bestRemaining) bestRemaining = d, best = node;
     if (node == startNode) {
       for (const PointConnection& c : fromStart) relax(startNode, c.node, c.sphere, c.length);
       continue;
     }
-    free.forEachEdge(node, [&](const RoadmapEdge& e) {
-      if (_usable[e.sphere] && !closed[e.to] &&
-          !(occluders && occluders->blocked(e.sphere, node, e.to)))
-        relax(node, e.to, e.sphere, e.length);
-    });
-    if (toEndOf[node] >= 0) {
-      const PointConnection& c = toEnd[toEndOf[node]].second;
-      relax(node, endNode, c.sphere, c.length);
-    }
+    for (const std::uint32_t sphere : free.portals()[node].spheres)
+      if (_usable[sphere] && !(uniformCost && sphere == state[node].parentSphere))
+        expand(node, sphere);
+    if (toEndOf[node] >= 0)
+      for (std::size_t i = toEndOf[node]; i < toEnd.size() && toEnd[i].node == node; ++i)
+        relax(node, endNode, toEnd[i].sphere, toEnd[i].length);
   }
 
-  const std::uint32_t last = closed[endNode] ? endNode : best;
+  const std::uint32_t last = state[endNode].closed ? endNode : best;
   result.status = last == endNode ? PlanStatus::Complete : PlanStatus::Partial;
-  result.cost = g[last];
+  result.cost = state[last].g;
   std::vector<std::uint32_t> chain;
-  for (std::uint32_t n = last; n != kNone; n = parent[n]) chain.push_back(n);
+  for (std::uint32_t n = last; n != kNone; n = state[n].parent) chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   for (std::size_t i = 0; i < chain.size(); ++i) {
     const std::uint32_t n = chain[i];
@@ -242,7 +259,7 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
                  : n == endNode ? PathPoint::Kind::End
                                 : PathPoint::Kind::Portal;
     point.portal = point.kind == PathPoint::Kind::Portal ? n : kNone;
-    point.sphere = i + 1 < chain.size() ? parentSphere[chain[i + 1]] : kNone;
+    point.sphere = i + 1 < chain.size() ? state[chain[i + 1]].parentSphere : kNone;
     result.points.push_back(point);
   }
   if (result.status == PlanStatus::Partial) {

@@ -7,7 +7,7 @@
 camctl_add_test(test_core_planning
   SOURCES TriangleBoxOverlapTest.cpp OccupancyGridTest.cpp RoadmapBuilderTest.cpp
           RoadmapTest.cpp VisibilityTableTest.cpp ClusteredVisibilityTableTest.cpp RoadmapFileTest.cpp RoadmapVisibilityTest.cpp SeedFillTest.cpp RoadmapBudgetTest.cpp
-          OcclusionMapTest.cpp TransitionPlannerTest.cpp RiskPredictorTest.cpp
+          OcclusionMapTest.cpp CoarsePlannerTest.cpp RadixHeapTest.cpp TransitionPlannerTest.cpp RiskPredictorTest.cpp
           DynamicOccludersTest.cpp DynamicPlannerTest.cpp
           OccluderTest.cpp OccluderMapsTest.cpp ViewpointFinderTest.cpp
   LIBS camctl_core camctl_test_support Threads::Threads)

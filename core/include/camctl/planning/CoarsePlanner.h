@@ -3,8 +3,10 @@
 // on the Roadmap"): A* over the portal graph from the sphere(s) containing the start s_p to
 // those containing the end e_p, with the edge cost of eq. 1
 //     C(e) = c + α·c·(1 − u),   u = p(S_e, S_f)
-// (c: edge length, S_e: the edge's sphere, S_f: the sphere containing the focus f_p) and
-// the heuristic of eq. 2, h(n) = ‖e_p − x_n‖ (admissible and consistent since C ≥ c).
+// (c: edge length, S_e: the edge's sphere, S_f: the sphere containing the focus f_p). The
+// heuristic is eq. 2's h(n) = ‖e_p − x_n‖ plus a lower bound of the α term from the
+// visibility row (CostToGoBound: still admissible and consistent, so still optimal), and
+// the queue a radix heap (RadixHeap): without them the α term floods large roadmaps.
 //
 // The camera travels in the "free roadmap": the roadmap's spheres shrunk by the camera
 // radius (PlannerSettings::cameraRadius); spheres not larger than it are not used.
