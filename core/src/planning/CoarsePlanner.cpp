@@ -191,7 +191,7 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
   const auto reach = [&](std::uint32_t from, std::uint32_t to, std::uint32_t sphere, double g) {
     State& t = state[to];
     if (g >= t.g) return;
-    if (t.h < 0.0) t.h = to == endNode ? 0.0 : bound(position(to));
+    if (t.h < 0.0) t.h = bound(position(to));  // 0 at the end
     t.g = g;
     t.parent = from;
     t.parentSphere = sphere;
@@ -203,15 +203,10 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
   // Every other portal of `sphere` from `node`.
   const auto expand = [&](std::uint32_t node, std::uint32_t sphere) {
     const Eigen::Vector3f from = free.portals()[node].center;
-    const double g = state[node].g, weight = 1.0 + _alpha * (1.0 - u[sphere]);  // eq. 1
-    for (const std::uint32_t other : free.portalsOf(sphere)) {
-      if (other == node || state[other].closed) continue;
-      const float length = (free.portals()[other].center - from).norm();
-      if (uniformCost)
-        reach(node, other, sphere, g + weight * length);
-      else if (!occluders || !occluders->blocked(sphere, node, other))
-        relax(node, other, sphere, length);
-    }
+    for (const std::uint32_t other : free.portalsOf(sphere))
+      if (other != node && !state[other].closed &&
+          !(occluders && occluders->blocked(sphere, node, other)))
+        relax(node, other, sphere, (free.portals()[other].center - from).norm());
   };
 
   state[startNode].g = 0.0;
