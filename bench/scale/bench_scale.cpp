@@ -318,20 +318,19 @@ void print(const std::vector<Row>& rows, const Options& o) {
 // name (scale.gp's columnheader), one line per budget.
 void writeDat(const std::string& file, const std::vector<Row>& rows) {
   std::ofstream out(file);
-  out << "# bench_scale: spheres dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 "
-         "rss_mb peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms "
-         "cluster_s cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
-         "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered expanded\n";
+  // The columns after the first (spheres; in a block's header line, the scene's name).
+  constexpr const char* columns =
+      "dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb peak_mb pairs nonzero "
+      "search_ms search_median_ms post_ms post_median_ms cluster_s cluster_cpu_s "
+      "cluster_mb_per_1000 table_error cluster_error search_cpu_ms post_cpu_ms build_cpu_s "
+      "budget_s budget_cpu_s clustered expanded\n";
+  out << "# bench_scale: spheres " << columns;
   std::string scene;
   for (const Row& r : rows) {
     if (r.scene != scene) {
       if (!scene.empty()) out << "\n\n";
       scene = r.scene;
-      out << scene
-          << " dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb "
-             "peak_mb pairs nonzero search_ms search_median_ms post_ms post_median_ms cluster_s "
-             "cluster_cpu_s cluster_mb_per_1000 table_error cluster_error search_cpu_ms "
-             "post_cpu_ms build_cpu_s budget_s budget_cpu_s clustered expanded\n";
+      out << scene << ' ' << columns;
     }
     out << r.spheres << ' ' << r.dx << ' ' << r.sphereSeconds << ' ' << r.visibilitySeconds << ' '
         << r.sphereSeconds + r.visibilitySeconds << ' ' << r.memoryMB << ' '
