@@ -139,7 +139,11 @@ struct Row {
   double tableError = 0.0, clusterError = 0.0;
   std::size_t referencePairs = 0;
   double searchMs = 0.0, searchMedianMs = 0.0, postMs = 0.0, postMedianMs = 0.0, pathNodes = 0.0;
-  double expandedNodes = 0.0;                 // A* nodes closed per search, mean
+  double expandedNodes = 0.0;  // A* nodes closed per search, mean
+  // The corridor search (PlannerSettings::corridorFrom) against the exact one on the same
+  // triples: the exact search's CPU time and the corridor path's cost over the exact.
+  bool corridor = false;
+  double exactCpuMs = 0.0, excessMean = 0.0, excessMax = 0.0;  // excess in %
   double searchCpuMs = 0.0, postCpuMs = 0.0;  // the planning thread's CPU time, mean
 };
 
@@ -246,9 +250,26 @@ Row measure(const std::string& path, const camctl::bench::PlanningScene& plannin
   const camctl::TransitionPlanner planner(roadmap, settings, &maps);
   camctl::bench::FreePoints randomPoint(
       planner.coarsePlanner(), camctl::bench::largestComponent(planner.coarsePlanner()), 7);
+  camctl::PlannerSettings exactSettings = settings;
+  exactSettings.corridorFrom = 0;
+  row.corridor = roadmap->nodeCount() >= settings.corridorFrom;
+  std::optional<camctl::CoarsePlanner> exact;
+  if (row.corridor) exact.emplace(roadmap, exactSettings);
   std::vector<double> search, post;
   for (int t = 0; t < o.triples; ++t) {
-    const camctl::TransitionPlan plan = planner.plan({randomPoint(), randomPoint(), randomPoint()});
+    const camctl::TransitionRequest request{randomPoint(), randomPoint(), randomPoint()};
+    const camctl::TransitionPlan plan = planner.plan(request);
+    if (exact) {
+      const std::clock_t cpu = std::clock();
+      const camctl::CoarsePath best =
+          exact->search(exact->locate(request.start, "start"), exact->locate(request.end, "end"),
+                        exact->focusSphere(request.focus));
+      row.exactCpuMs +=
+          1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC / o.triples;
+      const double excess = 100.0 * (plan.coarse.cost / best.cost - 1.0);
+      row.excessMean += excess / o.triples;
+      row.excessMax = std::max(row.excessMax, excess);
+    }
     search.push_back(plan.searchMs);
     post.push_back(plan.postProcessingMs);
     row.pathNodes += static_cast<double>(plan.coarse.points.size()) / o.triples;
@@ -290,11 +311,12 @@ void print(const std::vector<Row>& rows, const Options& o) {
       << "| Scene | Budget | Spheres | Δx | Nodes | Table (clusters) | Table [MB] | Mean abs(p - "
          "p_ref) | Δx search [s] (CPU) | Spheres / visibility "
          "[s] | Precomputation [s] (CPU) | Pairs (non-zero) | Memory [MB] | MB / 1000 spheres | "
-         "RSS / peak [MB] | Path nodes | Expanded nodes | Search avg / median (CPU) [ms] | "
+         "RSS / peak [MB] | Path nodes | Expanded nodes | Search avg / median (CPU) [ms] | Exact "
+         "search (CPU) [ms] | Cost over exact, mean / max [%] | "
          "Post-processing avg / "
          "median (CPU) [ms] |\n"
       << "|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-         "---:|"
+         "---:|---:|---:|"
          "\n";
   for (const Row& r : rows)
     std::cout << "| " << r.scene << " | " << r.budget << " | " << r.spheres << " | "
@@ -310,7 +332,10 @@ void print(const std::vector<Row>& rows, const Options& o) {
               << fixed(r.rssMB, 0) << " / " << fixed(r.peakMB, 0) << " | " << fixed(r.pathNodes, 1)
               << " | " << fixed(r.expandedNodes, 0) << " | " << fixed(r.searchMs, 2) << " / "
               << fixed(r.searchMedianMs, 2) << " (" << fixed(r.searchCpuMs, 2) << ") | "
-              << fixed(r.postMs, 2) << " / " << fixed(r.postMedianMs, 2) << " ("
+              << (r.corridor ? fixed(r.exactCpuMs, 2) + " | " + fixed(r.excessMean, 3) + " / " +
+                                   fixed(r.excessMax, 3)
+                             : std::string("– (exact) | –"))
+              << " | " << fixed(r.postMs, 2) << " / " << fixed(r.postMedianMs, 2) << " ("
               << fixed(r.postCpuMs, 2) << ") |\n";
 }
 
@@ -323,7 +348,7 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
       "dx sphere_s visibility_s precompute_s memory_mb mb_per_1000 rss_mb peak_mb pairs nonzero "
       "search_ms search_median_ms post_ms post_median_ms cluster_s cluster_cpu_s "
       "cluster_mb_per_1000 table_error cluster_error search_cpu_ms post_cpu_ms build_cpu_s "
-      "budget_s budget_cpu_s clustered expanded\n";
+      "budget_s budget_cpu_s clustered expanded exact_cpu_ms excess_mean excess_max\n";
   out << "# bench_scale: spheres " << columns;
   std::string scene;
   for (const Row& r : rows) {
@@ -341,7 +366,8 @@ void writeDat(const std::string& file, const std::vector<Row>& rows) {
         << 1000.0 * r.clusterMB / std::max<std::size_t>(1, r.spheres) << ' ' << r.tableError << ' '
         << r.clusterError << ' ' << r.searchCpuMs << ' ' << r.postCpuMs << ' ' << r.buildCpuSeconds
         << ' ' << r.budgetSeconds << ' ' << r.budgetCpuSeconds << ' '
-        << (r.table == "clustered" ? 1 : 0) << ' ' << r.expandedNodes << '\n';
+        << (r.table == "clustered" ? 1 : 0) << ' ' << r.expandedNodes << ' ' << r.exactCpuMs << ' '
+        << r.excessMean << ' ' << r.excessMax << '\n';
   }
   if (!out) throw camctl::Error("cannot write '" + file + "'");
 }

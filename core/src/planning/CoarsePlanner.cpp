@@ -135,6 +135,87 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
                     .append(" entries for ")
                     .append(std::to_string(free.sphereCount()))
                     .append(" spheres"));
+  if (uniformCosts(occluders) && _settings.corridorFrom > 0 &&
+      free.nodeCount() >= _settings.corridorFrom) {
+    const Corridor way = corridor(start, end, u);
+    if (!way.spheres.empty()) {
+      CoarsePath path = searchIn(start, end, u, nullptr, focus, way.spheres);
+      path.expandedNodes += way.expanded;
+      if (path.status == PlanStatus::Complete) return path;
+    }
+  }
+  return searchIn(start, end, u, occluders, focus, {});
+}
+
+// Ch. 3 §5's hierarchical search, first level: A* over the spheres, a step from sphere a
+// to b through their portal p costing w_a·‖c_a − p‖ + w_b·‖p − c_b‖ (w: eq. 1 per unit
+// length). It is never below the portal path through the same spheres, so CostToGoBound
+// stays admissible and consistent here. The corridor: the path's spheres, their
+// neighbours, and the spheres containing the start or the end.
+CoarsePlanner::Corridor CoarsePlanner::corridor(const LocatedPoint& start, const LocatedPoint& end,
+                                                std::span<const float> u) const {
+  const Roadmap& free = freeRoadmap();
+  const std::uint32_t spheres = static_cast<std::uint32_t>(free.sphereCount());
+  const std::uint32_t endNode = spheres;
+  const auto weight = [&](std::uint32_t s) { return 1.0 + _alpha * (1.0 - u[s]); };
+  const auto centre = [&](std::uint32_t s) { return free.spheres()[s].center; };
+  const CostToGoBound bound(free.spheres(), u, _usable, _alpha, end.position);
+  struct State {
+    double g = std::numeric_limits<double>::infinity();
+    std::uint32_t parent = kNone;
+    bool closed = false;
+  };
+  std::vector<State> state(spheres + 1);
+  std::vector<std::uint8_t> holdsEnd(spheres, 0);
+  RadixHeap<std::uint32_t> open;
+  const auto reach = [&](std::uint32_t from, std::uint32_t to, double g) {
+    if (g >= state[to].g) return;
+    state[to].g = g;
+    state[to].parent = from;
+    open.push(g + (to == endNode ? 0.0 : bound(centre(to))), to);
+  };
+  const std::vector<std::uint32_t> first = free.containingSpheres(start.position);
+  const std::vector<std::uint32_t> last = free.containingSpheres(end.position);
+  for (const std::uint32_t s : last) holdsEnd[s] = _usable[s];
+  for (const std::uint32_t s : first)
+    if (_usable[s]) reach(kNone, s, weight(s) * (centre(s) - start.position).norm());
+  Corridor result;
+  while (!open.empty()) {
+    const std::uint32_t s = open.pop().second;
+    if (state[s].closed) continue;
+    state[s].closed = true;
+    ++result.expanded;
+    if (s == endNode) break;
+    if (holdsEnd[s]) reach(s, endNode, state[s].g + weight(s) * (end.position - centre(s)).norm());
+    for (const std::uint32_t node : free.portalsOf(s)) {
+      const Portal& p = free.portals()[node];
+      const std::uint32_t t = p.spheres[0] == s ? p.spheres[1] : p.spheres[0];
+      if (_usable[t] && !state[t].closed)
+        reach(s, t,
+              state[s].g + weight(s) * (p.center - centre(s)).norm() +
+                  weight(t) * (centre(t) - p.center).norm());
+    }
+  }
+  if (!state[endNode].closed) return result;
+  result.spheres.assign(spheres, 0);
+  for (std::uint32_t s = state[endNode].parent; s != kNone; s = state[s].parent) {
+    result.spheres[s] = 1;
+    for (const std::uint32_t node : free.portalsOf(s))
+      for (const std::uint32_t t : free.portals()[node].spheres) result.spheres[t] = 1;
+  }
+  for (const std::uint32_t s : first) result.spheres[s] = 1;
+  for (const std::uint32_t s : last) result.spheres[s] = 1;
+  return result;
+}
+
+CoarsePath CoarsePlanner::searchIn(const LocatedPoint& start, const LocatedPoint& end,
+                                   std::span<const float> u, const DynamicOccluders* occluders,
+                                   const Eigen::Vector3f& focus,
+                                   std::span<const std::uint8_t> allowed) const {
+  const Roadmap& free = freeRoadmap();
+  const auto permitted = [&](std::uint32_t s) {
+    return _usable[s] && (allowed.empty() || allowed[s]);
+  };
   const std::vector<std::uint8_t> shadowed =
       occluders ? occluders->shadowedSpheres(focus) : std::vector<std::uint8_t>();
   const std::uint32_t nodes = static_cast<std::uint32_t>(free.nodeCount());
@@ -157,15 +238,15 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
             weights[k] * length * _settings.penalties[k].cost(position(from), position(to), sphere);
     return c;
   };
-  // Without occluders and penalties an edge costs w_s·c with one w_s per sphere s, and
-  // within a sphere the triangle inequality holds: a node reached through s from a node
-  // that has relaxed all of s's portals cannot improve them through s again.
-  const bool uniformCost =
-      !occluders && std::all_of(weights.begin(), weights.end(), [](double w) { return w == 0.0; });
+  // With uniform costs the triangle inequality holds within a sphere: a node reached
+  // through s from a node that has relaxed all of s's portals cannot improve them through
+  // s again.
+  const bool uniformCost = uniformCosts(occluders);
   const auto usableConnections = [&](const Eigen::Vector3f& p) {
     std::vector<PointConnection> links = free.connect(p);
     std::erase_if(links, [&](const PointConnection& c) {
-      return !_usable[c.sphere] || (occluders && occluders->blockedFromPoint(c.sphere, p, c.node));
+      return !permitted(c.sphere) ||
+             (occluders && occluders->blockedFromPoint(c.sphere, p, c.node));
     });
     return links;
   };
@@ -218,7 +299,7 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
   float bestRemaining = remaining(startNode);
   // Start and end in one common sphere: the direct segment.
   for (const std::uint32_t s : free.containingSpheres(start.position))
-    if (_usable[s] && free.spheres()[s].contains(end.position) &&
+    if (permitted(s) && free.spheres()[s].contains(end.position) &&
         !(occluders && segmentMeetsOccluder(start.position, end.position, *occluders)))
       relax(startNode, endNode, s, (end.position - start.position).norm());
   while (!open.empty()) {
@@ -233,7 +314,7 @@ CoarsePath CoarsePlanner::search(const LocatedPoint& start, const LocatedPoint& 
       continue;
     }
     for (const std::uint32_t sphere : free.portals()[node].spheres)
-      if (_usable[sphere] && !(uniformCost && sphere == state[node].parentSphere))
+      if (permitted(sphere) && !(uniformCost && sphere == state[node].parentSphere))
         expand(node, sphere);
     if (toEndOf[node] >= 0)
       for (std::size_t i = toEndOf[node]; i < toEnd.size() && toEnd[i].node == node; ++i)

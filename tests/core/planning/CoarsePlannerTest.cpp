@@ -188,3 +188,59 @@ TEST(CoarsePlanner, CostToGoBoundIsAdmissibleAndConsistent) {
   }
   EXPECT_GT(checked, 10000);
 }
+
+// The corridor search (PlannerSettings::corridorFrom): complete wherever the exact search
+// is, never cheaper than it, close to it on average, and with fewer nodes closed; with a
+// penalty it is not used (the exact cost), and an unreachable end gives the exact search's
+// partial path.
+TEST(CoarsePlanner, CorridorSearchIsNearTheExactSearch) {
+  std::mt19937 random(17);
+  std::uniform_real_distribution<float> coord(0.0f, 20.0f);
+  PlannerSettings exactSettings, corridorSettings;
+  exactSettings.corridorFrom = 0;
+  corridorSettings.corridorFrom = 1;
+  double excess = 0.0;
+  std::size_t exactClosed = 0, corridorClosed = 0;
+  int complete = 0;
+  for (int map = 0; map < 4; ++map) {
+    const auto roadmap = randomRoadmap(random, 400);
+    const CoarsePlanner exact(roadmap, exactSettings), corridor(roadmap, corridorSettings);
+    for (int query = 0; query < 15; ++query) {
+      const std::vector<float> u = randomRow(random, *roadmap);
+      const Vector3f a(coord(random), coord(random), 2), b(coord(random), coord(random), 2);
+      const CoarsePath best = exact.search(exact.locate(a, "start"), exact.locate(b, "end"), u);
+      const CoarsePath near =
+          corridor.search(corridor.locate(a, "start"), corridor.locate(b, "end"), u);
+      SCOPED_TRACE(testing::Message() << "map " << map << ", query " << query);
+      ASSERT_EQ(near.status, best.status);
+      if (best.status != PlanStatus::Complete) {
+        EXPECT_EQ(near.cost, best.cost);
+        continue;
+      }
+      ++complete;
+      EXPECT_GE(near.cost, best.cost * (1 - 1e-9));
+      excess += near.cost / best.cost - 1.0;
+      exactClosed += best.expandedNodes;
+      corridorClosed += near.expandedNodes;
+      // Each segment lies in its sphere.
+      for (std::size_t i = 0; i + 1 < near.points.size(); ++i) {
+        const Sphere& s = corridor.freeRoadmap().spheres()[near.points[i].sphere];
+        EXPECT_TRUE(s.contains(near.points[i].position));
+        EXPECT_TRUE(s.contains(near.points[i + 1].position));
+      }
+    }
+  }
+  ASSERT_GT(complete, 30);
+  EXPECT_LT(excess / complete, 0.05);
+  EXPECT_LT(corridorClosed, exactClosed);
+
+  // A penalty: the exact search's cost.
+  const auto roadmap = randomRoadmap(random, 400);
+  exactSettings.penalties.push_back(PlanningPenalty::heightBand(1.0f, 3.0f, 2.0f));
+  corridorSettings.penalties = exactSettings.penalties;
+  const CoarsePlanner exact(roadmap, exactSettings), corridor(roadmap, corridorSettings);
+  const std::vector<float> u = randomRow(random, *roadmap);
+  const Vector3f a(2, 2, 2), b(18, 18, 2);
+  EXPECT_EQ(corridor.search(corridor.locate(a, "start"), corridor.locate(b, "end"), u).cost,
+            exact.search(exact.locate(a, "start"), exact.locate(b, "end"), u).cost);
+}

@@ -80,6 +80,23 @@ class CoarsePlanner {
   std::vector<float> visibilityRow(std::uint32_t focusSphere) const;
 
  private:
+  // Without occluders and eq. 8 penalties (or with α = 0, which zeroes them) an edge costs
+  // w_s·c, one w_s per sphere s.
+  bool uniformCosts(const DynamicOccluders* occluders) const {
+    return !occluders && (_settings.penalties.empty() || _alpha == 0.0f);
+  }
+  // The corridor search's first level: the spheres the portal search may use (1), empty
+  // if the end is not reached over the spheres; and the spheres it closed.
+  struct Corridor {
+    std::vector<std::uint8_t> spheres;
+    std::size_t expanded = 0;
+  };
+  Corridor corridor(const LocatedPoint& start, const LocatedPoint& end,
+                    std::span<const float> u) const;
+  CoarsePath searchIn(const LocatedPoint& start, const LocatedPoint& end, std::span<const float> u,
+                      const DynamicOccluders* occluders, const Eigen::Vector3f& focus,
+                      std::span<const std::uint8_t> allowed) const;
+
   std::shared_ptr<const Roadmap> _roadmap;
   std::unique_ptr<Roadmap> _free;  // null when the camera radius is 0
   std::vector<bool> _usable;

@@ -1,6 +1,7 @@
 #pragma once
 // The run-time parameters of visibility transition planning (thesis ch. 3 §2.2–2.3): a
 // value type with defaults, like RoadmapSettings.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct PlannerSettings {
   float mergeDistance = 0.05f;
   // Spacing of the smoothed path's samples, as a fraction of the mean sphere radius.
   float sampleSpacing = 0.25f;
+
+  // Roadmaps with at least this many nodes (portals) are searched in two levels, the
+  // hierarchical search ch. 3 §5 leaves to future work: an A* over the spheres first, then
+  // the portal A* inside the corridor of that path's spheres and their neighbours. Near-
+  // optimal instead of optimal (bench_scale measures the cost over the exact search); only
+  // without occluders and penalties. 0: always the exact search.
+  std::size_t corridorFrom = 150000;
 
   // Hierarchical criteria (§3.3, eq. 8), e.g. PlanningPenalty::heightBand.
   std::vector<PlanningPenalty> penalties{};
